@@ -1,0 +1,99 @@
+// The one configuration of vgrasp: plain structs with documented defaults and units,
+// read from a TOML file whose sections are named after the areas ([vision], [hand],
+// [quality], [ga], [exhaustive], [trajectory]). The same file is read by the C++
+// executables and by Python. Unknown keys, wrong types and impossible values raise
+// ConfigError naming the key. docs/configuration.md lists every key.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "core/geometry.h"
+
+namespace vgrasp {
+
+/// §4 image analysis. Frame: image pixels.
+struct VisionConfig {
+  int flood_tolerance = 40;             ///< grey levels; a pixel joins if |I - I_ref| <= tolerance
+  std::string flood_range = "fixed";    ///< "fixed": I_ref is the seed's grey; "floating": the neighbour's
+  int connectivity = 4;                 ///< 4 or 8
+  int median_size = 5;                  ///< px, odd; 1 disables the median filter on the mask
+  int min_area_px = 400;                ///< smaller regions are refused as too small to grasp
+  double smoothing_sigma_px = 1.0;      ///< Gaussian smoothing of the grey levels before the sub-pixel edge; 0 = off
+  double band_px = 2.0;                 ///< the sub-pixel edge is searched within this distance of the mask's edge
+  double sample_spacing_px = 1.0;       ///< arc-length spacing of the contour samples
+  double normal_width_px = 6.0;         ///< the tangent is the chord over this arc length (smoothing width)
+};
+
+/// Per-finger overrides of the default hand; anything left unset comes from the layout.
+struct FingerConfig {
+  std::optional<Vec2> start_px;
+  std::optional<Vec2> range_centre_px;
+  std::optional<Polygon> range_polygon_px;
+  std::optional<double> tip_radius_px;
+};
+
+/// Hand model for planning. Frame: image pixels (until kinematics provide the ranges).
+struct HandConfig {
+  double force_limit = 1.0;          ///< largest finger force as a ratio to the thumb's (m0 = 1)
+  std::optional<double> tip_radius_px;  ///< all fingertips; default 2% of the frame's smaller side
+  double range_scale = 1.0;          ///< scales the default ranges' extents
+  std::array<FingerConfig, 4> fingers;  ///< thumb, index, middle, ring
+};
+
+/// §5 grasp quality.
+struct QualityConfig {
+  double eps = 1e-9;                 ///< g3's guard against division by zero
+  std::string force_model = "paper"; ///< "paper" (m2 = m3) or "relaxed" (least squares, m2 free of m3)
+};
+
+/// §5.1 genetic algorithm. Rates are relative weights (normalised to sum 1).
+struct GAConfig {
+  int population = 200;
+  int generations = 100;
+  unsigned long long random_seed = 1;
+  double rate_replication = 0.10;
+  double rate_crossover = 0.30;
+  double rate_mutation = 0.30;
+  double rate_interpolation = 0.15;
+  double rate_extrapolation = 0.15;
+  double mutation_sigma = 0.02;      ///< standard deviation of each gene's Gaussian step (s units)
+  double extrapolation_beta = 0.5;   ///< s_z = s_x + beta (s_x - s_y)
+  bool elitism = true;               ///< carry the best individual over unchanged
+  std::string init = "range";        ///< "range": genes drawn inside each finger's range; "uniform": on all [0,1)
+};
+
+/// Exhaustive reference search (§5.1 held against it).
+struct ExhaustiveConfig {
+  int samples = 128;                 ///< N samples per finger on the contour, s = k / N
+};
+
+/// §5.2 approach trajectories. Frame: image pixels.
+struct TrajectoryConfig {
+  double approach_distance_px = 25.0;  ///< length of the straight final approach along the force direction
+  double clearance_px = 4.0;           ///< kept between the fingertip's surface and the object on the way
+  int points = 80;                      ///< samples of each trajectory
+};
+
+struct Config {
+  VisionConfig vision;
+  HandConfig hand;
+  QualityConfig quality;
+  GAConfig ga;
+  ExhaustiveConfig exhaustive;
+  TrajectoryConfig trajectory;
+
+  /// Parses TOML text; `source` names it in error messages. Throws ConfigError.
+  static Config from_toml_string(const std::string& text, const std::string& source = "<string>");
+  /// Reads a TOML file. Throws ConfigError (unreadable file, syntax, keys, values).
+  static Config from_toml_file(const std::string& path);
+  /// The whole effective configuration as TOML (round-trips through from_toml_string).
+  std::string to_toml() const;
+  /// Checks every value; throws ConfigError naming the first bad key.
+  void validate() const;
+};
+
+extern const std::array<const char*, 4> kFingerNames;  ///< "thumb", "index", "middle", "ring"
+
+}  // namespace vgrasp

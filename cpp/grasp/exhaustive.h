@@ -1,0 +1,24 @@
+// The reference the GA is held against: an exhaustive search over N samples per finger
+// (s = k / N), restricted to the samples inside that finger's range. Exact: a branch is
+// skipped only when an upper bound on Q (g3 g4, since g1, g2, g5 <= 1) cannot beat the
+// best found so far.
+#pragma once
+
+#include <array>
+
+#include "grasp/quality.h"
+
+namespace vgrasp {
+
+struct ExhaustiveResult {
+  GraspParams best_s{};
+  double best_q = 0.0;
+  int samples = 0;                   ///< N
+  std::array<int, 4> candidates{};   ///< samples inside each finger's range
+  long long combinations = 0;        ///< product of the candidates
+  long long evaluations = 0;         ///< Q evaluated (the rest were bounded out)
+};
+
+ExhaustiveResult exhaustive_search(const GraspQuality& q, int samples);
+
+}  // namespace vgrasp

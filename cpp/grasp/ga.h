@@ -1,0 +1,61 @@
+// §5.1 the real-valued genetic algorithm that finds four contact parameters
+// s = (s_0..s_3) in [0, 1)^4 maximising Q(s). Parameters in GAConfig; the population
+// and scratch buffers live in the GeneticAlgorithm object and are reused, so repeated
+// runs of the same size allocate nothing.
+//
+// Each child of a new generation comes from one operator drawn by its rate:
+// replication, crossover (point p in {0,1,2}, two children), Gaussian mutation of all
+// four genes, interpolation (periodic midpoint) or extrapolation s_x + beta (s_x - s_y)
+// with f(s_x) > f(s_y) (falls back to mutation of s_x when the fitnesses are equal).
+// Parents are drawn in proportion to fitness (uniformly when every fitness is zero).
+// Differences and averages follow the shortest arc; every result wraps into [0, 1).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "core/config.h"
+#include "grasp/quality.h"
+#include "grasp/rng.h"
+
+namespace vgrasp {
+
+enum class GAOperator { Replication = 0, Crossover, Mutation, Interpolation, Extrapolation };
+
+struct GAResult {
+  GraspParams best_s{};
+  double best_q = 0.0;
+  std::vector<double> history_best;  ///< best Q of each population, initial one first
+  std::vector<double> history_mean;  ///< mean Q of each population
+  long long evaluations = 0;         ///< calls of Q
+  std::array<long long, 5> operator_counts{};  ///< children made by each operator
+};
+
+class GeneticAlgorithm {
+ public:
+  explicit GeneticAlgorithm(const GAConfig& cfg = {});
+  /// Runs the GA with the configured random seed.
+  const GAResult& run(const GraspQuality& q) { return run(q, cfg_.random_seed); }
+  /// Runs the GA with the given seed; the result refers to internal storage valid until the next run.
+  const GAResult& run(const GraspQuality& q, unsigned long long seed);
+  const GAConfig& config() const { return cfg_; }
+
+  // Operators on the periodic space, public for tests.
+  static void crossover(const GraspParams& a, const GraspParams& b, int point, GraspParams& c1, GraspParams& c2);
+  static GraspParams mutate(const GraspParams& a, double sigma, Rng& rng);
+  static GraspParams interpolate(const GraspParams& a, const GraspParams& b);
+  static GraspParams extrapolate(const GraspParams& x, const GraspParams& y, double beta);
+
+ private:
+  int select(Rng& rng) const;
+  GAOperator draw_operator(Rng& rng) const;
+  GraspParams random_individual(const GraspQuality& q, Rng& rng) const;
+
+  GAConfig cfg_;
+  std::array<double, 5> op_cum_{};
+  std::vector<GraspParams> pop_, next_;
+  std::vector<double> fit_, next_fit_, cum_;
+  GAResult result_;
+};
+
+}  // namespace vgrasp

@@ -1,0 +1,87 @@
+#include "grasp/planner.h"
+
+#include <chrono>
+
+#include "core/errors.h"
+
+namespace vgrasp {
+
+namespace {
+double now_ms() {
+  using namespace std::chrono;
+  return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+std::array<double, 4> frame_for_outline(const Polygon& outline) {
+  double x0 = outline.at(0).x(), x1 = x0, y0 = outline[0].y(), y1 = y0;
+  for (const Vec2& p : outline) {
+    x0 = std::min(x0, p.x());
+    x1 = std::max(x1, p.x());
+    y0 = std::min(y0, p.y());
+    y1 = std::max(y1, p.y());
+  }
+  const double h = std::max({y1 - y0, 0.75 * (x1 - x0), 1e-6}) / 0.42;
+  const double w = h * 4.0 / 3.0;
+  return {0.5 * (x0 + x1) - 0.5 * w, 0.5 * (y0 + y1) - 0.5 * h, w, h};
+}
+
+Planner::Planner(const Config& cfg) : cfg_(cfg), segmenter_(cfg.vision), extractor_(cfg.vision), ga_(cfg.ga) {
+  cfg_.validate();
+}
+
+Contour Planner::analyse(const cv::Mat& grey, const Vec2& seed) {
+  last_seg_ = segmenter_.segment(grey, seed);
+  return extractor_.extract(grey, last_seg_);
+}
+
+PlanResult Planner::plan_image(const cv::Mat& grey, const Vec2& seed) {
+  const double t0 = now_ms();
+  PlanResult r;
+  r.from_image = true;
+  r.image_width = grey.cols;
+  r.image_height = grey.rows;
+  r.seed = seed;
+  r.contour = analyse(grey, seed);
+  r.area_px = last_seg_.area_px;
+  r.object_grey = extractor_.object_grey();
+  r.background_grey = extractor_.background_grey();
+  r.frame = {0.0, 0.0, static_cast<double>(grey.cols), static_cast<double>(grey.rows)};
+  r.timing.vision_ms = now_ms() - t0;
+  finish(r, t0);
+  return r;
+}
+
+PlanResult Planner::plan_contour(const Polygon& outline) {
+  const double t0 = now_ms();
+  for (std::size_t i = 0; i < outline.size(); ++i)
+    if (!std::isfinite(outline[i].x()) || !std::isfinite(outline[i].y()))
+      throw InputError("contour: point " + std::to_string(i) + " is not finite (NaN or infinite)");
+  if (outline.size() < 3) throw InputError("contour: expected at least 3 points, got " + std::to_string(outline.size()));
+  PlanResult r;
+  r.from_image = false;
+  const Vec2 c = area_centroid(outline);
+  r.contour = Contour::from_outline(outline, c, cfg_.vision.sample_spacing_px, cfg_.vision.normal_width_px);
+  r.area_px = static_cast<long long>(std::llround(std::abs(signed_area(outline))));
+  r.frame = frame_for_outline(outline);
+  r.timing.vision_ms = now_ms() - t0;
+  finish(r, t0);
+  return r;
+}
+
+void Planner::finish(PlanResult& r, double t0) {
+  const double t1 = now_ms();
+  r.hand = Hand::for_frame(r.frame[0], r.frame[1], r.frame[2], r.frame[3], cfg_.hand);
+  const GraspQuality quality(r.contour, r.hand, cfg_.quality);
+  r.ga = ga_.run(quality);
+  r.grasp = quality.evaluate(r.ga.best_s);
+  r.feasible = r.grasp.Q > 0.0;
+  const double t2 = now_ms();
+  r.timing.plan_ms = t2 - t1;
+  if (r.feasible) r.trajectories = plan_trajectories(r.contour, r.hand, r.grasp, cfg_.trajectory);
+  const double t3 = now_ms();
+  r.timing.trajectory_ms = t3 - t2;
+  r.timing.total_ms = t3 - t0;
+}
+
+}  // namespace vgrasp

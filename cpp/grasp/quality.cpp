@@ -1,0 +1,157 @@
+#include "grasp/quality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/errors.h"
+
+namespace vgrasp {
+
+bool solve_forces(const std::array<Vec2, 4>& u, ForceModel model, double limit, std::array<double, 4>& m) {
+  m = {1.0, 0.0, 0.0, 0.0};
+  if (model == ForceModel::Paper) {
+    // m1 u1 + m2 (u2 + u3) = -u0
+    const double a = u[1].x(), b = u[2].x() + u[3].x();
+    const double c = u[1].y(), d = u[2].y() + u[3].y();
+    const double det = a * d - b * c;
+    if (std::abs(det) < 1e-12) return false;
+    const double rx = -u[0].x(), ry = -u[0].y();
+    const double m1 = (rx * d - b * ry) / det;
+    const double m2 = (a * ry - c * rx) / det;
+    if (!(m1 >= 0.0 && m2 >= 0.0 && m1 <= limit && m2 <= limit)) return false;
+    m = {1.0, m1, m2, m2};
+    return true;
+  }
+  // Relaxed: w = m - 1/2 on fingers 1..3; A w = b with A = [u1 u2 u3], b = -u0 - A 1/2.
+  // Minimum-norm w_p = A^T (A A^T)^-1 b; the solutions are w_p + t k with k spanning
+  // the null space (k perpendicular to w_p), so the objective |w_p|^2 + t^2 |k|^2 is
+  // least at the t nearest 0 that keeps every m_i within [0, limit].
+  double s00 = 0, s01 = 0, s11 = 0;
+  for (int i = 1; i < 4; ++i) {
+    s00 += u[i].x() * u[i].x();
+    s01 += u[i].x() * u[i].y();
+    s11 += u[i].y() * u[i].y();
+  }
+  const double det = s00 * s11 - s01 * s01;
+  if (std::abs(det) < 1e-12) return false;
+  const Vec2 b = -u[0] - 0.5 * (u[1] + u[2] + u[3]);
+  const double y0 = (s11 * b.x() - s01 * b.y()) / det;
+  const double y1 = (s00 * b.y() - s01 * b.x()) / det;
+  double wp[3], k[3];
+  for (int i = 0; i < 3; ++i) wp[i] = u[i + 1].x() * y0 + u[i + 1].y() * y1;
+  k[0] = u[2].x() * u[3].y() - u[3].x() * u[2].y();
+  k[1] = u[3].x() * u[1].y() - u[1].x() * u[3].y();
+  k[2] = u[1].x() * u[2].y() - u[2].x() * u[1].y();
+  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    const double mp = 0.5 + wp[i];
+    if (std::abs(k[i]) < 1e-15) {
+      if (mp < 0.0 || mp > limit) return false;
+      continue;
+    }
+    double t0 = (0.0 - mp) / k[i], t1 = (limit - mp) / k[i];
+    if (t0 > t1) std::swap(t0, t1);
+    lo = std::max(lo, t0);
+    hi = std::min(hi, t1);
+  }
+  if (lo > hi) return false;
+  const double t = std::clamp(0.0, lo, hi);
+  for (int i = 0; i < 3; ++i) m[static_cast<std::size_t>(i + 1)] = std::max(0.0, 0.5 + wp[i] + t * k[i]);
+  return true;
+}
+
+GraspQuality::GraspQuality(Contour contour, Hand hand, const QualityConfig& cfg)
+    : contour_(std::move(contour)), hand_(std::move(hand)), eps_(cfg.eps) {
+  if (contour_.size() < 3) throw InputError("grasp quality: the contour has fewer than 3 samples");
+  if (cfg.force_model == "paper") model_ = ForceModel::Paper;
+  else if (cfg.force_model == "relaxed") model_ = ForceModel::Relaxed;
+  else throw ConfigError("quality.force_model: expected \"paper\" or \"relaxed\", got \"" + cfg.force_model + "\"");
+  L_ = contour_.max_radius();
+  l_ = contour_.min_radius();
+  for (int f = 0; f < 4; ++f) {
+    const FingerRange& r = hand_.fingers[static_cast<std::size_t>(f)].range;
+    for (std::size_t k = 0; k < contour_.size(); ++k)
+      if (r.contains(contour_.points()[k])) in_range_[static_cast<std::size_t>(f)].push_back(static_cast<int>(k));
+  }
+}
+
+double GraspQuality::operator()(const GraspParams& s) const {
+  std::array<Vec2, 4> p;
+  for (int i = 0; i < 4; ++i) p[static_cast<std::size_t>(i)] = contour_.point_at(s[static_cast<std::size_t>(i)]);
+  // g5: fingertips must not overlap.
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t j = i + 1; j < 4; ++j) {
+      const double rr = hand_.fingers[i].tip_radius + hand_.fingers[j].tip_radius;
+      if ((p[i] - p[j]).squaredNorm() < rr * rr) return 0.0;
+    }
+  // g4: every contact inside its finger's range.
+  double g4 = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const double rho = hand_.fingers[i].range.ratio(p[i]);
+    if (!(rho < 1.0)) return 0.0;
+    g4 += 1.0 - rho;
+  }
+  g4 *= 0.25;
+  // g1: forces toward the centre of mass in equilibrium.
+  std::array<Vec2, 4> u;
+  double sum_v = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Vec2 v = p[i] - contour_.centroid();
+    const double len = v.norm();
+    if (len < 1e-12) return 0.0;
+    u[i] = v / len;
+    sum_v += len;
+  }
+  std::array<double, 4> m;
+  if (!solve_forces(u, model_, hand_.force_limit, m)) return 0.0;
+  const double g1 = std::exp(-(std::abs(m[1] - 0.5) + std::abs(m[2] - 0.5) + std::abs(m[3] - 0.5)));
+  // g2: worst ratio of normal to total force.
+  double g2 = 1.0;
+  for (std::size_t i = 0; i < 4; ++i) g2 = std::min(g2, u[i].dot(contour_.normal_at(s[i])));
+  if (g2 <= 0.0) return 0.0;
+  // g3: contacts near the centre of mass.
+  const double g3 = std::clamp((4.0 * L_ - sum_v + eps_) / (4.0 * (L_ - l_) + eps_), 0.0, 1.0);
+  return g1 * g2 * g3 * g4;
+}
+
+GraspEvaluation GraspQuality::evaluate(const GraspParams& s_in) const {
+  GraspEvaluation e;
+  for (std::size_t i = 0; i < 4; ++i) e.s[i] = wrap01(s_in[i]);
+  std::array<Vec2, 4> u;
+  double sum_v = 0.0;
+  bool degenerate = false;
+  for (std::size_t i = 0; i < 4; ++i) {
+    e.contacts[i] = contour_.point_at(e.s[i]);
+    e.inward_normals[i] = -contour_.normal_at(e.s[i]);
+    const Vec2 v = e.contacts[i] - contour_.centroid();
+    const double len = v.norm();
+    if (len < 1e-12) degenerate = true;
+    u[i] = len > 0 ? Vec2(v / len) : Vec2(0, 0);
+    sum_v += len;
+    e.cos_psi[i] = u[i].dot(-e.inward_normals[i]);
+    e.range_ratio[i] = hand_.fingers[i].range.ratio(e.contacts[i]);
+  }
+  e.forces_feasible = !degenerate && solve_forces(u, model_, hand_.force_limit, e.forces);
+  if (!e.forces_feasible) e.forces = {1.0, 0.0, 0.0, 0.0};
+  e.g[0] = e.forces_feasible
+               ? std::exp(-(std::abs(e.forces[1] - 0.5) + std::abs(e.forces[2] - 0.5) + std::abs(e.forces[3] - 0.5)))
+               : 0.0;
+  e.g[1] = std::max(0.0, *std::min_element(e.cos_psi.begin(), e.cos_psi.end()));
+  e.g[2] = std::clamp((4.0 * L_ - sum_v + eps_) / (4.0 * (L_ - l_) + eps_), 0.0, 1.0);
+  bool in_range = true;
+  double g4 = 0.0;
+  for (double rho : e.range_ratio) {
+    in_range = in_range && rho < 1.0;
+    g4 += 1.0 - rho;
+  }
+  e.g[3] = in_range ? 0.25 * g4 : 0.0;
+  e.g[4] = 1.0;
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t j = i + 1; j < 4; ++j)
+      if ((e.contacts[i] - e.contacts[j]).norm() < hand_.fingers[i].tip_radius + hand_.fingers[j].tip_radius) e.g[4] = 0.0;
+  e.Q = e.g[0] * e.g[1] * e.g[2] * e.g[3] * e.g[4];
+  return e;
+}
+
+}  // namespace vgrasp

@@ -1,0 +1,63 @@
+// §5 grasp quality: Q = g1 g2 g3 g4 g5 over four contacts alpha(s_0..3), as DESIGN.md
+// reads the paper. Frame: image pixels. Parameters (contour, hand, config) are fixed at
+// construction; evaluation allocates nothing and is safe to call from several threads.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "core/config.h"
+#include "hand/hand_model.h"
+#include "vision/contour.h"
+
+namespace vgrasp {
+
+using GraspParams = std::array<double, 4>;  ///< s_0..s_3 in [0, 1)
+
+/// Everything about one grasp: Q, its five factors and the quantities behind them.
+struct GraspEvaluation {
+  GraspParams s{};
+  double Q = 0;
+  std::array<double, 5> g{};          ///< g1..g5
+  std::array<double, 4> forces{};     ///< m_0 = 1, m_1, m_2, m_3 (0 where infeasible)
+  bool forces_feasible = false;
+  std::array<Vec2, 4> contacts{};     ///< p_i = alpha(s_i)
+  std::array<Vec2, 4> inward_normals{};
+  std::array<double, 4> cos_psi{};    ///< cos of the angle between F_i and the inward normal
+  std::array<double, 4> range_ratio{};///< rho_i = |p_i - d_i| / r_i
+};
+
+enum class ForceModel { Paper, Relaxed };
+
+/// Solves the force magnitudes for unit directions u_i = v_i / |v_i| with m_0 = 1.
+/// Paper model: m_2 = m_3, a 2x2 system. Relaxed: m_1..m_3 >= 0 minimising
+/// sum (m_i - 1/2)^2 subject to sum m_i u_i = 0. Returns false when singular,
+/// infeasible (a tension force) or over `limit`.
+bool solve_forces(const std::array<Vec2, 4>& u, ForceModel model, double limit, std::array<double, 4>& m);
+
+class GraspQuality {
+ public:
+  GraspQuality(Contour contour, Hand hand, const QualityConfig& cfg = {});
+
+  /// Q alone, with early exits: the GA's fitness.
+  double operator()(const GraspParams& s) const;
+  /// Q with every component (no early exit).
+  GraspEvaluation evaluate(const GraspParams& s) const;
+
+  const Contour& contour() const { return contour_; }
+  const Hand& hand() const { return hand_; }
+  ForceModel force_model() const { return model_; }
+  double eps() const { return eps_; }
+  /// Contour sample indices whose point lies inside finger i's range.
+  const std::vector<int>& samples_in_range(int finger) const { return in_range_[static_cast<std::size_t>(finger)]; }
+
+ private:
+  Contour contour_;
+  Hand hand_;
+  ForceModel model_;
+  double eps_;
+  double L_, l_;
+  std::array<std::vector<int>, 4> in_range_;
+};
+
+}  // namespace vgrasp

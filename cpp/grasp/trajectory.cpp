@@ -1,0 +1,232 @@
+#include "grasp/trajectory.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+#include <queue>
+
+namespace vgrasp {
+
+namespace {
+
+/// Signed distance from the contour's outline: negative inside the object.
+class Clearance {
+ public:
+  explicit Clearance(const Contour& c) : poly_(c.points()) {}
+  double operator()(const Vec2& p) const {
+    const double d = distance_to_polyline(poly_, p);
+    return point_in_polygon(poly_, p) ? -d : d;
+  }
+  const Polygon& polygon() const { return poly_; }
+
+ private:
+  const Polygon& poly_;
+};
+
+Vec2 hermite(const Vec2& p0, const Vec2& m0, const Vec2& p1, const Vec2& m1, double t) {
+  const double t2 = t * t, t3 = t2 * t;
+  return (2 * t3 - 3 * t2 + 1) * p0 + (t3 - 2 * t2 + t) * m0 + (-2 * t3 + 3 * t2) * p1 + (t3 - t2) * m1;
+}
+
+double min_clearance(const std::vector<Vec2>& path, const Clearance& clear) {
+  double m = std::numeric_limits<double>::infinity();
+  for (const Vec2& p : path) m = std::min(m, clear(p));
+  return m;
+}
+
+std::vector<Vec2> resample(const std::vector<Vec2>& path, int n) {
+  std::vector<double> acc(path.size(), 0.0);
+  for (std::size_t i = 1; i < path.size(); ++i) acc[i] = acc[i - 1] + (path[i] - path[i - 1]).norm();
+  std::vector<Vec2> out;
+  out.reserve(static_cast<std::size_t>(n));
+  const double L = acc.back();
+  std::size_t j = 0;
+  for (int k = 0; k < n; ++k) {
+    const double target = n == 1 ? 0.0 : L * k / (n - 1);
+    while (j + 2 < path.size() && acc[j + 1] < target) ++j;
+    const double seg = acc[j + 1] - acc[j];
+    const double t = seg > 0 ? std::clamp((target - acc[j]) / seg, 0.0, 1.0) : 0.0;
+    out.push_back(path[j] + t * (path[j + 1] - path[j]));
+  }
+  return out;
+}
+
+/// Shortest 8-connected path on a 1 px grid through cells whose clearance is at least
+/// `need`, from `a` to `b`; then shortened (line of sight) and smoothed (Catmull-Rom).
+std::vector<Vec2> grid_route(const Contour& contour, const Vec2& a, const Vec2& b, const Vec2& end_dir, double need) {
+  const Polygon& poly = contour.points();
+  double x0 = std::min(a.x(), b.x()), y0 = std::min(a.y(), b.y()), x1 = std::max(a.x(), b.x()),
+         y1 = std::max(a.y(), b.y());
+  for (const Vec2& p : poly) {
+    x0 = std::min(x0, p.x());
+    y0 = std::min(y0, p.y());
+    x1 = std::max(x1, p.x());
+    y1 = std::max(y1, p.y());
+  }
+  const double margin = need + 10.0;
+  x0 -= margin;
+  y0 -= margin;
+  x1 += margin;
+  y1 += margin;
+  const int W = static_cast<int>(std::ceil(x1 - x0)) + 1, H = static_cast<int>(std::ceil(y1 - y0)) + 1;
+  cv::Mat free_space(H, W, CV_8UC1, cv::Scalar(255));
+  std::vector<cv::Point> pts;
+  pts.reserve(poly.size());
+  for (const Vec2& p : poly)
+    pts.emplace_back(static_cast<int>(std::lround((p.x() - x0) * 16)), static_cast<int>(std::lround((p.y() - y0) * 16)));
+  cv::fillPoly(free_space, std::vector<std::vector<cv::Point>>{pts}, cv::Scalar(0), cv::LINE_8, 4);
+  cv::Mat dist;
+  cv::distanceTransform(free_space, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  auto ok = [&](int x, int y) { return x >= 0 && y >= 0 && x < W && y < H && dist.at<float>(y, x) >= need; };
+  auto cell = [&](const Vec2& p) {
+    return cv::Point(std::clamp(static_cast<int>(std::lround(p.x() - x0)), 0, W - 1),
+                     std::clamp(static_cast<int>(std::lround(p.y() - y0)), 0, H - 1));
+  };
+  const cv::Point s = cell(a), g = cell(b);
+  std::vector<float> cost(static_cast<std::size_t>(W) * H, std::numeric_limits<float>::infinity());
+  std::vector<int> parent(static_cast<std::size_t>(W) * H, -1);
+  using Item = std::pair<float, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  const int si = s.y * W + s.x, gi = g.y * W + g.x;
+  cost[static_cast<std::size_t>(si)] = 0;
+  open.push({0.f, si});
+  const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  while (!open.empty()) {
+    const auto [f, i] = open.top();
+    open.pop();
+    if (i == gi) break;
+    const int x = i % W, y = i / W;
+    const float ci = cost[static_cast<std::size_t>(i)];
+    if (f > ci + std::hypot(float(x - g.x), float(y - g.y)) + 1e-3f) continue;  // stale entry
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + dx[k], ny = y + dy[k];
+      const int ni = ny * W + nx;
+      if (!(ok(nx, ny) || ni == gi)) continue;
+      const float nc = ci + (k < 4 ? 1.f : 1.41421356f);
+      if (nc < cost[static_cast<std::size_t>(ni)]) {
+        cost[static_cast<std::size_t>(ni)] = nc;
+        parent[static_cast<std::size_t>(ni)] = i;
+        open.push({nc + std::hypot(float(nx - g.x), float(ny - g.y)), ni});
+      }
+    }
+  }
+  if (parent[static_cast<std::size_t>(gi)] < 0 && gi != si) return {};
+  std::vector<Vec2> raw;
+  for (int i = gi; i != -1; i = parent[static_cast<std::size_t>(i)]) raw.emplace_back(x0 + i % W, y0 + i / W);
+  std::reverse(raw.begin(), raw.end());
+  raw.front() = a;
+  raw.back() = b;
+  // Line-of-sight shortening on the grid.
+  auto visible = [&](const Vec2& p, const Vec2& q) {
+    const int n = static_cast<int>(std::ceil((q - p).norm())) + 1;
+    for (int k = 0; k <= n; ++k) {
+      const cv::Point c = cell(p + (q - p) * (double(k) / n));
+      if (!(ok(c.x, c.y) || (c.x == s.x && c.y == s.y) || (c.x == g.x && c.y == g.y))) return false;
+    }
+    return true;
+  };
+  std::vector<Vec2> way{raw.front()};
+  std::size_t i = 0;
+  while (i + 1 < raw.size()) {
+    std::size_t j = raw.size() - 1;
+    while (j > i + 1 && !visible(raw[i], raw[j])) --j;
+    way.push_back(raw[j]);
+    i = j;
+  }
+  // Catmull-Rom through the waypoints, with the end tangent along the approach.
+  std::vector<Vec2> out;
+  for (std::size_t k = 0; k + 1 < way.size(); ++k) {
+    const Vec2 p0 = way[k], p1 = way[k + 1];
+    const double len = (p1 - p0).norm();
+    const Vec2 m0 = k == 0 ? Vec2(p1 - p0) : Vec2(0.5 * (p1 - way[k - 1]));
+    const Vec2 m1 = k + 2 < way.size() ? Vec2(0.5 * (way[k + 2] - p0)) : Vec2(end_dir * len);
+    const int n = std::max(2, static_cast<int>(std::ceil(len / 2.0)));
+    for (int t = 0; t < n; ++t) out.push_back(hermite(p0, m0, p1, m1, double(t) / n));
+  }
+  out.push_back(way.back());
+  // Keep the smooth curve only if it stays clear; otherwise the shortened polyline.
+  for (const Vec2& p : out) {
+    const cv::Point c = cell(p);
+    if (!(ok(c.x, c.y) || (c.x == s.x && c.y == s.y) || (c.x == g.x && c.y == g.y))) {
+      out.clear();
+      for (std::size_t k = 0; k + 1 < way.size(); ++k)
+        for (int t = 0; t < 8; ++t) out.push_back(way[k] + (way[k + 1] - way[k]) * (t / 8.0));
+      out.push_back(way.back());
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::array<Trajectory, 4> plan_trajectories(const Contour& contour, const Hand& hand, const GraspEvaluation& grasp,
+                                            const TrajectoryConfig& cfg) {
+  const Clearance clearance(contour);
+  std::array<Trajectory, 4> out;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Finger& f = hand.fingers[i];
+    const double r = f.tip_radius;
+    const Vec2 p = grasp.contacts[i];
+    const Vec2 n_out = -grasp.inward_normals[i];
+    Vec2 u = p - contour.centroid();
+    u = u.norm() > 0 ? Vec2(u.normalized()) : n_out;
+    const Vec2 tip = p + r * n_out;
+    // Pre-contact point: back along the force direction, shortened until the straight
+    // approach keeps the fingertip out of the object (it may only touch at the end).
+    double D = cfg.approach_distance_px;
+    std::vector<Vec2> approach;
+    for (int attempt = 0; attempt < 8; ++attempt, D *= 0.7) {
+      approach.clear();
+      const int n = std::max(4, static_cast<int>(std::ceil(D / 2.0)));
+      for (int k = 0; k <= n; ++k) approach.push_back(tip + u * (D * (1.0 - double(k) / n)));
+      bool ok = true;
+      for (std::size_t k = 0; k + 1 < approach.size() && ok; ++k) ok = clearance(approach[k]) >= r - 0.5;
+      if (ok) break;
+    }
+    const Vec2 pre = approach.front();
+    const double need = r + cfg.clearance_px;
+    // Smooth direct route first.
+    const Vec2 a = f.start;
+    const double chord = (pre - a).norm();
+    std::vector<Vec2> route;
+    bool direct_ok = false;
+    for (double scale : {1.0, 0.6, 1.5, 0.3}) {
+      route.clear();
+      const int n = std::max(8, static_cast<int>(std::ceil(chord / 2.0)));
+      for (int k = 0; k <= n; ++k)
+        route.push_back(hermite(a, (pre - a) * scale, pre, -u * (chord * scale), double(k) / n));
+      if (min_clearance(route, clearance) >= need || chord < 1e-9) {
+        direct_ok = true;
+        break;
+      }
+    }
+    if (!direct_ok) {
+      std::vector<Vec2> g = grid_route(contour, a, pre, -u, need);
+      if (!g.empty()) route = g;
+    }
+    Trajectory& t = out[i];
+    t.min_clearance_px = min_clearance(route, clearance) - r;
+    t.clear = t.min_clearance_px >= -0.5 + 0.0 && min_clearance(approach, clearance) >= r - 0.5 - 1e-9;
+    // Resample the route and the approach to the configured number of points.
+    const double route_len = [&] {
+      double L = 0;
+      for (std::size_t k = 1; k < route.size(); ++k) L += (route[k] - route[k - 1]).norm();
+      return L;
+    }();
+    const double app_len = (approach.back() - approach.front()).norm();
+    const int total = cfg.points;
+    int n_app = std::clamp(static_cast<int>(std::lround(total * app_len / std::max(1e-9, route_len + app_len))), 4, total - 4);
+    int n_route = total - n_app;
+    std::vector<Vec2> rr = route.size() >= 2 ? resample(route, n_route) : std::vector<Vec2>(static_cast<std::size_t>(n_route), a);
+    std::vector<Vec2> aa = resample(approach, n_app + 1);
+    t.points = rr;
+    t.points.back() = pre;
+    t.precontact_index = static_cast<int>(t.points.size()) - 1;
+    t.points.insert(t.points.end(), aa.begin() + 1, aa.end());
+  }
+  return out;
+}
+
+}  // namespace vgrasp

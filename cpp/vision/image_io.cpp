@@ -1,0 +1,104 @@
+#include "vision/image_io.h"
+
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+#include "core/errors.h"
+
+namespace vgrasp {
+
+namespace {
+
+bool starts_with(const std::vector<unsigned char>& b, std::initializer_list<unsigned char> magic) {
+  if (b.size() < magic.size()) return false;
+  std::size_t i = 0;
+  for (unsigned char m : magic)
+    if (b[i++] != m) return false;
+  return true;
+}
+
+// Codecs decode a truncated JPEG with a warning and grey rows instead of failing;
+// check the end markers ourselves so that a cut-off file is an error, not an image.
+void check_not_truncated(const std::vector<unsigned char>& b, const std::string& path) {
+  if (starts_with(b, {0xFF, 0xD8, 0xFF})) {  // JPEG: EOI marker FF D9 near the end
+    std::size_t end = b.size();
+    while (end > 2 && b[end - 1] == 0x00) --end;
+    if (end < 4 || !(b[end - 2] == 0xFF && b[end - 1] == 0xD9))
+      throw InputError("image '" + path + "' is truncated (JPEG without its end marker)");
+  } else if (starts_with(b, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'})) {  // PNG: IEND chunk last
+    static const unsigned char iend[] = {'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+    bool found = b.size() >= 12;
+    for (std::size_t i = 0; found && i < 8; ++i) found = b[b.size() - 8 + i] == iend[i];
+    if (!found) throw InputError("image '" + path + "' is truncated (PNG without its IEND chunk)");
+  }
+}
+
+}  // namespace
+
+cv::Mat read_grey_image(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot open image '" + path + "'");
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError("cannot read image '" + path + "'");
+  if (bytes.empty()) throw InputError("image '" + path + "' is empty (0 bytes)");
+  check_not_truncated(bytes, path);
+  cv::Mat img;
+  try {
+    img = cv::imdecode(bytes, cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception&) {
+    img.release();
+  }
+  if (img.empty()) throw InputError("'" + path + "' is not an image file that can be decoded (or it is corrupt)");
+  return img;
+}
+
+cv::Mat to_grey(const cv::Mat& image, bool rgb_order) {
+  if (image.empty()) throw InputError("image is empty");
+  if (image.depth() != CV_8U)
+    throw InputError("image: expected 8-bit data (uint8), got depth code " + std::to_string(image.depth()));
+  cv::Mat grey;
+  switch (image.channels()) {
+    case 1: return image;
+    case 3: cv::cvtColor(image, grey, rgb_order ? cv::COLOR_RGB2GRAY : cv::COLOR_BGR2GRAY); return grey;
+    case 4: cv::cvtColor(image, grey, rgb_order ? cv::COLOR_RGBA2GRAY : cv::COLOR_BGRA2GRAY); return grey;
+    default:
+      throw InputError("image: expected 1, 3 or 4 channels, got " + std::to_string(image.channels()));
+  }
+}
+
+void write_image(const std::string& path, const cv::Mat& image, bool rgb_order) {
+  if (image.empty()) throw InputError("write_image: the image is empty");
+  cv::Mat out = image;
+  if (image.channels() == 3 && rgb_order) cv::cvtColor(image, out, cv::COLOR_RGB2BGR);
+  std::vector<unsigned char> buf;
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos) throw InputError("write_image: '" + path + "' has no file extension to choose a format");
+  bool ok = false;
+  try {
+    ok = cv::imencode(path.substr(dot), out, buf);
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (!ok) throw InputError("write_image: cannot encode an image as '" + path.substr(dot) + "'");
+  const std::string tmp = path + ".part";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw InputError("write_image: cannot open '" + tmp + "' for writing");
+    f.write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
+    if (!f) {
+      f.close();
+      std::remove(tmp.c_str());
+      throw InputError("write_image: cannot write '" + path + "'");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw InputError("write_image: cannot move the image into place at '" + path + "'");
+  }
+}
+
+}  // namespace vgrasp

@@ -1,0 +1,39 @@
+// §4 segmentation: seeded flood-fill region growing, a median filter on the region's
+// mask, and the centre of mass as the mean pixel coordinate. Frame: image pixels.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "core/config.h"
+#include "core/geometry.h"
+
+namespace vgrasp {
+
+struct Segmentation {
+  cv::Mat mask;        ///< CV_8U, full image size, 255 on the object, 0 elsewhere
+  cv::Rect bbox;       ///< bounding box of the mask's non-zero pixels
+  Vec2 centroid;       ///< mean (x, y) of the region's pixels
+  long long area_px = 0;
+  int seed_grey = 0;   ///< grey level at the seed
+};
+
+/// Working memory of the segmenter, reused across calls so repeated calls allocate
+/// nothing once the image size is stable.
+class Segmenter {
+ public:
+  explicit Segmenter(const VisionConfig& cfg = {});
+  /// Segments the object containing `seed` (pixel coordinates, rounded to the nearest
+  /// pixel) in an 8-bit grey image. Throws InputError when the seed lies outside the
+  /// image, the region reaches the image border (the seed is on the background),
+  /// or the region is smaller than min_area_px.
+  const Segmentation& segment(const cv::Mat& grey, const Vec2& seed);
+  const VisionConfig& config() const { return cfg_; }
+
+ private:
+  VisionConfig cfg_;
+  cv::Mat flood_mask_;  // (H + 2) x (W + 2), as cv::floodFill wants it
+  cv::Mat filtered_;
+  Segmentation result_;
+};
+
+}  // namespace vgrasp
