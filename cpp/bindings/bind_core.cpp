@@ -1,0 +1,78 @@
+// Errors and configuration.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "core/config.h"
+#include "core/errors.h"
+
+namespace py = pybind11;
+
+namespace vgrasp::bind {
+
+void bind_core(py::module_& m) {
+  // Translators registered later are tried first, so the subclasses follow the root.
+  auto& error = py::register_exception<Error>(m, "Error", PyExc_RuntimeError);
+  py::register_exception<InputError>(m, "InputError", error.ptr());
+  py::register_exception<ConfigError>(m, "ConfigError", error.ptr());
+  py::register_exception<PlanningError>(m, "PlanningError", error.ptr());
+
+  py::class_<VisionConfig>(m, "VisionConfig", "[vision] section: segmentation and contour (pixels).")
+      .def(py::init<>())
+      .def_readwrite("flood_tolerance", &VisionConfig::flood_tolerance)
+      .def_readwrite("flood_range", &VisionConfig::flood_range)
+      .def_readwrite("connectivity", &VisionConfig::connectivity)
+      .def_readwrite("median_size", &VisionConfig::median_size)
+      .def_readwrite("min_area_px", &VisionConfig::min_area_px)
+      .def_readwrite("smoothing_sigma_px", &VisionConfig::smoothing_sigma_px)
+      .def_readwrite("band_px", &VisionConfig::band_px)
+      .def_readwrite("sample_spacing_px", &VisionConfig::sample_spacing_px)
+      .def_readwrite("normal_width_px", &VisionConfig::normal_width_px);
+  py::class_<HandConfig>(m, "HandConfig", "[hand] section (per-finger overrides only through TOML or a dict).")
+      .def(py::init<>())
+      .def_readwrite("force_limit", &HandConfig::force_limit)
+      .def_readwrite("range_scale", &HandConfig::range_scale)
+      .def_readwrite("tip_radius_px", &HandConfig::tip_radius_px);
+  py::class_<QualityConfig>(m, "QualityConfig", "[quality] section.")
+      .def(py::init<>())
+      .def_readwrite("eps", &QualityConfig::eps)
+      .def_readwrite("force_model", &QualityConfig::force_model);
+  py::class_<GAConfig>(m, "GAConfig", "[ga] section.")
+      .def(py::init<>())
+      .def_readwrite("population", &GAConfig::population)
+      .def_readwrite("generations", &GAConfig::generations)
+      .def_readwrite("random_seed", &GAConfig::random_seed)
+      .def_readwrite("rate_replication", &GAConfig::rate_replication)
+      .def_readwrite("rate_crossover", &GAConfig::rate_crossover)
+      .def_readwrite("rate_mutation", &GAConfig::rate_mutation)
+      .def_readwrite("rate_interpolation", &GAConfig::rate_interpolation)
+      .def_readwrite("rate_extrapolation", &GAConfig::rate_extrapolation)
+      .def_readwrite("mutation_sigma", &GAConfig::mutation_sigma)
+      .def_readwrite("extrapolation_beta", &GAConfig::extrapolation_beta)
+      .def_readwrite("elitism", &GAConfig::elitism)
+      .def_readwrite("init", &GAConfig::init);
+  py::class_<ExhaustiveConfig>(m, "ExhaustiveConfig", "[exhaustive] section.")
+      .def(py::init<>())
+      .def_readwrite("samples", &ExhaustiveConfig::samples);
+  py::class_<TrajectoryConfig>(m, "TrajectoryConfig", "[trajectory] section (pixels).")
+      .def(py::init<>())
+      .def_readwrite("approach_distance_px", &TrajectoryConfig::approach_distance_px)
+      .def_readwrite("clearance_px", &TrajectoryConfig::clearance_px)
+      .def_readwrite("points", &TrajectoryConfig::points);
+  py::class_<Config>(m, "Config", "The whole configuration; sections as attributes. See docs/configuration.md.")
+      .def(py::init<>())
+      .def_readwrite("vision", &Config::vision)
+      .def_readwrite("hand", &Config::hand)
+      .def_readwrite("quality", &Config::quality)
+      .def_readwrite("ga", &Config::ga)
+      .def_readwrite("exhaustive", &Config::exhaustive)
+      .def_readwrite("trajectory", &Config::trajectory)
+      .def_static("from_toml", &Config::from_toml_string, py::arg("text"), py::arg("source") = "<string>",
+                  "Parses TOML text; raises ConfigError naming the key.")
+      .def_static("load", &Config::from_toml_file, py::arg("path"), "Reads a TOML file; raises ConfigError.")
+      .def("to_toml", &Config::to_toml, "The whole effective configuration as TOML.")
+      .def("validate", &Config::validate, "Raises ConfigError naming the first bad key.")
+      .def("copy", [](const Config& c) { return Config(c); });
+  m.attr("FINGER_NAMES") = py::make_tuple(kFingerNames[0], kFingerNames[1], kFingerNames[2], kFingerNames[3]);
+}
+
+}  // namespace vgrasp::bind

@@ -1,0 +1,88 @@
+"""Configuration: one TOML file (docs/configuration.md), parsed and validated by the core.
+
+``load_config`` accepts what users have at hand: ``None`` (defaults), a path to a TOML
+file, a ``dict`` shaped like the file ({"ga": {"population": 100}, ...}) or a
+``vgrasp.Config``. A dict goes through the same parser as a file, so its errors name the
+same keys.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from typing import Any, Mapping, Union
+
+from ._core import Config, ConfigError
+
+ConfigLike = Union[None, str, "os.PathLike[str]", Mapping[str, Any], Config]
+
+
+def load_config(config: ConfigLike = None) -> Config:
+    """Returns a validated ``Config`` from None, a TOML path, a dict or a Config."""
+    if config is None:
+        return Config()
+    if isinstance(config, Config):
+        config.validate()
+        return config
+    if isinstance(config, (str, os.PathLike)):
+        return Config.load(os.fspath(config))
+    if isinstance(config, Mapping):
+        return Config.from_toml(dict_to_toml(config), "<dict>")
+    raise ConfigError(
+        f"config: expected None, a TOML path, a dict or a vgrasp.Config, got {type(config).__name__}"
+    )
+
+
+def _key(k: Any, where: str) -> str:
+    if not isinstance(k, str):
+        raise ConfigError(f"{where or 'config'}: keys must be strings, got {k!r}")
+    return '"' + k.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _value(v: Any, where: str) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, float):
+        if not math.isfinite(v):
+            raise ConfigError(f"{where}: expected a finite number, got {v}")
+        return repr(v)
+    if isinstance(v, str):
+        return '"' + v.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
+    if hasattr(v, "tolist"):  # numpy scalars and arrays
+        return _value(v.tolist(), where)
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_value(x, f"{where}[{i}]") for i, x in enumerate(v)) + "]"
+    raise ConfigError(f"{where}: unsupported value of type {type(v).__name__}")
+
+
+def dict_to_toml(d: Mapping[str, Any]) -> str:
+    """Serialises a nested dict as TOML (tables as inline tables, so nesting is exact)."""
+
+    def table(m: Mapping[str, Any], where: str) -> str:
+        items = []
+        for k, v in m.items():
+            sub = f"{where}.{k}" if where else str(k)
+            if isinstance(v, Mapping):
+                items.append(f"{_key(k, where)} = {table(v, sub)}")
+            else:
+                items.append(f"{_key(k, where)} = {_value(v, sub)}")
+        return "{" + ", ".join(items) + "}"
+
+    lines = []
+    for k, v in d.items():
+        if isinstance(v, Mapping):
+            lines.append(f"{_key(k, '')} = {table(v, str(k))}")
+        else:
+            lines.append(f"{_key(k, '')} = {_value(v, str(k))}")
+    return "\n".join(lines) + "\n"
+
+
+def config_to_dict(config: Config) -> dict:
+    """The effective configuration as a plain dict (the TOML file's shape)."""
+    try:
+        import tomllib  # Python >= 3.11
+    except ModuleNotFoundError:  # pragma: no cover
+        import tomli as tomllib  # type: ignore[no-redef]
+    return tomllib.loads(config.to_toml())
