@@ -71,14 +71,25 @@ GraspQuality::GraspQuality(Contour contour, Hand hand, const QualityConfig& cfg)
   l_ = contour_.min_radius();
   for (int f = 0; f < 4; ++f) {
     const FingerRange& r = hand_.fingers[static_cast<std::size_t>(f)].range;
-    for (std::size_t k = 0; k < contour_.size(); ++k)
-      if (r.contains(contour_.points()[k])) in_range_[static_cast<std::size_t>(f)].push_back(static_cast<int>(k));
+    std::vector<double>& rho = rho_[static_cast<std::size_t>(f)];
+    rho.resize(contour_.size());
+    for (std::size_t k = 0; k < contour_.size(); ++k) {
+      rho[k] = r.ratio(contour_.points()[k]);
+      if (rho[k] < 1.0) in_range_[static_cast<std::size_t>(f)].push_back(static_cast<int>(k));
+    }
   }
 }
 
 double GraspQuality::operator()(const GraspParams& s) const {
+  const std::vector<Vec2>& P = contour_.points();
+  const std::vector<Vec2>& Nrm = contour_.normals();
   std::array<Vec2, 4> p;
-  for (int i = 0; i < 4; ++i) p[static_cast<std::size_t>(i)] = contour_.point_at(s[static_cast<std::size_t>(i)]);
+  std::size_t k[4], k1[4];
+  double t[4];
+  for (std::size_t i = 0; i < 4; ++i) {
+    contour_.locate(s[i], k[i], k1[i], t[i]);
+    p[i] = (1.0 - t[i]) * P[k[i]] + t[i] * P[k1[i]];
+  }
   // g5: fingertips must not overlap.
   for (std::size_t i = 0; i < 4; ++i)
     for (std::size_t j = i + 1; j < 4; ++j) {
@@ -88,7 +99,7 @@ double GraspQuality::operator()(const GraspParams& s) const {
   // g4: every contact inside its finger's range.
   double g4 = 0.0;
   for (std::size_t i = 0; i < 4; ++i) {
-    const double rho = hand_.fingers[i].range.ratio(p[i]);
+    const double rho = (1.0 - t[i]) * rho_[i][k[i]] + t[i] * rho_[i][k1[i]];
     if (!(rho < 1.0)) return 0.0;
     g4 += 1.0 - rho;
   }
@@ -105,11 +116,15 @@ double GraspQuality::operator()(const GraspParams& s) const {
   }
   std::array<double, 4> m;
   if (!solve_forces(u, model_, hand_.force_limit, m)) return 0.0;
-  const double g1 = std::exp(-(std::abs(m[1] - 0.5) + std::abs(m[2] - 0.5) + std::abs(m[3] - 0.5)));
-  // g2: worst ratio of normal to total force.
+  // g2: worst ratio of normal to total force (normal interpolated between samples).
   double g2 = 1.0;
-  for (std::size_t i = 0; i < 4; ++i) g2 = std::min(g2, u[i].dot(contour_.normal_at(s[i])));
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Vec2 n = (1.0 - t[i]) * Nrm[k[i]] + t[i] * Nrm[k1[i]];
+    const double len = n.norm();
+    g2 = std::min(g2, len > 0 ? u[i].dot(n) / len : u[i].dot(Nrm[k[i]]));
+  }
   if (g2 <= 0.0) return 0.0;
+  const double g1 = std::exp(-(std::abs(m[1] - 0.5) + std::abs(m[2] - 0.5) + std::abs(m[3] - 0.5)));
   // g3: contacts near the centre of mass.
   const double g3 = std::clamp((4.0 * L_ - sum_v + eps_) / (4.0 * (L_ - l_) + eps_), 0.0, 1.0);
   return g1 * g2 * g3 * g4;
@@ -130,7 +145,10 @@ GraspEvaluation GraspQuality::evaluate(const GraspParams& s_in) const {
     u[i] = len > 0 ? Vec2(v / len) : Vec2(0, 0);
     sum_v += len;
     e.cos_psi[i] = u[i].dot(-e.inward_normals[i]);
-    e.range_ratio[i] = hand_.fingers[i].range.ratio(e.contacts[i]);
+    std::size_t k, k1;
+    double t;
+    contour_.locate(e.s[i], k, k1, t);
+    e.range_ratio[i] = (1.0 - t) * rho_[i][k] + t * rho_[i][k1];
   }
   e.forces_feasible = !degenerate && solve_forces(u, model_, hand_.force_limit, e.forces);
   if (!e.forces_feasible) e.forces = {1.0, 0.0, 0.0, 0.0};

@@ -58,6 +58,7 @@ class GraspQuality {
   double eps_;
   double L_, l_;
   std::array<std::vector<int>, 4> in_range_;
+  std::array<std::vector<double>, 4> rho_;  // rho of each finger at each contour sample
 };
 
 }  // namespace vgrasp

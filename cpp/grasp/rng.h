@@ -31,19 +31,22 @@ class Rng {
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   /// Uniform integer in [0, n).
   int below(int n) { return static_cast<int>(uniform() * n); }
-  /// Standard normal (Box-Muller, both values used).
+  /// Standard normal (Marsaglia's polar method, both values used).
   double normal() {
     if (has_spare_) {
       has_spare_ = false;
       return spare_;
     }
-    double u1 = uniform();
-    while (u1 <= 0.0) u1 = uniform();
-    const double u2 = uniform();
-    const double r = std::sqrt(-2.0 * std::log(u1));
-    spare_ = r * std::sin(6.283185307179586 * u2);
+    double x, y, r2;
+    do {
+      x = 2.0 * uniform() - 1.0;
+      y = 2.0 * uniform() - 1.0;
+      r2 = x * x + y * y;
+    } while (r2 >= 1.0 || r2 == 0.0);
+    const double f = std::sqrt(-2.0 * std::log(r2) / r2);
+    spare_ = y * f;
     has_spare_ = true;
-    return r * std::cos(6.283185307179586 * u2);
+    return x * f;
   }
 
  private:

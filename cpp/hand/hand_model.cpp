@@ -31,23 +31,39 @@ FingerRange::FingerRange(const Vec2& centre, Polygon polygon) : centre_(centre),
   if (polygon_.size() < 3) throw InputError("finger range: expected a polygon of at least 3 points");
   if (std::abs(signed_area(polygon_)) < 1e-9) throw InputError("finger range: the polygon encloses no area");
   if (!point_in_polygon(polygon_, centre_)) throw InputError("finger range: the range centre lies outside its polygon");
-  table_.resize(kTable + 1);
+  // Each edge, seen from the centre, spans an interval of directions (less than a half
+  // turn, as the centre is not on it); cast only the table's rays inside that interval.
+  table_.assign(kTable + 1, std::numeric_limits<double>::infinity());
   const std::size_t n = polygon_.size();
-  for (int k = 0; k <= kTable; ++k) {
-    const Vec2 dir = pseudo_direction(4.0 * (k % kTable) / kTable).normalized();
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < n; ++i) {  // ray d + t dir against edge a + u (b - a)
-      const Vec2 a = polygon_[i] - centre_;
-      const Vec2 e = polygon_[(i + 1) % n] - polygon_[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = polygon_[i] - centre_;
+    const Vec2 e = polygon_[(i + 1) % n] - polygon_[i];
+    const Vec2 b = a + e;
+    if (a.squaredNorm() == 0.0 || b.squaredNorm() == 0.0) continue;
+    double qa = pseudo_angle(a.x(), a.y()) * (kTable / 4.0), qb = pseudo_angle(b.x(), b.y()) * (kTable / 4.0);
+    if (qb < qa) std::swap(qa, qb);
+    // The short way round: directly from qa to qb, or from qb past the wrap to qa.
+    int k0, k1;
+    if (qb - qa <= kTable / 2.0) {
+      k0 = static_cast<int>(std::floor(qa)) - 1;
+      k1 = static_cast<int>(std::ceil(qb)) + 1;
+    } else {
+      k0 = static_cast<int>(std::floor(qb)) - 1;
+      k1 = static_cast<int>(std::ceil(qa)) + kTable + 1;
+    }
+    for (int kk = k0; kk <= k1; ++kk) {
+      const int k = ((kk % kTable) + kTable) % kTable;
+      const Vec2 dir = pseudo_direction(4.0 * k / kTable).normalized();
       const double den = dir.x() * e.y() - dir.y() * e.x();
       if (std::abs(den) < 1e-15) continue;
       const double t = (a.x() * e.y() - a.y() * e.x()) / den;
       const double u = (a.x() * dir.y() - a.y() * dir.x()) / den;
-      if (t > 1e-12 && u >= 0.0 && u <= 1.0) best = std::min(best, t);
+      if (t > 1e-12 && u >= -1e-12 && u <= 1.0 + 1e-12) table_[static_cast<std::size_t>(k)] = std::min(table_[static_cast<std::size_t>(k)], t);
     }
-    if (!std::isfinite(best)) throw InputError("finger range: a ray from the centre does not meet the polygon");
-    table_[static_cast<std::size_t>(k)] = best;
   }
+  for (int k = 0; k < kTable; ++k)
+    if (!std::isfinite(table_[static_cast<std::size_t>(k)])) throw InputError("finger range: a ray from the centre does not meet the polygon");
+  table_[kTable] = table_[0];
 }
 
 double FingerRange::extent(double dx, double dy) const {

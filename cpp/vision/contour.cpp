@@ -82,20 +82,16 @@ Contour Contour::from_outline(const Polygon& outline, const Vec2& centroid, doub
 }
 
 Vec2 Contour::point_at(double s) const {
-  const double x = wrap01(s) * static_cast<double>(points_.size());
-  std::size_t k = static_cast<std::size_t>(x);
-  const double t = x - static_cast<double>(k);
-  if (k >= points_.size()) k = 0;
-  const std::size_t k1 = k + 1 == points_.size() ? 0 : k + 1;
+  std::size_t k, k1;
+  double t;
+  locate(s, k, k1, t);
   return (1.0 - t) * points_[k] + t * points_[k1];
 }
 
 Vec2 Contour::normal_at(double s) const {
-  const double x = wrap01(s) * static_cast<double>(normals_.size());
-  std::size_t k = static_cast<std::size_t>(x);
-  const double t = x - static_cast<double>(k);
-  if (k >= normals_.size()) k = 0;
-  const std::size_t k1 = k + 1 == normals_.size() ? 0 : k + 1;
+  std::size_t k, k1;
+  double t;
+  locate(s, k, k1, t);
   const Vec2 n = (1.0 - t) * normals_[k] + t * normals_[k1];
   const double len = n.norm();
   return len > 0 ? Vec2(n / len) : normals_[k];

@@ -36,6 +36,15 @@ class Contour {
   Vec2 point_at(double s) const;
   /// Outward unit normal at s, interpolated between samples.
   Vec2 normal_at(double s) const;
+  /// Sample index k and fraction t of s (wrapped into [0, 1)): alpha(s) lies between samples k and k + 1.
+  void locate(double s, std::size_t& k, std::size_t& k1, double& t) const {
+    if (!(s >= 0.0 && s < 1.0)) s = wrap01(s);
+    const double x = s * static_cast<double>(points_.size());
+    k = static_cast<std::size_t>(x);
+    t = x - static_cast<double>(k);
+    if (k >= points_.size()) k = 0;
+    k1 = k + 1 == points_.size() ? 0 : k + 1;
+  }
   /// Largest and smallest distance from the centroid to the samples (g3's L and l).
   double max_radius() const { return max_r_; }
   double min_radius() const { return min_r_; }

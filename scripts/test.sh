@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Runs every test: the C++ core's GoogleTest suites through ctest, then pytest on the
+# installed package. Expects scripts/setup.sh to have run. Pass -m "not slow" style
+# pytest arguments after the script name to narrow the Python run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+JOBS=${JOBS:-2}
+cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release -DVGRASP_BUILD_TESTS=ON -DVGRASP_BUILD_PYTHON=OFF \
+  -DVGRASP_WERROR=ON >/dev/null
+cmake --build build/cpp -j "$JOBS"
+ctest --test-dir build/cpp --output-on-failure -j "$JOBS"
+.venv/bin/python -m pytest "$@"
