@@ -156,10 +156,19 @@ def cmd_demo(args) -> int:
     return EXIT_OK if all(r[-1] for r in rows) else EXIT_INFEASIBLE
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors on stderr (exit code 2), like every other error."""
+
+    def error(self, message):  # noqa: D401
+        sys.stderr.write(f"vgrasp: {self.prog.split(' ', 1)[-1] if ' ' in self.prog else 'usage'}: {message}"
+                         f" (see '{self.prog} --help')\n")
+        sys.exit(EXIT_INPUT)
+
+
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="vgrasp", description="Vision-based grasp planning for a four-fingered hand.")
+    p = _Parser(prog="vgrasp", description="Vision-based grasp planning for a four-fingered hand.")
     p.add_argument("--version", action="version", version=f"vgrasp {_version()}")
-    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
     pp = sub.add_parser("plan", help="plan one grasp on an image or an outline")
     pp.add_argument("image", nargs="?", help="camera image of the object (PNG, JPEG, ...)")

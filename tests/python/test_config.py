@@ -1,0 +1,65 @@
+"""Configuration: file, dict and object; errors that name the key."""
+
+import pytest
+
+import vgrasp
+from vgrasp.config import config_to_dict
+
+
+def test_defaults_and_round_trip(tmp_path):
+    cfg = vgrasp.load_config(None)
+    assert cfg.ga.population == 200 and cfg.ga.generations == 100
+    path = tmp_path / "c.toml"
+    path.write_text(cfg.to_toml())
+    again = vgrasp.load_config(path)
+    assert config_to_dict(again) == config_to_dict(cfg)
+
+
+def test_dict_and_file_agree(tmp_path):
+    d = {"ga": {"population": 50, "mutation_sigma": 0.05}, "hand": {"index": {"tip_radius_px": 9.5}}}
+    a = vgrasp.load_config(d)
+    path = tmp_path / "c.toml"
+    path.write_text("[ga]\npopulation = 50\nmutation_sigma = 0.05\n[hand.index]\ntip_radius_px = 9.5\n")
+    b = vgrasp.load_config(str(path))
+    assert config_to_dict(a) == config_to_dict(b)
+    assert a.ga.population == 50
+
+
+@pytest.mark.parametrize(
+    "d, key",
+    [
+        ({"ga": {"populaton": 10}}, "ga.populaton"),
+        ({"ga": {"population": "many"}}, "ga.population"),
+        ({"ga": {"population": -5}}, "ga.population"),
+        ({"hand": {"tip_radius_px": 0}}, "hand.tip_radius_px"),
+        ({"hand": {"ring": {"tip_radius_px": -1.0}}}, "hand.ring.tip_radius_px"),
+        ({"vision": {"median_size": 4}}, "vision.median_size"),
+        ({"quality": {"force_model": "magic"}}, "quality.force_model"),
+        ({"hand": {"thumb": {"range_polygon_px": [[0, 0], [1, 1]]}}}, "hand.thumb.range_polygon_px"),
+        ({"colour": 1}, "colour"),
+    ],
+)
+def test_bad_values_name_the_key(d, key):
+    with pytest.raises(vgrasp.ConfigError) as e:
+        vgrasp.load_config(d)
+    assert str(e.value).startswith(key), str(e.value)
+
+
+def test_file_errors(tmp_path):
+    with pytest.raises(vgrasp.ConfigError, match="cannot open"):
+        vgrasp.load_config(tmp_path / "missing.toml")
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[ga]\npopulation = = 3\n")
+    with pytest.raises(vgrasp.ConfigError, match="bad.toml:2"):
+        vgrasp.load_config(bad)
+    with pytest.raises(vgrasp.ConfigError):
+        vgrasp.load_config(42)
+
+
+def test_config_object_passes_through():
+    cfg = vgrasp.Config()
+    cfg.ga.population = 30
+    assert vgrasp.load_config(cfg).ga.population == 30
+    cfg.ga.population = 1
+    with pytest.raises(vgrasp.ConfigError, match="ga.population"):
+        vgrasp.load_config(cfg)

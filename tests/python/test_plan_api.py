@@ -1,0 +1,104 @@
+"""vgrasp.plan / plan_contour and the JSON they produce (DESIGN.md, "Output of a plan")."""
+
+import json
+
+import numpy as np
+import pytest
+
+import vgrasp
+from conftest import circle_outline
+
+TOP_KEYS = {"version", "input", "object", "hand", "quality", "ga", "feasible", "grasp", "trajectories", "timing_ms"}
+
+
+def check_plan_dict(d):
+    assert TOP_KEYS <= set(d)
+    assert {"centroid", "area_px", "contour_length_px", "contour_points"} <= set(d["object"])
+    assert len(d["hand"]["fingers"]) == 4
+    assert [f["name"] for f in d["hand"]["fingers"]] == ["thumb", "index", "middle", "ring"]
+    for f in d["hand"]["fingers"]:
+        assert {"start", "range_centre", "range_polygon", "tip_radius"} <= set(f)
+    assert {"population", "generations", "random_seed"} <= set(d["ga"])
+    assert {"eps", "force_model"} <= set(d["quality"])
+    g = d["grasp"]
+    assert {"s", "contacts", "inward_normals", "forces", "quality", "g"} <= set(g)
+    assert len(g["s"]) == 4 and len(g["g"]) == 5 and g["forces"][0] == 1
+    assert g["quality"] == pytest.approx(np.prod(g["g"]))
+    assert {"vision", "plan", "total"} <= set(d["timing_ms"])
+    json.dumps(d)  # serialisable
+    if d["feasible"]:
+        assert len(d["trajectories"]) == 4 and len(d["precontact_index"]) == 4
+        for traj, k in zip(d["trajectories"], d["precontact_index"]):
+            assert 0 < k < len(traj) - 1
+
+
+def test_plan_from_path_and_array(objects_dir, manifest):
+    m = manifest["square"]
+    path = str(objects_dir / m["image"])
+    a = vgrasp.plan(path, seed=m["seed"], random_seed=3)
+    image = vgrasp.read_image(path)
+    b = vgrasp.plan(image, seed=m["seed"], random_seed=3)
+    assert a.feasible and a.quality > 0.3
+    assert a.quality == pytest.approx(b.quality)
+    d = a.to_dict()
+    check_plan_dict(d)
+    assert d["input"] == {"image": path, "seed": [float(m["seed"][0]), float(m["seed"][1])]}
+    assert b.to_dict()["input"]["image"] is None
+    assert "contour" not in d["object"]
+    full = a.to_dict(include_contour=True)
+    assert len(full["object"]["contour"]) == full["object"]["contour_points"] == len(full["object"]["normals"])
+
+
+def test_same_seed_same_plan_different_seed_runs(hexagon):
+    image, _, c = hexagon
+    a = vgrasp.plan(image, seed=c, random_seed=11).to_dict()
+    b = vgrasp.plan(image, seed=c, random_seed=11).to_dict()
+    assert a["grasp"] == b["grasp"]
+
+
+def test_plan_contour_array_and_file(tmp_path):
+    pts = circle_outline()
+    p = vgrasp.plan_contour(pts)
+    assert p.feasible
+    d = p.to_dict()
+    check_plan_dict(d)
+    assert d["input"] == {"contour": None}
+    assert d["object"]["centroid"] == pytest.approx([320, 240], abs=1e-6)
+    f = tmp_path / "circle.json"
+    f.write_text(json.dumps(pts.tolist()))
+    assert vgrasp.plan_contour(str(f)).to_dict()["input"] == {"contour": str(f)}
+    csv = tmp_path / "circle.csv"
+    csv.write_text("x,y\n" + "\n".join(f"{x},{y}" for x, y in pts))
+    assert vgrasp.plan_contour(str(csv)).quality == pytest.approx(p.quality)
+
+
+def test_plan_contour_frame_is_scale_invariant():
+    small = vgrasp.plan_contour(circle_outline(r=50), random_seed=2)
+    big = vgrasp.plan_contour(circle_outline(r=150), random_seed=2)
+    assert small.quality == pytest.approx(big.quality, rel=0.03)
+
+
+def test_infeasible_hand_is_reported_not_raised(hexagon):
+    image, _, c = hexagon
+    cfg = {"hand": {"thumb": {"range_centre_px": [20, 20], "range_polygon_px": [[10, 10], [30, 10], [30, 30], [10, 30]]}}}
+    p = vgrasp.plan(image, seed=c, config=cfg)
+    assert not p.feasible and p.quality == 0
+    d = p.to_dict()
+    assert d["feasible"] is False and d["trajectories"] == []
+
+
+def test_relaxed_force_model_runs(hexagon):
+    image, _, c = hexagon
+    p = vgrasp.plan(image, seed=c, config={"quality": {"force_model": "relaxed"}})
+    assert p.feasible and p.to_dict()["quality"]["force_model"] == "relaxed"
+
+
+def test_bad_contours():
+    with pytest.raises(vgrasp.InputError, match="at least 3"):
+        vgrasp.plan_contour([[0, 0], [1, 1]])
+    with pytest.raises(vgrasp.InputError, match="not finite"):
+        vgrasp.plan_contour([[0, 0], [10, 0], [np.nan, 5], [0, 10]])
+    with pytest.raises(vgrasp.InputError, match="N x 2"):
+        vgrasp.plan_contour(np.zeros((5, 3)))
+    with pytest.raises(vgrasp.InputError, match="no area"):
+        vgrasp.plan_contour([[0, 0], [1, 1], [2, 2], [3, 3]])
