@@ -153,3 +153,17 @@ def test_objects_and_render():
     img, outline, c = vgrasp.render_paper_object("star", seed=5)
     img2, _, _ = vgrasp.render_paper_object("star", seed=5)
     assert img.shape == (480, 640, 3) and np.array_equal(img, img2)
+
+
+def test_type_stubs_cover_the_module():
+    import ast
+    import pathlib
+
+    import vgrasp._core as core
+
+    stub = pathlib.Path(vgrasp.__file__).with_name("_core.pyi")
+    assert stub.exists(), "type stubs are not installed"
+    tree = ast.parse(stub.read_text())
+    declared = {n.name for n in tree.body if isinstance(n, (ast.ClassDef, ast.FunctionDef))}
+    public = {n for n in dir(core) if not n.startswith("_") and callable(getattr(core, n))}
+    assert public <= declared, f"missing from _core.pyi: {sorted(public - declared)}"
