@@ -51,12 +51,13 @@ const Segmentation& Segmenter::segment(const cv::Mat& grey, const Vec2& seed) {
   filtered_.copyTo(r.mask(roi));
   // The filter can split a thin region; keep the part that holds the seed, or,
   // if the seed pixel itself was filtered away, keep the region as it stands.
-  if (r.mask.at<uchar>(sy, sx)) {
-    flood_mask_.setTo(0);
-    cv::Rect keep;
-    cv::floodFill(r.mask, flood_mask_, cv::Point(sx, sy), cv::Scalar(), &keep, cv::Scalar(0), cv::Scalar(0),
-                  8 | cv::FLOODFILL_MASK_ONLY | (255 << 8) | cv::FLOODFILL_FIXED_RANGE);
-    flood_mask_(cv::Rect(1, 1, W, H)).copyTo(r.mask);
+  cv::Mat roi_mask = r.mask(roi);
+  if (roi_mask.at<uchar>(sy - roi.y, sx - roi.x)) {
+    keep_mask_.create(roi.height + 2, roi.width + 2, CV_8UC1);
+    keep_mask_.setTo(0);
+    cv::floodFill(roi_mask, keep_mask_, cv::Point(sx - roi.x, sy - roi.y), cv::Scalar(), nullptr, cv::Scalar(0),
+                  cv::Scalar(0), 8 | cv::FLOODFILL_MASK_ONLY | (255 << 8) | cv::FLOODFILL_FIXED_RANGE);
+    keep_mask_(cv::Rect(1, 1, roi.width, roi.height)).copyTo(roi_mask);
   }
   const cv::Moments mo = cv::moments(r.mask(roi), true);
   r.area_px = static_cast<long long>(std::llround(mo.m00));

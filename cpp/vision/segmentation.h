@@ -33,6 +33,7 @@ class Segmenter {
   VisionConfig cfg_;
   cv::Mat flood_mask_;  // (H + 2) x (W + 2), as cv::floodFill wants it
   cv::Mat filtered_;
+  cv::Mat keep_mask_;  // (roi + 2) for the second fill that keeps the seed's part
   Segmentation result_;
 };
 
