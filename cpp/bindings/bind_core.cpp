@@ -35,7 +35,9 @@ void bind_core(py::module_& m) {
   py::class_<QualityConfig>(m, "QualityConfig", "[quality] section.")
       .def(py::init<>())
       .def_readwrite("eps", &QualityConfig::eps)
-      .def_readwrite("force_model", &QualityConfig::force_model);
+      .def_readwrite("force_model", &QualityConfig::force_model)
+      .def_readwrite("fingertip_fit", &QualityConfig::fingertip_fit)
+      .def_readwrite("fingertip_fit_tolerance_px", &QualityConfig::fingertip_fit_tolerance_px);
   py::class_<GAConfig>(m, "GAConfig", "[ga] section.")
       .def(py::init<>())
       .def_readwrite("population", &GAConfig::population)

@@ -135,7 +135,10 @@ Config parse_table(const toml::table& root) {
     read_table(as_table(n, k), k, hh);
   };
   top["quality"] = [&](const toml::node& n, const std::string& k) {
-    read_table(as_table(n, k), k, {{"eps", num(c.quality.eps)}, {"force_model", str(c.quality.force_model)}});
+    read_table(as_table(n, k), k,
+               {{"eps", num(c.quality.eps)}, {"force_model", str(c.quality.force_model)},
+                {"fingertip_fit", boolean(c.quality.fingertip_fit)},
+                {"fingertip_fit_tolerance_px", num(c.quality.fingertip_fit_tolerance_px)}});
   };
   top["ga"] = [&](const toml::node& n, const std::string& k) {
     GAConfig& g = c.ga;
@@ -224,6 +227,8 @@ void Config::validate() const {
   require(quality.eps > 0, "quality.eps", "expected a positive constant, got " + num_str(quality.eps));
   require(quality.force_model == "paper" || quality.force_model == "relaxed", "quality.force_model",
           "expected \"paper\" or \"relaxed\", got \"" + quality.force_model + "\"");
+  require(quality.fingertip_fit_tolerance_px >= 0, "quality.fingertip_fit_tolerance_px",
+          "expected a non-negative distance, got " + num_str(quality.fingertip_fit_tolerance_px));
 
   require(ga.population >= 2 && ga.population <= 1000000, "ga.population",
           "expected 2..1000000 individuals, got " + std::to_string(ga.population));
@@ -304,7 +309,10 @@ std::string Config::to_toml() const {
     if (!ft.empty()) h.insert(kFingerNames[i], ft);
   }
   root.insert("hand", h);
-  root.insert("quality", toml::table{{"eps", quality.eps}, {"force_model", quality.force_model}});
+  root.insert("quality", toml::table{{"eps", quality.eps},
+                                     {"force_model", quality.force_model},
+                                     {"fingertip_fit", quality.fingertip_fit},
+                                     {"fingertip_fit_tolerance_px", quality.fingertip_fit_tolerance_px}});
   root.insert("ga", toml::table{{"population", ga.population},
                                 {"generations", ga.generations},
                                 {"random_seed", static_cast<int64_t>(ga.random_seed)},

@@ -46,6 +46,11 @@ struct HandConfig {
 struct QualityConfig {
   double eps = 1e-9;                 ///< g3's guard against division by zero
   std::string force_model = "paper"; ///< "paper" (m2 = m3) or "relaxed" (least squares, m2 free of m3)
+  /// g5 also refuses a contact where the fingertip, touching there, would cut into the
+  /// object elsewhere (a concave corner narrower than the fingertip): the paper's
+  /// "grasps that are not achievable with real (non point) fingers".
+  bool fingertip_fit = true;
+  double fingertip_fit_tolerance_px = 0.5;  ///< overlap allowed before a contact counts as unreachable
 };
 
 /// §5.1 genetic algorithm. Rates are relative weights (normalised to sum 1).

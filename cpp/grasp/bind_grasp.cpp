@@ -50,6 +50,8 @@ void bind_grasp(py::module_& m) {
       .def_property_readonly("contacts", [](const GraspEvaluation& e) { return points_to_numpy(e.contacts); })
       .def_property_readonly("inward_normals", [](const GraspEvaluation& e) { return points_to_numpy(e.inward_normals); })
       .def_property_readonly("cos_psi", [](const GraspEvaluation& e) { return std::vector<double>(e.cos_psi.begin(), e.cos_psi.end()); })
+      .def_property_readonly("tip_fits", [](const GraspEvaluation& e) { return std::vector<bool>(e.tip_fits.begin(), e.tip_fits.end()); },
+                             "per contact: the fingertip touching there stays out of the object")
       .def_property_readonly("range_ratio",
                              [](const GraspEvaluation& e) { return std::vector<double>(e.range_ratio.begin(), e.range_ratio.end()); });
 
@@ -145,11 +147,13 @@ void bind_grasp(py::module_& m) {
       .def_readonly("min_clearance_px", &Trajectory::min_clearance_px);
   m.def(
       "plan_trajectories",
-      [](const Contour& c, const Hand& h, const GraspEvaluation& g, const TrajectoryConfig& cfg) {
-        auto t = plan_trajectories(c, h, g, cfg);
+      [](const Contour& c, const Hand& h, const GraspEvaluation& g, const TrajectoryConfig& cfg, double tol) {
+        auto t = plan_trajectories(c, h, g, cfg, tol);
         return std::vector<Trajectory>(t.begin(), t.end());
       },
-      py::arg("contour"), py::arg("hand"), py::arg("grasp"), py::arg("config") = TrajectoryConfig());
+      py::arg("contour"), py::arg("hand"), py::arg("grasp"), py::arg("config") = TrajectoryConfig(),
+      py::arg("contact_tolerance_px") = 0.5,
+      "The four approach trajectories of a grasp (see Trajectory).");
 
   py::class_<PlanTiming>(m, "PlanTiming", "Milliseconds per stage.")
       .def_readonly("vision_ms", &PlanTiming::vision_ms)

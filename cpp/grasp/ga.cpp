@@ -26,7 +26,10 @@ GeneticAlgorithm::GeneticAlgorithm(const GAConfig& cfg) : cfg_(cfg) {
   next_.reserve(P + 1);
   fit_.reserve(P + 1);
   next_fit_.reserve(P + 1);
-  cum_.reserve(P + 1);
+  alias_prob_.reserve(P + 1);
+  alias_.reserve(P + 1);
+  small_.reserve(P + 1);
+  large_.reserve(P + 1);
   result_.history_best.reserve(static_cast<std::size_t>(cfg_.generations) + 1);
   result_.history_mean.reserve(static_cast<std::size_t>(cfg_.generations) + 1);
 }
@@ -58,13 +61,42 @@ GraspParams GeneticAlgorithm::extrapolate(const GraspParams& x, const GraspParam
   return c;
 }
 
+void GeneticAlgorithm::build_selection() {
+  const std::size_t n = fit_.size();
+  double total = 0.0;
+  for (double f : fit_) total += f;
+  all_zero_ = !(total > 0.0);
+  if (all_zero_) return;
+  alias_prob_.resize(n);
+  alias_.resize(n);
+  small_.clear();
+  large_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    alias_prob_[i] = fit_[i] * static_cast<double>(n) / total;
+    alias_[i] = static_cast<int>(i);
+    (alias_prob_[i] < 1.0 ? small_ : large_).push_back(static_cast<int>(i));
+  }
+  while (!small_.empty() && !large_.empty()) {
+    const int s = small_.back(), l = large_.back();
+    small_.pop_back();
+    alias_[static_cast<std::size_t>(s)] = l;
+    alias_prob_[static_cast<std::size_t>(l)] -= 1.0 - alias_prob_[static_cast<std::size_t>(s)];
+    if (alias_prob_[static_cast<std::size_t>(l)] < 1.0) {
+      large_.pop_back();
+      small_.push_back(l);
+    }
+  }
+  for (int i : large_) alias_prob_[static_cast<std::size_t>(i)] = 1.0;  // rounding leftovers
+  for (int i : small_) alias_prob_[static_cast<std::size_t>(i)] = 1.0;
+}
+
 int GeneticAlgorithm::select(Rng& rng) const {
-  const double total = cum_.back();
-  if (!(total > 0)) return rng.below(static_cast<int>(cum_.size()));
-  const double u = rng.uniform() * total;
-  const auto it = std::upper_bound(cum_.begin(), cum_.end(), u);
-  const auto idx = static_cast<int>(it - cum_.begin());
-  return std::min(idx, static_cast<int>(cum_.size()) - 1);
+  const int n = static_cast<int>(fit_.size());
+  const double u = rng.uniform() * n;
+  int i = static_cast<int>(u);
+  if (i >= n) i = n - 1;
+  if (all_zero_) return i;
+  return (u - i) < alias_prob_[static_cast<std::size_t>(i)] ? i : alias_[static_cast<std::size_t>(i)];
 }
 
 GAOperator GeneticAlgorithm::draw_operator(Rng& rng) const {
@@ -107,11 +139,6 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
     r.history_best.push_back(best);
     r.history_mean.push_back(sum / static_cast<double>(f.size()));
   };
-  auto build_cum = [&]() {
-    cum_.resize(P);
-    double acc = 0;
-    for (std::size_t i = 0; i < P; ++i) cum_[i] = (acc += fit_[i]);
-  };
 
   pop_.resize(P);
   fit_.resize(P);
@@ -123,7 +150,7 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
   record(fit_);
 
   for (int gen = 0; gen < cfg_.generations; ++gen) {
-    build_cum();
+    build_selection();
     next_.clear();
     next_fit_.clear();
     if (cfg_.elitism) {

@@ -7,7 +7,8 @@
 // replication, crossover (point p in {0,1,2}, two children), Gaussian mutation of all
 // four genes, interpolation (periodic midpoint) or extrapolation s_x + beta (s_x - s_y)
 // with f(s_x) > f(s_y) (falls back to mutation of s_x when the fitnesses are equal).
-// Parents are drawn in proportion to fitness (uniformly when every fitness is zero).
+// Parents are drawn in proportion to fitness (uniformly when every fitness is zero),
+// through an alias table (Walker/Vose) so that a draw costs one random number.
 // Differences and averages follow the shortest arc; every result wraps into [0, 1).
 #pragma once
 
@@ -54,7 +55,12 @@ class GeneticAlgorithm {
   GAConfig cfg_;
   std::array<double, 5> op_cum_{};
   std::vector<GraspParams> pop_, next_;
-  std::vector<double> fit_, next_fit_, cum_;
+  void build_selection();
+  std::vector<double> fit_, next_fit_;
+  // Fitness-proportional selection in O(1) per draw: Walker's alias table, rebuilt per generation.
+  std::vector<double> alias_prob_;
+  std::vector<int> alias_, small_, large_;
+  bool all_zero_ = true;
   GAResult result_;
 };
 

@@ -78,7 +78,8 @@ void Planner::finish(PlanResult& r, double t0) {
   r.feasible = r.grasp.Q > 0.0;
   const double t2 = now_ms();
   r.timing.plan_ms = t2 - t1;
-  if (r.feasible) r.trajectories = plan_trajectories(r.contour, r.hand, r.grasp, cfg_.trajectory);
+  if (r.feasible) r.trajectories = plan_trajectories(r.contour, r.hand, r.grasp, cfg_.trajectory,
+                                                    cfg_.quality.fingertip_fit ? cfg_.quality.fingertip_fit_tolerance_px : 0.5);
   const double t3 = now_ms();
   r.timing.trajectory_ms = t3 - t2;
   r.timing.total_ms = t3 - t0;

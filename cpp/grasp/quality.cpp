@@ -8,6 +8,67 @@
 
 namespace vgrasp {
 
+namespace {
+
+// For each finger and contour sample: does the fingertip (radius r), touching at the
+// sample, i.e. centred at q = P_k + r N_k, stay out of the object? It does when no contour
+// sample lies closer to q than r - tolerance (samples are ~1 px apart, so the distance to
+// the nearest sample exceeds the distance to the outline by ~0.01 px at these radii; and
+// since P_k itself is at r, q cannot be inside the object without some sample being
+// closer). Nearby samples are found through a uniform grid of cell size r_max.
+void compute_fingertip_fit(const Contour& c, const Hand& hand, const QualityConfig& cfg,
+                           std::array<std::vector<unsigned char>, 4>& fits) {
+  const std::size_t n = c.size();
+  for (auto& f : fits) f.assign(n, 1);
+  if (!cfg.fingertip_fit) return;
+  const std::vector<Vec2>& P = c.points();
+  double rmax = 0;
+  for (const Finger& f : hand.fingers) rmax = std::max(rmax, f.tip_radius);
+  double x0 = P[0].x(), x1 = x0, y0 = P[0].y(), y1 = y0;
+  for (const Vec2& p : P) {
+    x0 = std::min(x0, p.x());
+    x1 = std::max(x1, p.x());
+    y0 = std::min(y0, p.y());
+    y1 = std::max(y1, p.y());
+  }
+  const double cell = std::max(rmax, 1e-6);
+  const long gw = static_cast<long>((x1 - x0) / cell) + 1, gh = static_cast<long>((y1 - y0) / cell) + 1;
+  if (gw * gh > 4000000) return;  // a degenerate huge outline: skip the check rather than exhaust memory
+  std::vector<int> head(static_cast<std::size_t>(gw * gh), -1), next(n, -1);
+  auto cell_of = [&](double x, double y, long& cx, long& cy) {
+    cx = static_cast<long>(std::floor((x - x0) / cell));
+    cy = static_cast<long>(std::floor((y - y0) / cell));
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    long cx, cy;
+    cell_of(P[k].x(), P[k].y(), cx, cy);
+    const std::size_t h = static_cast<std::size_t>(cy * gw + cx);
+    next[k] = head[h];
+    head[h] = static_cast<int>(k);
+  }
+  for (std::size_t f = 0; f < 4; ++f) {
+    const double r = hand.fingers[f].tip_radius;
+    const double need = std::max(0.0, r - cfg.fingertip_fit_tolerance_px);
+    const double need2 = need * need;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec2 q = P[k] + r * c.normals()[k];
+      long cx, cy;
+      cell_of(q.x(), q.y(), cx, cy);
+      bool ok = true;
+      for (long yy = std::max(0L, cy - 1); ok && yy <= std::min(gh - 1, cy + 1); ++yy)
+        for (long xx = std::max(0L, cx - 1); ok && xx <= std::min(gw - 1, cx + 1); ++xx)
+          for (int j = head[static_cast<std::size_t>(yy * gw + xx)]; j >= 0; j = next[static_cast<std::size_t>(j)])
+            if ((P[static_cast<std::size_t>(j)] - q).squaredNorm() < need2) {
+              ok = false;
+              break;
+            }
+      fits[f][k] = ok ? 1 : 0;
+    }
+  }
+}
+
+}  // namespace
+
 bool solve_forces(const std::array<Vec2, 4>& u, ForceModel model, double limit, std::array<double, 4>& m) {
   m = {1.0, 0.0, 0.0, 0.0};
   if (model == ForceModel::Paper) {
@@ -67,6 +128,7 @@ GraspQuality::GraspQuality(Contour contour, Hand hand, const QualityConfig& cfg)
   if (cfg.force_model == "paper") model_ = ForceModel::Paper;
   else if (cfg.force_model == "relaxed") model_ = ForceModel::Relaxed;
   else throw ConfigError("quality.force_model: expected \"paper\" or \"relaxed\", got \"" + cfg.force_model + "\"");
+  compute_fingertip_fit(contour_, hand_, cfg, fits_);
   L_ = contour_.max_radius();
   l_ = contour_.min_radius();
   for (int f = 0; f < 4; ++f) {
@@ -90,12 +152,14 @@ double GraspQuality::operator()(const GraspParams& s) const {
     contour_.locate(s[i], k[i], k1[i], t[i]);
     p[i] = (1.0 - t[i]) * P[k[i]] + t[i] * P[k1[i]];
   }
-  // g5: fingertips must not overlap.
-  for (std::size_t i = 0; i < 4; ++i)
+  // g5: fingertips must not overlap, and each must fit where it touches.
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (!fits_[i][k[i]] || !fits_[i][k1[i]]) return 0.0;
     for (std::size_t j = i + 1; j < 4; ++j) {
       const double rr = hand_.fingers[i].tip_radius + hand_.fingers[j].tip_radius;
       if ((p[i] - p[j]).squaredNorm() < rr * rr) return 0.0;
     }
+  }
   // g4: every contact inside its finger's range.
   double g4 = 0.0;
   for (std::size_t i = 0; i < 4; ++i) {
@@ -149,6 +213,7 @@ GraspEvaluation GraspQuality::evaluate(const GraspParams& s_in) const {
     double t;
     contour_.locate(e.s[i], k, k1, t);
     e.range_ratio[i] = (1.0 - t) * rho_[i][k] + t * rho_[i][k1];
+    e.tip_fits[i] = fits_[i][k] && fits_[i][k1];
   }
   e.forces_feasible = !degenerate && solve_forces(u, model_, hand_.force_limit, e.forces);
   if (!e.forces_feasible) e.forces = {1.0, 0.0, 0.0, 0.0};
@@ -165,6 +230,8 @@ GraspEvaluation GraspQuality::evaluate(const GraspParams& s_in) const {
   }
   e.g[3] = in_range ? 0.25 * g4 : 0.0;
   e.g[4] = 1.0;
+  for (std::size_t i = 0; i < 4; ++i)
+    if (!e.tip_fits[i]) e.g[4] = 0.0;
   for (std::size_t i = 0; i < 4; ++i)
     for (std::size_t j = i + 1; j < 4; ++j)
       if ((e.contacts[i] - e.contacts[j]).norm() < hand_.fingers[i].tip_radius + hand_.fingers[j].tip_radius) e.g[4] = 0.0;

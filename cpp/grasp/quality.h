@@ -25,6 +25,7 @@ struct GraspEvaluation {
   std::array<Vec2, 4> inward_normals{};
   std::array<double, 4> cos_psi{};    ///< cos of the angle between F_i and the inward normal
   std::array<double, 4> range_ratio{};///< rho_i = |p_i - d_i| / r_i
+  std::array<bool, 4> tip_fits{};     ///< the fingertip touching at p_i stays out of the object
 };
 
 enum class ForceModel { Paper, Relaxed };
@@ -48,6 +49,8 @@ class GraspQuality {
   const Hand& hand() const { return hand_; }
   ForceModel force_model() const { return model_; }
   double eps() const { return eps_; }
+  /// Whether finger i's fingertip, touching at contour sample k, stays out of the object.
+  bool tip_fits(int finger, std::size_t k) const { return fits_[static_cast<std::size_t>(finger)][k] != 0; }
   /// Contour sample indices whose point lies inside finger i's range.
   const std::vector<int>& samples_in_range(int finger) const { return in_range_[static_cast<std::size_t>(finger)]; }
 
@@ -59,6 +62,7 @@ class GraspQuality {
   double L_, l_;
   std::array<std::vector<int>, 4> in_range_;
   std::array<std::vector<double>, 4> rho_;  // rho of each finger at each contour sample
+  std::array<std::vector<unsigned char>, 4> fits_;  // fingertip fit of each finger at each sample (1 = fits)
 };
 
 }  // namespace vgrasp

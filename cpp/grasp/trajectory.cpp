@@ -52,9 +52,13 @@ std::vector<Vec2> resample(const std::vector<Vec2>& path, int n) {
   return out;
 }
 
-/// Shortest 8-connected path on a 1 px grid through cells whose clearance is at least
+/// Shortest 8-connected path on a grid of kRes px through cells whose clearance is at least
 /// `need`, from `a` to `b`; then shortened (line of sight) and smoothed (Catmull-Rom).
-std::vector<Vec2> grid_route(const Contour& contour, const Vec2& a, const Vec2& b, const Vec2& end_dir, double need) {
+constexpr double kRes = 2.0;  // px per grid cell
+
+std::vector<Vec2> grid_route(const Contour& contour, const Vec2& a, const Vec2& b, const Vec2& end_dir, double need_px) {
+  // A cell is free when its centre clears the object by need_px plus half a cell's diagonal.
+  const double need = (need_px + 0.71 * kRes) / kRes;  // in cells
   const Polygon& poly = contour.points();
   double x0 = std::min(a.x(), b.x()), y0 = std::min(a.y(), b.y()), x1 = std::max(a.x(), b.x()),
          y1 = std::max(a.y(), b.y());
@@ -64,24 +68,24 @@ std::vector<Vec2> grid_route(const Contour& contour, const Vec2& a, const Vec2& 
     x1 = std::max(x1, p.x());
     y1 = std::max(y1, p.y());
   }
-  const double margin = need + 10.0;
+  const double margin = need_px + 10.0 * kRes;
   x0 -= margin;
   y0 -= margin;
   x1 += margin;
   y1 += margin;
-  const int W = static_cast<int>(std::ceil(x1 - x0)) + 1, H = static_cast<int>(std::ceil(y1 - y0)) + 1;
+  const int W = static_cast<int>(std::ceil((x1 - x0) / kRes)) + 1, H = static_cast<int>(std::ceil((y1 - y0) / kRes)) + 1;
   cv::Mat free_space(H, W, CV_8UC1, cv::Scalar(255));
   std::vector<cv::Point> pts;
   pts.reserve(poly.size());
   for (const Vec2& p : poly)
-    pts.emplace_back(static_cast<int>(std::lround((p.x() - x0) * 16)), static_cast<int>(std::lround((p.y() - y0) * 16)));
+    pts.emplace_back(static_cast<int>(std::lround((p.x() - x0) / kRes * 16)), static_cast<int>(std::lround((p.y() - y0) / kRes * 16)));
   cv::fillPoly(free_space, std::vector<std::vector<cv::Point>>{pts}, cv::Scalar(0), cv::LINE_8, 4);
   cv::Mat dist;
   cv::distanceTransform(free_space, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   auto ok = [&](int x, int y) { return x >= 0 && y >= 0 && x < W && y < H && dist.at<float>(y, x) >= need; };
   auto cell = [&](const Vec2& p) {
-    return cv::Point(std::clamp(static_cast<int>(std::lround(p.x() - x0)), 0, W - 1),
-                     std::clamp(static_cast<int>(std::lround(p.y() - y0)), 0, H - 1));
+    return cv::Point(std::clamp(static_cast<int>(std::lround((p.x() - x0) / kRes)), 0, W - 1),
+                     std::clamp(static_cast<int>(std::lround((p.y() - y0) / kRes)), 0, H - 1));
   };
   const cv::Point s = cell(a), g = cell(b);
   std::vector<float> cost(static_cast<std::size_t>(W) * H, std::numeric_limits<float>::infinity());
@@ -113,13 +117,13 @@ std::vector<Vec2> grid_route(const Contour& contour, const Vec2& a, const Vec2& 
   }
   if (parent[static_cast<std::size_t>(gi)] < 0 && gi != si) return {};
   std::vector<Vec2> raw;
-  for (int i = gi; i != -1; i = parent[static_cast<std::size_t>(i)]) raw.emplace_back(x0 + i % W, y0 + i / W);
+  for (int i = gi; i != -1; i = parent[static_cast<std::size_t>(i)]) raw.emplace_back(x0 + kRes * (i % W), y0 + kRes * (i / W));
   std::reverse(raw.begin(), raw.end());
   raw.front() = a;
   raw.back() = b;
   // Line-of-sight shortening on the grid.
   auto visible = [&](const Vec2& p, const Vec2& q) {
-    const int n = static_cast<int>(std::ceil((q - p).norm())) + 1;
+    const int n = static_cast<int>(std::ceil((q - p).norm() / (0.5 * kRes))) + 1;
     for (int k = 0; k <= n; ++k) {
       const cv::Point c = cell(p + (q - p) * (double(k) / n));
       if (!(ok(c.x, c.y) || (c.x == s.x && c.y == s.y) || (c.x == g.x && c.y == g.y))) return false;
@@ -162,7 +166,10 @@ std::vector<Vec2> grid_route(const Contour& contour, const Vec2& a, const Vec2& 
 }  // namespace
 
 std::array<Trajectory, 4> plan_trajectories(const Contour& contour, const Hand& hand, const GraspEvaluation& grasp,
-                                            const TrajectoryConfig& cfg) {
+                                            const TrajectoryConfig& cfg, double contact_tolerance_px) {
+  // The fit test measures to contour samples, this one to the outline between them: allow
+  // for the difference (about 0.01 px at 1 px spacing).
+  const double tol = contact_tolerance_px + 0.05;
   const Clearance clearance(contour);
   std::array<Trajectory, 4> out;
   for (std::size_t i = 0; i < 4; ++i) {
@@ -182,7 +189,7 @@ std::array<Trajectory, 4> plan_trajectories(const Contour& contour, const Hand& 
       const int n = std::max(4, static_cast<int>(std::ceil(D / 2.0)));
       for (int k = 0; k <= n; ++k) approach.push_back(tip + u * (D * (1.0 - double(k) / n)));
       bool ok = true;
-      for (std::size_t k = 0; k + 1 < approach.size() && ok; ++k) ok = clearance(approach[k]) >= r - 0.5;
+      for (std::size_t k = 0; k + 1 < approach.size() && ok; ++k) ok = clearance(approach[k]) >= r - tol;
       if (ok) break;
     }
     const Vec2 pre = approach.front();
@@ -208,7 +215,7 @@ std::array<Trajectory, 4> plan_trajectories(const Contour& contour, const Hand& 
     }
     Trajectory& t = out[i];
     t.min_clearance_px = min_clearance(route, clearance) - r;
-    t.clear = t.min_clearance_px >= -0.5 + 0.0 && min_clearance(approach, clearance) >= r - 0.5 - 1e-9;
+    t.clear = t.min_clearance_px >= 0.0 && min_clearance(approach, clearance) >= r - tol;
     // Resample the route and the approach to the configured number of points.
     const double route_len = [&] {
       double L = 0;

@@ -20,12 +20,14 @@ namespace vgrasp {
 struct Trajectory {
   std::vector<Vec2> points;    ///< start first; the last point is the fingertip centre at contact
   int precontact_index = 0;    ///< index of the pre-contact (preshape) point
-  bool clear = true;           ///< the fingertip keeps clear of the object all the way
+  bool clear = true;           ///< the fingertip keeps clear of the object on the way and overlaps it by at most the contact tolerance on the approach
   double min_clearance_px = 0; ///< smallest gap between fingertip surface and object before the approach
 };
 
 /// Plans the four approach trajectories of a grasp.
+/// `contact_tolerance_px`: the overlap with the object the approach may have (the
+/// quality's fingertip-fit tolerance; a contact that fits touches within it).
 std::array<Trajectory, 4> plan_trajectories(const Contour& contour, const Hand& hand, const GraspEvaluation& grasp,
-                                            const TrajectoryConfig& cfg);
+                                            const TrajectoryConfig& cfg, double contact_tolerance_px = 0.5);
 
 }  // namespace vgrasp

@@ -108,6 +108,7 @@ class Plan:
             "g": [float(x) for x in e.g],
             "cos_psi": [float(x) for x in e.cos_psi],
             "range_ratio": [float(x) for x in e.range_ratio],
+            "tip_fits": [bool(x) for x in e.tip_fits],
         }
         trajs = r.trajectories if r.feasible else []
         t = r.timing
