@@ -97,6 +97,7 @@ class QualityConfig:
     """
     [quality] section.
     """
+    fingertip_fit: bool
     force_model: str
     def __init__(self) -> None:
         ...
@@ -105,6 +106,12 @@ class QualityConfig:
         ...
     @eps.setter
     def eps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fingertip_fit_tolerance_px(self) -> float:
+        ...
+    @fingertip_fit_tolerance_px.setter
+    def fingertip_fit_tolerance_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class GAConfig:
     """
@@ -394,6 +401,11 @@ class GraspEvaluation:
     @property
     def s(self) -> tuple:
         ...
+    @property
+    def tip_fits(self) -> list[bool]:
+        """
+        per contact: the fingertip touching there stays out of the object
+        """
 class GraspQuality:
     """
     Q = g1 g2 g3 g4 g5 of a contour, a hand and [quality] settings.
@@ -709,8 +721,10 @@ def object_spec(name: str) -> ObjectSpec:
     """
     One of object_names(); raises InputError otherwise.
     """
-def plan_trajectories(contour: Contour, hand: Hand, grasp: GraspEvaluation, config: TrajectoryConfig = ...) -> list[Trajectory]:
-    ...
+def plan_trajectories(contour: Contour, hand: Hand, grasp: GraspEvaluation, config: TrajectoryConfig = ..., contact_tolerance_px: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> list[Trajectory]:
+    """
+    The four approach trajectories of a grasp (see Trajectory).
+    """
 def read_image(path: str) -> numpy.ndarray:
     """
     Reads an image file as a uint8 grey H x W array; raises InputError for a missing, empty, truncated or non-image file.
