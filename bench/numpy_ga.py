@@ -34,6 +34,8 @@ genes drawn from the contour samples inside each finger's range.
 The random stream is NumPy's (PCG64), not the C++ xoshiro256**, and the draws are made
 in blocks rather than per child, so runs are statistically equivalent to the C++ GA's
 (same mean best Q, evaluations and operator counts over many seeds), not identical.
+Fitness-proportional selection is inverse-CDF sampling here (cumsum + searchsorted, the
+vectorisable way); the C++ draws the same distribution from Walker's alias table.
 
 Run this file to self-check Q against vgrasp.GraspQuality:  python3 bench/numpy_ga.py
 """
