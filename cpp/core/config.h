@@ -58,12 +58,12 @@ struct GAConfig {
   int population = 200;
   int generations = 100;
   unsigned long long random_seed = 1;
-  double rate_replication = 0.10;
-  double rate_crossover = 0.30;
-  double rate_mutation = 0.30;
+  double rate_replication = 0.02;
+  double rate_crossover = 0.35;
+  double rate_mutation = 0.35;
   double rate_interpolation = 0.15;
   double rate_extrapolation = 0.15;
-  double mutation_sigma = 0.02;      ///< standard deviation of each gene's Gaussian step (s units)
+  double mutation_sigma = 0.03;      ///< standard deviation of each gene's Gaussian step (s units)
   double extrapolation_beta = 0.5;   ///< s_z = s_x + beta (s_x - s_y)
   bool elitism = true;               ///< carry the best individual over unchanged
   std::string init = "range";        ///< "range": genes drawn inside each finger's range; "uniform": on all [0,1)
