@@ -140,7 +140,7 @@ def bench_object(vgrasp, name, args):
     # NumPy GA on the same contour and hand (its set-up, rho at the samples from the
     # C++, is outside the timing as GraspQuality's construction is for the C++ GA)
     nq = numpy_ga.NumpyQuality.from_vgrasp(contour, hand, q)
-    nga = numpy_ga.NumpyGA()
+    nga = numpy_ga.NumpyGA.from_config(vgrasp.GAConfig())
     nga.run(nq, seed=1000)  # warm-up
     np_results = []
     row["np_ms"], _, _ = timed(lambda i: np_results.append(nga.run(nq, seed=i + 1)), args.np_runs)
@@ -161,8 +161,8 @@ def bench_python_ga(vgrasp, name, nq, cpp_ga_ms, np_ms, args):
     err = max(abs(pq(x) - cq(tuple(x))) for x in s)
     assert err < 1e-9, f"pure-Python Q differs from the C++ by {err}"
     gens = args.py_generations
-    pga = python_ga.PythonGA(generations=gens)
-    init_ga = python_ga.PythonGA(generations=0)
+    pga = python_ga.PythonGA.from_config(vgrasp.GAConfig(), generations=gens)
+    init_ga = python_ga.PythonGA.from_config(vgrasp.GAConfig(), generations=0)
     t_init, _, _ = timed(lambda i: init_ga.run(pq, seed=i + 1), args.py_runs)
     t_run, _, res = timed(lambda i: pga.run(pq, seed=i + 1), args.py_runs)
     per_gen = (t_run - t_init) / gens if gens else 0.0

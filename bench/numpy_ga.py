@@ -42,8 +42,6 @@ Run this file to self-check Q against vgrasp.GraspQuality:  python3 bench/numpy_
 
 from __future__ import annotations
 
-import glob
-import importlib.util
 import os
 import sys
 import time
@@ -62,34 +60,12 @@ _PI = np.array([0, 0, 0, 1, 1, 2])
 _PJ = np.array([1, 2, 3, 2, 3, 3])
 
 
-def import_vgrasp(wait_s=120.0):
-    """Imports vgrasp from the source tree (python/). The compiled module is a symlink to
-    build/py, which another engineer may be rebuilding: while it is missing or half
-    written, wait (up to wait_s) and retry; if python/vgrasp/_core*.so is missing for
-    good, load the extension from build/py directly."""
-    src = os.path.join(ROOT, "python")
-    if src not in sys.path:
-        sys.path.insert(0, src)
-    deadline = time.monotonic() + wait_s
-    while True:
-        try:
-            import vgrasp  # noqa: F401
-            return sys.modules["vgrasp"]
-        except ImportError as e:
-            for k in [k for k in sys.modules if k == "vgrasp" or k.startswith("vgrasp.")]:
-                del sys.modules[k]
-            if time.monotonic() > deadline:
-                break
-            print(f"(vgrasp not importable yet: {e}; retrying)", file=sys.stderr)
-            time.sleep(2.0)
-    candidates = glob.glob(os.path.join(ROOT, "build", "py", "_core*.so"))
-    if not candidates:
-        raise ImportError("vgrasp._core: neither python/vgrasp/_core*.so nor build/py/_core*.so can be loaded")
-    spec = importlib.util.spec_from_file_location("vgrasp._core", candidates[0])
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    sys.modules["vgrasp._core"] = mod
-    import vgrasp  # noqa: F401
+def import_vgrasp():
+    """Imports the installed vgrasp (scripts/setup.sh installs it into .venv)."""
+    try:
+        import vgrasp  # noqa: F401
+    except ImportError as e:
+        raise SystemExit(f"bench: cannot import vgrasp ({e}); run scripts/setup.sh, then .venv/bin/python bench/...")
     return sys.modules["vgrasp"]
 
 
@@ -272,6 +248,16 @@ class NumpyQuality:
 class NumpyGA:
     """The GA of cpp/grasp/ga.cpp, one vectorised step per generation (population kept
     as a 4 x P array, genes in rows)."""
+
+    @classmethod
+    def from_config(cls, ga, **overrides):
+        """The same settings as a vgrasp.GAConfig (the C++ defaults unless changed)."""
+        kw = dict(population=ga.population, generations=ga.generations,
+                  rates=(ga.rate_replication, ga.rate_crossover, ga.rate_mutation, ga.rate_interpolation,
+                         ga.rate_extrapolation),
+                  sigma=ga.mutation_sigma, beta=ga.extrapolation_beta, elitism=ga.elitism)
+        kw.update(overrides)
+        return cls(**kw)
 
     def __init__(self, population=200, generations=100, rates=(0.10, 0.30, 0.30, 0.15, 0.15), sigma=0.02,
                  beta=0.5, elitism=True, init="range"):

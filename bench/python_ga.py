@@ -145,6 +145,16 @@ def _pdiff(a, b):
 class PythonGA:
     """cpp/grasp/ga.cpp's run loop, per individual, in Python."""
 
+    @classmethod
+    def from_config(cls, ga, **overrides):
+        """The same settings as a vgrasp.GAConfig (the C++ defaults unless changed)."""
+        kw = dict(population=ga.population, generations=ga.generations,
+                  rates=(ga.rate_replication, ga.rate_crossover, ga.rate_mutation, ga.rate_interpolation,
+                         ga.rate_extrapolation),
+                  sigma=ga.mutation_sigma, beta=ga.extrapolation_beta, elitism=ga.elitism)
+        kw.update(overrides)
+        return cls(**kw)
+
     def __init__(self, population=200, generations=100, rates=(0.10, 0.30, 0.30, 0.15, 0.15), sigma=0.02,
                  beta=0.5, elitism=True):
         self.P = population
