@@ -1,0 +1,344 @@
+// §5.1 genetic algorithm: periodic operators, determinism, elitism, bookkeeping, and the
+// GA held against the exhaustive reference on the paper's nine objects.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <numeric>
+
+#include "../test_support.h"
+#include "core/errors.h"
+#include "grasp/exhaustive.h"
+#include "grasp/ga.h"
+#include "grasp/planner.h"
+#include "grasp/quality.h"
+#include "grasp/rng.h"
+#include "hand/hand_model.h"
+#include "sim/objects.h"
+#include "vision/image_io.h"
+
+using namespace vgrasp;
+
+namespace {
+
+/// Circle of radius 100 about (320, 240) with the default hand of a 640x480 frame.
+GraspQuality circle_quality() {
+  const Vec2 c(320, 240);
+  return GraspQuality(Contour::from_outline(test::circle_polygon(c, 100, 360), c, 1.0, 6.0),
+                      Hand::for_frame(0, 0, 640, 480));
+}
+
+/// A rendered object analysed by the planner's vision, with the default hand of its image.
+GraspQuality object_quality(const std::string& name) {
+  const RenderedObject ro = render_object(object_spec(name).outline_mm);
+  Planner planner;
+  Contour contour = planner.analyse(to_grey(ro.image), ro.centroid_px);
+  return GraspQuality(std::move(contour), Hand::for_frame(0, 0, 640, 480));
+}
+
+void expect_in_unit(const GraspParams& s) {
+  for (double x : s) {
+    EXPECT_GE(x, 0.0);
+    EXPECT_LT(x, 1.0);
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------
+// Operators
+
+TEST(GAOperators, CrossoverPointSemantics) {
+  const GraspParams a = {0.1, 0.2, 0.3, 0.4}, b = {0.6, 0.7, 0.8, 0.9};
+  GraspParams c1, c2;
+  GeneticAlgorithm::crossover(a, b, 0, c1, c2);
+  EXPECT_EQ(c1, (GraspParams{0.1, 0.7, 0.8, 0.9}));  // first gene from a, the rest from b
+  EXPECT_EQ(c2, (GraspParams{0.6, 0.2, 0.3, 0.4}));
+  GeneticAlgorithm::crossover(a, b, 1, c1, c2);
+  EXPECT_EQ(c1, (GraspParams{0.1, 0.2, 0.8, 0.9}));
+  EXPECT_EQ(c2, (GraspParams{0.6, 0.7, 0.3, 0.4}));
+  GeneticAlgorithm::crossover(a, b, 2, c1, c2);
+  EXPECT_EQ(c1, (GraspParams{0.1, 0.2, 0.3, 0.9}));
+  EXPECT_EQ(c2, (GraspParams{0.6, 0.7, 0.8, 0.4}));
+}
+
+TEST(GAOperators, InterpolationIsThePeriodicMidpoint) {
+  GraspParams m = GeneticAlgorithm::interpolate({0.2, 0.4, 0.0, 0.9}, {0.4, 0.2, 0.5, 0.3});
+  EXPECT_NEAR(m[0], 0.3, 1e-15);
+  EXPECT_NEAR(m[1], 0.3, 1e-15);
+  EXPECT_TRUE(std::abs(m[2] - 0.25) < 1e-15 || std::abs(m[2] - 0.75) < 1e-15) << m[2];  // antipodal: either
+  EXPECT_NEAR(m[3], 0.1, 1e-15);  // 0.9 and 0.3 are 0.4 apart through 0: the midpoint is 0.1, not 0.6
+  // Across the seam: 0.95 and 0.05 meet at 0 (1 wraps to 0).
+  for (const auto& ab : {std::pair<double, double>{0.95, 0.05}, {0.05, 0.95}, {0.999, 0.001}, {0.75, 0.25 + 1e-9}}) {
+    m = GeneticAlgorithm::interpolate({ab.first, 0, 0, 0}, {ab.second, 0, 0, 0});
+    EXPECT_GE(m[0], 0.0);
+    EXPECT_LT(m[0], 1.0);
+    if (ab.first > 0.9 || ab.second > 0.9) {
+      EXPECT_LT(std::abs(periodic_diff(m[0], 0.0)), 1e-12) << ab.first << " " << ab.second;
+    }
+  }
+  m = GeneticAlgorithm::interpolate({0.95, 0.5, 0.5, 0.5}, {0.05, 0.5, 0.5, 0.5});
+  EXPECT_TRUE(m[0] == 0.0 || std::abs(periodic_diff(m[0], 0.0)) < 1e-12);
+  EXPECT_LT(m[0], 1.0);
+  EXPECT_EQ(m[1], 0.5);
+}
+
+TEST(GAOperators, ExtrapolationWraps) {
+  GraspParams z = GeneticAlgorithm::extrapolate({0.02, 0.5, 0.98, 0.3}, {0.1, 0.4, 0.02, 0.3}, 0.5);
+  EXPECT_NEAR(z[0], 0.98, 1e-12);  // 0.02 + 0.5 (0.02 - 0.1) = -0.02 -> 0.98
+  EXPECT_NEAR(z[1], 0.55, 1e-12);
+  EXPECT_NEAR(z[2], 0.96, 1e-12);  // 0.98 is 0.04 behind 0.02 through 0: moves further back
+  EXPECT_EQ(z[3], 0.3);
+  z = GeneticAlgorithm::extrapolate({0.02, 0.5, 0.5, 0.5}, {0.98, 0.5, 0.5, 0.5}, 1.0);
+  EXPECT_NEAR(z[0], 0.06, 1e-12);
+  z = GeneticAlgorithm::extrapolate({0.999, 0.5, 0.5, 0.5}, {0.9, 0.5, 0.5, 0.5}, 2.0);
+  EXPECT_NEAR(z[0], 0.197, 1e-12);  // 0.999 + 0.198 = 1.197 -> 0.197
+  expect_in_unit(z);
+}
+
+TEST(GAOperators, MutationStaysInUnitInterval) {
+  Rng rng(3);
+  double max_step = 0;
+  for (int n = 0; n < 20000; ++n) {
+    const GraspParams a = {0.999, 0.0005, 0.9999999999, 0.0};
+    const GraspParams big = GeneticAlgorithm::mutate(a, 0.7, rng);
+    for (double x : big) {
+      ASSERT_GE(x, 0.0);
+      ASSERT_LT(x, 1.0);
+    }
+    const GraspParams small = GeneticAlgorithm::mutate(a, 0.001, rng);
+    for (std::size_t i = 0; i < 4; ++i) {
+      ASSERT_GE(small[i], 0.0);
+      ASSERT_LT(small[i], 1.0);
+      max_step = std::max(max_step, std::abs(periodic_diff(small[i], a[i])));
+    }
+  }
+  // The step is sigma-sized along the shortest arc, not a jump across the interval.
+  EXPECT_LT(max_step, 0.001 * 7);
+  EXPECT_GT(max_step, 0.001 * 2);
+}
+
+TEST(GAOperators, MutationStepHasTheConfiguredSigma) {
+  Rng rng(5);
+  const double sigma = 0.02;
+  double sum = 0, sum2 = 0;
+  const int n = 50000;
+  for (int k = 0; k < n; ++k) {
+    const GraspParams c = GeneticAlgorithm::mutate({0.5, 0.5, 0.5, 0.5}, sigma, rng);
+    for (double x : c) {
+      sum += x - 0.5;
+      sum2 += (x - 0.5) * (x - 0.5);
+    }
+  }
+  const double mean = sum / (4.0 * n), sd = std::sqrt(sum2 / (4.0 * n) - mean * mean);
+  EXPECT_NEAR(mean, 0.0, 5e-4);
+  EXPECT_NEAR(sd, sigma, 0.02 * sigma);
+}
+
+// ---------------------------------------------------------------------------------
+// Runs
+
+TEST(GARun, SameSeedSameResultDifferentSeedDifferentRun) {
+  const GraspQuality q = circle_quality();
+  GeneticAlgorithm ga;
+  const GAResult a = ga.run(q, 7);
+  const GAResult b = ga.run(q, 7);
+  GeneticAlgorithm other;
+  const GAResult c = other.run(q, 7);
+  for (const GAResult* r : {&b, &c}) {
+    EXPECT_EQ(r->best_s, a.best_s);
+    EXPECT_EQ(r->best_q, a.best_q);
+    EXPECT_EQ(r->history_best, a.history_best);
+    EXPECT_EQ(r->history_mean, a.history_mean);
+    EXPECT_EQ(r->evaluations, a.evaluations);
+    EXPECT_EQ(r->operator_counts, a.operator_counts);
+  }
+  const GAResult d = ga.run(q, 8);
+  EXPECT_NE(d.history_mean, a.history_mean);
+  EXPECT_TRUE(d.best_s != a.best_s || d.history_best != a.history_best);
+  // The configured seed is the default of run(q).
+  GAConfig cfg;
+  cfg.random_seed = 7;
+  GeneticAlgorithm seeded(cfg);
+  EXPECT_EQ(seeded.run(q).best_s, a.best_s);
+}
+
+TEST(GARun, ElitismKeepsTheBestAndHistoryIsNonDecreasing) {
+  const GraspQuality q = object_quality("star");
+  GeneticAlgorithm ga;
+  for (unsigned long long seed : {1ULL, 2ULL, 3ULL}) {
+    const GAResult& r = ga.run(q, seed);
+    ASSERT_EQ(r.history_best.size(), 101u);
+    ASSERT_EQ(r.history_mean.size(), 101u);
+    for (std::size_t g = 1; g < r.history_best.size(); ++g)
+      ASSERT_GE(r.history_best[g], r.history_best[g - 1]) << "generation " << g << " seed " << seed;
+    for (std::size_t g = 0; g < r.history_best.size(); ++g) ASSERT_LE(r.history_mean[g], r.history_best[g] + 1e-15);
+    EXPECT_EQ(r.best_q, r.history_best.back());
+    EXPECT_EQ(r.best_q, q(r.best_s));
+    EXPECT_GT(r.best_q, 0.0);
+    EXPECT_GT(r.best_q, r.history_best.front());  // it does improve on the initial population
+    expect_in_unit(r.best_s);
+  }
+}
+
+TEST(GARun, WithoutElitismBestIsOfTheFinalPopulation) {
+  GAConfig cfg;
+  cfg.elitism = false;
+  cfg.generations = 30;
+  const GraspQuality q = circle_quality();
+  GeneticAlgorithm ga(cfg);
+  const GAResult& r = ga.run(q, 4);
+  ASSERT_EQ(r.history_best.size(), 31u);
+  EXPECT_EQ(r.best_q, r.history_best.back());
+  EXPECT_EQ(r.best_q, q(r.best_s));
+}
+
+TEST(GARun, OperatorCountsAddUpToTheChildren) {
+  const GraspQuality q = circle_quality();
+  for (bool elitism : {true, false}) {
+    SCOPED_TRACE(elitism ? "elitism" : "no elitism");
+    GAConfig cfg;
+    cfg.population = 51;  // odd, so that a crossover's second child may not fit
+    cfg.generations = 20;
+    cfg.elitism = elitism;
+    GeneticAlgorithm ga(cfg);
+    const GAResult& r = ga.run(q, 9);
+    const long long children = static_cast<long long>(cfg.generations) * (cfg.population - (elitism ? 1 : 0));
+    const long long total = std::accumulate(r.operator_counts.begin(), r.operator_counts.end(), 0LL);
+    EXPECT_EQ(total, children) << "operator_counts are documented as children made by each operator";
+    for (long long n : r.operator_counts) EXPECT_GT(n, 0);
+    // Every child but a replicated one is evaluated, and so is the initial population.
+    EXPECT_EQ(r.evaluations, cfg.population + children - r.operator_counts[0]);
+  }
+}
+
+TEST(GARun, CrossoverOnlyCountsBothChildren) {
+  GAConfig cfg;
+  cfg.population = 10;
+  cfg.generations = 5;
+  cfg.elitism = false;
+  cfg.rate_replication = cfg.rate_mutation = cfg.rate_interpolation = cfg.rate_extrapolation = 0.0;
+  cfg.rate_crossover = 1.0;
+  const GraspQuality q = circle_quality();
+  GeneticAlgorithm ga(cfg);
+  const GAResult& r = ga.run(q, 1);
+  EXPECT_EQ(r.evaluations, 10 + 5 * 10);
+  EXPECT_EQ(r.operator_counts[static_cast<std::size_t>(GAOperator::Crossover)], 5 * 10)
+      << "5 generations of 10 children, all made by crossover";
+}
+
+TEST(GARun, ReplicationOnlyEvaluatesNothingNew) {
+  GAConfig cfg;
+  cfg.population = 20;
+  cfg.generations = 6;
+  cfg.rate_crossover = cfg.rate_mutation = cfg.rate_interpolation = cfg.rate_extrapolation = 0.0;
+  cfg.rate_replication = 1.0;
+  const GraspQuality q = circle_quality();
+  GeneticAlgorithm ga(cfg);
+  const GAResult& r = ga.run(q, 1);
+  EXPECT_EQ(r.evaluations, 20);
+  EXPECT_EQ(r.operator_counts[0], 6 * 19);
+  // Replication cannot create anything new: the best never changes.
+  for (double b : r.history_best) EXPECT_EQ(b, r.history_best.front());
+}
+
+TEST(GARun, EvaluationsOfTheDefaultRun) {
+  const GraspQuality q = circle_quality();
+  GeneticAlgorithm ga;
+  const GAResult& r = ga.run(q, 1);
+  EXPECT_EQ(r.evaluations, 200 + 100LL * 199 - r.operator_counts[0]);
+  EXPECT_GT(r.evaluations, 100LL * 150);
+}
+
+TEST(GARun, ZeroGenerationsGiveTheBestOfTheInitialPopulation) {
+  GAConfig cfg;
+  cfg.generations = 0;
+  const GraspQuality q = circle_quality();
+  GeneticAlgorithm ga(cfg);
+  const GAResult& r = ga.run(q, 1);
+  ASSERT_EQ(r.history_best.size(), 1u);
+  EXPECT_EQ(r.evaluations, 200);
+  EXPECT_EQ(r.best_q, r.history_best[0]);
+  EXPECT_EQ(r.best_q, q(r.best_s));
+}
+
+TEST(GARun, RangeInitialisationStartsInsideTheRanges) {
+  GAConfig cfg;
+  cfg.generations = 0;
+  const GraspQuality q = circle_quality();
+  GeneticAlgorithm ga(cfg);
+  const GAResult& r = ga.run(q, 3);
+  EXPECT_GT(r.history_mean[0], 0.0);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const double rho = q.hand().fingers[i].range.ratio(q.contour().point_at(r.best_s[i]));
+    EXPECT_LT(rho, 1.0) << i;
+  }
+  // Uniform initialisation on the same problem: a much weaker start.
+  cfg.init = "uniform";
+  GeneticAlgorithm uni(cfg);
+  EXPECT_LT(uni.run(q, 3).history_mean[0], r.history_mean[0]);
+}
+
+TEST(GARun, AllZeroFitnessStillRuns) {
+  // Ranges far from the object: Q = 0 everywhere; selection falls back to uniform.
+  const Vec2 c(320, 240);
+  HandConfig hc;
+  for (std::size_t i = 0; i < 4; ++i) {
+    hc.fingers[i].range_centre_px = Vec2(5000 + 100.0 * i, 5000);
+    hc.fingers[i].range_polygon_px = test::square_polygon(Vec2(5000 + 100.0 * i, 5000), 20);
+  }
+  const GraspQuality q(Contour::from_outline(test::circle_polygon(c, 100, 360), c, 1.0, 6.0),
+                       Hand::for_frame(0, 0, 640, 480, hc));
+  for (int f = 0; f < 4; ++f) EXPECT_TRUE(q.samples_in_range(f).empty());
+  GAConfig cfg;
+  cfg.generations = 10;
+  GeneticAlgorithm ga(cfg);
+  const GAResult& r = ga.run(q, 1);
+  EXPECT_EQ(r.best_q, 0.0);
+  for (double b : r.history_best) EXPECT_EQ(b, 0.0);
+  expect_in_unit(r.best_s);
+}
+
+TEST(GARun, RejectsBadConfiguration) {
+  GAConfig cfg;
+  cfg.population = 1;
+  EXPECT_THROW(GeneticAlgorithm{cfg}, ConfigError);
+  GAConfig zero;
+  zero.rate_replication = zero.rate_crossover = zero.rate_mutation = zero.rate_interpolation = zero.rate_extrapolation = 0;
+  EXPECT_THROW(GeneticAlgorithm{zero}, ConfigError);
+  GAConfig neg;
+  neg.rate_mutation = -1;
+  EXPECT_THROW(GeneticAlgorithm{neg}, ConfigError);
+}
+
+// ---------------------------------------------------------------------------------
+// GA against the exhaustive reference (DESIGN.md §5.1), N = 96 samples per finger.
+
+TEST(GAvsExhaustive, NineObjectsN96TenSeeds) {
+  constexpr int kN = 96;  // exhaustive samples per finger, s = k / 96
+  constexpr int kSeeds = 10;
+  std::printf("GA (default GAConfig) vs exhaustive search, N = %d samples per finger, seeds 1..%d\n", kN, kSeeds);
+  std::printf("%-10s %12s %12s %12s %12s %8s\n", "object", "exhaustive", "GA median", "GA min", "GA max", "pass");
+  GeneticAlgorithm ga;
+  for (const std::string& name : object_names()) {
+    SCOPED_TRACE(name);
+    const GraspQuality q = object_quality(name);
+    const ExhaustiveResult ex = exhaustive_search(q, kN);
+    ASSERT_GT(ex.best_q, 0.0) << "no feasible grasp on the exhaustive grid";
+    std::vector<double> qs;
+    int pass = 0;
+    for (int seed = 1; seed <= kSeeds; ++seed) {
+      const double best = ga.run(q, static_cast<unsigned long long>(seed)).best_q;
+      qs.push_back(best);
+      if (best >= 0.98 * ex.best_q) ++pass;
+    }
+    std::printf("%-10s %12.5f %12.5f %12.5f %12.5f %5d/%d\n", name.c_str(), ex.best_q, test::median(qs),
+                *std::min_element(qs.begin(), qs.end()), *std::max_element(qs.begin(), qs.end()), pass, kSeeds);
+    if (pass < 8) {
+      std::printf("%-10s per seed:", name.c_str());
+      for (double x : qs) std::printf(" %.5f", x);
+      std::printf("  (threshold %.5f)\n", 0.98 * ex.best_q);
+    }
+    EXPECT_GE(pass, 8) << name << ": GA best_q >= 0.98 x exhaustive (" << ex.best_q << ") on only " << pass
+                       << " of " << kSeeds << " seeds";
+  }
+}
