@@ -49,8 +49,10 @@ void bind_core(py::module_& m) {
       .def_readwrite("rate_interpolation", &GAConfig::rate_interpolation)
       .def_readwrite("rate_extrapolation", &GAConfig::rate_extrapolation)
       .def_readwrite("mutation_sigma", &GAConfig::mutation_sigma)
+      .def_readwrite("mutation_sigma_final", &GAConfig::mutation_sigma_final)
       .def_readwrite("extrapolation_beta", &GAConfig::extrapolation_beta)
       .def_readwrite("elitism", &GAConfig::elitism)
+      .def_readwrite("polish", &GAConfig::polish)
       .def_readwrite("init", &GAConfig::init);
   py::class_<ExhaustiveConfig>(m, "ExhaustiveConfig", "[exhaustive] section.")
       .def(py::init<>())

@@ -3,6 +3,8 @@
 #include "core/config.h"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -152,7 +154,8 @@ Config parse_table(const toml::table& root) {
                 {"rate_replication", num(g.rate_replication)}, {"rate_crossover", num(g.rate_crossover)},
                 {"rate_mutation", num(g.rate_mutation)}, {"rate_interpolation", num(g.rate_interpolation)},
                 {"rate_extrapolation", num(g.rate_extrapolation)}, {"mutation_sigma", num(g.mutation_sigma)},
-                {"extrapolation_beta", num(g.extrapolation_beta)}, {"elitism", boolean(g.elitism)},
+                {"mutation_sigma_final", num(g.mutation_sigma_final)},
+                {"extrapolation_beta", num(g.extrapolation_beta)}, {"elitism", boolean(g.elitism)}, {"polish", boolean(g.polish)},
                 {"init", str(g.init)}});
   };
   top["exhaustive"] = [&](const toml::node& n, const std::string& k) {
@@ -187,6 +190,35 @@ void check_point(const Vec2& p, const std::string& key) {
 }  // namespace
 
 void Config::validate() const {
+  // Values set from C++ or Python bypass the TOML reader: every real number must be finite.
+  const std::pair<const char*, double> reals[] = {
+      {"vision.smoothing_sigma_px", vision.smoothing_sigma_px},
+      {"vision.band_px", vision.band_px},
+      {"vision.sample_spacing_px", vision.sample_spacing_px},
+      {"vision.normal_width_px", vision.normal_width_px},
+      {"hand.force_limit", hand.force_limit},
+      {"hand.range_scale", hand.range_scale},
+      {"hand.tip_radius_px", hand.tip_radius_px.value_or(1.0)},
+      {"quality.eps", quality.eps},
+      {"quality.fingertip_fit_tolerance_px", quality.fingertip_fit_tolerance_px},
+      {"ga.rate_replication", ga.rate_replication},
+      {"ga.rate_crossover", ga.rate_crossover},
+      {"ga.rate_mutation", ga.rate_mutation},
+      {"ga.rate_interpolation", ga.rate_interpolation},
+      {"ga.rate_extrapolation", ga.rate_extrapolation},
+      {"ga.mutation_sigma", ga.mutation_sigma},
+      {"ga.mutation_sigma_final", ga.mutation_sigma_final},
+      {"ga.extrapolation_beta", ga.extrapolation_beta},
+      {"trajectory.approach_distance_px", trajectory.approach_distance_px},
+      {"trajectory.clearance_px", trajectory.clearance_px},
+  };
+  for (const auto& [key, value] : reals) require(std::isfinite(value), key, "expected a finite number, got " + num_str(value));
+  for (std::size_t i = 0; i < 4; ++i)
+    if (hand.fingers[i].tip_radius_px)
+      require(std::isfinite(*hand.fingers[i].tip_radius_px), std::string("hand.") + kFingerNames[i] + ".tip_radius_px",
+              "expected a finite number, got " + num_str(*hand.fingers[i].tip_radius_px));
+  require(ga.random_seed <= static_cast<unsigned long long>(std::numeric_limits<std::int64_t>::max()), "ga.random_seed",
+          "expected at most 2^63 - 1 (a TOML integer), got " + std::to_string(ga.random_seed));
   const VisionConfig& v = vision;
   require(v.flood_tolerance >= 0 && v.flood_tolerance <= 255, "vision.flood_tolerance",
           "expected 0..255 grey levels, got " + std::to_string(v.flood_tolerance));
@@ -246,6 +278,8 @@ void Config::validate() const {
   require(total > 0, "ga.rate_*", "at least one operator rate must be positive");
   require(ga.mutation_sigma > 0 && ga.mutation_sigma <= 1, "ga.mutation_sigma",
           "expected more than 0 and at most 1, got " + num_str(ga.mutation_sigma));
+  require(ga.mutation_sigma_final > 0 && ga.mutation_sigma_final <= 1, "ga.mutation_sigma_final",
+          "expected more than 0 and at most 1, got " + num_str(ga.mutation_sigma_final));
   require(ga.extrapolation_beta > 0, "ga.extrapolation_beta", "expected beta > 0, got " + num_str(ga.extrapolation_beta));
   require(ga.init == "range" || ga.init == "uniform", "ga.init", "expected \"range\" or \"uniform\", got \"" + ga.init + "\"");
 
@@ -322,8 +356,10 @@ std::string Config::to_toml() const {
                                 {"rate_interpolation", ga.rate_interpolation},
                                 {"rate_extrapolation", ga.rate_extrapolation},
                                 {"mutation_sigma", ga.mutation_sigma},
+                                {"mutation_sigma_final", ga.mutation_sigma_final},
                                 {"extrapolation_beta", ga.extrapolation_beta},
                                 {"elitism", ga.elitism},
+                                {"polish", ga.polish},
                                 {"init", ga.init}});
   root.insert("exhaustive", toml::table{{"samples", exhaustive.samples}});
   root.insert("trajectory", toml::table{{"approach_distance_px", trajectory.approach_distance_px},

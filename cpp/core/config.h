@@ -37,7 +37,7 @@ struct FingerConfig {
 /// Hand model for planning. Frame: image pixels (until kinematics provide the ranges).
 struct HandConfig {
   double force_limit = 1.0;          ///< largest finger force as a ratio to the thumb's (m0 = 1)
-  std::optional<double> tip_radius_px;  ///< all fingertips; default 2% of the frame's smaller side
+  std::optional<double> tip_radius_px;  ///< all fingertips; default 2.5% of the frame's smaller side
   double range_scale = 1.0;          ///< scales the default ranges' extents
   std::array<FingerConfig, 4> fingers;  ///< thumb, index, middle, ring
 };
@@ -63,9 +63,16 @@ struct GAConfig {
   double rate_mutation = 0.35;
   double rate_interpolation = 0.15;
   double rate_extrapolation = 0.15;
-  double mutation_sigma = 0.03;      ///< standard deviation of each gene's Gaussian step (s units)
+  double mutation_sigma = 0.03;      ///< standard deviation of each gene's Gaussian step (s units), first generation
+  /// sigma of the last generation; in between sigma falls geometrically. Equal to
+  /// mutation_sigma: a constant step.
+  double mutation_sigma_final = 0.01;
   double extrapolation_beta = 0.5;   ///< s_z = s_x + beta (s_x - s_y)
   bool elitism = true;               ///< carry the best individual over unchanged
+  /// After the last generation, refine the best individual by a compass search along
+  /// each gene (steps from 4 contour samples down to 1/4), accepting only improvements.
+  /// Not in the paper; false returns the GA's individual untouched.
+  bool polish = true;
   std::string init = "range";        ///< "range": genes drawn inside each finger's range; "uniform": on all [0,1)
 };
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 namespace vgrasp {
@@ -26,21 +27,17 @@ double distance_to_polyline(const Polygon& poly, const Vec2& p);
 /// Perimeter of the closed polyline.
 double perimeter(const Polygon& poly);
 
-/// Wraps a value into [0, 1).
+/// Wraps a value into [0, 1). Non-finite values give 0.
 inline double wrap01(double s) {
-  s -= static_cast<double>(static_cast<long long>(s));
-  if (s < 0.0) s += 1.0;
-  if (s >= 1.0) s -= 1.0;  // guards s == 1.0 after rounding of tiny negatives
-  return s;
+  if (!std::isfinite(s)) return 0.0;
+  s -= std::floor(s);
+  return s < 1.0 ? s : 0.0;  // s == 1.0 after rounding of tiny negatives
 }
 
-/// Shortest signed difference a - b on the unit circle, in [-0.5, 0.5).
+/// Shortest signed difference a - b on the unit circle, in [-0.5, 0.5). Non-finite: 0.
 inline double periodic_diff(double a, double b) {
-  double d = a - b;
-  d -= static_cast<double>(static_cast<long long>(d));
-  if (d >= 0.5) d -= 1.0;
-  if (d < -0.5) d += 1.0;
-  return d;
+  const double d = wrap01(a - b);
+  return d >= 0.5 ? d - 1.0 : d;
 }
 
 }  // namespace vgrasp

@@ -91,6 +91,8 @@ void bind_grasp(py::module_& m) {
       .def_readonly("history_best", &GAResult::history_best)
       .def_readonly("history_mean", &GAResult::history_mean)
       .def_readonly("evaluations", &GAResult::evaluations)
+      .def_readonly("ga_q", &GAResult::ga_q, "best Q of the final population, before the polish")
+      .def_readonly("polish_evaluations", &GAResult::polish_evaluations)
       .def_property_readonly("operator_counts", [](const GAResult& r) {
         py::dict d;
         const char* names[5] = {"replication", "crossover", "mutation", "interpolation", "extrapolation"};

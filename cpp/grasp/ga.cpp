@@ -1,6 +1,7 @@
 #include "grasp/ga.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "core/errors.h"
@@ -149,7 +150,11 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
   r.evaluations += static_cast<long long>(P);
   record(fit_);
 
+  const double sigma_ratio = cfg_.mutation_sigma_final / cfg_.mutation_sigma;
   for (int gen = 0; gen < cfg_.generations; ++gen) {
+    const double sigma = cfg_.generations > 1
+                             ? cfg_.mutation_sigma * std::pow(sigma_ratio, static_cast<double>(gen) / (cfg_.generations - 1))
+                             : cfg_.mutation_sigma;
     build_selection();
     next_.clear();
     next_fit_.clear();
@@ -165,7 +170,7 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
     };
     while (next_.size() < P) {
       const GAOperator op = draw_operator(rng);
-      ++r.operator_counts[static_cast<std::size_t>(op)];
+      const std::size_t before = next_.size();
       switch (op) {
         case GAOperator::Replication: {
           const std::size_t a = static_cast<std::size_t>(select(rng));
@@ -183,7 +188,7 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
         }
         case GAOperator::Mutation: {
           const std::size_t a = static_cast<std::size_t>(select(rng));
-          add(mutate(pop_[a], cfg_.mutation_sigma, rng));
+          add(mutate(pop_[a], sigma, rng));
           break;
         }
         case GAOperator::Interpolation: {
@@ -194,7 +199,7 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
         case GAOperator::Extrapolation: {
           std::size_t a = static_cast<std::size_t>(select(rng)), b = static_cast<std::size_t>(select(rng));
           if (fit_[a] == fit_[b]) {
-            add(mutate(pop_[a], cfg_.mutation_sigma, rng));
+            add(mutate(pop_[a], sigma, rng));
           } else {
             if (fit_[a] < fit_[b]) std::swap(a, b);
             add(extrapolate(pop_[a], pop_[b], cfg_.extrapolation_beta));
@@ -202,6 +207,7 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
           break;
         }
       }
+      r.operator_counts[static_cast<std::size_t>(op)] += static_cast<long long>(next_.size() - before);
     }
     pop_.swap(next_);
     fit_.swap(next_fit_);
@@ -210,6 +216,32 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
   const std::size_t b = static_cast<std::size_t>(std::max_element(fit_.begin(), fit_.end()) - fit_.begin());
   r.best_s = pop_[b];
   r.best_q = fit_[b];
+  r.ga_q = r.best_q;
+  r.polish_evaluations = 0;
+  if (cfg_.polish && r.best_q > 0.0) {
+    // Compass search: each gene in turn, one step either way, keep what improves Q;
+    // halve the step when no move helps. Bounded: 5 step sizes, 20 sweeps each at most.
+    const double sample = 1.0 / static_cast<double>(q.contour().size());
+    for (double step = 4.0 * sample; step >= 0.25 * sample - 1e-15; step *= 0.5) {
+      for (int sweep = 0; sweep < 20; ++sweep) {
+        bool improved = false;
+        for (std::size_t g = 0; g < 4; ++g)
+          for (double dir : {1.0, -1.0}) {
+            GraspParams c = r.best_s;
+            c[g] = wrap01(c[g] + dir * step);
+            const double f = q(c);
+            ++r.polish_evaluations;
+            if (f > r.best_q) {
+              r.best_q = f;
+              r.best_s = c;
+              improved = true;
+            }
+          }
+        if (!improved) break;
+      }
+    }
+    r.evaluations += r.polish_evaluations;
+  }
   return r;
 }
 

@@ -28,8 +28,11 @@ struct GAResult {
   double best_q = 0.0;
   std::vector<double> history_best;  ///< best Q of each population, initial one first
   std::vector<double> history_mean;  ///< mean Q of each population
-  long long evaluations = 0;         ///< calls of Q
-  std::array<long long, 5> operator_counts{};  ///< children made by each operator
+  long long evaluations = 0;         ///< calls of Q (the polish's included)
+  double ga_q = 0.0;                 ///< best Q of the final population, before the polish
+  long long polish_evaluations = 0;
+  std::array<long long, 5> operator_counts{};  ///< children made by each operator drawn (an extrapolation
+                                               ///< that fell back to mutation counts as extrapolation)
 };
 
 class GeneticAlgorithm {

@@ -143,6 +143,8 @@ GraspQuality::GraspQuality(Contour contour, Hand hand, const QualityConfig& cfg)
 }
 
 double GraspQuality::operator()(const GraspParams& s) const {
+  for (double x : s)
+    if (!std::isfinite(x)) return 0.0;
   const std::vector<Vec2>& P = contour_.points();
   const std::vector<Vec2>& Nrm = contour_.normals();
   std::array<Vec2, 4> p;
@@ -196,7 +198,13 @@ double GraspQuality::operator()(const GraspParams& s) const {
 
 GraspEvaluation GraspQuality::evaluate(const GraspParams& s_in) const {
   GraspEvaluation e;
-  for (std::size_t i = 0; i < 4; ++i) e.s[i] = wrap01(s_in[i]);
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (!std::isfinite(s_in[i])) {  // no grasp: Q and every g are 0
+      e.forces = {1.0, 0.0, 0.0, 0.0};
+      return e;
+    }
+    e.s[i] = wrap01(s_in[i]);
+  }
   std::array<Vec2, 4> u;
   double sum_v = 0.0;
   bool degenerate = false;

@@ -1,6 +1,7 @@
 #include "vision/image_io.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <opencv2/imgcodecs.hpp>
@@ -40,9 +41,16 @@ void check_not_truncated(const std::vector<unsigned char>& b, const std::string&
 }  // namespace
 
 cv::Mat read_grey_image(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError("'" + path + "' is a folder, not an image file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot open image '" + path + "'");
-  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<unsigned char> bytes;
+  try {
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } catch (const std::exception& e) {
+    throw InputError("cannot read image '" + path + "': " + e.what());
+  }
   if (in.bad()) throw InputError("cannot read image '" + path + "'");
   if (bytes.empty()) throw InputError("image '" + path + "' is empty (0 bytes)");
   check_not_truncated(bytes, path);
@@ -72,8 +80,9 @@ cv::Mat to_grey(const cv::Mat& image, bool rgb_order) {
 
 void write_image(const std::string& path, const cv::Mat& image, bool rgb_order) {
   if (image.empty()) throw InputError("write_image: the image is empty");
-  cv::Mat out = image;
+  cv::Mat out;  // never convert in place: the caller's (possibly numpy-owned) pixels stay as they are
   if (image.channels() == 3 && rgb_order) cv::cvtColor(image, out, cv::COLOR_RGB2BGR);
+  else out = image;
   std::vector<unsigned char> buf;
   const auto dot = path.find_last_of('.');
   if (dot == std::string::npos) throw InputError("write_image: '" + path + "' has no file extension to choose a format");

@@ -92,6 +92,8 @@ class Plan:
             {
                 "evaluations": int(r.ga.evaluations),
                 "best_quality": float(r.ga.best_q),
+                "ga_quality": float(r.ga.ga_q),
+                "polish_evaluations": int(r.ga.polish_evaluations),
                 "history_best": [float(x) for x in r.ga.history_best],
                 "history_mean": [float(x) for x in r.ga.history_mean],
                 "operator_counts": dict(r.ga.operator_counts),

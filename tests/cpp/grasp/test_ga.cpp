@@ -172,7 +172,8 @@ TEST(GARun, ElitismKeepsTheBestAndHistoryIsNonDecreasing) {
     for (std::size_t g = 1; g < r.history_best.size(); ++g)
       ASSERT_GE(r.history_best[g], r.history_best[g - 1]) << "generation " << g << " seed " << seed;
     for (std::size_t g = 0; g < r.history_best.size(); ++g) ASSERT_LE(r.history_mean[g], r.history_best[g] + 1e-15);
-    EXPECT_EQ(r.best_q, r.history_best.back());
+    EXPECT_EQ(r.ga_q, r.history_best.back());
+    EXPECT_GE(r.best_q, r.ga_q);  // the polish only accepts improvements
     EXPECT_EQ(r.best_q, q(r.best_s));
     EXPECT_GT(r.best_q, 0.0);
     EXPECT_GT(r.best_q, r.history_best.front());  // it does improve on the initial population
@@ -188,7 +189,7 @@ TEST(GARun, WithoutElitismBestIsOfTheFinalPopulation) {
   GeneticAlgorithm ga(cfg);
   const GAResult& r = ga.run(q, 4);
   ASSERT_EQ(r.history_best.size(), 31u);
-  EXPECT_EQ(r.best_q, r.history_best.back());
+  EXPECT_EQ(r.ga_q, r.history_best.back());
   EXPECT_EQ(r.best_q, q(r.best_s));
 }
 
@@ -207,7 +208,7 @@ TEST(GARun, OperatorCountsAddUpToTheChildren) {
     EXPECT_EQ(total, children) << "operator_counts are documented as children made by each operator";
     for (long long n : r.operator_counts) EXPECT_GT(n, 0);
     // Every child but a replicated one is evaluated, and so is the initial population.
-    EXPECT_EQ(r.evaluations, cfg.population + children - r.operator_counts[0]);
+    EXPECT_EQ(r.evaluations - r.polish_evaluations, cfg.population + children - r.operator_counts[0]);
   }
 }
 
@@ -221,7 +222,7 @@ TEST(GARun, CrossoverOnlyCountsBothChildren) {
   const GraspQuality q = circle_quality();
   GeneticAlgorithm ga(cfg);
   const GAResult& r = ga.run(q, 1);
-  EXPECT_EQ(r.evaluations, 10 + 5 * 10);
+  EXPECT_EQ(r.evaluations - r.polish_evaluations, 10 + 5 * 10);
   EXPECT_EQ(r.operator_counts[static_cast<std::size_t>(GAOperator::Crossover)], 5 * 10)
       << "5 generations of 10 children, all made by crossover";
 }
@@ -235,7 +236,7 @@ TEST(GARun, ReplicationOnlyEvaluatesNothingNew) {
   const GraspQuality q = circle_quality();
   GeneticAlgorithm ga(cfg);
   const GAResult& r = ga.run(q, 1);
-  EXPECT_EQ(r.evaluations, 20);
+  EXPECT_EQ(r.evaluations - r.polish_evaluations, 20);
   EXPECT_EQ(r.operator_counts[0], 6 * 19);
   // Replication cannot create anything new: the best never changes.
   for (double b : r.history_best) EXPECT_EQ(b, r.history_best.front());
@@ -245,7 +246,7 @@ TEST(GARun, EvaluationsOfTheDefaultRun) {
   const GraspQuality q = circle_quality();
   GeneticAlgorithm ga;
   const GAResult& r = ga.run(q, 1);
-  EXPECT_EQ(r.evaluations, 200 + 100LL * 199 - r.operator_counts[0]);
+  EXPECT_EQ(r.evaluations - r.polish_evaluations, 200 + 100LL * 199 - r.operator_counts[0]);
   EXPECT_GT(r.evaluations, 100LL * 150);
 }
 
@@ -256,9 +257,28 @@ TEST(GARun, ZeroGenerationsGiveTheBestOfTheInitialPopulation) {
   GeneticAlgorithm ga(cfg);
   const GAResult& r = ga.run(q, 1);
   ASSERT_EQ(r.history_best.size(), 1u);
-  EXPECT_EQ(r.evaluations, 200);
-  EXPECT_EQ(r.best_q, r.history_best[0]);
+  EXPECT_EQ(r.evaluations - r.polish_evaluations, 200);
+  EXPECT_EQ(r.ga_q, r.history_best[0]);
   EXPECT_EQ(r.best_q, q(r.best_s));
+}
+
+TEST(GARun, PolishOnlyImprovesAndIsSwitchable) {
+  const GraspQuality q = object_quality("triangle");
+  GAConfig off;
+  off.polish = false;
+  GeneticAlgorithm plain(off), polished{GAConfig()};
+  for (unsigned long long seed : {1ULL, 2ULL, 3ULL, 4ULL}) {
+    const GAResult a = plain.run(q, seed);
+    EXPECT_EQ(a.best_q, a.ga_q);
+    EXPECT_EQ(a.polish_evaluations, 0);
+    const GAResult b = polished.run(q, seed);
+    EXPECT_EQ(b.ga_q, a.ga_q) << "the polish runs after the GA and does not change it";
+    EXPECT_GE(b.best_q, b.ga_q);
+    EXPECT_EQ(b.best_q, q(b.best_s));
+    EXPECT_GT(b.polish_evaluations, 0);
+    EXPECT_LE(b.polish_evaluations, 5 * 20 * 8) << "at most 5 step sizes x 20 sweeps x 8 moves";
+    EXPECT_EQ(b.evaluations, a.evaluations + b.polish_evaluations);
+  }
 }
 
 TEST(GARun, RangeInitialisationStartsInsideTheRanges) {
