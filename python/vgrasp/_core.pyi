@@ -119,6 +119,7 @@ class GAConfig:
     """
     elitism: bool
     init: str
+    polish: bool
     def __init__(self) -> None:
         ...
     @property
@@ -138,6 +139,12 @@ class GAConfig:
         ...
     @mutation_sigma.setter
     def mutation_sigma(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mutation_sigma_final(self) -> float:
+        ...
+    @mutation_sigma_final.setter
+    def mutation_sigma_final(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def population(self) -> int:
@@ -444,6 +451,11 @@ class GAResult:
     def evaluations(self) -> int:
         ...
     @property
+    def ga_q(self) -> float:
+        """
+        best Q of the final population, before the polish
+        """
+    @property
     def history_best(self) -> list[float]:
         ...
     @property
@@ -451,6 +463,9 @@ class GAResult:
         ...
     @property
     def operator_counts(self) -> dict:
+        ...
+    @property
+    def polish_evaluations(self) -> int:
         ...
 class GeneticAlgorithm:
     """
