@@ -23,6 +23,7 @@ def _pyplot():
 
 def draw_plan(ax, plan, title: Optional[str] = None, show_ranges: bool = True) -> None:
     """Draws a :class:`vgrasp.Plan` on a matplotlib axis (image frame: y down)."""
+    from matplotlib import patheffects
     from matplotlib.patches import Circle, Polygon as MplPolygon
 
     r = plan.result
@@ -68,8 +69,9 @@ def draw_plan(ax, plan, title: Optional[str] = None, show_ranges: bool = True) -
             u = np.asarray(c) - cp
             u = u / (np.linalg.norm(u) or 1.0)
             m = g.forces[i]
-            ax.annotate("", xy=cp + u * scale * m * 1.6, xytext=cp,
-                        arrowprops=dict(arrowstyle="-|>", color=col, lw=1.8, shrinkA=0, shrinkB=0))
+            arrow = ax.annotate("", xy=cp + u * scale * m * 1.6, xytext=cp,
+                                arrowprops=dict(arrowstyle="-|>", color=col, lw=2.0, shrinkA=0, shrinkB=0))
+            arrow.arrow_patch.set_path_effects([patheffects.withStroke(linewidth=3.6, foreground="white")])
             ax.annotate("", xy=cp + n * scale * 0.8, xytext=cp,
                         arrowprops=dict(arrowstyle="-", color="white", lw=1.0, ls=":", shrinkA=0, shrinkB=0))
     gs = " ".join(f"{x:.2f}" for x in g.g)
