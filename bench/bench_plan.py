@@ -9,7 +9,9 @@ Per object (rendered by vgrasp.render_paper_object, 640 x 480, seed = true centr
   vision ms   median of planner.analyse(image, seed)           (segmentation + contour)
   Qset ms     median of building q = GraspQuality(contour, Hand.for_image(640, 480))
               (rho and fingertip-fit tables); not part of "GA ms", part of "plan ms"
-  GA ms       median of GeneticAlgorithm().run(q, seed=k), k = 1..runs
+  GA ms       median of GeneticAlgorithm().run(q, seed=k), k = 1..runs (default settings,
+              with the final polish); GA-only: the same without the polish, as the NumPy
+              GA does it (the like-for-like time of the NumPy/C++ ratio)
   evals/s     GA evaluations of Q / GA time (medians)
   plan ms     median of plan_image(image, seed).timing: vision_ms + plan_ms, the
               "image to grasp" figure; total ms adds the trajectories; wall ms is
@@ -120,6 +122,13 @@ def bench_object(vgrasp, name, args):
     row["ga_ms"], _, _ = timed(lambda i: results.append(ga.run(q, seed=i + 1)), args.runs)
     row["evals"] = statistics.median(r.evaluations for r in results)
     row["evals_per_s"] = row["evals"] / (row["ga_ms"] * 1e-3)
+    # the same GA without the final polish (which the NumPy GA does not do): the like-for-like time
+    cfg_np = vgrasp.GAConfig()
+    cfg_np.polish = False
+    ga_np = vgrasp.GeneticAlgorithm(cfg_np)
+    ga_np.run(q, seed=1000)
+    ga_only = []
+    row["ga_only_ms"], _, _ = timed(lambda i: ga_only.append(ga_np.run(q, seed=i + 1)), args.runs)
 
     # whole plan, image to grasp
     planner.plan_image(image, seed)  # warm-up
@@ -147,7 +156,8 @@ def bench_object(vgrasp, name, args):
     row["np_q_ratio"] = statistics.median(r["best_q"] / ex.best_q if ex.best_q > 0 else float("nan")
                                           for r in np_results)
     row["np_evals"] = statistics.median(r["evaluations"] for r in np_results)
-    row["np_over_cpp"] = row["np_ms"] / row["ga_ms"]
+    row["np_over_cpp"] = row["np_ms"] / row["ga_only_ms"]
+    row["ga_only_q_ratio"] = statistics.median(r.best_q / ex.best_q if ex.best_q > 0 else float("nan") for r in ga_only)
     return row, (contour, hand, nq)
 
 
@@ -225,9 +235,9 @@ def main(argv=None):
     print(f"  passed on {len(names)} object(s): worst |Q_np - Q_cpp| = {worst:.1e}")
 
     hdr = (f"{'object':10s} {'N':>4s} {'vision':>7s} {'Qset':>5s} {'GA':>6s} {'evals/s':>8s} {'plan':>6s} {'total':>7s} "
-           f"{'wall':>6s} {'Q/Qex':>15s} {'Qex':>6s} {'exh':>6s} {'NumPy':>7s} {'NumPy/C++':>9s} {'npQ/Qex':>7s}")
+           f"{'wall':>6s} {'Q/Qex':>15s} {'GA-only':>7s} {'Qex':>6s} {'exh':>6s} {'GA-only':>7s} {'NumPy':>7s} {'NumPy/C++':>9s} {'npQ/Qex':>7s}")
     units = (f"{'':10s} {'':>4s} {'ms':>7s} {'ms':>5s} {'ms':>6s} {'M/s':>8s} {'ms':>6s} {'ms':>7s} "
-             f"{'ms':>6s} {'med (worst)':>15s} {'N=128':>6s} {'ms':>6s} {'ms':>7s} {'x':>9s} {'median':>7s}")
+             f"{'ms':>6s} {'med (worst)':>15s} {'Q/Qex':>7s} {'N=128':>6s} {'ms':>6s} {'ms':>7s} {'ms':>7s} {'x':>9s} {'median':>7s}")
     print()
     print(hdr)
     print(units)
@@ -237,15 +247,16 @@ def main(argv=None):
         rows.append(row)
         print(f"{name:10s} {row['N']:4d} {row['vision_ms']:7.2f} {row['qset_ms']:5.2f} {row['ga_ms']:6.2f} "
               f"{row['evals_per_s'] / 1e6:8.2f} {row['plan_ms']:6.2f} {row['total_ms']:7.2f} {row['wall_ms']:6.2f} "
-              f"{row['q_ratio']:7.4f} ({row['q_ratio_min']:.3f}) {row['q_ex']:6.4f} {row['exhaustive_ms']:6.1f} "
+              f"{row['q_ratio']:7.4f} ({row['q_ratio_min']:.3f}) {row['ga_only_q_ratio']:7.4f} {row['q_ex']:6.4f} "
+              f"{row['exhaustive_ms']:6.1f} {row['ga_only_ms']:7.2f} "
               f"{row['np_ms']:7.1f} {row['np_over_cpp']:9.1f} {row['np_q_ratio']:7.4f}", flush=True)
 
     med = {k: statistics.median(r[k] for r in rows) for k in
            ("vision_ms", "qset_ms", "ga_ms", "evals_per_s", "plan_ms", "total_ms", "wall_ms", "q_ratio", "np_ms",
-            "np_over_cpp", "np_q_ratio")}
+            "np_over_cpp", "np_q_ratio", "ga_only_ms", "ga_only_q_ratio")}
     print(f"{'median':10s} {'':4s} {med['vision_ms']:7.2f} {med['qset_ms']:5.2f} {med['ga_ms']:6.2f} "
           f"{med['evals_per_s'] / 1e6:8.2f} {med['plan_ms']:6.2f} {med['total_ms']:7.2f} {med['wall_ms']:6.2f} "
-          f"{med['q_ratio']:7.4f} {'':7s} {'':6s} {'':6s} "
+          f"{med['q_ratio']:7.4f} {'':7s} {med['ga_only_q_ratio']:7.4f} {'':6s} {'':6s} {med['ga_only_ms']:7.2f} "
           f"{med['np_ms']:7.1f} {med['np_over_cpp']:9.1f} {med['np_q_ratio']:7.4f}")
 
     if not args.no_python_ga:
@@ -258,7 +269,8 @@ def main(argv=None):
         (f"image to grasp (vision + plan) <= {TARGET_PLAN_MS:g} ms", med["plan_ms"] <= TARGET_PLAN_MS,
          f"{med['plan_ms']:.2f} ms (with trajectories: {med['total_ms']:.2f} ms)"),
         (f"C++ GA >= {TARGET_SPEEDUP:g}x faster than the NumPy GA", med["np_over_cpp"] >= TARGET_SPEEDUP,
-         f"{med['np_over_cpp']:.1f}x (C++ {med['ga_ms']:.2f} ms, NumPy {med['np_ms']:.1f} ms)"),
+         f"{med['np_over_cpp']:.1f}x (C++ GA without the polish {med['ga_only_ms']:.2f} ms, with it "
+         f"{med['ga_ms']:.2f} ms; NumPy {med['np_ms']:.1f} ms)"),
         (f"Q_GA / Q_exhaustive(N={EXHAUSTIVE_N}) >= {TARGET_Q_RATIO:g}", med["q_ratio"] >= TARGET_Q_RATIO,
          f"{med['q_ratio']:.4f} (worst object {min(r['q_ratio'] for r in rows):.4f}, "
          f"worst single run {min(r['q_ratio_min'] for r in rows):.4f})"),

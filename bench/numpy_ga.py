@@ -255,11 +255,13 @@ class NumpyGA:
         kw = dict(population=ga.population, generations=ga.generations,
                   rates=(ga.rate_replication, ga.rate_crossover, ga.rate_mutation, ga.rate_interpolation,
                          ga.rate_extrapolation),
-                  sigma=ga.mutation_sigma, beta=ga.extrapolation_beta, elitism=ga.elitism)
+                  sigma=ga.mutation_sigma, sigma_final=ga.mutation_sigma_final, beta=ga.extrapolation_beta,
+                  elitism=ga.elitism)
         kw.update(overrides)
         return cls(**kw)
 
     def __init__(self, population=200, generations=100, rates=(0.10, 0.30, 0.30, 0.15, 0.15), sigma=0.02,
+                 sigma_final=None,
                  beta=0.5, elitism=True, init="range"):
         if population < 2:
             raise ValueError("population: at least 2")
@@ -268,6 +270,8 @@ class NumpyGA:
         r = np.asarray(rates, dtype=float)
         self.op_cum = np.cumsum(r / r.sum())[:4]  # draw_operator: count of op_cum[0..3] <= u
         self.sigma = float(sigma)
+        # geometric step-size schedule, as the C++ (sigma_final None: constant)
+        self.sigma_final = float(sigma if sigma_final is None else sigma_final)
         self.beta = float(beta)
         self.elitism = bool(elitism)
         self.init = init
@@ -326,7 +330,8 @@ class NumpyGA:
             first = rows <= (u[2 * slots:2 * slots + n_ops] * 3.0).astype(np.intp)  # point p: genes 0..p from A
             # --- every operator's child (unwrapped), one pick per column, one wrap
             cross1 = np.where(first, A, B)
-            mut = A + sigma * Z[g, :, :n_ops]
+            sg = sigma * (self.sigma_final / sigma) ** (g / (G - 1)) if G > 1 else sigma
+            mut = A + sg * Z[g, :, :n_ops]
             d_ab = periodic_diff(A, B)
             inter = B + 0.5 * d_ab
             # extrapolation from the fitter x: A + beta (A - B), or B + beta (B - A)

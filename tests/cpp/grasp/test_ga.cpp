@@ -336,8 +336,10 @@ TEST(GARun, RejectsBadConfiguration) {
 TEST(GAvsExhaustive, NineObjectsN96TenSeeds) {
   constexpr int kN = 96;  // exhaustive samples per finger, s = k / 96
   constexpr int kSeeds = 10;
-  std::printf("GA (default GAConfig) vs exhaustive search, N = %d samples per finger, seeds 1..%d\n", kN, kSeeds);
-  std::printf("%-10s %12s %12s %12s %12s %8s\n", "object", "exhaustive", "GA median", "GA min", "GA max", "pass");
+  std::printf("GA (default GAConfig, polish included) vs exhaustive search, N = %d samples per finger, seeds 1..%d\n",
+              kN, kSeeds);
+  std::printf("%-10s %12s %12s %12s %12s %8s %14s\n", "object", "exhaustive", "GA median", "GA min", "GA max", "pass",
+              "before polish");
   GeneticAlgorithm ga;
   for (const std::string& name : object_names()) {
     SCOPED_TRACE(name);
@@ -345,14 +347,16 @@ TEST(GAvsExhaustive, NineObjectsN96TenSeeds) {
     const ExhaustiveResult ex = exhaustive_search(q, kN);
     ASSERT_GT(ex.best_q, 0.0) << "no feasible grasp on the exhaustive grid";
     std::vector<double> qs;
-    int pass = 0;
+    int pass = 0, pass_ga_only = 0;
     for (int seed = 1; seed <= kSeeds; ++seed) {
-      const double best = ga.run(q, static_cast<unsigned long long>(seed)).best_q;
-      qs.push_back(best);
-      if (best >= 0.98 * ex.best_q) ++pass;
+      const GAResult& r = ga.run(q, static_cast<unsigned long long>(seed));
+      qs.push_back(r.best_q);
+      if (r.best_q >= 0.98 * ex.best_q) ++pass;
+      if (r.ga_q >= 0.98 * ex.best_q) ++pass_ga_only;
     }
-    std::printf("%-10s %12.5f %12.5f %12.5f %12.5f %5d/%d\n", name.c_str(), ex.best_q, test::median(qs),
-                *std::min_element(qs.begin(), qs.end()), *std::max_element(qs.begin(), qs.end()), pass, kSeeds);
+    std::printf("%-10s %12.5f %12.5f %12.5f %12.5f %5d/%d %11d/%d\n", name.c_str(), ex.best_q, test::median(qs),
+                *std::min_element(qs.begin(), qs.end()), *std::max_element(qs.begin(), qs.end()), pass, kSeeds,
+                pass_ga_only, kSeeds);
     if (pass < 8) {
       std::printf("%-10s per seed:", name.c_str());
       for (double x : qs) std::printf(" %.5f", x);
