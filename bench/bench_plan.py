@@ -234,10 +234,13 @@ def main(argv=None):
     worst = numpy_ga.self_check(vgrasp, names, samples=args.check_samples, verbose=False)
     print(f"  passed on {len(names)} object(s): worst |Q_np - Q_cpp| = {worst:.1e}")
 
-    hdr = (f"{'object':10s} {'N':>4s} {'vision':>7s} {'Qset':>5s} {'GA':>6s} {'evals/s':>8s} {'plan':>6s} {'total':>7s} "
-           f"{'wall':>6s} {'Q/Qex':>15s} {'GA-only':>7s} {'Qex':>6s} {'exh':>6s} {'GA-only':>7s} {'NumPy':>7s} {'NumPy/C++':>9s} {'npQ/Qex':>7s}")
+    hdr = (f"{'object':10s} {'N':>4s} {'vision':>7s} {'Qset':>5s} {'GA':>6s} {'evals/s':>8s} {'plan':>6s} "
+           f"{'total':>7s} "
+           f"{'wall':>6s} {'Q/Qex':>15s} {'GA-only':>7s} {'Qex':>6s} {'exh':>6s} {'GA-only':>7s} {'NumPy':>7s} "
+           f"{'NumPy/C++':>9s} {'npQ/Qex':>7s}")
     units = (f"{'':10s} {'':>4s} {'ms':>7s} {'ms':>5s} {'ms':>6s} {'M/s':>8s} {'ms':>6s} {'ms':>7s} "
-             f"{'ms':>6s} {'med (worst)':>15s} {'Q/Qex':>7s} {'N=128':>6s} {'ms':>6s} {'ms':>7s} {'ms':>7s} {'x':>9s} {'median':>7s}")
+             f"{'ms':>6s} {'med (worst)':>15s} {'Q/Qex':>7s} {'N=128':>6s} {'ms':>6s} {'ms':>7s} {'ms':>7s} "
+             f"{'x':>9s} {'median':>7s}")
     print()
     print(hdr)
     print(units)

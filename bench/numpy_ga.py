@@ -65,7 +65,8 @@ def import_vgrasp():
     try:
         import vgrasp  # noqa: F401
     except ImportError as e:
-        raise SystemExit(f"bench: cannot import vgrasp ({e}); run scripts/setup.sh, then .venv/bin/python bench/...")
+        raise SystemExit(f"bench: cannot import vgrasp ({e}); run scripts/setup.sh, "
+                         "then .venv/bin/python bench/...") from e
     return sys.modules["vgrasp"]
 
 

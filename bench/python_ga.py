@@ -194,7 +194,7 @@ class PythonGA:
                 cum.append(acc)
             total = acc
 
-            def select():
+            def select(cum=cum, total=total):
                 if not total > 0:
                     return int(uniform() * P)
                 return min(bisect.bisect_right(cum, uniform() * total), P - 1)

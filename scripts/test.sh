@@ -9,4 +9,5 @@ cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release -DVGRASP_BUILD_TESTS
   -DVGRASP_WERROR=ON >/dev/null
 cmake --build build/cpp -j "$JOBS"
 ctest --test-dir build/cpp --output-on-failure -j "$JOBS"
+.venv/bin/ruff check python tests bench
 .venv/bin/python -m pytest "$@"

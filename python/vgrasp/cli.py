@@ -106,7 +106,7 @@ def cmd_objects(args) -> int:
         manifest = write_paper_objects(args.outdir, seed=args.noise_seed)
     except OSError as e:
         raise UsageError(f"cannot write into '{args.outdir}': {e.strerror or e}") from None
-    for name, m in manifest.items():
+    for m in manifest.values():
         print(f"{os.path.join(args.outdir, m['image'])}  seed {m['seed'][0]},{m['seed'][1]}")
     return EXIT_OK
 
@@ -125,11 +125,12 @@ def cmd_demo(args) -> int:
     plans = {}
     rows = []
     t0 = time.perf_counter()
-    print(f"vgrasp demo: planning the paper's nine objects (GA: population {vgrasp.load_config(args.config).ga.population}, "
-          f"generations {vgrasp.load_config(args.config).ga.generations})")
+    config = vgrasp.load_config(args.config)
+    print(f"vgrasp demo: planning the paper's nine objects (GA: population {config.ga.population}, "
+          f"generations {config.ga.generations})")
     for name, m in manifest.items():
         image_path = os.path.join(out, "images", m["image"])
-        plan = vgrasp.plan(image_path, seed=m["seed"], config=args.config, random_seed=args.random_seed)
+        plan = vgrasp.plan(image_path, seed=m["seed"], config=config, random_seed=args.random_seed)
         plans[name] = plan
         write_json_atomic(os.path.join(out, f"{name}.json"), plan.to_dict())
         save_plan_figure(plan, os.path.join(out, f"{name}.png"), title=name)
@@ -143,7 +144,8 @@ def cmd_demo(args) -> int:
         "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for name, q, g, tv, tp, tt, _ in rows:
-        lines.append(f"| {name} | {q:.4f} | " + " | ".join(f"{x:.3f}" for x in g) + f" | {tv:.2f} | {tp:.2f} | {tt:.2f} |")
+        gs = " | ".join(f"{x:.3f}" for x in g)
+        lines.append(f"| {name} | {q:.4f} | {gs} | {tv:.2f} | {tp:.2f} | {tt:.2f} |")
     table = "\n".join(lines) + "\n"
     tmp = os.path.join(out, "summary.md.part")
     with open(tmp, "w", encoding="utf-8") as f:

@@ -174,7 +174,8 @@ def test_usage_errors(square_image):
 def test_infeasible_hand_exit_3_with_json(square_image, tmp_path):
     img, seed = square_image
     cfg = tmp_path / "c.toml"
-    cfg.write_text("[hand.thumb]\nrange_centre_px = [20, 20]\nrange_polygon_px = [[10, 10], [30, 10], [30, 30], [10, 30]]\n")
+    cfg.write_text("[hand.thumb]\nrange_centre_px = [20, 20]\n"
+                   "range_polygon_px = [[10, 10], [30, 10], [30, 30], [10, 30]]\n")
     out = tmp_path / "p.json"
     code, _, err = run_cli("plan", img, "--seed", f"{seed[0]},{seed[1]}", "--config", cfg, "--json", out)
     assert_clean_error(code, err, 3, "no feasible grasp")

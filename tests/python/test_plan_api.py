@@ -80,7 +80,8 @@ def test_plan_contour_frame_is_scale_invariant():
 
 def test_infeasible_hand_is_reported_not_raised(hexagon):
     image, _, c = hexagon
-    cfg = {"hand": {"thumb": {"range_centre_px": [20, 20], "range_polygon_px": [[10, 10], [30, 10], [30, 30], [10, 30]]}}}
+    far_away = {"range_centre_px": [20, 20], "range_polygon_px": [[10, 10], [30, 10], [30, 30], [10, 30]]}
+    cfg = {"hand": {"thumb": far_away}}
     p = vgrasp.plan(image, seed=c, config=cfg)
     assert not p.feasible and p.quality == 0
     d = p.to_dict()
