@@ -19,6 +19,8 @@ def check_plan_dict(d):
     for f in d["hand"]["fingers"]:
         assert {"start", "range_centre", "range_polygon", "tip_radius"} <= set(f)
     assert {"population", "generations", "random_seed"} <= set(d["ga"])
+    assert d["ga"]["ga_quality"] <= d["ga"]["best_quality"] == d["grasp"]["quality"]  # the polish only improves
+    assert len(d["ga"]["history_best"]) == d["ga"]["generations"] + 1
     assert {"eps", "force_model"} <= set(d["quality"])
     g = d["grasp"]
     assert {"s", "contacts", "inward_normals", "forces", "quality", "g"} <= set(g)
@@ -86,6 +88,17 @@ def test_infeasible_hand_is_reported_not_raised(hexagon):
     assert not p.feasible and p.quality == 0
     d = p.to_dict()
     assert d["feasible"] is False and d["trajectories"] == []
+
+
+def test_paper_g5_without_the_fingertip_fit():
+    # On the cross the GA's favourite contacts without the fit test are the inner corners,
+    # where a 12 px fingertip cannot touch: with the fit test every planned tip fits.
+    image, _, c = vgrasp.render_paper_object("cross")
+    fitted = vgrasp.plan(image, seed=c)
+    assert all(fitted.result.grasp.tip_fits) and all(t.clear for t in fitted.result.trajectories)
+    paper = vgrasp.plan(image, seed=c, config={"quality": {"fingertip_fit": False}})
+    assert paper.feasible and paper.quality >= fitted.quality  # fewer constraints, at least as high a Q
+    assert paper.to_dict()["quality"]["fingertip_fit"] is False
 
 
 def test_relaxed_force_model_runs(hexagon):
