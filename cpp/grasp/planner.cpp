@@ -14,7 +14,8 @@ double now_ms() {
 }  // namespace
 
 std::array<double, 4> frame_for_outline(const Polygon& outline) {
-  double x0 = outline.at(0).x(), x1 = x0, y0 = outline[0].y(), y1 = y0;
+  if (outline.empty()) throw InputError("frame_for_outline: the outline is empty");
+  double x0 = outline[0].x(), x1 = x0, y0 = outline[0].y(), y1 = y0;
   for (const Vec2& p : outline) {
     x0 = std::min(x0, p.x());
     x1 = std::max(x1, p.x());

@@ -52,13 +52,12 @@ std::vector<Vec2> resample(const std::vector<Vec2>& path, int n) {
   return out;
 }
 
-/// Shortest 8-connected path on a grid of kRes px through cells whose clearance is at least
+/// Shortest 8-connected path on a grid of `res` px (2 px, coarser for huge frames) through cells whose clearance is at least
 /// `need`, from `a` to `b`; then shortened (line of sight) and smoothed (Catmull-Rom).
-constexpr double kRes = 2.0;  // px per grid cell
+constexpr double kMinRes = 2.0;       // px per grid cell
+constexpr double kMaxCells = 4.0e6;   // the grid never grows past this (huge frames get coarser cells)
 
 std::vector<Vec2> grid_route(const Contour& contour, const Vec2& a, const Vec2& b, const Vec2& end_dir, double need_px) {
-  // A cell is free when its centre clears the object by need_px plus half a cell's diagonal.
-  const double need = (need_px + 0.71 * kRes) / kRes;  // in cells
   const Polygon& poly = contour.points();
   double x0 = std::min(a.x(), b.x()), y0 = std::min(a.y(), b.y()), x1 = std::max(a.x(), b.x()),
          y1 = std::max(a.y(), b.y());
@@ -68,24 +67,29 @@ std::vector<Vec2> grid_route(const Contour& contour, const Vec2& a, const Vec2& 
     x1 = std::max(x1, p.x());
     y1 = std::max(y1, p.y());
   }
-  const double margin = need_px + 10.0 * kRes;
+  const double res =
+      std::max(kMinRes, std::sqrt((x1 - x0 + 2 * need_px + 40) * (y1 - y0 + 2 * need_px + 40) / kMaxCells));
+  // A cell is free when its centre clears the object by need_px plus half a cell's diagonal.
+  const double need = (need_px + 0.71 * res) / res;  // in cells
+  const double margin = need_px + 10.0 * res;
   x0 -= margin;
   y0 -= margin;
   x1 += margin;
   y1 += margin;
-  const int W = static_cast<int>(std::ceil((x1 - x0) / kRes)) + 1, H = static_cast<int>(std::ceil((y1 - y0) / kRes)) + 1;
+  if (!std::isfinite(x1 - x0) || !std::isfinite(y1 - y0)) return {};
+  const int W = static_cast<int>(std::ceil((x1 - x0) / res)) + 1, H = static_cast<int>(std::ceil((y1 - y0) / res)) + 1;
   cv::Mat free_space(H, W, CV_8UC1, cv::Scalar(255));
   std::vector<cv::Point> pts;
   pts.reserve(poly.size());
   for (const Vec2& p : poly)
-    pts.emplace_back(static_cast<int>(std::lround((p.x() - x0) / kRes * 16)), static_cast<int>(std::lround((p.y() - y0) / kRes * 16)));
+    pts.emplace_back(static_cast<int>(std::lround((p.x() - x0) / res * 16)), static_cast<int>(std::lround((p.y() - y0) / res * 16)));
   cv::fillPoly(free_space, std::vector<std::vector<cv::Point>>{pts}, cv::Scalar(0), cv::LINE_8, 4);
   cv::Mat dist;
   cv::distanceTransform(free_space, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   auto ok = [&](int x, int y) { return x >= 0 && y >= 0 && x < W && y < H && dist.at<float>(y, x) >= need; };
   auto cell = [&](const Vec2& p) {
-    return cv::Point(std::clamp(static_cast<int>(std::lround((p.x() - x0) / kRes)), 0, W - 1),
-                     std::clamp(static_cast<int>(std::lround((p.y() - y0) / kRes)), 0, H - 1));
+    return cv::Point(std::clamp(static_cast<int>(std::lround((p.x() - x0) / res)), 0, W - 1),
+                     std::clamp(static_cast<int>(std::lround((p.y() - y0) / res)), 0, H - 1));
   };
   const cv::Point s = cell(a), g = cell(b);
   std::vector<float> cost(static_cast<std::size_t>(W) * H, std::numeric_limits<float>::infinity());
@@ -117,13 +121,13 @@ std::vector<Vec2> grid_route(const Contour& contour, const Vec2& a, const Vec2& 
   }
   if (parent[static_cast<std::size_t>(gi)] < 0 && gi != si) return {};
   std::vector<Vec2> raw;
-  for (int i = gi; i != -1; i = parent[static_cast<std::size_t>(i)]) raw.emplace_back(x0 + kRes * (i % W), y0 + kRes * (i / W));
+  for (int i = gi; i != -1; i = parent[static_cast<std::size_t>(i)]) raw.emplace_back(x0 + res * (i % W), y0 + res * (i / W));
   std::reverse(raw.begin(), raw.end());
   raw.front() = a;
   raw.back() = b;
   // Line-of-sight shortening on the grid.
   auto visible = [&](const Vec2& p, const Vec2& q) {
-    const int n = static_cast<int>(std::ceil((q - p).norm() / (0.5 * kRes))) + 1;
+    const int n = static_cast<int>(std::ceil((q - p).norm() / (0.5 * res))) + 1;
     for (int k = 0; k <= n; ++k) {
       const cv::Point c = cell(p + (q - p) * (double(k) / n));
       if (!(ok(c.x, c.y) || (c.x == s.x && c.y == s.y) || (c.x == g.x && c.y == g.y))) return false;
@@ -145,7 +149,7 @@ std::vector<Vec2> grid_route(const Contour& contour, const Vec2& a, const Vec2& 
     const double len = (p1 - p0).norm();
     const Vec2 m0 = k == 0 ? Vec2(p1 - p0) : Vec2(0.5 * (p1 - way[k - 1]));
     const Vec2 m1 = k + 2 < way.size() ? Vec2(0.5 * (way[k + 2] - p0)) : Vec2(end_dir * len);
-    const int n = std::max(2, static_cast<int>(std::ceil(len / 2.0)));
+    const int n = std::clamp(static_cast<int>(std::ceil(len / res)), 2, 400);
     for (int t = 0; t < n; ++t) out.push_back(hermite(p0, m0, p1, m1, double(t) / n));
   }
   out.push_back(way.back());
@@ -186,7 +190,7 @@ std::array<Trajectory, 4> plan_trajectories(const Contour& contour, const Hand& 
     std::vector<Vec2> approach;
     for (int attempt = 0; attempt < 8; ++attempt, D *= 0.7) {
       approach.clear();
-      const int n = std::max(4, static_cast<int>(std::ceil(D / 2.0)));
+      const int n = std::clamp(static_cast<int>(std::ceil(D / std::max(2.0, 0.25 * r))), 4, 200);
       for (int k = 0; k <= n; ++k) approach.push_back(tip + u * (D * (1.0 - double(k) / n)));
       bool ok = true;
       for (std::size_t k = 0; k + 1 < approach.size() && ok; ++k) ok = clearance(approach[k]) >= r - tol;
@@ -201,7 +205,8 @@ std::array<Trajectory, 4> plan_trajectories(const Contour& contour, const Hand& 
     bool direct_ok = false;
     for (double scale : {1.0, 0.6, 1.5, 0.3}) {
       route.clear();
-      const int n = std::max(8, static_cast<int>(std::ceil(chord / 2.0)));
+      // Clearance is checked every quarter fingertip radius (at most every 2 px).
+      const int n = std::clamp(static_cast<int>(std::ceil(chord / std::max(2.0, 0.25 * r))), 8, 400);
       for (int k = 0; k <= n; ++k)
         route.push_back(hermite(a, (pre - a) * scale, pre, -u * (chord * scale), double(k) / n));
       if (min_clearance(route, clearance) >= need || chord < 1e-9) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 #include "core/errors.h"
 
@@ -37,6 +38,16 @@ Contour Contour::from_outline(const Polygon& outline, const Vec2& centroid, doub
   std::rotate(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(start), p.end());
 
   const double L = perimeter(p);
+  // Planning cost grows with the samples (fingertip-fit table, trajectories); an outline
+  // longer than a camera image allows is refused with the setting that would fit it.
+  constexpr double kMaxSamples = 20000;
+  if (!(L / spacing_px <= kMaxSamples)) {
+    std::ostringstream os;
+    os << "contour: " << L << " px of outline at " << spacing_px << " px spacing would need more than "
+       << kMaxSamples << " samples; set vision.sample_spacing_px to at least " << std::ceil(L / kMaxSamples)
+       << " or give the outline in image pixels";
+    throw InputError(os.str());
+  }
   const std::size_t N = std::max<std::size_t>(16, static_cast<std::size_t>(std::lround(L / spacing_px)));
   const double step = L / static_cast<double>(N);
 
