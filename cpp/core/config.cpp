@@ -232,8 +232,8 @@ void Config::validate() const {
   require(v.smoothing_sigma_px >= 0 && v.smoothing_sigma_px <= 10, "vision.smoothing_sigma_px",
           "expected 0..10 px, got " + num_str(v.smoothing_sigma_px));
   require(v.band_px >= 1 && v.band_px <= 10, "vision.band_px", "expected 1..10 px, got " + num_str(v.band_px));
-  require(v.sample_spacing_px >= 0.1 && v.sample_spacing_px <= 20, "vision.sample_spacing_px",
-          "expected 0.1..20 px, got " + num_str(v.sample_spacing_px));
+  require(v.sample_spacing_px >= 0.1 && v.sample_spacing_px <= 1000, "vision.sample_spacing_px",
+          "expected 0.1..1000 px, got " + num_str(v.sample_spacing_px));
   require(v.normal_width_px > 0 && v.normal_width_px <= 200, "vision.normal_width_px",
           "expected more than 0 and at most 200 px, got " + num_str(v.normal_width_px));
 

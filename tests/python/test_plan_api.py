@@ -116,3 +116,12 @@ def test_bad_contours():
         vgrasp.plan_contour(np.zeros((5, 3)))
     with pytest.raises(vgrasp.InputError, match="no area"):
         vgrasp.plan_contour([[0, 0], [1, 1], [2, 2], [3, 3]])
+
+
+def test_outline_too_long_for_the_sample_budget_names_the_setting():
+    huge = circle_outline(cx=0, cy=0, r=1e5)
+    with pytest.raises(vgrasp.InputError, match="vision.sample_spacing_px to at least"):
+        vgrasp.plan_contour(huge)
+    # the suggested setting works
+    p = vgrasp.plan_contour(huge, config={"vision": {"sample_spacing_px": 40.0}})
+    assert p.feasible and all(t.clear for t in p.result.trajectories)
