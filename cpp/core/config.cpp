@@ -183,8 +183,13 @@ std::string num_str(double v) {
   return os.str();
 }
 
+// Coordinates and lengths in pixels are bounded: no camera image is larger, and beyond it
+// the planner's arithmetic (grids, sample counts) would lose its meaning.
+constexpr double kMaxPx = 1e7;
+
 void check_point(const Vec2& p, const std::string& key) {
-  require(std::isfinite(p.x()) && std::isfinite(p.y()), key, "expected finite coordinates");
+  require(std::isfinite(p.x()) && std::isfinite(p.y()) && std::abs(p.x()) <= kMaxPx && std::abs(p.y()) <= kMaxPx, key,
+          "expected finite coordinates within +-1e7 px, got [" + num_str(p.x()) + ", " + num_str(p.y()) + "]");
 }
 
 }  // namespace
@@ -238,9 +243,11 @@ void Config::validate() const {
           "expected more than 0 and at most 200 px, got " + num_str(v.normal_width_px));
 
   require(hand.force_limit > 0, "hand.force_limit", "expected a positive ratio, got " + num_str(hand.force_limit));
-  require(hand.range_scale > 0, "hand.range_scale", "expected a positive factor, got " + num_str(hand.range_scale));
+  require(hand.range_scale > 0 && hand.range_scale <= 100, "hand.range_scale",
+          "expected a factor in (0, 100], got " + num_str(hand.range_scale));
   if (hand.tip_radius_px)
-    require(*hand.tip_radius_px > 0, "hand.tip_radius_px", "expected a radius > 0 px, got " + num_str(*hand.tip_radius_px));
+    require(*hand.tip_radius_px > 0 && *hand.tip_radius_px <= kMaxPx, "hand.tip_radius_px",
+            "expected a radius in (0, 1e7] px, got " + num_str(*hand.tip_radius_px));
   for (std::size_t i = 0; i < 4; ++i) {
     const FingerConfig& f = hand.fingers[i];
     const std::string k = std::string("hand.") + kFingerNames[i];
@@ -253,7 +260,8 @@ void Config::validate() const {
       require(std::abs(signed_area(*f.range_polygon_px)) > 1e-9, k + ".range_polygon_px", "the polygon encloses no area");
     }
     if (f.tip_radius_px)
-      require(*f.tip_radius_px > 0, k + ".tip_radius_px", "expected a radius > 0 px, got " + num_str(*f.tip_radius_px));
+      require(*f.tip_radius_px > 0 && *f.tip_radius_px <= kMaxPx, k + ".tip_radius_px",
+              "expected a radius in (0, 1e7] px, got " + num_str(*f.tip_radius_px));
   }
 
   require(quality.eps > 0, "quality.eps", "expected a positive constant, got " + num_str(quality.eps));
@@ -262,6 +270,9 @@ void Config::validate() const {
   require(quality.fingertip_fit_tolerance_px >= 0, "quality.fingertip_fit_tolerance_px",
           "expected a non-negative distance, got " + num_str(quality.fingertip_fit_tolerance_px));
 
+  require(static_cast<double>(ga.population) * (ga.generations + 1.0) <= 1e8, "ga.population",
+          "population x (generations + 1) may be at most 1e8 evaluations, got " + std::to_string(ga.population) +
+              " x " + std::to_string(ga.generations + 1));
   require(ga.population >= 2 && ga.population <= 1000000, "ga.population",
           "expected 2..1000000 individuals, got " + std::to_string(ga.population));
   require(ga.generations >= 0 && ga.generations <= 1000000, "ga.generations",
@@ -283,13 +294,14 @@ void Config::validate() const {
   require(ga.extrapolation_beta > 0, "ga.extrapolation_beta", "expected beta > 0, got " + num_str(ga.extrapolation_beta));
   require(ga.init == "range" || ga.init == "uniform", "ga.init", "expected \"range\" or \"uniform\", got \"" + ga.init + "\"");
 
-  require(exhaustive.samples >= 4 && exhaustive.samples <= 2048, "exhaustive.samples",
-          "expected 4..2048 samples per finger, got " + std::to_string(exhaustive.samples));
+  require(exhaustive.samples >= 4 && exhaustive.samples <= 512, "exhaustive.samples",
+          "expected 4..512 samples per finger, got " + std::to_string(exhaustive.samples));
 
-  require(trajectory.approach_distance_px > 0, "trajectory.approach_distance_px",
-          "expected a positive distance, got " + num_str(trajectory.approach_distance_px));
-  require(trajectory.clearance_px >= 0, "trajectory.clearance_px",
-          "expected a non-negative distance, got " + num_str(trajectory.clearance_px));
+  require(trajectory.approach_distance_px > 0 && trajectory.approach_distance_px <= kMaxPx,
+          "trajectory.approach_distance_px",
+          "expected a positive distance up to 1e7 px, got " + num_str(trajectory.approach_distance_px));
+  require(trajectory.clearance_px >= 0 && trajectory.clearance_px <= kMaxPx, "trajectory.clearance_px",
+          "expected a non-negative distance up to 1e7 px, got " + num_str(trajectory.clearance_px));
   require(trajectory.points >= 8 && trajectory.points <= 100000, "trajectory.points",
           "expected 8..100000 points, got " + std::to_string(trajectory.points));
 }

@@ -66,6 +66,43 @@ double distance_to_polyline(const Polygon& poly, const Vec2& p) {
   return std::sqrt(best);
 }
 
+namespace {
+double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+bool on_segment(const Vec2& a, const Vec2& b, const Vec2& p) {
+  return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) && std::min(a.y(), b.y()) <= p.y() &&
+         p.y() <= std::max(a.y(), b.y());
+}
+bool segments_meet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  return (d1 == 0 && on_segment(c, d, a)) || (d2 == 0 && on_segment(c, d, b)) || (d3 == 0 && on_segment(a, b, c)) ||
+         (d4 == 0 && on_segment(a, b, d));
+}
+}  // namespace
+
+std::pair<long, long> find_self_intersection(const Polygon& poly) {
+  const long n = static_cast<long>(poly.size());
+  if (n < 4) return {-1, -1};
+  for (long i = 0; i < n; ++i) {
+    const Vec2& a = poly[static_cast<std::size_t>(i)];
+    const Vec2& b = poly[static_cast<std::size_t>((i + 1) % n)];
+    const double ax0 = std::min(a.x(), b.x()), ax1 = std::max(a.x(), b.x());
+    const double ay0 = std::min(a.y(), b.y()), ay1 = std::max(a.y(), b.y());
+    for (long j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
+      const Vec2& c = poly[static_cast<std::size_t>(j)];
+      const Vec2& d = poly[static_cast<std::size_t>((j + 1) % n)];
+      if (std::max(c.x(), d.x()) < ax0 || std::min(c.x(), d.x()) > ax1 || std::max(c.y(), d.y()) < ay0 ||
+          std::min(c.y(), d.y()) > ay1)
+        continue;
+      if (segments_meet(a, b, c, d)) return {i, j};
+    }
+  }
+  return {-1, -1};
+}
+
 double perimeter(const Polygon& poly) {
   double len = 0.0;
   const std::size_t n = poly.size();

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace vgrasp {
@@ -23,6 +24,10 @@ bool point_in_polygon(const Polygon& poly, const Vec2& p);
 
 /// Euclidean distance from p to the closed polyline through poly's vertices.
 double distance_to_polyline(const Polygon& poly, const Vec2& p);
+
+/// Index pair (i, j) of two non-adjacent edges of the closed polygon that cross or touch,
+/// or (-1, -1) when the polygon is simple. O(n^2) with a bounding-box test per pair.
+std::pair<long, long> find_self_intersection(const Polygon& poly);
 
 /// Perimeter of the closed polyline.
 double perimeter(const Polygon& poly);

@@ -59,6 +59,16 @@ PlanResult Planner::plan_contour(const Polygon& outline) {
     if (!std::isfinite(outline[i].x()) || !std::isfinite(outline[i].y()))
       throw InputError("contour: point " + std::to_string(i) + " is not finite (NaN or infinite)");
   if (outline.size() < 3) throw InputError("contour: expected at least 3 points, got " + std::to_string(outline.size()));
+  // Consecutive repeats are harmless (dropped when resampling); crossing edges are not:
+  // such an outline has no inside, so no centre of mass and no outward normals.
+  Polygon distinct;
+  for (const Vec2& p : outline)
+    if (distinct.empty() || p != distinct.back()) distinct.push_back(p);
+  while (distinct.size() > 1 && distinct.front() == distinct.back()) distinct.pop_back();
+  const auto [ei, ej] = find_self_intersection(distinct);
+  if (ei >= 0)
+    throw InputError("contour: the outline crosses itself (edges " + std::to_string(ei) + " and " + std::to_string(ej) +
+                     " of the distinct points meet); give a simple closed outline");
   PlanResult r;
   r.from_image = false;
   const Vec2 c = area_centroid(outline);

@@ -31,9 +31,10 @@ void compute_fingertip_fit(const Contour& c, const Hand& hand, const QualityConf
     y0 = std::min(y0, p.y());
     y1 = std::max(y1, p.y());
   }
-  const double cell = std::max(rmax, 1e-6);
+  // Cells of at least the largest radius (so a query looks at 3 x 3 cells), coarser when the
+  // outline is large next to the fingertips, so the grid stays within 2000 x 2000 cells.
+  const double cell = std::max({rmax, (x1 - x0) / 2000.0, (y1 - y0) / 2000.0, 1e-6});
   const long gw = static_cast<long>((x1 - x0) / cell) + 1, gh = static_cast<long>((y1 - y0) / cell) + 1;
-  if (gw * gh > 4000000) return;  // a degenerate huge outline: skip the check rather than exhaust memory
   std::vector<int> head(static_cast<std::size_t>(gw * gh), -1), next(n, -1);
   auto cell_of = [&](double x, double y, long& cx, long& cy) {
     cx = static_cast<long>(std::floor((x - x0) / cell));

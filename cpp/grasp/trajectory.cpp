@@ -127,7 +127,7 @@ std::vector<Vec2> grid_route(const Contour& contour, const Vec2& a, const Vec2& 
   raw.back() = b;
   // Line-of-sight shortening on the grid.
   auto visible = [&](const Vec2& p, const Vec2& q) {
-    const int n = static_cast<int>(std::ceil((q - p).norm() / (0.5 * res))) + 1;
+    const int n = static_cast<int>(std::min(std::ceil((q - p).norm() / (0.5 * res)), 1e5)) + 1;
     for (int k = 0; k <= n; ++k) {
       const cv::Point c = cell(p + (q - p) * (double(k) / n));
       if (!(ok(c.x, c.y) || (c.x == s.x && c.y == s.y) || (c.x == g.x && c.y == g.y))) return false;
@@ -149,7 +149,7 @@ std::vector<Vec2> grid_route(const Contour& contour, const Vec2& a, const Vec2& 
     const double len = (p1 - p0).norm();
     const Vec2 m0 = k == 0 ? Vec2(p1 - p0) : Vec2(0.5 * (p1 - way[k - 1]));
     const Vec2 m1 = k + 2 < way.size() ? Vec2(0.5 * (way[k + 2] - p0)) : Vec2(end_dir * len);
-    const int n = std::clamp(static_cast<int>(std::ceil(len / res)), 2, 400);
+    const int n = static_cast<int>(std::clamp(std::ceil(len / res), 2.0, 400.0));
     for (int t = 0; t < n; ++t) out.push_back(hermite(p0, m0, p1, m1, double(t) / n));
   }
   out.push_back(way.back());
@@ -190,7 +190,7 @@ std::array<Trajectory, 4> plan_trajectories(const Contour& contour, const Hand& 
     std::vector<Vec2> approach;
     for (int attempt = 0; attempt < 8; ++attempt, D *= 0.7) {
       approach.clear();
-      const int n = std::clamp(static_cast<int>(std::ceil(D / std::max(2.0, 0.25 * r))), 4, 200);
+      const int n = static_cast<int>(std::clamp(std::ceil(D / std::max(2.0, 0.25 * r)), 4.0, 200.0));
       for (int k = 0; k <= n; ++k) approach.push_back(tip + u * (D * (1.0 - double(k) / n)));
       bool ok = true;
       for (std::size_t k = 0; k + 1 < approach.size() && ok; ++k) ok = clearance(approach[k]) >= r - tol;
@@ -206,7 +206,7 @@ std::array<Trajectory, 4> plan_trajectories(const Contour& contour, const Hand& 
     for (double scale : {1.0, 0.6, 1.5, 0.3}) {
       route.clear();
       // Clearance is checked every quarter fingertip radius (at most every 2 px).
-      const int n = std::clamp(static_cast<int>(std::ceil(chord / std::max(2.0, 0.25 * r))), 8, 400);
+      const int n = static_cast<int>(std::clamp(std::ceil(chord / std::max(2.0, 0.25 * r)), 8.0, 400.0));
       for (int k = 0; k <= n; ++k)
         route.push_back(hermite(a, (pre - a) * scale, pre, -u * (chord * scale), double(k) / n));
       if (min_clearance(route, clearance) >= need || chord < 1e-9) {

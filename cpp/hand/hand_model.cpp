@@ -112,7 +112,10 @@ Hand Hand::for_frame(double x0, double y0, double width, double height, const Ha
     try {
       f.range = FingerRange(d, poly);
     } catch (const InputError& e) {
-      throw ConfigError(key + ": " + std::string(e.what()).substr(std::string("finger range: ").size()));
+      const std::string why = std::string(e.what()).substr(std::string("finger range: ").size());
+      if (!fc.range_polygon_px && !fc.range_centre_px)  // the default range, scaled: its scale is to blame
+        throw ConfigError("hand.range_scale: the default " + std::string(f.name) + " range cannot be built (" + why + ")");
+      throw ConfigError(key + ": " + why);
     }
   }
   return hand;

@@ -53,7 +53,7 @@ struct Hand {
   double force_limit = 1.0;   ///< largest finger force as a ratio to the thumb's
 
   /// The default hand for an image frame (x0, y0, width, height), with the
-  /// configuration's overrides applied (docs/hand.md describes the layout).
+  /// configuration's overrides applied (docs/configuration.md, [hand], describes the layout).
   /// Throws ConfigError naming the key when an override is inconsistent.
   static Hand for_frame(double x0, double y0, double width, double height, const HandConfig& cfg = {});
 };

@@ -43,9 +43,11 @@ Contour Contour::from_outline(const Polygon& outline, const Vec2& centroid, doub
   constexpr double kMaxSamples = 20000;
   if (!(L / spacing_px <= kMaxSamples)) {
     std::ostringstream os;
+    const double need = std::ceil(L / kMaxSamples);
     os << "contour: " << L << " px of outline at " << spacing_px << " px spacing would need more than "
-       << kMaxSamples << " samples; set vision.sample_spacing_px to at least " << std::ceil(L / kMaxSamples)
-       << " or give the outline in image pixels";
+       << kMaxSamples << " samples; ";
+    if (need <= 1000) os << "set vision.sample_spacing_px to at least " << need << " or give the outline in image pixels";
+    else os << "the outline is far larger than a camera image: give it in image pixels";
     throw InputError(os.str());
   }
   const std::size_t N = std::max<std::size_t>(16, static_cast<std::size_t>(std::lround(L / spacing_px)));
@@ -166,7 +168,7 @@ Contour ContourExtractor::extract(const cv::Mat& grey, const Segmentation& seg) 
 
   const std::size_t n_edges = 2 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   next_.assign(n_edges, -1);
-  edge_point_.resize(n_edges);
+  edge_t_.resize(n_edges);
   const double ox = roi.x, oy = roi.y;
   auto H = [w](int x, int y) { return 2 * (y * w + x); };
   auto V = [w](int x, int y) { return 2 * (y * w + x) + 1; };
@@ -191,14 +193,11 @@ Contour ContourExtractor::extract(const cv::Mat& grey, const Segmentation& seg) 
         if (i0 == i1) continue;
         const int id = ids[e];
         // Crossing point on the canonical edge (left/top end first), identical from both cells.
-        if (id % 2 == 0) {
+        {
           const int ex = (id / 2) % w, ey = (id / 2) / w;
-          const float f0 = field_.at<float>(ey, ex), f1 = field_.at<float>(ey, ex + 1);
-          edge_point_[static_cast<std::size_t>(id)] = Vec2(ox + ex + crossing(f0, f1), oy + ey);
-        } else {
-          const int ex = (id / 2) % w, ey = (id / 2) / w;
-          const float f0 = field_.at<float>(ey, ex), f1 = field_.at<float>(ey + 1, ex);
-          edge_point_[static_cast<std::size_t>(id)] = Vec2(ox + ex, oy + ey + crossing(f0, f1));
+          const float f0 = field_.at<float>(ey, ex);
+          const float f1 = id % 2 == 0 ? field_.at<float>(ey, ex + 1) : field_.at<float>(ey + 1, ex);
+          edge_t_[static_cast<std::size_t>(id)] = static_cast<float>(crossing(f0, f1));
         }
         if (!i0 && i1) { order[e] = 1; entry[ne++] = e; }
         else { order[e] = -1; exit_[nx++] = e; }
@@ -229,7 +228,11 @@ Contour ContourExtractor::extract(const cv::Mat& grey, const Segmentation& seg) 
     while (true) {
       const int nx = next_[id];
       if (nx < 0) break;
-      loop_.push_back(edge_point_[id]);
+      const std::size_t cell = id / 2;
+      const double ex = ox + static_cast<double>(cell % static_cast<std::size_t>(w));
+      const double ey = oy + static_cast<double>(cell / static_cast<std::size_t>(w));
+      const double t = edge_t_[id];
+      loop_.push_back(id % 2 == 0 ? Vec2(ex + t, ey) : Vec2(ex, ey + t));
       next_[id] = -1;
       id = static_cast<std::size_t>(nx);
       if (id == id0) { closed = true; break; }

@@ -76,7 +76,7 @@ class ContourExtractor {
   VisionConfig cfg_;
   cv::Mat field_, smooth_, inner_, outer_, ring_, tmp_;
   std::vector<int> next_;
-  std::vector<Vec2> edge_point_;
+  std::vector<float> edge_t_;  // where the isoline crosses each cell edge, as a fraction along it
   Polygon raw_, loop_;
   double fg_ = 0, bg_ = 0;
 };

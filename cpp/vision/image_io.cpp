@@ -1,5 +1,6 @@
 #include "vision/image_io.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -30,11 +31,14 @@ void check_not_truncated(const std::vector<unsigned char>& b, const std::string&
     while (end > 2 && b[end - 1] == 0x00) --end;
     if (end < 4 || !(b[end - 2] == 0xFF && b[end - 1] == 0xD9))
       throw InputError("image '" + path + "' is truncated (JPEG without its end marker)");
-  } else if (starts_with(b, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'})) {  // PNG: IEND chunk last
+  } else if (starts_with(b, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'})) {  // PNG: an IEND chunk
     static const unsigned char iend[] = {'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
-    bool found = b.size() >= 12;
-    for (std::size_t i = 0; found && i < 8; ++i) found = b[b.size() - 8 + i] == iend[i];
-    if (!found) throw InputError("image '" + path + "' is truncated (PNG without its IEND chunk)");
+    const auto it = std::search(b.begin(), b.end(), std::begin(iend), std::end(iend));
+    if (it == b.end()) throw InputError("image '" + path + "' is truncated (PNG without its IEND chunk)");
+  } else if (starts_with(b, {'B', 'M'}) && b.size() >= 6) {  // BMP: the header states the file's size
+    const std::size_t stated = static_cast<std::size_t>(b[2]) | (static_cast<std::size_t>(b[3]) << 8) |
+                               (static_cast<std::size_t>(b[4]) << 16) | (static_cast<std::size_t>(b[5]) << 24);
+    if (stated > b.size()) throw InputError("image '" + path + "' is truncated (BMP shorter than its header says)");
   }
 }
 
@@ -61,11 +65,19 @@ cv::Mat read_grey_image(const std::string& path) {
     img.release();
   }
   if (img.empty()) throw InputError("'" + path + "' is not an image file that can be decoded (or it is corrupt)");
+  check_image_size(img.cols, img.rows, path);
   return img;
+}
+
+void check_image_size(int width, int height, const std::string& what) {
+  if (static_cast<double>(width) * height > kMaxImagePixels)
+    throw InputError(what + ": " + std::to_string(width) + "x" + std::to_string(height) +
+                     " is larger than the 40-megapixel limit; scale the image down");
 }
 
 cv::Mat to_grey(const cv::Mat& image, bool rgb_order) {
   if (image.empty()) throw InputError("image is empty");
+  check_image_size(image.cols, image.rows, "image");
   if (image.depth() != CV_8U)
     throw InputError("image: expected 8-bit data (uint8), got depth code " + std::to_string(image.depth()));
   cv::Mat grey;

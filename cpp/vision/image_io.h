@@ -7,6 +7,11 @@
 
 namespace vgrasp {
 
+/// The largest image accepted (pixels): the planner's working memory grows with it.
+constexpr double kMaxImagePixels = 4.0e7;
+/// Throws InputError when width x height exceeds kMaxImagePixels; `what` names the image.
+void check_image_size(int width, int height, const std::string& what);
+
 /// Reads an image file as 8-bit grey. Throws InputError for a missing, empty,
 /// truncated or non-image file, naming the file and the reason.
 cv::Mat read_grey_image(const std::string& path);

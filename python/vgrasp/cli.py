@@ -44,7 +44,7 @@ def write_json_atomic(path: str, data) -> None:
     tmp = path + ".part"
     try:
         with open(tmp, "w", encoding="utf-8") as f:
-            json.dump(data, f, indent=1)
+            json.dump(data, f, indent=1, allow_nan=False)
             f.write("\n")
         os.replace(tmp, path)
     except OSError as e:
@@ -91,7 +91,7 @@ def cmd_plan(args) -> int:
     if args.json or args.figure:
         print(_summary_line(name, plan))
     else:
-        json.dump(data, sys.stdout, indent=1)
+        json.dump(data, sys.stdout, indent=1, allow_nan=False)
         sys.stdout.write("\n")
     if not plan.feasible:
         print(f"vgrasp: no feasible grasp for {name}: Q = 0 everywhere the GA searched", file=sys.stderr)
@@ -233,7 +233,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     except Exception as e:  # noqa: BLE001  (no traceback for users; VGRASP_DEBUG=1 shows it)
         if os.environ.get("VGRASP_DEBUG"):
             raise
-        print(f"vgrasp: internal error: {type(e).__name__}: {e}", file=sys.stderr)
+        first = (str(e).strip().splitlines() or [""])[0]
+        print(f"vgrasp: internal error: {type(e).__name__}: {first}", file=sys.stderr)
         return EXIT_INTERNAL
 
 

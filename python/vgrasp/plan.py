@@ -39,6 +39,8 @@ class Plan:
     def quality(self) -> float:
         return float(self.result.grasp.Q)
 
+    Q = quality
+
     @property
     def g(self) -> list:
         return list(self.result.grasp.g)
@@ -112,7 +114,7 @@ class Plan:
             "range_ratio": [float(x) for x in e.range_ratio],
             "tip_fits": [bool(x) for x in e.tip_fits],
         }
-        trajs = r.trajectories if r.feasible else []
+        trajs = r.trajectories if r.feasible else None
         t = r.timing
         return {
             "version": __version__,
@@ -125,9 +127,10 @@ class Plan:
             "ga": ga,
             "feasible": bool(r.feasible),
             "grasp": grasp,
-            "trajectories": [tr.points.tolist() for tr in trajs],
-            "precontact_index": [int(tr.precontact_index) for tr in trajs],
-            "trajectories_clear": [bool(tr.clear) for tr in trajs],
+            # four entries always, thumb first; empty (null) when no grasp is feasible
+            "trajectories": [tr.points.tolist() for tr in trajs] if trajs else [[] for _ in range(4)],
+            "precontact_index": [int(tr.precontact_index) for tr in trajs] if trajs else [None] * 4,
+            "trajectories_clear": [bool(tr.clear) for tr in trajs] if trajs else [None] * 4,
             "timing_ms": {
                 "vision": float(t.vision_ms),
                 "plan": float(t.plan_ms),
@@ -144,10 +147,11 @@ class Plan:
 def _with_seed(config: ConfigLike, random_seed: Optional[int]):
     cfg = load_config(config)
     if random_seed is not None:
-        if int(random_seed) < 0:
+        if not isinstance(random_seed, (int, np.integer)) or isinstance(random_seed, bool) \
+                or not 0 <= int(random_seed) < 2**63:
             from ._core import ConfigError
 
-            raise ConfigError(f"ga.random_seed: expected a non-negative integer, got {random_seed}")
+            raise ConfigError(f"ga.random_seed: expected an integer from 0 to 2^63 - 1, got {random_seed!r}")
         cfg = cfg.copy()
         cfg.ga.random_seed = int(random_seed)
     return cfg

@@ -87,7 +87,8 @@ def test_infeasible_hand_is_reported_not_raised(hexagon):
     p = vgrasp.plan(image, seed=c, config=cfg)
     assert not p.feasible and p.quality == 0
     d = p.to_dict()
-    assert d["feasible"] is False and d["trajectories"] == []
+    assert d["feasible"] is False
+    assert d["trajectories"] == [[], [], [], []] and d["precontact_index"] == [None] * 4
 
 
 def test_paper_g5_without_the_fingertip_fit():
