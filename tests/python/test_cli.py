@@ -191,3 +191,62 @@ def test_failure_leaves_existing_output_untouched(square_image, tmp_path):
     assert json.loads(out.read_text()) == {"keep": True}
     code, _, err = run_cli("plan", img, "--seed", "320,240", "--json", tmp_path / "no" / "dir" / "p.json")
     assert_clean_error(code, err, 2, "does not exist")
+
+
+@pytest.mark.parametrize(
+    "toml, frag",
+    [
+        ("[hand.thumb]\nstart_px = [1e300, 1e300]\n", "hand.thumb.start_px"),
+        ("[ga]\npopulation = 1000000\ngenerations = 1000000\n", "ga.population"),
+        ("[hand]\nrange_scale = 1e300\n", "hand.range_scale"),
+        ("[trajectory]\napproach_distance_px = 1e12\n", "trajectory.approach_distance_px"),
+        ("[exhaustive]\nsamples = 2048\n", "exhaustive.samples"),
+    ],
+)
+def test_absurd_values_are_refused_not_run(square_image, tmp_path, toml, frag):
+    img, seed = square_image
+    cfg = tmp_path / "c.toml"
+    cfg.write_text(toml)
+    code, _, err = run_cli("plan", img, "--seed", f"{seed[0]},{seed[1]}", "--config", cfg)
+    assert_clean_error(code, err, 2, frag)
+
+
+def test_random_seed_out_of_range(square_image):
+    img, seed = square_image
+    code, _, err = run_cli("plan", img, "--seed", f"{seed[0]},{seed[1]}", "--random-seed", "99999999999999999999")
+    assert_clean_error(code, err, 2, "random_seed")
+
+
+def test_self_intersecting_contour(tmp_path):
+    f = tmp_path / "bowtie.json"
+    f.write_text("[[0, 0], [200, 100], [200, 0], [0, 150]]")
+    code, _, err = run_cli("plan", "--contour", f)
+    assert_clean_error(code, err, 2, "crosses itself")
+
+
+def test_png_with_trailing_bytes_and_truncated_bmp(square_image, tmp_path):
+    import vgrasp
+
+    img, seed = square_image
+    s = f"{seed[0]},{seed[1]}"
+    padded = tmp_path / "padded.png"
+    padded.write_bytes(img.read_bytes() + b"\0" * 64)
+    code, _, err = run_cli("plan", padded, "--seed", s, "--json", tmp_path / "p.json")
+    assert code == 0, err
+    bmp = tmp_path / "sq.bmp"
+    vgrasp.write_image(str(bmp), vgrasp.read_image(str(img)))
+    cut = tmp_path / "cut.bmp"
+    cut.write_bytes(bmp.read_bytes()[: len(bmp.read_bytes()) // 2])
+    code, _, err = run_cli("plan", cut, "--seed", s)
+    assert_clean_error(code, err, 2, "truncated")
+
+
+def test_image_over_the_size_limit(tmp_path):
+    import numpy as np
+
+    import vgrasp
+
+    big = tmp_path / "big.png"
+    vgrasp.write_image(str(big), np.full((6400, 6400), 200, np.uint8))  # 41 megapixels
+    code, _, err = run_cli("plan", big, "--seed", "10,10")
+    assert_clean_error(code, err, 2, "megapixel")
