@@ -65,6 +65,7 @@ PlanResult Planner::plan_contour(const Polygon& outline) {
   for (const Vec2& p : outline)
     if (distinct.empty() || p != distinct.back()) distinct.push_back(p);
   while (distinct.size() > 1 && distinct.front() == distinct.back()) distinct.pop_back();
+  if (distinct.size() < 3 || std::abs(signed_area(distinct)) < 1e-9) throw InputError("contour: the outline encloses no area");
   const auto [ei, ej] = find_self_intersection(distinct);
   if (ei >= 0)
     throw InputError("contour: the outline crosses itself (edges " + std::to_string(ei) + " and " + std::to_string(ej) +

@@ -210,17 +210,20 @@ GraspEvaluation GraspQuality::evaluate(const GraspParams& s_in) const {
   double sum_v = 0.0;
   bool degenerate = false;
   for (std::size_t i = 0; i < 4; ++i) {
-    e.contacts[i] = contour_.point_at(e.s[i]);
-    e.inward_normals[i] = -contour_.normal_at(e.s[i]);
+    // The same arithmetic as operator(), so that evaluate(s).Q == operator()(s) to the bit.
+    std::size_t k, k1;
+    double t;
+    contour_.locate(e.s[i], k, k1, t);
+    e.contacts[i] = (1.0 - t) * contour_.points()[k] + t * contour_.points()[k1];
+    const Vec2 n = (1.0 - t) * contour_.normals()[k] + t * contour_.normals()[k1];
+    const double nlen = n.norm();
+    e.inward_normals[i] = nlen > 0 ? Vec2(-n / nlen) : Vec2(-contour_.normals()[k]);
     const Vec2 v = e.contacts[i] - contour_.centroid();
     const double len = v.norm();
     if (len < 1e-12) degenerate = true;
     u[i] = len > 0 ? Vec2(v / len) : Vec2(0, 0);
     sum_v += len;
-    e.cos_psi[i] = u[i].dot(-e.inward_normals[i]);
-    std::size_t k, k1;
-    double t;
-    contour_.locate(e.s[i], k, k1, t);
+    e.cos_psi[i] = nlen > 0 ? u[i].dot(n) / nlen : u[i].dot(contour_.normals()[k]);
     e.range_ratio[i] = (1.0 - t) * rho_[i][k] + t * rho_[i][k1];
     e.tip_fits[i] = fits_[i][k] && fits_[i][k1];
   }
@@ -229,7 +232,7 @@ GraspEvaluation GraspQuality::evaluate(const GraspParams& s_in) const {
   e.g[0] = e.forces_feasible
                ? std::exp(-(std::abs(e.forces[1] - 0.5) + std::abs(e.forces[2] - 0.5) + std::abs(e.forces[3] - 0.5)))
                : 0.0;
-  e.g[1] = std::max(0.0, *std::min_element(e.cos_psi.begin(), e.cos_psi.end()));
+  e.g[1] = std::max(0.0, std::min(1.0, *std::min_element(e.cos_psi.begin(), e.cos_psi.end())));
   e.g[2] = std::clamp((4.0 * L_ - sum_v + eps_) / (4.0 * (L_ - l_) + eps_), 0.0, 1.0);
   bool in_range = true;
   double g4 = 0.0;
@@ -243,7 +246,9 @@ GraspEvaluation GraspQuality::evaluate(const GraspParams& s_in) const {
     if (!e.tip_fits[i]) e.g[4] = 0.0;
   for (std::size_t i = 0; i < 4; ++i)
     for (std::size_t j = i + 1; j < 4; ++j)
-      if ((e.contacts[i] - e.contacts[j]).norm() < hand_.fingers[i].tip_radius + hand_.fingers[j].tip_radius) e.g[4] = 0.0;
+      if ((e.contacts[i] - e.contacts[j]).squaredNorm() <
+          (hand_.fingers[i].tip_radius + hand_.fingers[j].tip_radius) * (hand_.fingers[i].tip_radius + hand_.fingers[j].tip_radius))
+        e.g[4] = 0.0;
   e.Q = e.g[0] * e.g[1] * e.g[2] * e.g[3] * e.g[4];
   return e;
 }

@@ -19,7 +19,8 @@ def check_plan_dict(d):
     for f in d["hand"]["fingers"]:
         assert {"start", "range_centre", "range_polygon", "tip_radius"} <= set(f)
     assert {"population", "generations", "random_seed"} <= set(d["ga"])
-    assert d["ga"]["ga_quality"] <= d["ga"]["best_quality"] == d["grasp"]["quality"]  # the polish only improves
+    assert d["ga"]["ga_quality"] <= d["ga"]["best_quality"]  # the polish only improves
+    assert d["ga"]["best_quality"] == d["grasp"]["quality"]  # the GA's fitness and evaluate() agree to the bit
     assert len(d["ga"]["history_best"]) == d["ga"]["generations"] + 1
     assert {"eps", "force_model"} <= set(d["quality"])
     g = d["grasp"]
