@@ -170,3 +170,18 @@ TEST(Geometry, PeriodicDiffRandomProperties) {
     ASSERT_NEAR(back, 0.0, 1e-12) << a << " " << b;
   }
 }
+
+TEST(Geometry, SelfIntersection) {
+  using vgrasp::find_self_intersection;
+  const vgrasp::Polygon square{{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  EXPECT_EQ(find_self_intersection(square).first, -1);
+  const vgrasp::Polygon bowtie{{0, 0}, {10, 10}, {10, 0}, {0, 10}};
+  const auto hit = find_self_intersection(bowtie);
+  EXPECT_EQ(hit.first, 0);
+  EXPECT_EQ(hit.second, 2);
+  // collinear vertices on an edge are not a crossing; a vertex touching another edge is
+  const vgrasp::Polygon with_midpoints{{0, 0}, {5, 0}, {10, 0}, {10, 10}, {5, 10}, {0, 10}};
+  EXPECT_EQ(find_self_intersection(with_midpoints).first, -1);
+  const vgrasp::Polygon touching{{0, 0}, {10, 0}, {10, 10}, {5, 0}, {0, 10}};
+  EXPECT_GE(find_self_intersection(touching).first, 0);
+}
