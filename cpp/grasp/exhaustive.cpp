@@ -8,7 +8,8 @@
 namespace vgrasp {
 
 ExhaustiveResult exhaustive_search(const GraspQuality& q, int samples) {
-  if (samples < 4) throw InputError("exhaustive search: expected at least 4 samples per finger, got " + std::to_string(samples));
+  if (samples < 4 || samples > 512)
+    throw InputError("exhaustive search: expected 4..512 samples per finger, got " + std::to_string(samples));
   ExhaustiveResult r;
   r.samples = samples;
   const Contour& c = q.contour();
