@@ -8,6 +8,18 @@
 
 namespace vgrasp {
 
+Box bounding_box(const std::vector<Vec2>& points) {
+  if (points.empty()) throw InputError("bounding box: no points");
+  Box b{points[0].x(), points[0].y(), points[0].x(), points[0].y()};
+  for (const Vec2& p : points) {
+    b.x0 = std::min(b.x0, p.x());
+    b.y0 = std::min(b.y0, p.y());
+    b.x1 = std::max(b.x1, p.x());
+    b.y1 = std::max(b.y1, p.y());
+  }
+  return b;
+}
+
 double signed_area(const Polygon& poly) {
   const std::size_t n = poly.size();
   double twice = 0.0;

@@ -12,6 +12,16 @@ namespace vgrasp {
 using Vec2 = Eigen::Vector2d;
 using Polygon = std::vector<Vec2>;  ///< closed: the last vertex joins the first
 
+/// Axis-aligned bounding box of a point set.
+struct Box {
+  double x0, y0, x1, y1;
+  double width() const { return x1 - x0; }
+  double height() const { return y1 - y0; }
+};
+
+/// Bounding box of the points; throws InputError for an empty set.
+Box bounding_box(const std::vector<Vec2>& points);
+
 /// Signed shoelace area. In the image frame (y down) a polygon that runs
 /// counter-clockwise as displayed has a NEGATIVE signed area.
 double signed_area(const Polygon& poly);

@@ -15,14 +15,9 @@ double now_ms() {
 
 std::array<double, 4> frame_for_outline(const Polygon& outline) {
   if (outline.empty()) throw InputError("frame_for_outline: the outline is empty");
-  double x0 = outline[0].x(), x1 = x0, y0 = outline[0].y(), y1 = y0;
-  for (const Vec2& p : outline) {
-    x0 = std::min(x0, p.x());
-    x1 = std::max(x1, p.x());
-    y0 = std::min(y0, p.y());
-    y1 = std::max(y1, p.y());
-  }
-  const double h = std::max({y1 - y0, 0.75 * (x1 - x0), 1e-6}) / 0.42;
+  const Box b = bounding_box(outline);
+  const double x0 = b.x0, x1 = b.x1, y0 = b.y0, y1 = b.y1;
+  const double h = std::max({b.height(), 0.75 * b.width(), 1e-6}) / 0.42;
   const double w = h * 4.0 / 3.0;
   return {0.5 * (x0 + x1) - 0.5 * w, 0.5 * (y0 + y1) - 0.5 * h, w, h};
 }

@@ -24,13 +24,8 @@ void compute_fingertip_fit(const Contour& c, const Hand& hand, const QualityConf
   const std::vector<Vec2>& P = c.points();
   double rmax = 0;
   for (const Finger& f : hand.fingers) rmax = std::max(rmax, f.tip_radius);
-  double x0 = P[0].x(), x1 = x0, y0 = P[0].y(), y1 = y0;
-  for (const Vec2& p : P) {
-    x0 = std::min(x0, p.x());
-    x1 = std::max(x1, p.x());
-    y0 = std::min(y0, p.y());
-    y1 = std::max(y1, p.y());
-  }
+  const Box box = bounding_box(P);
+  const double x0 = box.x0, y0 = box.y0, x1 = box.x1, y1 = box.y1;
   // Cells of at least the largest radius (so a query looks at 3 x 3 cells), coarser when the
   // outline is large next to the fingertips, so the grid stays within 2000 x 2000 cells.
   const double cell = std::max({rmax, (x1 - x0) / 2000.0, (y1 - y0) / 2000.0, 1e-6});

@@ -59,14 +59,9 @@ constexpr double kMaxCells = 4.0e6;   // the grid never grows past this (huge fr
 
 std::vector<Vec2> grid_route(const Contour& contour, const Vec2& a, const Vec2& b, const Vec2& end_dir, double need_px) {
   const Polygon& poly = contour.points();
-  double x0 = std::min(a.x(), b.x()), y0 = std::min(a.y(), b.y()), x1 = std::max(a.x(), b.x()),
-         y1 = std::max(a.y(), b.y());
-  for (const Vec2& p : poly) {
-    x0 = std::min(x0, p.x());
-    y0 = std::min(y0, p.y());
-    x1 = std::max(x1, p.x());
-    y1 = std::max(y1, p.y());
-  }
+  const Box box = bounding_box(poly);
+  double x0 = std::min({box.x0, a.x(), b.x()}), y0 = std::min({box.y0, a.y(), b.y()});
+  double x1 = std::max({box.x1, a.x(), b.x()}), y1 = std::max({box.y1, a.y(), b.y()});
   const double res =
       std::max(kMinRes, std::sqrt((x1 - x0 + 2 * need_px + 40) * (y1 - y0 + 2 * need_px + 40) / kMaxCells));
   // A cell is free when its centre clears the object by need_px plus half a cell's diagonal.

@@ -114,13 +114,8 @@ RenderedObject render_object(const Polygon& outline_mm, const RenderParams& prm)
   // Coverage: fill at 16x supersampling over the outline's box, average 16x16 blocks.
   // Pixel centres are integers; supersample k of pixel i covers [i-1/2 + k/S, i-1/2 + (k+1)/S).
   const int S = 16;
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const Vec2& p : out.outline_px) {
-    x0 = std::min(x0, p.x());
-    y0 = std::min(y0, p.y());
-    x1 = std::max(x1, p.x());
-    y1 = std::max(y1, p.y());
-  }
+  const Box bb = bounding_box(out.outline_px);
+  const double x0 = bb.x0, y0 = bb.y0, x1 = bb.x1, y1 = bb.y1;
   const cv::Rect img(0, 0, prm.width, prm.height);
   const cv::Rect box = cv::Rect(static_cast<int>(std::floor(x0)) - 2, static_cast<int>(std::floor(y0)) - 2,
                                 static_cast<int>(std::ceil(x1 - x0)) + 5, static_cast<int>(std::ceil(y1 - y0)) + 5) & img;
