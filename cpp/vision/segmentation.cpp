@@ -30,9 +30,9 @@ const Segmentation& Segmenter::segment(const cv::Mat& grey, const Vec2& seed) {
   cv::floodFill(grey, flood_mask_, cv::Point(sx, sy), cv::Scalar(), &box, tol, tol, flags);
   if (box.x <= 0 || box.y <= 0 || box.x + box.width >= W || box.y + box.height >= H) {
     std::ostringstream os;
-    os << "seed (" << sx << ", " << sy << ") seems to lie on the background: the region grown from it"
-       << " reaches the image border (grey " << static_cast<int>(grey.at<uchar>(sy, sx)) << ", tolerance "
-       << cfg_.flood_tolerance << ")";
+    os << "the region grown from seed (" << sx << ", " << sy << ") reaches the image border: the seed lies on the"
+       << " background, or the object is cut by the image's edge (seed grey " << static_cast<int>(grey.at<uchar>(sy, sx))
+       << ", tolerance " << cfg_.flood_tolerance << ")";
     throw InputError(os.str());
   }
   Segmentation& r = result_;
