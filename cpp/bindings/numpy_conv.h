@@ -11,25 +11,32 @@
 
 #include "core/errors.h"
 #include "core/geometry.h"
+#include "vision/image_io.h"
 
 namespace vgrasp::py_conv {
 
 namespace py = pybind11;
 
-/// A cv::Mat view of a C-contiguous uint8 array (no copy; keep the array alive).
+/// A cv::Mat of a uint8 image array: a view of a C-contiguous array (no copy; the caller
+/// keeps the array alive), or its own copy when the array had to be made contiguous.
 inline cv::Mat image_view(const py::array& arr_in) {
   if (!py::isinstance<py::array_t<std::uint8_t>>(arr_in))
     throw InputError("image: expected a uint8 array, got dtype " + std::string(py::str(arr_in.dtype())));
   py::array_t<std::uint8_t, py::array::c_style> arr = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(arr_in);
-  if (arr.ndim() == 2) {
+  // `arr` is arr_in itself when it was already C-contiguous uint8, else a temporary copy
+  // that dies with this function: then the Mat must own its pixels.
+  const bool temporary = arr.ptr() != arr_in.ptr();
+  auto wrap = [&](int type) {
     if (arr.shape(0) == 0 || arr.shape(1) == 0) throw InputError("image: the array is empty");
-    return cv::Mat(static_cast<int>(arr.shape(0)), static_cast<int>(arr.shape(1)), CV_8UC1, const_cast<std::uint8_t*>(arr.data()));
-  }
-  if (arr.ndim() == 3 && (arr.shape(2) == 3 || arr.shape(2) == 4 || arr.shape(2) == 1)) {
-    if (arr.shape(0) == 0 || arr.shape(1) == 0) throw InputError("image: the array is empty");
-    return cv::Mat(static_cast<int>(arr.shape(0)), static_cast<int>(arr.shape(1)), CV_8UC(static_cast<int>(arr.shape(2))),
-                   const_cast<std::uint8_t*>(arr.data()));
-  }
+    if (arr.shape(0) > 1000000 || arr.shape(1) > 1000000) throw InputError("image: the array is too large");
+    check_image_size(static_cast<int>(arr.shape(1)), static_cast<int>(arr.shape(0)), "image");
+    const cv::Mat view(static_cast<int>(arr.shape(0)), static_cast<int>(arr.shape(1)), type,
+                       const_cast<std::uint8_t*>(arr.data()));
+    return temporary ? view.clone() : view;
+  };
+  if (arr.ndim() == 2) return wrap(CV_8UC1);
+  if (arr.ndim() == 3 && (arr.shape(2) == 3 || arr.shape(2) == 4 || arr.shape(2) == 1))
+    return wrap(CV_8UC(static_cast<int>(arr.shape(2))));
   std::string shape;
   for (py::ssize_t i = 0; i < arr.ndim(); ++i) shape += (i ? " x " : "") + std::to_string(arr.shape(i));
   throw InputError("image: expected an H x W or H x W x 3 array, got shape " + (shape.empty() ? "()" : shape));

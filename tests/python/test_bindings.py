@@ -167,3 +167,15 @@ def test_type_stubs_cover_the_module():
     declared = {n.name for n in tree.body if isinstance(n, (ast.ClassDef, ast.FunctionDef))}
     public = {n for n in dir(core) if not n.startswith("_") and callable(getattr(core, n))}
     assert public <= declared, f"missing from _core.pyi: {sorted(public - declared)}"
+
+
+def test_non_contiguous_arrays_are_copied_not_dangling(hexagon):
+    image, _, centroid = hexagon
+    flipped = image[:, ::-1]  # a view with a negative stride: the core needs its own copy
+    assert not flipped.flags["C_CONTIGUOUS"]
+    c = vgrasp.Planner().analyse(flipped, (639 - centroid[0], centroid[1]))
+    ref = vgrasp.Planner().analyse(np.ascontiguousarray(flipped), (639 - centroid[0], centroid[1]))
+    assert np.array_equal(c.points, ref.points)
+    fortran = np.asfortranarray(vgrasp.to_grey(image))
+    r = vgrasp.Planner().plan_image(fortran, centroid)
+    assert r.feasible
