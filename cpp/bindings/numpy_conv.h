@@ -11,7 +11,6 @@
 
 #include "core/errors.h"
 #include "core/geometry.h"
-#include "vision/image_io.h"
 
 namespace vgrasp::py_conv {
 
@@ -19,6 +18,7 @@ namespace py = pybind11;
 
 /// A cv::Mat of a uint8 image array: a view of a C-contiguous array (no copy; the caller
 /// keeps the array alive), or its own copy when the array had to be made contiguous.
+/// (Planning entry points check the image size through to_grey.)
 inline cv::Mat image_view(const py::array& arr_in) {
   if (!py::isinstance<py::array_t<std::uint8_t>>(arr_in))
     throw InputError("image: expected a uint8 array, got dtype " + std::string(py::str(arr_in.dtype())));
@@ -29,7 +29,6 @@ inline cv::Mat image_view(const py::array& arr_in) {
   auto wrap = [&](int type) {
     if (arr.shape(0) == 0 || arr.shape(1) == 0) throw InputError("image: the array is empty");
     if (arr.shape(0) > 1000000 || arr.shape(1) > 1000000) throw InputError("image: the array is too large");
-    check_image_size(static_cast<int>(arr.shape(1)), static_cast<int>(arr.shape(0)), "image");
     const cv::Mat view(static_cast<int>(arr.shape(0)), static_cast<int>(arr.shape(1)), type,
                        const_cast<std::uint8_t*>(arr.data()));
     return temporary ? view.clone() : view;
