@@ -14,7 +14,6 @@ void bind_core(py::module_& m) {
   auto& error = py::register_exception<Error>(m, "Error", PyExc_RuntimeError);
   py::register_exception<InputError>(m, "InputError", error.ptr());
   py::register_exception<ConfigError>(m, "ConfigError", error.ptr());
-  py::register_exception<PlanningError>(m, "PlanningError", error.ptr());
 
   py::class_<VisionConfig>(m, "VisionConfig", "[vision] section: segmentation and contour (pixels).")
       .def(py::init<>())

@@ -28,11 +28,4 @@ class ConfigError : public Error {
   explicit ConfigError(const std::string& what) : Error(what) {}
 };
 
-/// The planner could not run to completion for a reason other than bad input
-/// (for instance a hand whose ranges are inconsistent with the contour frame).
-class PlanningError : public Error {
- public:
-  explicit PlanningError(const std::string& what) : Error(what) {}
-};
-
 }  // namespace vgrasp

@@ -29,7 +29,6 @@ from ._core import (  # noqa: F401  (re-exports)
     HandConfig,
     InputError,
     ObjectSpec,
-    PlanningError,
     PlanResult,
     Planner,
     PlanTiming,

@@ -5,14 +5,12 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Config', 'ConfigError', 'Contour', 'Error', 'ExhaustiveConfig', 'ExhaustiveResult', 'FINGER_NAMES', 'Finger', 'GAConfig', 'GAResult', 'GeneticAlgorithm', 'GraspEvaluation', 'GraspQuality', 'Hand', 'HandConfig', 'InputError', 'ObjectSpec', 'PlanResult', 'PlanTiming', 'Planner', 'PlanningError', 'QualityConfig', 'RenderParams', 'Segmentation', 'Trajectory', 'TrajectoryConfig', 'VisionConfig', 'exhaustive_search', 'extract_contour', 'frame_for_outline', 'object_names', 'object_spec', 'plan_trajectories', 'read_image', 'render_object', 'segment', 'solve_forces', 'to_grey', 'write_image']
+__all__: list[str] = ['Config', 'ConfigError', 'Contour', 'Error', 'ExhaustiveConfig', 'ExhaustiveResult', 'FINGER_NAMES', 'Finger', 'GAConfig', 'GAResult', 'GeneticAlgorithm', 'GraspEvaluation', 'GraspQuality', 'Hand', 'HandConfig', 'InputError', 'ObjectSpec', 'PlanResult', 'PlanTiming', 'Planner', 'QualityConfig', 'RenderParams', 'Segmentation', 'Trajectory', 'TrajectoryConfig', 'VisionConfig', 'exhaustive_search', 'extract_contour', 'frame_for_outline', 'object_names', 'object_spec', 'plan_trajectories', 'read_image', 'render_object', 'segment', 'solve_forces', 'to_grey', 'write_image']
 class Error(RuntimeError):
     pass
 class InputError(Error):
     pass
 class ConfigError(Error):
-    pass
-class PlanningError(Error):
     pass
 class VisionConfig:
     """

@@ -152,6 +152,12 @@ def test_bad_contours(tmp_path, content, frag):
         ("[hand]\ntip_radius_px = 0\n", "hand.tip_radius_px"),
         ("[hand.thumb]\ntip_radius_px = -2.0\n", "hand.thumb.tip_radius_px"),
         ("[ga\n", "c.toml:1"),
+        # absurd values are refused, not run
+        ("[hand.thumb]\nstart_px = [1e300, 1e300]\n", "hand.thumb.start_px"),
+        ("[ga]\npopulation = 1000000\ngenerations = 1000000\n", "ga.population"),
+        ("[hand]\nrange_scale = 1e300\n", "hand.range_scale"),
+        ("[trajectory]\napproach_distance_px = 1e12\n", "trajectory.approach_distance_px"),
+        ("[exhaustive]\nsamples = 2048\n", "exhaustive.samples"),
     ],
 )
 def test_bad_configs(square_image, tmp_path, toml, frag):
@@ -191,24 +197,6 @@ def test_failure_leaves_existing_output_untouched(square_image, tmp_path):
     assert json.loads(out.read_text()) == {"keep": True}
     code, _, err = run_cli("plan", img, "--seed", "320,240", "--json", tmp_path / "no" / "dir" / "p.json")
     assert_clean_error(code, err, 2, "does not exist")
-
-
-@pytest.mark.parametrize(
-    "toml, frag",
-    [
-        ("[hand.thumb]\nstart_px = [1e300, 1e300]\n", "hand.thumb.start_px"),
-        ("[ga]\npopulation = 1000000\ngenerations = 1000000\n", "ga.population"),
-        ("[hand]\nrange_scale = 1e300\n", "hand.range_scale"),
-        ("[trajectory]\napproach_distance_px = 1e12\n", "trajectory.approach_distance_px"),
-        ("[exhaustive]\nsamples = 2048\n", "exhaustive.samples"),
-    ],
-)
-def test_absurd_values_are_refused_not_run(square_image, tmp_path, toml, frag):
-    img, seed = square_image
-    cfg = tmp_path / "c.toml"
-    cfg.write_text(toml)
-    code, _, err = run_cli("plan", img, "--seed", f"{seed[0]},{seed[1]}", "--config", cfg)
-    assert_clean_error(code, err, 2, frag)
 
 
 def test_random_seed_out_of_range(square_image):
