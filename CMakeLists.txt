@@ -16,6 +16,7 @@ option(VGRASP_BUILD_PYTHON "Build the Python extension module" ${SKBUILD})
 option(VGRASP_BUILD_TESTS "Build the GoogleTest suites" OFF)
 option(VGRASP_WERROR "Treat compiler warnings as errors" OFF)
 option(VGRASP_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(VGRASP_BUILD_APPS "Build vgrasp-controller and vgrasp-hand-emulator" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
@@ -29,6 +30,8 @@ find_path(TOMLPP_INCLUDE_DIR toml++/toml.h REQUIRED)
 # Debian's MuJoCo (2.2, no renderer): its CMake config wants qhull and OpenGL, so find it directly.
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 find_library(MUJOCO_LIBRARY NAMES mujoco REQUIRED)
+find_package(ZLIB REQUIRED)      # crc32 of the wire protocol
+find_package(Threads REQUIRED)
 
 set(VGRASP_WARNINGS -Wall -Wextra -Wpedantic)
 if(VGRASP_WERROR)
@@ -37,17 +40,36 @@ endif()
 
 # Every .cpp under the core areas except the pybind11 bind files.
 file(GLOB VGRASP_CORE_SOURCES CONFIGURE_DEPENDS
-  cpp/core/*.cpp cpp/vision/*.cpp cpp/hand/*.cpp cpp/grasp/*.cpp cpp/control/*.cpp cpp/sim/*.cpp)
+  cpp/core/*.cpp cpp/vision/*.cpp cpp/hand/*.cpp cpp/grasp/*.cpp cpp/control/*.cpp cpp/sim/*.cpp cpp/driver/*.cpp)
 list(FILTER VGRASP_CORE_SOURCES EXCLUDE REGEX "/bind_[^/]*\\.cpp$")
 add_library(vgrasp_core STATIC ${VGRASP_CORE_SOURCES})
 target_include_directories(vgrasp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
 target_include_directories(vgrasp_core SYSTEM PUBLIC ${OPENCV_INCLUDE_DIR} ${TOMLPP_INCLUDE_DIR} ${MUJOCO_INCLUDE_DIR})
-target_link_libraries(vgrasp_core PUBLIC Eigen3::Eigen ${OPENCV_LIBS} ${MUJOCO_LIBRARY})
+target_link_libraries(vgrasp_core PUBLIC Eigen3::Eigen ${OPENCV_LIBS} ${MUJOCO_LIBRARY} ZLIB::ZLIB Threads::Threads)
 target_compile_definitions(vgrasp_core PUBLIC VGRASP_VERSION="${PROJECT_VERSION}")
 target_compile_options(vgrasp_core PRIVATE ${VGRASP_WARNINGS})
 if(VGRASP_SANITIZE)
   target_compile_options(vgrasp_core PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(vgrasp_core PUBLIC -fsanitize=address,undefined)
+endif()
+
+# The embedded controller and the emulated hand controller. Installed next to the
+# Python entry points when built by scikit-build-core (so .venv/bin has them).
+if(VGRASP_BUILD_APPS)
+  if(SKBUILD)
+    set(VGRASP_BIN_DIR ${SKBUILD_SCRIPTS_DIR})
+  else()
+    set(VGRASP_BIN_DIR bin)
+  endif()
+  foreach(_app controller hand_emulator)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/apps/${_app}.cpp)
+      string(REPLACE "_" "-" _exe "vgrasp-${_app}")
+      add_executable(${_exe} cpp/apps/${_app}.cpp)
+      target_link_libraries(${_exe} PRIVATE vgrasp_core)
+      target_compile_options(${_exe} PRIVATE ${VGRASP_WARNINGS})
+      install(TARGETS ${_exe} DESTINATION ${VGRASP_BIN_DIR})
+    endif()
+  endforeach()
 endif()
 
 if(VGRASP_BUILD_PYTHON)

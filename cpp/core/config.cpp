@@ -182,7 +182,37 @@ std::vector<Field> fields_of(ExecutionConfig& e) {
           real("tactile_preshape_radius_mm", e.tactile_preshape_radius_mm, 1, 300),
           real("tactile_close_speed_mm_s", e.tactile_close_speed_mm_s, 0.1, 500),
           real("tactile_further_mm", e.tactile_further_mm, 0, 50),
-          choice("seed", e.seed, "auto|given")};
+          choice("seed", e.seed, "auto|given"),
+          choice("strategy", e.strategy, "vision|tactile")};
+}
+
+std::vector<Field> fields_of(SceneConfig& s) {
+  return {choice("object", s.object, "*"),
+          real("x_mm", s.x_mm, -200, 200),
+          real("y_mm", s.y_mm, -200, 200),
+          real("yaw_deg", s.yaw_deg, -3600, 3600),
+          integer_f("camera_seed", s.camera_seed, 0, 2147483647),
+          integer_f("noise_seed", s.noise_seed, 0, 2147483647)};
+}
+
+std::vector<Field> fields_of(DriverConfig& d) {
+  return {choice("driver", d.driver, "*"),
+          real("period_ms", d.period_ms, 0.1, 100),
+          real("link_timeout_ms", d.link_timeout_ms, 1, 60000),
+          real("degraded_window_ms", d.degraded_window_ms, 10, 60000),
+          real("degraded_min_share", d.degraded_min_share, 0, 1),
+          real("vision_timeout_ms", d.vision_timeout_ms, 10, 600000),
+          real("force_limit_n", d.force_limit_n, 0.01, 1000),
+          real("force_clamp_n", d.force_clamp_n, 0.01, 1000),
+          real("joint_margin_deg", d.joint_margin_deg, 0, 20),
+          choice("safe_state", d.safe_state, "hold|open"),
+          real("safe_linger_ms", d.safe_linger_ms, 0, 10000),
+          real("stall_threshold_ms", d.stall_threshold_ms, 0.01, 10000),
+          real("max_packet_age_ms", d.max_packet_age_ms, 0, 10000),
+          real("camera_timeout_ms", d.camera_timeout_ms, 1, 60000),
+          boolean_f("require_realtime", d.require_realtime),
+          integer_f("rt_priority", d.rt_priority, 1, 99),
+          choice("log", d.log, "**")};
 }
 
 template <class Section>
@@ -288,6 +318,8 @@ Config parse_table(const toml::table& root) {
   top["simulation"] = section_reader(fields_of(c.simulation));
   top["camera"] = section_reader(fields_of(c.camera));
   top["execution"] = section_reader(fields_of(c.execution));
+  top["scene"] = section_reader(fields_of(c.scene));
+  top["driver"] = section_reader(fields_of(c.driver));
   read_table(root, "", top);
   c.validate();
   return c;
@@ -335,6 +367,11 @@ void validate_fields(const std::string& section, const std::vector<Field>& field
       case Field::kBool: break;
       case Field::kStr: {
         const std::string& v = *static_cast<const std::string*>(f.ptr);
+        if (std::string(f.choices) == "**") break;  // any text
+        if (std::string(f.choices) == "*") {        // any non-empty text
+          require(!v.empty(), key, "expected a non-empty string");
+          break;
+        }
         const std::string choices = std::string("|") + f.choices + "|";
         if (choices.find("|" + v + "|") == std::string::npos || v.empty()) {
           std::string list = f.choices;
@@ -479,6 +516,30 @@ void Config::validate() const {
   validate_fields("simulation", const_fields(simulation));
   validate_fields("camera", const_fields(camera));
   validate_fields("execution", const_fields(execution));
+  validate_fields("scene", const_fields(scene));
+  validate_fields("driver", const_fields(driver));
+  {
+    // "sim" or udp://HOST:PORT with a port 1..65535 (the camera channel takes PORT+1).
+    const std::string& d = driver.driver;
+    bool ok = d == "sim";
+    if (!ok && d.rfind("udp://", 0) == 0) {
+      const auto colon = d.rfind(':');
+      const std::string host = d.substr(6, colon == std::string::npos || colon < 6 ? 0 : colon - 6);
+      const std::string port = colon == std::string::npos || colon < 6 ? "" : d.substr(colon + 1);
+      ok = !host.empty() && !port.empty() && port.size() <= 5 &&
+           port.find_first_not_of("0123456789") == std::string::npos && std::stoi(port) >= 1 && std::stoi(port) <= 65534;
+    }
+    require(ok, "driver.driver", "expected \"sim\" or \"udp://HOST:PORT\" (PORT 1..65534), got \"" + d + "\"");
+    require(driver.force_clamp_n <= driver.force_limit_n, "driver.force_clamp_n",
+            "expected at most driver.force_limit_n (" + num_str(driver.force_limit_n) + "), got " +
+                num_str(driver.force_clamp_n));
+    require(driver.link_timeout_ms >= driver.period_ms, "driver.link_timeout_ms",
+            "expected at least one period (driver.period_ms = " + num_str(driver.period_ms) + "), got " +
+                num_str(driver.link_timeout_ms));
+    require(driver.degraded_window_ms >= 10 * driver.period_ms, "driver.degraded_window_ms",
+            "expected at least 10 periods (driver.period_ms = " + num_str(driver.period_ms) + "), got " +
+                num_str(driver.degraded_window_ms));
+  }
   require(simulation.contact_timeconst_s >= 2 * simulation.timestep_s, "simulation.contact_timeconst_s",
           "expected at least twice simulation.timestep_s (MuJoCo's stability rule), got " +
               num_str(simulation.contact_timeconst_s));
@@ -562,6 +623,8 @@ std::string Config::to_toml() const {
   root.insert("simulation", fields_to_toml(const_fields(simulation)));
   root.insert("camera", fields_to_toml(const_fields(camera)));
   root.insert("execution", fields_to_toml(const_fields(execution)));
+  root.insert("scene", fields_to_toml(const_fields(scene)));
+  root.insert("driver", fields_to_toml(const_fields(driver)));
   std::ostringstream os;
   os << root;
   return os.str();

@@ -159,6 +159,39 @@ struct ExecutionConfig {
   double tactile_close_speed_mm_s = 10.0;
   double tactile_further_mm = 1.0;    ///< chosen so the squeeze is about the vision grip (docs/execution.md)
   std::string seed = "auto";            ///< "auto": found in the image; "given": the experiment's click
+  std::string strategy = "vision";      ///< what vgrasp-controller runs: "vision" (§6) or "tactile" (§7.1)
+};
+
+/// The simulated world that the `sim` driver and vgrasp-hand-emulator put before the hand:
+/// which object, where, and the seeds of the camera drawn for it. The controller never
+/// reads it; it only sees images, joint and tactile readings.
+struct SceneConfig {
+  std::string object = "hexagon";       ///< a paper object's name (docs/objects.md)
+  double x_mm = 0, y_mm = 0;            ///< the object's centroid on the table (hand frame)
+  double yaw_deg = 0;
+  int camera_seed = 1;                  ///< draws the camera's pose and intrinsics
+  int noise_seed = 1;                   ///< image and touch noise
+};
+
+/// The hand driver and its real-time loop (docs/driver.md).
+struct DriverConfig {
+  std::string driver = "sim";           ///< "sim" (in-process, lockstep) or "udp://HOST:PORT" (camera on PORT+1)
+  double period_ms = 1.0;               ///< real-time cycle
+  double link_timeout_ms = 20.0;        ///< no valid state for this long (cycles on time): safety stop
+  double degraded_window_ms = 250.0;    ///< sliding window of the valid-packet share
+  double degraded_min_share = 0.8;      ///< valid states per cycle over the window below this: safety stop
+  double vision_timeout_ms = 500.0;     ///< the vision/servo thread silent for this long: safety stop
+  double force_limit_n = 8.0;           ///< any tactile reading above: safety stop
+  double force_clamp_n = 4.0;           ///< a finger reading above stops squeezing (set-point held where it is)
+  double joint_margin_deg = 0.0;        ///< set-points clamped this far inside the joint limits
+  std::string safe_state = "hold";      ///< "hold" (keep the joints where they are) or "open"
+  double safe_linger_ms = 100.0;        ///< the safe command is repeated this long before the controller exits
+  double stall_threshold_ms = 2.0;      ///< a cycle woken later than this is the controller's own stall
+  double max_packet_age_ms = 10.0;      ///< a state delivered this much slower than the fastest: late, ignored
+  double camera_timeout_ms = 250.0;     ///< a frame not complete within this: dropped
+  bool require_realtime = false;        ///< refuse to run (exit 6) without SCHED_FIFO, mlockall and a prefaulted stack
+  int rt_priority = 80;                 ///< SCHED_FIFO priority of the real-time thread
+  std::string log = "";                 ///< JSON-lines event log ("" : none, "-" : standard error)
 };
 
 struct Config {
@@ -171,6 +204,8 @@ struct Config {
   SimulationConfig simulation;
   CameraConfig camera;
   ExecutionConfig execution;
+  SceneConfig scene;
+  DriverConfig driver;
 
   /// Parses TOML text; `source` names it in error messages. Throws ConfigError.
   static Config from_toml_string(const std::string& text, const std::string& source = "<string>");
