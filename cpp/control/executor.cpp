@@ -132,6 +132,7 @@ void GraspExecutor::begin(ExecutionReport& rep, const char* name) {
   p.start_s = io_.time_s();
   rep.phases.push_back(p);
   phase_ = name;
+  if (phase_hook_) phase_hook_(rep.phases.back(), true);
 }
 
 void GraspExecutor::end(ExecutionReport& rep, const std::string& message) {
@@ -139,6 +140,7 @@ void GraspExecutor::end(ExecutionReport& rep, const std::string& message) {
   p.ok = true;
   p.end_s = io_.time_s();
   p.message = message;
+  if (phase_hook_) phase_hook_(p, false);
 }
 
 void GraspExecutor::fail(const std::string& why) { throw ExecutionFailure{why}; }
@@ -648,18 +650,25 @@ void GraspExecutor::lift_and_manipulate(ExecutionReport& rep) {
 
 // ---------------------------------------------------------------- strategies
 
+void GraspExecutor::failed(ExecutionReport& rep, const std::string& why) {
+  rep.failed_phase = phase_;
+  rep.failure = why;
+  PhaseReport& p = rep.phases.back();
+  p.ok = false;
+  p.end_s = io_.time_s();
+  p.message = why;
+  if (phase_hook_) phase_hook_(p, false);
+}
+
 ExecutionReport GraspExecutor::run(Strategy strategy, const std::function<void(ExecutionReport&)>& phases) {
   ExecutionReport rep;
   start_report(rep, strategy);
   try {
     phases(rep);
   } catch (const ExecutionFailure& f) {
-    rep.failed_phase = phase_;
-    rep.failure = f.why;
-    PhaseReport& p = rep.phases.back();
-    p.ok = false;
-    p.end_s = io_.time_s();
-    p.message = f.why;
+    failed(rep, f.why);
+  } catch (const HandStopped& s) {
+    failed(rep, s.what());
   }
   rep.frames = frames_;
   rep.dropped_frames = dropped_;

@@ -91,6 +91,8 @@ class GraspExecutor {
 
   /// Hook called once per control cycle (tests and experiments watch the truth with it).
   void set_cycle_hook(std::function<void()> hook) { hook_ = std::move(hook); }
+  /// Hook called when a phase begins (`begun` true) and when it ends, well or not.
+  void set_phase_hook(std::function<void(const PhaseReport&, bool begun)> hook) { phase_hook_ = std::move(hook); }
   /// Keep copies of three frames for figures (costs a capture or two).
   void keep_frames(bool keep) { keep_frames_ = keep; }
 
@@ -118,12 +120,14 @@ class GraspExecutor {
   void start_report(ExecutionReport& rep, Strategy s);
   /// Runs a strategy's phases; a failure inside them ends the report with its phase and reason.
   ExecutionReport run(Strategy strategy, const std::function<void(ExecutionReport&)>& phases);
+  void failed(ExecutionReport& rep, const std::string& why);
   void keep_frame(cv::Mat& slot);
 
   Config cfg_;
   const HandKinematics& kin_;
   HandIO& io_;
   std::function<void()> hook_;
+  std::function<void(const PhaseReport&, bool)> phase_hook_;
   bool keep_frames_ = false;
   std::array<Vec2, 4> tip_cmd_{};         ///< commanded fingertip positions (hand frame, tip plane)
   std::array<JointVec, 4> q_cmd_{};

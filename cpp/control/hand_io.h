@@ -7,10 +7,18 @@
 #include <array>
 #include <opencv2/core.hpp>
 #include <optional>
+#include <stdexcept>
 
 #include "hand/kinematics.h"
 
 namespace vgrasp {
+
+/// Thrown by a HandIO call when the hand has gone to its safe state (a watchdog, a limit,
+/// a signal) and the execution cannot go on; the executor ends the phase with it.
+class HandStopped : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 class HandIO {
  public:

@@ -210,6 +210,7 @@ std::vector<Field> fields_of(DriverConfig& d) {
           real("stall_threshold_ms", d.stall_threshold_ms, 0.01, 10000),
           real("max_packet_age_ms", d.max_packet_age_ms, 0, 10000),
           real("camera_timeout_ms", d.camera_timeout_ms, 1, 60000),
+          boolean_f("sched_fifo", d.sched_fifo),
           boolean_f("require_realtime", d.require_realtime),
           integer_f("rt_priority", d.rt_priority, 1, 99),
           choice("log", d.log, "**")};

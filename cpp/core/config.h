@@ -189,6 +189,7 @@ struct DriverConfig {
   double stall_threshold_ms = 2.0;      ///< a cycle woken later than this is the controller's own stall
   double max_packet_age_ms = 10.0;      ///< a state delivered this much slower than the fastest: late, ignored
   double camera_timeout_ms = 250.0;     ///< a frame not complete within this: dropped
+  bool sched_fifo = true;               ///< ask for SCHED_FIFO and locked memory (false: an ordinary thread)
   bool require_realtime = false;        ///< refuse to run (exit 6) without SCHED_FIFO, mlockall and a prefaulted stack
   int rt_priority = 80;                 ///< SCHED_FIFO priority of the real-time thread
   std::string log = "";                 ///< JSON-lines event log ("" : none, "-" : standard error)

@@ -1,0 +1,133 @@
+// vgrasp-controller: the embedded controller. Runs the whole system -- camera frames, the
+// plan, the execution -- against the driver its configuration names, logs events as
+// JSON lines, prints its result as one JSON line, and exits with DESIGN.md's codes:
+// 0 success, 1 internal error, 2 bad input, 3 no feasible grasp, 4 execution failed,
+// 5 safety stop, 6 refused to run without real-time guarantees it was told to require.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "core/config.h"
+#include "core/errors.h"
+#include "driver/controller.h"
+#include "driver/event_log.h"
+#include "driver/realtime.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: vgrasp-controller [--config FILE] [--driver sim|udp://HOST:PORT] [--log FILE|-]\n"
+    "                         [--idle SECONDS] [--no-fifo] [--require-realtime] [--link-timeout-ms MS]\n"
+    "       vgrasp-controller --bare-loop SECONDS [--no-fifo] [--period-ms MS]\n"
+    "\n"
+    "Runs a grasp (the [execution] strategy) against the configured driver. --idle holds the\n"
+    "hand for SECONDS instead (a loop benchmark); --bare-loop measures a bare clock_nanosleep\n"
+    "loop. The result is printed as one JSON line; the exit code says how it went\n"
+    "(0 ok, 1 internal, 2 input, 3 no feasible grasp, 4 execution failed, 5 safety stop,\n"
+    "6 refused without real-time guarantees).\n";
+
+[[noreturn]] void usage_error(const std::string& msg) {
+  std::fprintf(stderr, "vgrasp-controller: %s\n%s", msg.c_str(), kUsage);
+  std::exit(vgrasp::kExitInput);
+}
+
+double number(const std::string& flag, const char* v) {
+  char* end = nullptr;
+  const double x = std::strtod(v, &end);
+  if (end == v || *end != '\0' || !(x == x)) usage_error(flag + " expects a number, got \"" + v + "\"");
+  return x;
+}
+
+int bare_loop(double seconds, double period_ms, bool fifo, int priority) {
+  using namespace vgrasp;
+  if (!(seconds > 0 && seconds <= 3600)) usage_error("--bare-loop expects 0 < SECONDS <= 3600");
+  if (!(period_ms >= 0.1 && period_ms <= 100)) usage_error("--period-ms expects 0.1..100");
+  RealtimeGrant g;
+  if (fifo) {
+    g.mlockall = lock_memory(g.mlock_error);
+    g.sched_fifo = set_fifo(priority, g.sched_error);
+  }
+  prefault_stack();
+  const auto period_ns = static_cast<std::int64_t>(period_ms * 1e6);
+  const auto cycles = static_cast<std::uint64_t>(seconds * 1e3 / period_ms);
+  const TimingSummary t = summarize(bare_sleep_loop(period_ns, cycles, 2'000'000));
+  JsonLine j("bare_loop");
+  j.add("sched_fifo", g.sched_fifo).add("mlockall", g.mlockall).add("cycles", static_cast<long long>(t.cycles))
+      .add("deadline_misses", static_cast<long long>(t.deadline_misses)).add("stalls", static_cast<long long>(t.stalls))
+      .add("late_p50_us", t.late_p50_us).add("late_p99_us", t.late_p99_us).add("late_p999_us", t.late_p999_us)
+      .add("late_worst_us", t.late_worst_us).add("jitter_p50_us", t.jitter_p50_us).add("jitter_p99_us", t.jitter_p99_us)
+      .add("jitter_p999_us", t.jitter_p999_us).add("jitter_worst_us", t.jitter_worst_us);
+  std::printf("%s\n", j.str().c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace vgrasp;
+  std::string config_path, driver, log;
+  double idle = 0, bare = 0, period_ms = 1.0, link_timeout = -1;
+  bool no_fifo = false, require_rt = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc) usage_error(a + " expects a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::printf("%s", kUsage);
+      return 0;
+    } else if (a == "--config") {
+      config_path = value();
+    } else if (a == "--driver") {
+      driver = value();
+    } else if (a == "--log") {
+      log = value();
+    } else if (a == "--idle") {
+      idle = number(a, value());
+    } else if (a == "--bare-loop") {
+      bare = number(a, value());
+    } else if (a == "--period-ms") {
+      period_ms = number(a, value());
+    } else if (a == "--link-timeout-ms") {
+      link_timeout = number(a, value());
+    } else if (a == "--no-fifo") {
+      no_fifo = true;
+    } else if (a == "--require-realtime") {
+      require_rt = true;
+    } else {
+      usage_error("unknown argument \"" + a + "\"");
+    }
+  }
+  try {
+    if (bare > 0) return bare_loop(bare, period_ms, !no_fifo, 80);
+    Config cfg = config_path.empty() ? Config{} : Config::from_toml_file(config_path);
+    if (!driver.empty()) cfg.driver.driver = driver;
+    if (!log.empty()) cfg.driver.log = log;
+    if (no_fifo) cfg.driver.sched_fifo = false;
+    if (require_rt) cfg.driver.require_realtime = true;
+    if (link_timeout > 0) cfg.driver.link_timeout_ms = link_timeout;
+    if (idle < 0 || idle > 86400) usage_error("--idle expects 0..86400 seconds");
+    cfg.validate();
+    ControllerOptions opt;
+    opt.idle_s = idle;
+    if (idle > 0) opt.timing_samples = static_cast<std::size_t>(idle * 1e3 / cfg.driver.period_ms) + 16;
+    const ControllerResult r = run_controller(cfg, opt);
+    std::printf("%s\n", result_json(r).c_str());
+    std::fflush(stdout);
+    std::fprintf(stderr, "vgrasp-controller: %s%s%s\n", r.outcome.c_str(), r.reason.empty() ? "" : ": ",
+                 r.reason.c_str());
+    return r.exit_code;
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "vgrasp-controller: %s\n", e.what());
+    return kExitInput;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "vgrasp-controller: %s\n", e.what());
+    return kExitInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vgrasp-controller: internal error: %s\n", e.what());
+    return kExitInternal;
+  }
+}

@@ -1,0 +1,405 @@
+#include "driver/controller.h"
+
+#include <sys/mman.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <future>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "core/errors.h"
+#include "driver/camera_link.h"
+#include "driver/clock.h"
+#include "driver/event_log.h"
+#include "driver/rt_hand_io.h"
+#include "driver/sim_driver.h"
+#include "driver/udp_driver.h"
+#include "sim/trial.h"
+
+namespace vgrasp {
+
+namespace {
+
+// ---- signals: the handler only stores atomics (async-signal-safe)
+std::atomic<RealTimeLoop*> g_loop{nullptr};
+std::atomic<int> g_signal{0};
+std::atomic<std::uint64_t> g_signal_cycle{0};
+
+extern "C" void on_stop_signal(int sig) {
+  g_signal.store(sig);
+  if (RealTimeLoop* l = g_loop.load()) {
+    g_signal_cycle.store(l->cycles());
+    l->request_stop();
+  }
+}
+
+class SignalGuard {
+ public:
+  explicit SignalGuard(bool on) : on_(on) {
+    if (!on_) return;
+    g_signal.store(0);
+    g_signal_cycle.store(0);
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~SignalGuard() {
+    g_loop.store(nullptr);
+    if (!on_) return;
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  void attach(RealTimeLoop& loop) {
+    g_loop.store(&loop);
+    if (g_signal.load() != 0) loop.request_stop();  // came before the loop existed
+  }
+
+ private:
+  bool on_;
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+std::string counters_json(const wire::LinkCounters& c) {
+  std::ostringstream o;
+  o << "{\"received\": " << c.received << ", \"accepted\": " << c.accepted << ", \"corrupt\": " << c.corrupt
+    << ", \"bad_version\": " << c.bad_version << ", \"wrong_type\": " << c.wrong_type
+    << ", \"duplicate\": " << c.duplicate << ", \"reordered\": " << c.reordered << ", \"late\": " << c.late << "}";
+  return o.str();
+}
+
+std::string timing_json(const TimingSummary& t) {
+  JsonLine j("timing");
+  j.add("cycles", static_cast<long long>(t.cycles))
+      .add("deadline_misses", static_cast<long long>(t.deadline_misses))
+      .add("stalls", static_cast<long long>(t.stalls))
+      .add("late_p50_us", t.late_p50_us).add("late_p99_us", t.late_p99_us)
+      .add("late_p999_us", t.late_p999_us).add("late_worst_us", t.late_worst_us)
+      .add("jitter_p50_us", t.jitter_p50_us).add("jitter_p99_us", t.jitter_p99_us)
+      .add("jitter_p999_us", t.jitter_p999_us).add("jitter_worst_us", t.jitter_worst_us);
+  std::string s = j.str();
+  return "{" + s.substr(s.find(',') + 2);  // drop the "event" key
+}
+
+RtSettings settings_of(const Config& cfg, const HandKinematics& kin) {
+  const DriverConfig& d = cfg.driver;
+  RtSettings s;
+  auto ns = [](double ms) { return static_cast<std::int64_t>(std::llround(ms * 1e6)); };
+  s.period_ns = ns(d.period_ms);
+  s.link_timeout_ns = ns(d.link_timeout_ms);
+  s.degraded_window_cycles = std::max(1, static_cast<int>(std::lround(d.degraded_window_ms / d.period_ms)));
+  s.degraded_min_share = d.degraded_min_share;
+  s.vision_timeout_ns = ns(d.vision_timeout_ms);
+  s.force_limit_n = d.force_limit_n;
+  s.force_clamp_n = d.force_clamp_n;
+  s.stall_threshold_ns = ns(d.stall_threshold_ms);
+  s.safe_linger_cycles = static_cast<int>(std::lround(d.safe_linger_ms / d.period_ms));
+  s.safe_mode = d.safe_state == "open" ? wire::Mode::Open : wire::Mode::Hold;
+  const double margin = d.joint_margin_deg * 3.14159265358979323846 / 180.0;
+  for (int f = 0; f < 4; ++f) {
+    const auto fi = static_cast<std::size_t>(f);
+    const FingerGeometry& g = kin.finger(f).geometry();
+    for (std::size_t j = 0; j < 4; ++j) {
+      s.q_min[fi][j] = g.q_min[j] + margin;
+      s.q_max[fi][j] = std::max(s.q_min[fi][j], g.q_max[j] - margin);
+    }
+    JointVec q = g.q_comfort;
+    if (!kin.finger(f).inverse(g.start_mm, q)) throw Error("controller: the " + g.name + "'s start is out of its reach");
+    s.q_open[fi] = q;
+  }
+  return s;
+}
+
+}  // namespace
+
+TimingSummary summarize(const CycleTiming& t) {
+  TimingSummary s;
+  s.cycles = t.cycles();
+  s.deadline_misses = t.misses();
+  s.stalls = t.stalls();
+  s.late_p50_us = percentile(t.lateness_us(), 50);
+  s.late_p99_us = percentile(t.lateness_us(), 99);
+  s.late_p999_us = percentile(t.lateness_us(), 99.9);
+  s.late_worst_us = t.worst_lateness_us();
+  s.jitter_p50_us = percentile(t.jitter_us(), 50);
+  s.jitter_p99_us = percentile(t.jitter_us(), 99);
+  s.jitter_p999_us = percentile(t.jitter_us(), 99.9);
+  s.jitter_worst_us = t.worst_jitter_us();
+  return s;
+}
+
+std::string result_json(const ControllerResult& r) {
+  JsonLine j("result");
+  j.add("exit_code", r.exit_code).add("outcome", r.outcome).add("reason", r.reason)
+      .add("stop", stop_reason_name(r.stop)).add("stop_cycle", static_cast<long long>(r.stop_cycle))
+      .add("silence_at_stop_ms", r.silence_at_stop_ms).add("share_at_stop", r.share_at_stop)
+      .add("signal_cycle", static_cast<long long>(r.signal_cycle)).add("wall_s", r.wall_s);
+  JsonLine rt("realtime");
+  rt.add("sched_fifo", r.realtime.sched_fifo).add("mlockall", r.realtime.mlockall)
+      .add("stack_prefaulted", r.realtime.stack_prefaulted).add("priority", r.realtime.priority);
+  std::string rts = rt.str();
+  j.raw("realtime", "{" + rts.substr(rts.find(',') + 2));
+  j.raw("link", counters_json(r.link));
+  j.raw("timing", timing_json(r.timing));
+  if (r.report) {
+    const ExecutionReport& e = *r.report;
+    std::string phases = "[";
+    for (std::size_t i = 0; i < e.phases.size(); ++i) {
+      const PhaseReport& p = e.phases[i];
+      JsonLine pj("phase");
+      pj.add("name", p.name).add("ok", p.ok).add("start_s", p.start_s).add("end_s", p.end_s).add("message", p.message);
+      std::string ps = pj.str();
+      phases += (i ? ", " : "") + ("{" + ps.substr(ps.find(',') + 2));
+    }
+    phases += "]";
+    JsonLine ej("execution");
+    ej.add("strategy", strategy_name(e.strategy)).add("grasped", e.grasped).add("manipulated", e.manipulated)
+        .add("failed_phase", e.failed_phase).add("failure", e.failure).add("frames", e.frames)
+        .add("dropped_frames", e.dropped_frames).add("grip_n", e.grip_n).raw("phases", phases);
+    std::string es = ej.str();
+    j.raw("execution", "{" + es.substr(es.find(',') + 2));
+  }
+  std::string s = j.str();
+  return "{" + s.substr(s.find(',') + 2);
+}
+
+ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  Config cfg = cfg_in;
+  cfg.validate();
+  if (cfg.execution.seed == "given")
+    throw ConfigError("execution.seed: the controller finds the object in the image itself; use \"auto\"");
+  const DriverConfig& d = cfg.driver;
+  const bool sim = d.driver == "sim";
+
+  EventLog log(d.log);
+  ControllerResult res;
+  const HandKinematics kin(default_hand_geometry());
+  const RtSettings settings = settings_of(cfg, kin);
+  const double period_s = d.period_ms * 1e-3;
+
+  // ---- the driver, the camera and the clock
+  std::unique_ptr<SimWorld> world;
+  std::unique_ptr<SimulatedHandIO> sim_io;  // only for rendering the simulated camera
+  std::unique_ptr<SimDriver> sim_driver;
+  std::unique_ptr<UdpDriver> udp_driver;
+  std::unique_ptr<CameraClient> camera;
+  std::unique_ptr<Clock> clock;
+  HandDriver* driver = nullptr;
+  FrameSource frames;
+  if (sim) {
+    world = std::make_unique<SimWorld>(make_world(scene_trial(cfg.scene), cfg));
+    const double steps = period_s / cfg.simulation.timestep_s;
+    const int n = static_cast<int>(std::lround(steps));
+    if (n < 1 || std::abs(steps - n) > 1e-6)
+      throw ConfigError("driver.period_ms: with the sim driver the period must be a whole number of "
+                        "simulation.timestep_s steps, got " + std::to_string(d.period_ms) + " ms");
+    sim_driver = std::make_unique<SimDriver>(*world->plant, n);
+    sim_io = std::make_unique<SimulatedHandIO>(*world->plant, *world->camera, 1);
+    driver = sim_driver.get();
+    frames = [&]() { return sim_io->capture(); };
+    clock = std::make_unique<ManualClock>();
+  } else {
+    const UdpEndpoint ep = parse_udp_url(d.driver);
+    udp_driver = std::make_unique<UdpDriver>(ep.host, ep.port, static_cast<std::int64_t>(d.max_packet_age_ms * 1e6));
+    camera = std::make_unique<CameraClient>(ep.host, ep.port + 1);
+    driver = udp_driver.get();
+    const auto timeout_ns = static_cast<std::int64_t>(d.camera_timeout_ms * 1e6);
+    frames = [&, timeout_ns]() { return camera->capture(timeout_ns); };
+    clock = std::make_unique<MonotonicClock>();
+  }
+
+  RealTimeLoop loop(*driver, *clock, settings, opt.timing_samples);
+  SignalGuard signals(opt.handle_signals);
+  log.write(JsonLine("start").add("driver", d.driver).add("period_ms", d.period_ms)
+                .add("strategy", cfg.execution.strategy).add("idle_s", opt.idle_s)
+                .add("link_timeout_ms", d.link_timeout_ms).add("safe_state", d.safe_state));
+
+  // ---- the logger: drains the loop's events while it runs
+  std::atomic<bool> logging{true};
+  auto drain = [&]() {
+    RtEvent e;
+    while (loop.next_event(e)) {
+      switch (e.kind) {
+        case RtEvent::Stall:
+          log.write(JsonLine("stall").add("cycle", static_cast<long long>(e.cycle)).add("late_ms", e.a));
+          break;
+        case RtEvent::Deadline:
+          log.write(JsonLine("deadline_miss").add("cycle", static_cast<long long>(e.cycle)).add("overrun_ms", e.a));
+          break;
+        case RtEvent::ForceClamp:
+          log.write(JsonLine("force_clamp").add("cycle", static_cast<long long>(e.cycle))
+                        .add("finger", kFingerNames[static_cast<std::size_t>(e.a)]).add("force_n", e.b));
+          break;
+        case RtEvent::SafeState:
+          log.write(JsonLine("safe_state").add("cycle", static_cast<long long>(e.cycle))
+                        .add("reason", stop_reason_name(static_cast<StopReason>(static_cast<int>(e.a))))
+                        .add("silence_ms", e.b).add("mode", d.safe_state));
+          break;
+        case RtEvent::Stopped:
+          log.write(JsonLine("loop_stopped").add("cycle", static_cast<long long>(e.cycle)));
+          break;
+        case RtEvent::BadSetpoint:
+          log.write(JsonLine("bad_setpoint").add("cycle", static_cast<long long>(e.cycle)));
+          break;
+      }
+    }
+  };
+  std::thread logger([&]() {
+    while (logging.load()) {
+      drain();
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    drain();
+  });
+  struct Joiner {
+    std::atomic<bool>& flag;
+    std::thread& t;
+    ~Joiner() {
+      flag.store(false);
+      if (t.joinable()) t.join();
+    }
+  } join_logger{logging, logger};
+
+  // ---- the real-time thread (udp) or lockstep (sim)
+  std::thread rt;
+  std::atomic<int> go{0};
+  if (sim) {
+    loop.start(clock->now_ns());
+    log.write(JsonLine("realtime").add("mode", "lockstep").add("note", "sim driver: simulated time, no real-time thread"));
+  } else {
+    RealtimeGrant g;
+    g.priority = d.rt_priority;
+    if (d.sched_fifo) g.mlockall = lock_memory(g.mlock_error);
+    else g.mlock_error = g.sched_error = "driver.sched_fifo is false";
+    std::promise<RealtimeGrant> granted;
+    auto got = granted.get_future();
+    rt = std::thread([&, g]() mutable {
+      if (d.sched_fifo) g.sched_fifo = set_fifo(d.rt_priority, g.sched_error);
+      prefault_stack();
+      g.stack_prefaulted = true;
+      granted.set_value(g);
+      while (go.load() == 0) std::this_thread::sleep_for(std::chrono::microseconds(200));
+      if (go.load() < 0) return;
+      loop.start(clock->now_ns());
+      while (loop.cycle()) {
+      }
+    });
+    res.realtime = got.get();
+    JsonLine rl("realtime");
+    rl.add("mode", "thread").add("sched_fifo", res.realtime.sched_fifo).add("mlockall", res.realtime.mlockall)
+        .add("stack_prefaulted", res.realtime.stack_prefaulted).add("priority", d.rt_priority);
+    if (!res.realtime.all()) rl.add("warning", "running without " + res.realtime.missing());
+    log.write(rl);
+    if (!res.realtime.all() && d.require_realtime) {
+      go.store(-1);
+      rt.join();
+      if (res.realtime.mlockall) munlockall();
+      res.exit_code = kExitRefusedRealtime;
+      res.outcome = "refused";
+      res.reason = "driver.require_realtime is set and the system did not grant " + res.realtime.missing();
+      log.write(JsonLine("end").add("exit_code", res.exit_code).add("outcome", res.outcome).add("reason", res.reason));
+      return res;
+    }
+    if (!res.realtime.all())
+      std::fprintf(stderr, "vgrasp-controller: warning: running without %s\n", res.realtime.missing().c_str());
+    go.store(1);
+  }
+  signals.attach(loop);
+  struct RtJoiner {
+    std::thread& t;
+    RealTimeLoop& loop;
+    ~RtJoiner() {
+      if (t.joinable()) {
+        loop.request_stop();
+        t.join();
+      }
+    }
+  } join_rt{rt, loop};
+
+  // ---- the vision/servo thread's work (this thread)
+  RtHandIO io(loop, frames, period_s, sim);
+  std::optional<ExecutionReport> report;
+  try {
+    io.wait_for_hand(opt.first_state_timeout_s);
+    if (opt.idle_s > 0) {
+      const auto n = static_cast<std::uint64_t>(std::llround(opt.idle_s / period_s));
+      if (sim) {
+        for (std::uint64_t i = 0; i < n && loop.running(); ++i) loop.cycle();
+      } else {
+        const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(opt.idle_s);
+        while (loop.running() && std::chrono::steady_clock::now() < until)
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+    } else {
+      GraspExecutor exec(cfg, kin, io);
+      exec.set_phase_hook([&](const PhaseReport& p, bool begun) {
+        JsonLine j(begun ? "phase_begin" : "phase_end");
+        j.add("phase", p.name).add("hand_time_s", begun ? p.start_s : p.end_s);
+        if (!begun) j.add("ok", p.ok).add("message", p.message);
+        log.write(j);
+      });
+      if (sim)
+        exec.set_cycle_hook([&]() {
+          if (sim_driver->unstable()) loop.fault();
+        });
+      report = cfg.execution.strategy == "tactile" ? exec.run_tactile() : exec.run_vision();
+    }
+  } catch (const HandStopped& s) {
+    log.write(JsonLine("hand_stopped").add("message", s.what()));
+  }
+  io.finish();
+  if (sim) {
+    while (loop.cycle()) {
+    }
+  } else {
+    rt.join();
+  }
+  if (res.realtime.mlockall) munlockall();
+  logging.store(false);
+  logger.join();
+
+  // ---- the outcome
+  res.stop = loop.stop_reason();
+  res.stop_cycle = loop.stop_cycle();
+  res.silence_at_stop_ms = static_cast<double>(loop.silence_at_stop_ns()) * 1e-6;
+  res.share_at_stop = loop.share_at_stop();
+  res.signal_cycle = g_signal_cycle.load();
+  res.report = report;
+  res.link = driver->counters();
+  res.timing = summarize(loop.timing());
+  if (is_safety_stop(res.stop)) {
+    res.exit_code = kExitSafetyStop;
+    res.outcome = "safety stop";
+    res.reason = stop_reason_name(res.stop);
+    if (res.stop == StopReason::HandFault)
+      res.reason += ": MuJoCo became unstable; lower simulation.servo_kp or simulation.timestep_s";
+  } else if (report && !report->failure.empty()) {
+    const bool infeasible = report->failure.find("no feasible grasp") != std::string::npos;
+    res.exit_code = infeasible ? kExitInfeasible : kExitExecutionFailed;
+    res.outcome = infeasible ? "no feasible grasp" : "execution failed";
+    res.reason = report->failed_phase + ": " + report->failure;
+  } else if (!report && opt.idle_s <= 0) {
+    res.exit_code = kExitSafetyStop;
+    res.outcome = "safety stop";
+    res.reason = "the hand stopped before the execution began";
+  } else {
+    res.exit_code = kExitOk;
+    res.outcome = "success";
+  }
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  log.write(JsonLine("link").raw("counters", counters_json(res.link)));
+  log.write(JsonLine("timing").raw("summary", timing_json(res.timing)));
+  log.write(JsonLine("end").add("exit_code", res.exit_code).add("outcome", res.outcome).add("reason", res.reason)
+                .add("stop", stop_reason_name(res.stop)).add("stop_cycle", static_cast<long long>(res.stop_cycle))
+                .add("silence_at_stop_ms", res.silence_at_stop_ms)
+                .add("signal_cycle", static_cast<long long>(res.signal_cycle)));
+  return res;
+}
+
+}  // namespace vgrasp

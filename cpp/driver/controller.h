@@ -1,0 +1,67 @@
+// The embedded controller: the whole system against the driver the configuration names.
+// Frames from the camera, the plan, the execution (cpp/control/executor.h) on the
+// vision/servo thread; the real-time loop (rt_loop.h) on its own thread (udp driver) or
+// in lockstep on the same thread (sim driver); events as JSON lines; and an exit code
+// from DESIGN.md's table that says how it went.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "control/executor.h"
+#include "core/config.h"
+#include "driver/link.h"
+#include "driver/realtime.h"
+#include "driver/rt_loop.h"
+
+namespace vgrasp {
+
+enum ExitCode : int {
+  kExitOk = 0, kExitInternal = 1, kExitInput = 2, kExitInfeasible = 3,
+  kExitExecutionFailed = 4, kExitSafetyStop = 5, kExitRefusedRealtime = 6,
+};
+
+struct ControllerOptions {
+  /// > 0: no grasp -- the loop holds the hand for this long (benchmarks of the loop).
+  double idle_s = 0;
+  /// Cycles whose timing is kept sample by sample (percentiles); all are counted.
+  std::size_t timing_samples = 200000;
+  /// SIGINT/SIGTERM stop the loop safely while the controller runs (handlers restored after).
+  bool handle_signals = true;
+  /// Wall-clock time allowed for the hand's first state.
+  double first_state_timeout_s = 2.0;
+};
+
+struct TimingSummary {
+  std::uint64_t cycles = 0, deadline_misses = 0, stalls = 0;
+  double late_p50_us = 0, late_p99_us = 0, late_p999_us = 0, late_worst_us = 0;
+  double jitter_p50_us = 0, jitter_p99_us = 0, jitter_p999_us = 0, jitter_worst_us = 0;
+};
+TimingSummary summarize(const CycleTiming& t);
+
+struct ControllerResult {
+  int exit_code = kExitInternal;
+  std::string outcome;                   ///< success | execution failed | no feasible grasp | safety stop | refused
+  std::string reason;                    ///< the failure or the stop's reason
+  StopReason stop = StopReason::None;
+  std::uint64_t stop_cycle = 0;
+  double silence_at_stop_ms = 0;         ///< watchdog silence (on-time cycles) when the stop was decided
+  double share_at_stop = 1;              ///< valid-state share of the window then
+  std::uint64_t signal_cycle = 0;        ///< the loop's cycle when a signal came (0: none)
+  std::optional<ExecutionReport> report;
+  RealtimeGrant realtime;
+  wire::LinkCounters link;
+  TimingSummary timing;
+  double wall_s = 0;
+};
+
+/// Runs the controller. Throws ConfigError / InputError for bad configuration (exit 2)
+/// and Error when the system refuses something it needs (exit 1); every other outcome is
+/// in the result's exit code.
+ControllerResult run_controller(const Config& cfg, const ControllerOptions& opt = {});
+
+/// The result as one JSON object (what vgrasp-controller prints last).
+std::string result_json(const ControllerResult& r);
+
+}  // namespace vgrasp

@@ -1,0 +1,86 @@
+#include "driver/event_log.h"
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "core/errors.h"
+
+namespace vgrasp {
+
+namespace {
+double wall_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+std::string json_escape(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"': o += "\\\""; break;
+      case '\\': o += "\\\\"; break;
+      case '\n': o += "\\n"; break;
+      case '\t': o += "\\t"; break;
+      case '\r': o += "\\r"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char b[8];
+          std::snprintf(b, sizeof b, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+          o += b;
+        } else {
+          o += c;
+        }
+    }
+  }
+  return o + "\"";
+}
+
+JsonLine::JsonLine(const std::string& event) : s_("{\"event\": " + json_escape(event)) {}
+
+JsonLine& JsonLine::add(const std::string& key, double v) {
+  if (!std::isfinite(v)) return raw(key, "null");
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return raw(key, os.str());
+}
+JsonLine& JsonLine::add(const std::string& key, long long v) { return raw(key, std::to_string(v)); }
+JsonLine& JsonLine::add(const std::string& key, bool v) { return raw(key, v ? "true" : "false"); }
+JsonLine& JsonLine::add(const std::string& key, const std::string& v) { return raw(key, json_escape(v)); }
+JsonLine& JsonLine::raw(const std::string& key, const std::string& json) {
+  s_ += ", " + json_escape(key) + ": " + json;
+  return *this;
+}
+
+EventLog::EventLog(const std::string& path) : t0_(wall_now()) {
+  if (path.empty()) return;
+  if (path == "-") {
+    f_ = stderr;
+    return;
+  }
+  f_ = std::fopen(path.c_str(), "w");
+  if (f_ == nullptr) throw InputError("event log: cannot write " + path + ": " + std::strerror(errno));
+  owned_ = true;
+}
+
+EventLog::~EventLog() {
+  if (owned_ && f_ != nullptr) std::fclose(f_);
+}
+
+void EventLog::write(JsonLine line) {
+  if (f_ == nullptr) return;
+  std::ostringstream t;
+  t.precision(6);
+  t << std::fixed << wall_now() - t0_;
+  line.raw("t", t.str());
+  const std::string s = line.str();
+  std::lock_guard<std::mutex> lock(m_);
+  std::fputs(s.c_str(), f_);
+  std::fputc('\n', f_);
+  std::fflush(f_);
+}
+
+}  // namespace vgrasp

@@ -1,0 +1,192 @@
+// The real-time loop: once per period it wakes at an absolute deadline, takes the newest
+// hand state, checks the safety rules, and sends the next command -- the vision/servo
+// thread's latest set-point, clamped -- or, once a rule has tripped, the safe command.
+//
+// Nothing in cycle() allocates, locks, throws or makes a system call other than the
+// driver's I/O and the sleep (tests/cpp/driver/test_rt_loop.cpp counts them). The
+// vision/servo thread hands set-points in and gets states out through lock-free SPSC
+// hand-offs; events (stalls, clamps, the stop) go out the same way, for a non-real-time
+// thread to log.
+//
+// Time is the injected Clock's. Watchdog time is counted in cycles that woke on time: a
+// cycle that woke late (the controller's own stall) adds one period, not the time it
+// slept through, so a stall of the host is reported as a stall and not taken for a
+// silent hand; a cycle that woke on time and found nothing valid is silence.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include "driver/clock.h"
+#include "driver/hand_driver.h"
+#include "driver/spsc.h"
+
+namespace vgrasp {
+
+enum class StopReason : std::uint8_t {
+  None = 0,
+  Finished,       ///< the vision/servo thread said it is done
+  LinkTimeout,    ///< no valid state for link_timeout
+  DegradedLink,   ///< valid-state share under the minimum over the window
+  VisionStall,    ///< no set-point from the vision/servo thread for vision_timeout
+  ForceLimit,     ///< a tactile reading above the absolute limit
+  Signal,         ///< SIGINT / SIGTERM (or request_stop)
+  HandFault,      ///< the driver reported the hand unusable (simulation diverged)
+};
+const char* stop_reason_name(StopReason r) noexcept;
+/// A stop for safety (exit code 5) rather than the normal end.
+inline bool is_safety_stop(StopReason r) noexcept { return r != StopReason::None && r != StopReason::Finished; }
+
+struct RtSettings {
+  std::int64_t period_ns = 1'000'000;
+  std::int64_t link_timeout_ns = 20'000'000;
+  int degraded_window_cycles = 250;
+  double degraded_min_share = 0.8;
+  std::int64_t vision_timeout_ns = 500'000'000;
+  double force_limit_n = 8.0;
+  double force_clamp_n = 4.0;
+  std::int64_t stall_threshold_ns = 2'000'000;
+  int safe_linger_cycles = 100;
+  wire::Mode safe_mode = wire::Mode::Hold;
+  std::array<JointVec, 4> q_min{}, q_max{};  ///< set-points are clamped into these
+  std::array<JointVec, 4> q_open{};          ///< the open posture (safe_mode Open)
+};
+
+/// From the vision/servo thread to the loop.
+struct Setpoint {
+  std::uint64_t seq = 0;               ///< increasing; the loop uses the newest
+  std::array<JointVec, 4> q{};
+  double lift_mm = 0;
+  bool finish = false;                 ///< the execution is over: hold and stop
+};
+
+/// From the loop to the vision/servo thread.
+struct StateSample {
+  std::uint64_t cycle = 0;
+  std::int64_t loop_time_ns = 0;
+  bool have_state = false;             ///< a valid state has come at all
+  HandState state;
+  StopReason stopped = StopReason::None;
+};
+
+struct RtEvent {
+  enum Kind : std::uint8_t { Stall, ForceClamp, SafeState, Stopped, BadSetpoint, Deadline } kind = Stall;
+  std::uint64_t cycle = 0;
+  std::int64_t time_ns = 0;
+  double a = 0, b = 0;   ///< Stall: lateness ms; ForceClamp: finger, N; SafeState: reason, silence ms; Deadline: overrun ms
+};
+
+/// Wake-up latency and period statistics of a loop, recorded without allocation:
+/// samples into a buffer reserved beforehand (the first `capacity` cycles), counts and
+/// extremes for every cycle.
+class CycleTiming {
+ public:
+  explicit CycleTiming(std::size_t capacity = 0) { lateness_us_.reserve(capacity); period_us_.reserve(capacity); }
+  void record(std::int64_t lateness_ns, std::int64_t period_ns, std::int64_t nominal_ns) noexcept;
+  void count_miss(std::uint64_t n = 1) noexcept { misses_ += n; }
+  void count_stall() noexcept { ++stalls_; }
+  std::uint64_t cycles() const noexcept { return cycles_; }
+  std::uint64_t misses() const noexcept { return misses_; }
+  std::uint64_t stalls() const noexcept { return stalls_; }
+  double worst_lateness_us() const noexcept { return worst_late_us_; }
+  double worst_jitter_us() const noexcept { return worst_jitter_us_; }
+  /// Recorded samples (microseconds): wake-up lateness, and |period - nominal|.
+  const std::vector<float>& lateness_us() const noexcept { return lateness_us_; }
+  const std::vector<float>& jitter_us() const noexcept { return period_us_; }
+
+ private:
+  std::vector<float> lateness_us_, period_us_;
+  std::uint64_t cycles_ = 0, misses_ = 0, stalls_ = 0;
+  double worst_late_us_ = 0, worst_jitter_us_ = 0;
+};
+
+/// A percentile (0..100) of samples; NaN when empty. Not for the real-time path.
+double percentile(std::vector<float> v, double p);
+
+class RealTimeLoop {
+ public:
+  RealTimeLoop(HandDriver& driver, Clock& clock, const RtSettings& s, std::size_t timing_samples = 0);
+
+  // ---- the vision/servo thread's side
+  /// Queues a set-point; false when the queue is full (the loop is not consuming).
+  bool post(const Setpoint& sp) noexcept { return setpoints_.push(sp); }
+  /// The newest state the loop published since the last call.
+  bool latest(StateSample& out) noexcept { return states_.read(out); }
+  /// Asks for a safe stop at the next cycle (signal handlers may call it: it only stores an atomic).
+  void request_stop() noexcept { stop_requested_.store(true, std::memory_order_relaxed); }
+
+  // ---- the real-time thread's side
+  /// Sets the first deadline one period after `t0_ns`.
+  void start(std::int64_t t0_ns) noexcept;
+  /// One cycle. Returns false once the loop has ended (after a stop, the safe command
+  /// has been sent for safe_linger_cycles).
+  bool cycle() noexcept;
+
+  // ---- read after the loop ended (or from its own thread)
+  StopReason stop_reason() const noexcept { return reason_.load(std::memory_order_acquire); }
+  bool running() const noexcept { return !ended_.load(std::memory_order_acquire); }
+  std::uint64_t cycles() const noexcept { return cycle_.load(std::memory_order_acquire); }
+  /// Cycle in which the stop was decided and the first safe command sent.
+  std::uint64_t stop_cycle() const noexcept { return stop_cycle_; }
+  std::int64_t stop_time_ns() const noexcept { return stop_time_ns_; }
+  /// Watchdog silence (on-time cycles) when the stop was decided, and the last valid state's loop time.
+  std::int64_t silence_at_stop_ns() const noexcept { return silence_at_stop_ns_; }
+  std::int64_t last_valid_ns() const noexcept { return last_valid_ns_; }
+  double share_at_stop() const noexcept { return share_at_stop_; }
+  const CycleTiming& timing() const noexcept { return timing_; }
+  const HandCommand& last_command() const noexcept { return cmd_; }
+  std::uint64_t force_clamps() const noexcept { return clamp_count_; }
+  std::uint64_t joint_clamps() const noexcept { return joint_clamp_count_; }
+  double current_share() const noexcept;
+  /// Events for a logger thread.
+  bool next_event(RtEvent& e) noexcept { return events_.pop(e); }
+  /// Stops the loop from inside a cycle for the driver's sake (HandFault).
+  void fault() noexcept { fault_ = true; }
+
+ private:
+  void trip(StopReason r, std::int64_t now) noexcept;
+  void build_run_command() noexcept;
+  void emit(RtEvent::Kind k, std::int64_t now, double a, double b) noexcept;
+
+  HandDriver& drv_;
+  Clock& clock_;
+  RtSettings s_;
+  CycleTiming timing_;
+
+  SpscRing<Setpoint, 64> setpoints_;
+  TripleBuffer<StateSample> states_;
+  SpscRing<RtEvent, 256> events_;
+  std::atomic<bool> stop_requested_{false};
+
+  std::int64_t deadline_ = 0, prev_wake_ = 0;
+  std::atomic<std::uint64_t> cycle_{0};
+  std::atomic<StopReason> reason_{StopReason::None};
+  std::atomic<bool> ended_{false};
+  bool fault_ = false;
+
+  HandState state_{};
+  bool have_state_ = false;
+  std::int64_t silence_ns_ = 0;        ///< on-time time since the last valid state
+  std::int64_t last_valid_ns_ = 0;
+  Setpoint sp_{};
+  bool have_sp_ = false;
+  std::int64_t vision_silence_ns_ = 0;
+  std::vector<std::uint16_t> window_;  ///< valid states per cycle, ring of degraded_window_cycles
+  std::size_t window_pos_ = 0, window_fill_ = 0;
+  std::uint64_t window_sum_ = 0;
+  std::uint64_t accepted_before_ = 0;
+
+  HandCommand cmd_{};
+  std::array<bool, 4> clamped_{};
+  std::uint64_t clamp_count_ = 0, joint_clamp_count_ = 0;
+  std::uint64_t stop_cycle_ = 0;
+  std::int64_t stop_time_ns_ = 0, silence_at_stop_ns_ = 0;
+  double share_at_stop_ = 1;
+  int linger_left_ = 0;
+  std::array<JointVec, 4> safe_q_{};
+  double safe_lift_ = 0;
+};
+
+}  // namespace vgrasp
