@@ -13,6 +13,7 @@ void bind_hand(py::module_& m);
 void bind_grasp(py::module_& m);
 void bind_sim(py::module_& m);
 void bind_control(py::module_& m);
+void bind_driver(py::module_& m);
 }  // namespace vgrasp::bind
 
 PYBIND11_MODULE(_core, m) {
@@ -26,4 +27,5 @@ PYBIND11_MODULE(_core, m) {
   vgrasp::bind::bind_grasp(m);
   vgrasp::bind::bind_sim(m);
   vgrasp::bind::bind_control(m);
+  vgrasp::bind::bind_driver(m);
 }

@@ -137,7 +137,8 @@ std::string result_json(const ControllerResult& r) {
   JsonLine j("result");
   j.add("exit_code", r.exit_code).add("outcome", r.outcome).add("reason", r.reason)
       .add("stop", stop_reason_name(r.stop)).add("stop_cycle", static_cast<long long>(r.stop_cycle))
-      .add("silence_at_stop_ms", r.silence_at_stop_ms).add("share_at_stop", r.share_at_stop)
+      .add("silence_at_stop_ms", r.silence_at_stop_ms)
+      .add("since_last_valid_ms", r.since_last_valid_ms).add("share_at_stop", r.share_at_stop)
       .add("signal_cycle", static_cast<long long>(r.signal_cycle)).add("wall_s", r.wall_s);
   JsonLine rt("realtime");
   rt.add("sched_fifo", r.realtime.sched_fifo).add("mlockall", r.realtime.mlockall)
@@ -369,6 +370,7 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
   res.stop_cycle = loop.stop_cycle();
   res.silence_at_stop_ms = static_cast<double>(loop.silence_at_stop_ns()) * 1e-6;
   res.share_at_stop = loop.share_at_stop();
+  res.since_last_valid_ms = static_cast<double>(loop.stop_time_ns() - loop.last_valid_at_stop_ns()) * 1e-6;
   res.signal_cycle = g_signal_cycle.load();
   res.report = report;
   res.link = driver->counters();

@@ -47,6 +47,7 @@ struct ControllerResult {
   StopReason stop = StopReason::None;
   std::uint64_t stop_cycle = 0;
   double silence_at_stop_ms = 0;         ///< watchdog silence (on-time cycles) when the stop was decided
+  double since_last_valid_ms = 0;        ///< loop-clock time from the last valid state to the first safe command
   double share_at_stop = 1;              ///< valid-state share of the window then
   std::uint64_t signal_cycle = 0;        ///< the loop's cycle when a signal came (0: none)
   std::optional<ExecutionReport> report;

@@ -79,6 +79,7 @@ void RealTimeLoop::trip(StopReason r, std::int64_t now) noexcept {
   stop_cycle_ = cycle_.load(std::memory_order_relaxed);
   stop_time_ns_ = now;
   silence_at_stop_ns_ = silence_ns_;
+  last_valid_at_stop_ns_ = last_valid_ns_;
   share_at_stop_ = current_share();
   linger_left_ = s_.safe_linger_cycles;
   // Hold: the joints where the hand last said they were; Open: the open posture.

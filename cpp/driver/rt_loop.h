@@ -134,6 +134,7 @@ class RealTimeLoop {
   /// Watchdog silence (on-time cycles) when the stop was decided, and the last valid state's loop time.
   std::int64_t silence_at_stop_ns() const noexcept { return silence_at_stop_ns_; }
   std::int64_t last_valid_ns() const noexcept { return last_valid_ns_; }
+  std::int64_t last_valid_at_stop_ns() const noexcept { return last_valid_at_stop_ns_; }
   double share_at_stop() const noexcept { return share_at_stop_; }
   const CycleTiming& timing() const noexcept { return timing_; }
   const HandCommand& last_command() const noexcept { return cmd_; }
@@ -182,7 +183,7 @@ class RealTimeLoop {
   std::array<bool, 4> clamped_{};
   std::uint64_t clamp_count_ = 0, joint_clamp_count_ = 0;
   std::uint64_t stop_cycle_ = 0;
-  std::int64_t stop_time_ns_ = 0, silence_at_stop_ns_ = 0;
+  std::int64_t stop_time_ns_ = 0, silence_at_stop_ns_ = 0, last_valid_at_stop_ns_ = 0;
   double share_at_stop_ = 1;
   int linger_left_ = 0;
   std::array<JointVec, 4> safe_q_{};

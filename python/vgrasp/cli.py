@@ -27,6 +27,7 @@ from typing import List, Optional
 from . import _atomic
 
 EXIT_OK, EXIT_INTERNAL, EXIT_INPUT, EXIT_INFEASIBLE, EXIT_EXECUTION = 0, 1, 2, 3, 4
+EXIT_SAFETY, EXIT_REFUSED_RT = 5, 6
 
 
 class UsageError(Exception):
@@ -238,6 +239,29 @@ def _trial_line(t) -> str:
             f"sim {o.sim_time_s:.1f} s / wall {o.wall_time_s:.2f} s{why}")
 
 
+def cmd_run(args) -> int:
+    import vgrasp
+
+    if args.idle is not None and not (0 < args.idle <= 86400):
+        raise UsageError(f"--idle: expected 0 < SECONDS <= 86400, got {args.idle}")
+    r = vgrasp.run(driver=args.driver, config=args.config, log=args.log, idle_s=args.idle or 0.0)
+    if args.json:
+        _atomic.write_json_atomic(args.json, r)
+    ex = r.get("execution") or {}
+    for p in ex.get("phases", []):
+        mark = "ok" if p["ok"] else "FAILED"
+        print(f"  {p['name']:<11} {mark:<6} {p['end_s'] - p['start_s']:6.2f} s  {p['message']}")
+    link = r["link"]
+    t = r["timing"]
+    print(f"link: {link['accepted']}/{link['received']} states accepted (corrupt {link['corrupt']}, "
+          f"duplicate {link['duplicate']}, reordered {link['reordered']}, late {link['late']})")
+    print(f"loop: {t['cycles']} cycles, {t['deadline_misses']} deadline misses, {t['stalls']} stalls, "
+          f"wake-up p50 {t['late_p50_us']:.0f} us, p99 {t['late_p99_us']:.0f} us, worst {t['late_worst_us']:.0f} us")
+    why = f": {r['reason']}" if r["reason"] else ""
+    print(f"{r['outcome']}{why} (exit {r['exit_code']})")
+    return int(r["exit_code"])
+
+
 def cmd_simulate(args) -> int:
     import vgrasp
 
@@ -380,6 +404,15 @@ def build_parser() -> argparse.ArgumentParser:
     ps.add_argument("--drop-frames", metavar="N,N,...", help="fault: the camera delivers no image at these frames")
     ps.add_argument("--extra-noise", metavar="SIGMA[:FROM]", help="fault: extra image noise from a frame on")
     ps.set_defaults(func=cmd_simulate)
+
+    pr = sub.add_parser("run", help="the embedded controller: a whole grasp through the real-time driver "
+                                    "(sim, or a hand controller over UDP)")
+    pr.add_argument("--driver", help="sim or udp://HOST:PORT (overrides [driver] driver)")
+    pr.add_argument("--config", help="TOML configuration file")
+    pr.add_argument("--log", help="JSON-lines event log (overrides [driver] log; - for stderr)")
+    pr.add_argument("--json", help="write the result here")
+    pr.add_argument("--idle", type=float, help="hold the hand for SECONDS instead of grasping (loop benchmark)")
+    pr.set_defaults(func=cmd_run)
 
     pe = sub.add_parser("experiment", help="the paper's experiments in simulation (table1, figures)")
     pe.add_argument("which", choices=["table1", "figures"])
