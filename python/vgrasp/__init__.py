@@ -69,6 +69,6 @@ from .outline import read_outline  # noqa: F401
 from .plan import Plan, plan, plan_contour  # noqa: F401
 from .objects import render_paper_object  # noqa: F401
 from .simulate import Trial, simulate  # noqa: F401
-from .run import bare_sleep_loop, run  # noqa: F401
+from .run import bare_sleep_loop, executable, run  # noqa: F401
 
 __all__ = [name for name in dir() if not name.startswith("_")]

@@ -11,13 +11,31 @@ grasp, 4 execution failed, 5 safety stop, 6 refused without real-time guarantees
 from __future__ import annotations
 
 import json
+import os
+import shutil
+import sys
 import threading
 from typing import Any, Dict, Optional
 
 from . import _core
 from .config import ConfigLike, load_config
 
-__all__ = ["run", "bare_sleep_loop"]
+__all__ = ["run", "bare_sleep_loop", "executable"]
+
+
+def executable(name: str) -> str:
+    """Path of an executable installed with vgrasp (``vgrasp-controller``,
+    ``vgrasp-hand-emulator``): beside the Python interpreter (a virtual environment's
+    bin/), then $VGRASP_BIN_DIR, then PATH. Raises FileNotFoundError naming it."""
+    places = [os.path.dirname(sys.executable), os.environ.get("VGRASP_BIN_DIR", "")]
+    for d in places:
+        p = os.path.join(d, name) if d else ""
+        if p and os.path.isfile(p) and os.access(p, os.X_OK):
+            return p
+    found = shutil.which(name)
+    if found:
+        return found
+    raise FileNotFoundError(f"{name}: not found beside {sys.executable} nor on PATH (is vgrasp installed?)")
 
 
 def run(driver: Optional[str] = None, config: ConfigLike = None, log: Optional[str] = None,

@@ -1,0 +1,270 @@
+"""The driver end to end, on loopback: vgrasp-controller and vgrasp-hand-emulator as
+separate processes over UDP, with the emulator's faults, its death, and signals.
+
+Wall-clock timing on these machines is not real-time (the host stalls processes for tens
+of milliseconds), so these runs use a longer link timeout than the default 20 ms; the
+default's timing is proven on the injected clock (ctest RtLoop.*). What is asserted here
+is the logic that wall time cannot disturb: which rule stopped the hand, how much
+on-time silence it counted, how many cycles after a signal the safe command went out,
+and that the hand (the emulator) received it.
+"""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+import vgrasp
+
+CONTROLLER = vgrasp.executable("vgrasp-controller")
+EMULATOR = vgrasp.executable("vgrasp-hand-emulator")
+
+
+def read_jsonl(path):
+    if not os.path.exists(path):
+        return []
+    out = []
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if line:
+                out.append(json.loads(line))
+    return out
+
+
+class Emulator:
+    """vgrasp-hand-emulator on a free port, killed at the end of the test."""
+
+    def __init__(self, tmp_path, *flags):
+        self.log = str(tmp_path / "emulator.jsonl")
+        self.proc = subprocess.Popen([EMULATOR, "--port", "0", "--log", self.log, *flags],
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        line = self.proc.stdout.readline()
+        assert line, f"the emulator did not start: {self.proc.stderr.read()}"
+        info = json.loads(line)
+        self.port = info["control_port"]
+        assert info["camera_port"] == self.port + 1
+        self.url = f"udp://127.0.0.1:{self.port}"
+
+    def events(self, name=None):
+        ev = read_jsonl(self.log)
+        return [e for e in ev if name is None or e["event"] == name]
+
+    def stop(self):
+        if self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGTERM)
+            try:
+                self.proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+
+
+@pytest.fixture
+def emulator_factory(tmp_path):
+    started = []
+
+    def make(*flags):
+        e = Emulator(tmp_path, *flags)
+        started.append(e)
+        return e
+
+    yield make
+    for e in started:
+        e.stop()
+
+
+def config_file(tmp_path, **driver):
+    lines = ["[driver]"]
+    for k, v in driver.items():
+        lines.append(f"{k} = {json.dumps(v)}" if not isinstance(v, bool) else f"{k} = {'true' if v else 'false'}")
+    p = tmp_path / "controller.toml"
+    p.write_text("\n".join(lines) + "\n")
+    return str(p)
+
+
+def start_controller(tmp_path, url, **driver):
+    log = str(tmp_path / "controller.jsonl")
+    cfg = config_file(tmp_path, driver=url, log=log, **driver)
+    proc = subprocess.Popen([CONTROLLER, "--config", cfg], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    return proc, log
+
+
+def finish(proc, timeout=120):
+    out, err = proc.communicate(timeout=timeout)
+    lines = [x for x in out.splitlines() if x.strip()]
+    assert lines, f"no result printed; stderr: {err}"
+    return proc.returncode, json.loads(lines[-1]), err
+
+
+def wait_for_phase(log, phase, timeout=60):
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout:
+        if any(e["event"] == "phase_begin" and e["phase"] == phase for e in read_jsonl(log)):
+            return
+        time.sleep(0.01)
+    raise AssertionError(f"phase {phase} did not begin within {timeout} s")
+
+
+PHASES = ["calibrate", "plan", "preshape", "approach", "force", "lift", "manipulate"]
+
+
+@pytest.mark.slow
+def test_grasp_over_udp_with_five_percent_loss_succeeds(emulator_factory, tmp_path):
+    emu = emulator_factory("--loss", "0.05", "--fault-seed", "3")
+    proc, log = start_controller(tmp_path, emu.url, link_timeout_ms=300)
+    code, r, err = finish(proc)
+    assert code == 0, (r["outcome"], r["reason"], err)
+    assert r["outcome"] == "success"
+    ex = r["execution"]
+    assert [p["name"] for p in ex["phases"]] == PHASES
+    assert all(p["ok"] for p in ex["phases"])
+    assert ex["grasped"] and ex["manipulated"]
+    # The loss was real, both ways: about 5 % of the states never came.
+    link = r["link"]
+    emu.stop()
+    stats = emu.events("stats")
+    assert stats, "the emulator wrote no stats"
+    sent = stats[-1]["state_faults"]["offered"]
+    dropped = stats[-1]["state_faults"]["dropped"]
+    assert 0.03 < dropped / sent < 0.07
+    assert 0.03 < stats[-1]["command_faults"]["dropped"] / stats[-1]["command_faults"]["offered"] < 0.07
+    assert link["accepted"] <= sent - dropped
+    # The object was really up at the end (the emulator's truth).
+    assert stats[-1]["object_z_mm"] > 20.0
+
+
+@pytest.mark.slow
+def test_fifty_percent_loss_stops_safely_through_the_degraded_link_rule(emulator_factory, tmp_path):
+    emu = emulator_factory("--loss", "0.5", "--fault-seed", "5")
+    proc, log = start_controller(tmp_path, emu.url, link_timeout_ms=300)
+    code, r, err = finish(proc)
+    assert code == 5, (r["outcome"], r["reason"], err)
+    assert r["stop"] == "degraded link"
+    assert r["share_at_stop"] < 0.8
+    assert "safety stop: degraded link" in err
+    events = read_jsonl(log)
+    safe = [e for e in events if e["event"] == "safe_state"]
+    assert len(safe) == 1 and safe[0]["reason"] == "degraded link"
+    assert events[-1]["event"] == "end" and events[-1]["exit_code"] == 5
+    # The hand got the safe command despite the loss (it is repeated while the loop lingers).
+    time.sleep(0.2)
+    modes = emu.events("mode")
+    assert modes and modes[-1]["to"] == "hold"
+
+
+@pytest.mark.slow
+def test_emulator_killed_mid_grasp_the_hand_is_safe_after_the_link_timeout(emulator_factory, tmp_path):
+    emu = emulator_factory()
+    timeout_ms = 100
+    proc, log = start_controller(tmp_path, emu.url, link_timeout_ms=timeout_ms)
+    wait_for_phase(log, "preshape")
+    emu.proc.kill()  # SIGKILL: the hand controller dies without a word
+    emu.proc.wait()
+    code, r, err = finish(proc)
+    assert code == 5, (r["outcome"], r["reason"], err)
+    assert r["stop"] == "link timeout"
+    # On-time silence counted to the timeout, and the safe command in that same cycle:
+    # within the timeout plus one cycle of the last valid state.
+    assert timeout_ms <= r["silence_at_stop_ms"] <= timeout_ms + 1.0
+    assert r["execution"]["failed_phase"] in ("preshape", "approach")
+    assert "safety stop (link timeout)" in r["execution"]["failure"]
+    # Wall time from the last valid state to the safe command: the timeout plus one cycle,
+    # plus whatever the host stalled this process (reported as stalls in the log).
+    stalls = sum(e["late_ms"] for e in read_jsonl(log) if e["event"] == "stall")
+    assert r["since_last_valid_ms"] <= timeout_ms + 1.0 + stalls + 1e-6
+
+
+@pytest.mark.slow
+def test_sigterm_mid_grasp_is_safe_within_one_cycle(emulator_factory, tmp_path):
+    emu = emulator_factory()
+    proc, log = start_controller(tmp_path, emu.url, link_timeout_ms=300, safe_state="open")
+    wait_for_phase(log, "preshape")
+    proc.send_signal(signal.SIGTERM)
+    code, r, err = finish(proc)
+    assert code == 5, (r["outcome"], r["reason"], err)
+    assert r["stop"] == "signal"
+    assert r["signal_cycle"] > 0
+    assert r["stop_cycle"] - r["signal_cycle"] <= 1
+    assert r["execution"]["failed_phase"] == "preshape"
+    time.sleep(0.2)
+    modes = emu.events("mode")
+    assert modes and modes[-1]["to"] == "open"
+
+
+def test_sim_driver_grasp_through_the_real_time_loop(tmp_path):
+    log = str(tmp_path / "sim.jsonl")
+    p = subprocess.run([CONTROLLER, "--driver", "sim", "--log", log], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    r = json.loads(p.stdout.strip().splitlines()[-1])
+    assert r["outcome"] == "success"
+    assert [x["name"] for x in r["execution"]["phases"]] == PHASES
+    # lockstep: simulated time, no wall-clock misses
+    assert r["timing"]["deadline_misses"] == 0
+    names = [e["event"] for e in read_jsonl(log)]
+    assert names[0] == "start" and names[-1] == "end"
+    assert names.count("phase_begin") == 7 and names.count("phase_end") == 7
+
+
+def test_python_run_sim_matches_the_binary():
+    r = vgrasp.run(driver="sim")
+    assert r["exit_code"] == 0 and r["outcome"] == "success"
+    assert r["execution"]["grasped"] and r["execution"]["manipulated"]
+
+
+@pytest.mark.slow
+def test_vgrasp_run_cli_over_udp(emulator_factory, tmp_path):
+    emu = emulator_factory()
+    out = tmp_path / "result.json"
+    cfg = config_file(tmp_path, link_timeout_ms=300)
+    p = subprocess.run([sys.executable, "-m", "vgrasp", "run", "--driver", emu.url, "--config", cfg, "--json", str(out)],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "success (exit 0)" in p.stdout
+    r = json.loads(out.read_text())
+    assert r["link"]["accepted"] > 5000
+
+
+def test_refuses_without_required_realtime(tmp_path):
+    cfg = config_file(tmp_path, driver="udp://127.0.0.1:9", sched_fifo=False, require_realtime=True)
+    p = subprocess.run([CONTROLLER, "--config", cfg], capture_output=True, text=True, timeout=30)
+    assert p.returncode == 6, p.stderr
+    r = json.loads(p.stdout.strip().splitlines()[-1])
+    assert r["outcome"] == "refused"
+    assert "SCHED_FIFO" in r["reason"] and "mlockall" in r["reason"]
+
+
+def test_no_hand_at_the_address_is_a_link_timeout(tmp_path):
+    # Nobody listens on the port: no state ever comes.
+    cfg = config_file(tmp_path, driver="udp://127.0.0.1:9", link_timeout_ms=50)
+    p = subprocess.run([CONTROLLER, "--config", cfg], capture_output=True, text=True, timeout=30)
+    assert p.returncode == 5, p.stderr
+    r = json.loads(p.stdout.strip().splitlines()[-1])
+    assert r["stop"] == "link timeout"
+    assert "execution" not in r
+
+
+@pytest.mark.parametrize("args,needle", [
+    (["--driver", "udp://nohost"], "driver.driver"),
+    (["--driver", "tcp://127.0.0.1:5"], "driver.driver"),
+    (["--log", "/nonexistent/dir/log.jsonl"], "cannot write"),
+    (["--frobnicate"], "unknown argument"),
+    (["--config", "/nonexistent.toml"], "nonexistent.toml"),
+])
+def test_controller_bad_input_exit_2(args, needle):
+    p = subprocess.run([CONTROLLER, *args], capture_output=True, text=True, timeout=30)
+    assert p.returncode == 2, p.stderr
+    assert needle in p.stderr
+    assert "Traceback" not in p.stderr
+
+
+def test_controller_bad_config_value_exit_2(tmp_path):
+    cfg = config_file(tmp_path, force_clamp_n=20.0, force_limit_n=10.0)
+    p = subprocess.run([CONTROLLER, "--config", cfg], capture_output=True, text=True, timeout=30)
+    assert p.returncode == 2
+    assert "driver.force_clamp_n" in p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1
