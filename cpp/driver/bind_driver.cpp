@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "core/errors.h"
 #include "driver/controller.h"
 #include "driver/realtime.h"
 #include "driver/udp.h"
