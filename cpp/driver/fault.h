@@ -1,7 +1,12 @@
 // Fault injection for the emulated hand controller's links: loss, delay, duplication,
 // reordering and corruption, each at a given rate, drawn from a seeded generator so a
-// run can be repeated. Bounded: at most kMaxHeld datagrams are held back at once (beyond
-// that a delayed or reordered datagram is sent at once and counted as such anyway).
+// run can be repeated (a rate of 0 draws nothing). Per datagram, in this order: loss
+// (dropped, nothing else); corruption (one bit flipped in a copy); duplication (it goes
+// out twice, wherever it goes); delay (held until now + delay_ms, sent by flush) or else
+// reorder (held until the next datagram has been sent, then sent right after it); else
+// sent at once. docs/protocol.md has the details. Bounded: at most kMaxHeld datagrams are
+// held back at once (beyond that a delayed or reordered datagram is sent at once and
+// counted as such anyway); a datagram over wire::kChunkMaxBytes passes unfaulted.
 #pragma once
 
 #include <array>
@@ -53,18 +58,26 @@ class FaultyLink {
     std::size_t n = 0;
     sockaddr_in to{};
     std::int64_t due_ns = 0;  ///< for delayed; reordered ones wait for the next send
+    std::uint64_t order = 0;  ///< offer order: held datagrams leave in it among equals
+    int copies = 1;           ///< 2 when it is also duplicated
     bool reorder = false;
     bool used = false;
   };
   bool chance(double p) noexcept;
   void flip_bit(std::uint8_t* data, std::size_t n) noexcept;
   Held* slot() noexcept;
+  /// Sends `copies` copies now; then, unless they were themselves held for reordering,
+  /// the datagrams held for reordering (they have now been overtaken).
+  void transmit(const std::uint8_t* data, std::size_t n, const sockaddr_in& to, int copies, bool release) noexcept;
+  void release_reordered() noexcept;
 
   UdpSocket& sock_;
   FaultRates rates_;
   std::mt19937_64 rng_;
   std::array<Held, kMaxHeld> held_{};
   FaultCounters c_{};
+  std::uint64_t next_order_ = 0;
+  std::array<std::uint8_t, wire::kChunkMaxBytes> scratch_{};  ///< the corrupted copy
 };
 
 }  // namespace vgrasp

@@ -39,7 +39,8 @@ class SequenceFilter {
 
   /// Classifies a decoded datagram received at `recv_ns` (receiver's clock) and counts it.
   Verdict check(std::uint32_t seq, std::int64_t stamp_ns, std::int64_t recv_ns) noexcept;
-  /// Counts a datagram that did not decode.
+  /// Counts a datagram that did not decode (WrongSize, BadMagic, BadCrc, BadValue: corrupt;
+  /// BadVersion: bad_version; WrongType: wrong_type). Ok counts nothing: use check().
   void count_decode_error(DecodeError e) noexcept;
 
   const LinkCounters& counters() const noexcept { return c_; }

@@ -95,7 +95,8 @@ std::uint32_t crc32(const std::uint8_t* data, std::size_t n) noexcept;
 std::size_t encode(const State& s, std::uint8_t* out) noexcept;              // kStateBytes
 std::size_t encode(const Command& c, std::uint8_t* out) noexcept;            // kCommandBytes
 std::size_t encode(const FrameRequest& r, std::uint8_t* out) noexcept;       // kFrameRequestBytes
-/// Header followed by `payload` (length bytes), then the CRC; returns the datagram's size.
+/// Header followed by `payload` (c.length bytes, at most kChunkPayloadMax), then the CRC;
+/// returns the datagram's size (kChunkHeaderBytes + length + 4, which `out` must hold).
 std::size_t encode(const FrameChunkHeader& c, const std::uint8_t* payload, std::uint8_t* out) noexcept;
 
 /// Reads a datagram of `n` bytes. Checks size, magic, version, type, CRC and that every

@@ -13,12 +13,10 @@
 #include <cstdlib>
 #include <new>
 
+// Under AddressSanitizer the sanitizer owns these entry points: nothing is interposed
+// and the counts are reported as unavailable (the ordinary build checks them).
 #if defined(__SANITIZE_ADDRESS__)
 #define VGRASP_NO_MALLOC_HOOK 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define VGRASP_NO_MALLOC_HOOK 1
-#endif
 #endif
 
 namespace {
@@ -95,6 +93,7 @@ bool trap_unexpected_syscalls() {
 }  // namespace vgrasp::testing
 
 // ---- interposed allocation and lock entry points (count, then forward)
+#ifndef VGRASP_NO_MALLOC_HOOK
 
 // glibc's own entry points under their compatibility names (bound by version, since the
 // plain names are the ones interposed here).
@@ -114,7 +113,6 @@ int pthread_mutex_trylock(pthread_mutex_t* m) {
   return vgrasp_real_mutex_trylock(m);
 }
 
-#ifndef VGRASP_NO_MALLOC_HOOK
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
 void* __libc_realloc(void*, std::size_t);
@@ -149,14 +147,10 @@ int posix_memalign(void** out, std::size_t a, std::size_t n) {
   return 0;
 }
 void free(void* p) { __libc_free(p); }
-#endif
 }
 
-// operator new goes through malloc when interposed; counted here as well under ASan.
+// operator new goes through the interposed malloc, which counts it.
 void* operator new(std::size_t n) {
-#ifdef VGRASP_NO_MALLOC_HOOK
-  if (t_counting) ++t_alloc;
-#endif
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
   throw std::bad_alloc();
 }
@@ -165,3 +159,4 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#endif  // VGRASP_NO_MALLOC_HOOK

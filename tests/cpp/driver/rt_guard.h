@@ -27,7 +27,7 @@ RtCounts count_end();
 /// where seccomp is unavailable.
 bool trap_unexpected_syscalls();
 
-/// Whether the malloc family is interposed in this build (not under AddressSanitizer).
+/// Whether allocations and locks are interposed in this build (not under AddressSanitizer).
 bool malloc_interposed();
 
 }  // namespace vgrasp::testing

@@ -376,7 +376,9 @@ TEST(RtHygiene, SimDriverTenThousandCyclesNoAllocationNoLock) {
   if (testing::malloc_interposed()) {
     EXPECT_EQ(c.allocations, 0u);
   }
-  EXPECT_EQ(c.locks, 0u);
+  if (testing::malloc_interposed()) {
+    EXPECT_EQ(c.locks, 0u);
+  }
 }
 
 TEST(RtHygiene, UdpDriverTenThousandCyclesOnlyIoAndSleepSystemCalls) {
@@ -420,7 +422,9 @@ TEST(RtHygiene, UdpDriverTenThousandCyclesOnlyIoAndSleepSystemCalls) {
   if (testing::malloc_interposed()) {
     EXPECT_EQ(c.allocations, 0u);
   }
-  EXPECT_EQ(c.locks, 0u);
+  if (testing::malloc_interposed()) {
+    EXPECT_EQ(c.locks, 0u);
+  }
   if (trapped) {
     EXPECT_EQ(c.syscalls, 0u) << "first trapped system call: " << (c.syscall_numbers.empty() ? -1 : c.syscall_numbers[0]);
   } else {
@@ -448,7 +452,9 @@ TEST(RtHygiene, TheInstrumentsSeeWhatTheyShould) {
   if (testing::malloc_interposed()) {
     EXPECT_GE(c.allocations, 1u);
   }
-  EXPECT_EQ(c.locks, 1u);
+  if (testing::malloc_interposed()) {
+    EXPECT_EQ(c.locks, 1u);
+  }
   if (trapped) {
     EXPECT_EQ(c.syscalls, 1u);
   }
