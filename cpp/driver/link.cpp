@@ -36,10 +36,11 @@ Verdict SequenceFilter::check(std::uint32_t seq, std::int64_t stamp_ns, std::int
   }
 
   const auto d = static_cast<std::int32_t>(seq - newest_);  // serial arithmetic
+  const auto age = static_cast<std::int64_t>(static_cast<std::uint64_t>(offset) -
+                                             static_cast<std::uint64_t>(min_offset_ns_));  // >= 0
+  const bool too_old = max_age_ns_ > 0 && age > max_age_ns_;
   if (d > 0) {
-    const auto age = static_cast<std::int64_t>(static_cast<std::uint64_t>(offset) -
-                                               static_cast<std::uint64_t>(min_offset_ns_));  // >= 0
-    if (max_age_ns_ > 0 && age > max_age_ns_) {
+    if (too_old) {
       ++c_.late;
       return Verdict::Late;
     }
@@ -52,6 +53,12 @@ Verdict SequenceFilter::check(std::uint32_t seq, std::int64_t stamp_ns, std::int
   if (back < 64 && ((window_ >> back) & 1u) != 0) {
     ++c_.duplicate;
     return Verdict::Duplicate;
+  }
+  // Overtaken by a newer one: late when it also took longer than the age limit (a
+  // delayed datagram), reordered when it did not (neighbours swapped on the way).
+  if (too_old) {
+    ++c_.late;
+    return Verdict::Late;
   }
   ++c_.reordered;
   return Verdict::Reordered;

@@ -18,8 +18,8 @@ struct LinkCounters {
   std::uint64_t bad_version = 0;  ///< another protocol version
   std::uint64_t wrong_type = 0;   ///< a datagram of another type on this channel
   std::uint64_t duplicate = 0;    ///< a sequence number already accepted
-  std::uint64_t reordered = 0;    ///< older than the newest accepted (overtaken), not seen before
-  std::uint64_t late = 0;         ///< new, but older than the age limit when it arrived
+  std::uint64_t reordered = 0;    ///< older than the newest accepted (overtaken), not seen before, within the age limit
+  std::uint64_t late = 0;         ///< not a duplicate, and slower than the age limit (new or overtaken)
 };
 
 enum class Verdict { Accepted, Corrupt, BadVersion, WrongType, Duplicate, Reordered, Late };

@@ -13,7 +13,6 @@ import json
 import os
 import signal
 import subprocess
-import sys
 import time
 
 import pytest
@@ -62,6 +61,9 @@ class Emulator:
             except subprocess.TimeoutExpired:
                 self.proc.kill()
                 self.proc.wait()
+        for pipe in (self.proc.stdout, self.proc.stderr):
+            if pipe is not None and not pipe.closed:
+                pipe.close()
 
 
 @pytest.fixture
@@ -161,7 +163,9 @@ def test_fifty_percent_loss_stops_safely_through_the_degraded_link_rule(emulator
 def test_emulator_killed_mid_grasp_the_hand_is_safe_after_the_link_timeout(emulator_factory, tmp_path):
     emu = emulator_factory()
     timeout_ms = 100
-    proc, log = start_controller(tmp_path, emu.url, link_timeout_ms=timeout_ms)
+    # The degraded-link rule would see a dead link first (50 silent cycles take the
+    # window's share under 0.8); relaxed here so the link timeout is what is measured.
+    proc, log = start_controller(tmp_path, emu.url, link_timeout_ms=timeout_ms, degraded_min_share=0.3)
     wait_for_phase(log, "preshape")
     emu.proc.kill()  # SIGKILL: the hand controller dies without a word
     emu.proc.wait()
@@ -220,7 +224,7 @@ def test_vgrasp_run_cli_over_udp(emulator_factory, tmp_path):
     emu = emulator_factory()
     out = tmp_path / "result.json"
     cfg = config_file(tmp_path, link_timeout_ms=300)
-    p = subprocess.run([sys.executable, "-m", "vgrasp", "run", "--driver", emu.url, "--config", cfg, "--json", str(out)],
+    p = subprocess.run([vgrasp.executable("vgrasp"), "run", "--driver", emu.url, "--config", cfg, "--json", str(out)],
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 0, p.stdout + p.stderr
     assert "success (exit 0)" in p.stdout
@@ -295,7 +299,7 @@ def test_every_protocol_fault_is_counted_and_not_acted_upon(emulator_factory, tm
 def test_a_stalled_hand_is_a_silent_link(emulator_factory, tmp_path):
     # The emulator stops for 150 ms: the controller woke on time and nothing came.
     emu = emulator_factory("--stall-at", "0.5", "--stall-ms", "150")
-    code, r, err = idle_run(tmp_path, emu.url, 3, link_timeout_ms=60)
+    code, r, err = idle_run(tmp_path, emu.url, 3, link_timeout_ms=60, degraded_min_share=0.5)
     assert code == 5, (r["outcome"], r["reason"], err)
     assert r["stop"] == "link timeout"
     assert 60.0 <= r["silence_at_stop_ms"] <= 61.0

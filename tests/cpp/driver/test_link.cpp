@@ -137,12 +137,15 @@ TEST(LinkFilter, AgeLimitOffAcceptsAnyDelay) {
   EXPECT_EQ(f.counters().late, 0u);
 }
 
-TEST(LinkFilter, OldPacketsAreReorderedOrDuplicateEvenWhenLate) {
+TEST(LinkFilter, OvertakenPacketsAreLateWhenSlowAndDuplicatesWhateverTheirAge) {
   SequenceFilter f(kMs);
   EXPECT_EQ(f.check(10, 0, 0), Verdict::Accepted);
   EXPECT_EQ(f.check(11, kMs, kMs), Verdict::Accepted);
   EXPECT_EQ(f.check(10, 0, 50 * kMs), Verdict::Duplicate);
-  EXPECT_EQ(f.check(9, 0, 50 * kMs), Verdict::Reordered);
+  EXPECT_EQ(f.check(9, 0, 50 * kMs), Verdict::Late);                 // delayed 50 ms and overtaken
+  EXPECT_EQ(f.check(8, 0, kMs / 2), Verdict::Reordered);            // overtaken, but within the limit
+  EXPECT_EQ(f.counters().late, 1u);
+  EXPECT_EQ(f.counters().reordered, 1u);
 }
 
 TEST(LinkFilter, DecodeErrorsAreCountedByKind) {
