@@ -65,16 +65,8 @@ class SignalGuard {
   struct sigaction old_int_ {}, old_term_ {};
 };
 
-std::string counters_json(const wire::LinkCounters& c) {
-  std::ostringstream o;
-  o << "{\"received\": " << c.received << ", \"accepted\": " << c.accepted << ", \"corrupt\": " << c.corrupt
-    << ", \"bad_version\": " << c.bad_version << ", \"wrong_type\": " << c.wrong_type
-    << ", \"duplicate\": " << c.duplicate << ", \"reordered\": " << c.reordered << ", \"late\": " << c.late << "}";
-  return o.str();
-}
-
 std::string timing_json(const TimingSummary& t) {
-  JsonLine j("timing");
+  JsonObject j;
   j.add("cycles", static_cast<long long>(t.cycles))
       .add("deadline_misses", static_cast<long long>(t.deadline_misses))
       .add("stalls", static_cast<long long>(t.stalls))
@@ -82,8 +74,7 @@ std::string timing_json(const TimingSummary& t) {
       .add("late_p999_us", t.late_p999_us).add("late_worst_us", t.late_worst_us)
       .add("jitter_p50_us", t.jitter_p50_us).add("jitter_p99_us", t.jitter_p99_us)
       .add("jitter_p999_us", t.jitter_p999_us).add("jitter_worst_us", t.jitter_worst_us);
-  std::string s = j.str();
-  return "{" + s.substr(s.find(',') + 2);  // drop the "event" key
+  return j.str();
 }
 
 RtSettings settings_of(const Config& cfg, const HandKinematics& kin) {
@@ -134,39 +125,35 @@ TimingSummary summarize(const CycleTiming& t) {
 }
 
 std::string result_json(const ControllerResult& r) {
-  JsonLine j("result");
+  JsonObject j;
   j.add("exit_code", r.exit_code).add("outcome", r.outcome).add("reason", r.reason)
       .add("stop", stop_reason_name(r.stop)).add("stop_cycle", static_cast<long long>(r.stop_cycle))
       .add("silence_at_stop_ms", r.silence_at_stop_ms)
       .add("since_last_valid_ms", r.since_last_valid_ms).add("share_at_stop", r.share_at_stop)
       .add("signal_cycle", static_cast<long long>(r.signal_cycle)).add("wall_s", r.wall_s);
-  JsonLine rt("realtime");
+  JsonObject rt;
   rt.add("sched_fifo", r.realtime.sched_fifo).add("mlockall", r.realtime.mlockall)
       .add("stack_prefaulted", r.realtime.stack_prefaulted).add("priority", r.realtime.priority);
-  std::string rts = rt.str();
-  j.raw("realtime", "{" + rts.substr(rts.find(',') + 2));
-  j.raw("link", counters_json(r.link));
+  j.raw("realtime", rt.str());
+  j.raw("link", link_counters_json(r.link));
   j.raw("timing", timing_json(r.timing));
   if (r.report) {
     const ExecutionReport& e = *r.report;
     std::string phases = "[";
     for (std::size_t i = 0; i < e.phases.size(); ++i) {
       const PhaseReport& p = e.phases[i];
-      JsonLine pj("phase");
+      JsonObject pj;
       pj.add("name", p.name).add("ok", p.ok).add("start_s", p.start_s).add("end_s", p.end_s).add("message", p.message);
-      std::string ps = pj.str();
-      phases += (i ? ", " : "") + ("{" + ps.substr(ps.find(',') + 2));
+      phases += (i ? ", " : "") + pj.str();
     }
     phases += "]";
-    JsonLine ej("execution");
+    JsonObject ej;
     ej.add("strategy", strategy_name(e.strategy)).add("grasped", e.grasped).add("manipulated", e.manipulated)
         .add("failed_phase", e.failed_phase).add("failure", e.failure).add("frames", e.frames)
         .add("dropped_frames", e.dropped_frames).add("grip_n", e.grip_n).raw("phases", phases);
-    std::string es = ej.str();
-    j.raw("execution", "{" + es.substr(es.find(',') + 2));
+    j.raw("execution", ej.str());
   }
-  std::string s = j.str();
-  return "{" + s.substr(s.find(',') + 2);
+  return j.str();
 }
 
 ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& opt) {
@@ -395,7 +382,7 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
     res.outcome = "success";
   }
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  log.write(JsonLine("link").raw("counters", counters_json(res.link)));
+  log.write(JsonLine("link").raw("counters", link_counters_json(res.link)));
   log.write(JsonLine("timing").raw("summary", timing_json(res.timing)));
   log.write(JsonLine("end").add("exit_code", res.exit_code).add("outcome", res.outcome).add("reason", res.reason)
                 .add("stop", stop_reason_name(res.stop)).add("stop_cycle", static_cast<long long>(res.stop_cycle))

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <cstdio>
 #include <sstream>
 
 #include "core/errors.h"
@@ -38,21 +39,30 @@ std::string json_escape(const std::string& s) {
   return o + "\"";
 }
 
-JsonLine::JsonLine(const std::string& event) : s_("{\"event\": " + json_escape(event)) {}
-
-JsonLine& JsonLine::add(const std::string& key, double v) {
+JsonObject& JsonObject::add(const std::string& key, double v) {
   if (!std::isfinite(v)) return raw(key, "null");
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return raw(key, os.str());
+  char b[32];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return raw(key, b);
 }
-JsonLine& JsonLine::add(const std::string& key, long long v) { return raw(key, std::to_string(v)); }
-JsonLine& JsonLine::add(const std::string& key, bool v) { return raw(key, v ? "true" : "false"); }
-JsonLine& JsonLine::add(const std::string& key, const std::string& v) { return raw(key, json_escape(v)); }
-JsonLine& JsonLine::raw(const std::string& key, const std::string& json) {
-  s_ += ", " + json_escape(key) + ": " + json;
+JsonObject& JsonObject::add(const std::string& key, const std::string& v) { return raw(key, json_escape(v)); }
+JsonObject& JsonObject::raw(const std::string& key, const std::string& json) {
+  s_ += s_.empty() ? "{" : ", ";
+  s_ += json_escape(key) + ": " + json;
   return *this;
+}
+
+std::string link_counters_json(const wire::LinkCounters& c) {
+  return JsonObject()
+      .add("received", c.received)
+      .add("accepted", c.accepted)
+      .add("corrupt", c.corrupt)
+      .add("bad_version", c.bad_version)
+      .add("wrong_type", c.wrong_type)
+      .add("duplicate", c.duplicate)
+      .add("reordered", c.reordered)
+      .add("late", c.late)
+      .str();
 }
 
 EventLog::EventLog(const std::string& path) : t0_(wall_now()) {
@@ -70,7 +80,7 @@ EventLog::~EventLog() {
   if (owned_ && f_ != nullptr) std::fclose(f_);
 }
 
-void EventLog::write(JsonLine line) {
+void EventLog::write(JsonObject line) {
   if (f_ == nullptr) return;
   std::ostringstream t;
   t.precision(6);

@@ -7,27 +7,37 @@
 #include <mutex>
 #include <string>
 
+#include "driver/link.h"
+
 namespace vgrasp {
 
-/// Builds one JSON object: {"event": name, key: value, ...}.
-class JsonLine {
+/// One JSON object built field by field (non-finite numbers become null).
+class JsonObject {
  public:
-  explicit JsonLine(const std::string& event);
-  JsonLine& add(const std::string& key, double v);
-  JsonLine& add(const std::string& key, long long v);
-  JsonLine& add(const std::string& key, int v) { return add(key, static_cast<long long>(v)); }
-  JsonLine& add(const std::string& key, unsigned long long v) { return add(key, static_cast<long long>(v)); }
-  JsonLine& add(const std::string& key, unsigned long v) { return add(key, static_cast<long long>(v)); }
-  JsonLine& add(const std::string& key, bool v);
-  JsonLine& add(const std::string& key, const std::string& v);
-  JsonLine& add(const std::string& key, const char* v) { return add(key, std::string(v)); }
+  JsonObject& add(const std::string& key, double v);
+  JsonObject& add(const std::string& key, long long v) { return raw(key, std::to_string(v)); }
+  JsonObject& add(const std::string& key, int v) { return add(key, static_cast<long long>(v)); }
+  JsonObject& add(const std::string& key, unsigned long long v) { return raw(key, std::to_string(v)); }
+  JsonObject& add(const std::string& key, unsigned long v) { return raw(key, std::to_string(v)); }
+  JsonObject& add(const std::string& key, bool v) { return raw(key, v ? "true" : "false"); }
+  JsonObject& add(const std::string& key, const std::string& v);
+  JsonObject& add(const std::string& key, const char* v) { return add(key, std::string(v)); }
   /// `json` is inserted as it is (an object or array already formatted).
-  JsonLine& raw(const std::string& key, const std::string& json);
-  std::string str() const { return s_ + "}"; }
+  JsonObject& raw(const std::string& key, const std::string& json);
+  std::string str() const { return s_.empty() ? "{}" : s_ + "}"; }
 
  private:
   std::string s_;
 };
+
+/// An event of the log: {"event": name, key: value, ...}.
+class JsonLine : public JsonObject {
+ public:
+  explicit JsonLine(const std::string& event) { add("event", event); }
+};
+
+/// The counters of a link (docs/protocol.md) as a JSON object.
+std::string link_counters_json(const wire::LinkCounters& c);
 
 std::string json_escape(const std::string& s);
 
@@ -39,7 +49,7 @@ class EventLog {
   EventLog(const EventLog&) = delete;
   EventLog& operator=(const EventLog&) = delete;
   /// Adds "t" (seconds since the log opened) and writes the line.
-  void write(JsonLine line);
+  void write(JsonObject line);
 
  private:
   std::FILE* f_ = nullptr;

@@ -20,8 +20,9 @@ constexpr std::uint8_t kVersion = 1;
 
 enum class Type : std::uint8_t { State = 1, Command = 2, FrameRequest = 3, FrameChunk = 4 };
 
-/// Command modes. Run: track the set-points. Hold: keep the joints where they are now
-/// (safe state). Open: go to the open posture carried in the set-points (safe state).
+/// Command modes. Run: track the set-points. Hold: keep the set-points applied when the
+/// Hold began, ignoring the ones it carries -- the hand moves nowhere new and keeps its
+/// grip (safe state). Open: go to the open posture carried in the set-points (safe state).
 enum class Mode : std::uint8_t { Run = 1, Hold = 2, Open = 3 };
 
 /// Status bits of a state packet.

@@ -82,9 +82,10 @@ void RealTimeLoop::trip(StopReason r, std::int64_t now) noexcept {
   last_valid_at_stop_ns_ = last_valid_ns_;
   share_at_stop_ = current_share();
   linger_left_ = s_.safe_linger_cycles;
-  // Hold: the joints where the hand last said they were; Open: the open posture.
-  for (std::size_t f = 0; f < 4; ++f) safe_q_[f] = have_state_ ? state_.q[f] : cmd_.q[f];
-  safe_lift_ = have_state_ ? state_.lift_mm : cmd_.lift_mm;
+  // Hold: the last set-points sent (the hand keeps its grip: set-points at the measured
+  // joints would relax the squeeze); Open: the open posture.
+  safe_q_ = cmd_.q;
+  safe_lift_ = cmd_.lift_mm;
   emit(RtEvent::SafeState, now, static_cast<double>(r), static_cast<double>(silence_ns_) * 1e-6);
 }
 

@@ -28,7 +28,8 @@ bool SimDriver::receive(HandState& out, std::int64_t) noexcept {
 void SimDriver::send(const HandCommand& c, std::int64_t) noexcept {
   ++seq_;
   if (c.mode == wire::Mode::Hold) {
-    if (last_mode_ != wire::Mode::Hold) {
+    if (last_mode_ != wire::Mode::Hold && !have_run_) {
+      // Nothing commanded yet: hold where the joints are.
       for (int f = 0; f < 4; ++f) hold_q_[static_cast<std::size_t>(f)] = plant_.joint_positions(f);
       hold_lift_ = plant_.lift_mm();
     }
@@ -37,6 +38,9 @@ void SimDriver::send(const HandCommand& c, std::int64_t) noexcept {
   } else {
     for (int f = 0; f < 4; ++f) plant_.set_joint_targets(f, c.q[static_cast<std::size_t>(f)]);
     plant_.set_lift_mm(c.lift_mm);
+    hold_q_ = c.q;  // a later Hold keeps these: the grip stays
+    hold_lift_ = c.lift_mm;
+    have_run_ = true;
   }
   last_mode_ = c.mode;
   for (int i = 0; i < steps_; ++i) plant_.step();

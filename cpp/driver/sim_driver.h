@@ -1,7 +1,7 @@
 // The in-process simulated hand as a HandDriver: each command steps the MuJoCo plant by
 // one control period (lockstep, deterministic) and the next receive() returns the state
-// it left. Modes act as the emulated controller's do: Hold keeps the joints where they
-// were when it began, Open goes to the set-points it carries.
+// it left. Modes act as the emulated controller's do: Hold keeps the last set-points
+// applied (the grip stays), Open goes to the set-points it carries.
 #pragma once
 
 #include "driver/hand_driver.h"
@@ -25,6 +25,7 @@ class SimDriver final : public HandDriver {
   int steps_;
   bool fresh_ = true;  ///< the initial state is there before any command
   bool unstable_ = false;
+  bool have_run_ = false;
   wire::Mode last_mode_ = wire::Mode::Run;
   std::array<JointVec, 4> hold_q_{};
   double hold_lift_ = 0;

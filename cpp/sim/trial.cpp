@@ -49,13 +49,8 @@ TrialSpec random_trial(const std::string& object, Strategy s, std::uint64_t seed
   return t;
 }
 
-TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg_in) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  Config cfg = cfg_in;
+SimWorld make_world(const TrialSpec& spec, const Config& cfg) {
   cfg.validate();
-  TrialOutcome out;
-  out.spec = spec;
-
   ObjectSpec os;
   if (spec.outline_mm) {
     // Any outline: centred on its centroid, with the default prism's physical data.
@@ -80,7 +75,9 @@ TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg_in) {
   } else {
     os = object_spec(spec.object);
   }
-  const SceneObject obj = scene_object(os, cfg.simulation, spec.position_mm, spec.yaw_rad);
+  SimWorld w;
+  w.object = scene_object(os, cfg.simulation, spec.position_mm, spec.yaw_rad);
+  const SceneObject& obj = w.object;
   const HandGeometry geometry = default_hand_geometry();
   {
     // The object must lie clear of the fingertips at their start: an object the open hand
@@ -94,13 +91,35 @@ TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg_in) {
         throw InputError("trial: the object reaches the " + f.name +
                          "'s start position; it must fit between the open hand's fingertips");
   }
-  out.object_mass_g = obj.mass_g;
+  w.plant = std::make_unique<Plant>(geometry, obj, cfg.simulation, spec.noise_seed);
+  w.camera_model = CameraModel::random(cfg.camera, spec.camera_seed);
+  w.camera = std::make_unique<SimCamera>(w.camera_model, cfg.camera, spec.noise_seed ^ 0xC0FFEEULL, spec.faults);
+  return w;
+}
 
-  const HandKinematics kin(geometry);
-  Plant plant(geometry, obj, cfg.simulation, spec.noise_seed);
-  out.camera = CameraModel::random(cfg.camera, spec.camera_seed);
-  SimCamera camera(out.camera, cfg.camera, spec.noise_seed ^ 0xC0FFEEULL, spec.faults);
-  SimulatedHandIO io(plant, camera, 1);
+TrialSpec scene_trial(const SceneConfig& scene) {
+  TrialSpec t;
+  t.object = scene.object;
+  t.position_mm = Vec2(scene.x_mm, scene.y_mm);
+  t.yaw_rad = scene.yaw_deg * kPi / 180.0;
+  t.camera_seed = static_cast<std::uint64_t>(scene.camera_seed);
+  t.noise_seed = static_cast<std::uint64_t>(scene.noise_seed);
+  return t;
+}
+
+TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg_in) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const Config cfg = cfg_in;
+  TrialOutcome out;
+  out.spec = spec;
+
+  SimWorld world = make_world(spec, cfg);  // validates cfg first
+  const SceneObject& obj = world.object;
+  Plant& plant = *world.plant;
+  out.object_mass_g = obj.mass_g;
+  out.camera = world.camera_model;
+  const HandKinematics kin(plant.hand());
+  SimulatedHandIO io(plant, *world.camera, 1);
 
   // The truth, sampled every cycle: the object's height and the true contact forces.
   std::vector<double> t_log, z_log;

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -71,6 +72,29 @@ struct TrialOutcome {
   double wall_time_s = 0;
   double sim_time_s = 0;
 };
+
+/// The simulated world of a trial, before any controller runs: the object placed on the
+/// table, the plant (fingers at their start postures) and the camera drawn for the trial.
+/// Built by make_world; run_trial and the hand emulator (driver/emulator.h) both use it,
+/// so a scene is the same whether it is run in lockstep or in wall-clock time.
+struct SimWorld {
+  SceneObject object;                 ///< as placed (position, yaw, physical data)
+  CameraModel camera_model;           ///< drawn from spec.camera_seed within cfg.camera
+  std::unique_ptr<Plant> plant;       ///< noise from spec.noise_seed
+  std::unique_ptr<SimCamera> camera;  ///< image noise from spec.noise_seed, spec.faults
+};
+
+/// Builds a trial's world: checks the object (a paper object's name, or outline_mm:
+/// finite, at least 3 distinct points, simple; centred on its area centroid, with the
+/// default prism's physical data), places it, checks that it fits between the open hand's
+/// fingertips, and builds the plant and the camera. `cfg` is validated first. Throws
+/// InputError (unknown object, bad outline, object over a fingertip's start) or
+/// ConfigError (bad configuration).
+SimWorld make_world(const TrialSpec& spec, const Config& cfg);
+
+/// The trial of a configuration's [scene] (object, x_mm, y_mm, yaw_deg, camera_seed,
+/// noise_seed); the strategy and the faults keep TrialSpec's defaults.
+TrialSpec scene_trial(const SceneConfig& scene);
 
 /// Runs one trial. Throws InputError for an unknown object or a bad outline.
 TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg = {});

@@ -102,9 +102,9 @@ TEST(RtLoop, LinkTimeoutSafeWithinTimeoutPlusOneCycle) {
   EXPECT_GE(to_safe, 20 * kMs);   // and not before the timeout
   EXPECT_EQ(d.sent[first_safe - 1].mode, wire::Mode::Run);
   EXPECT_EQ(loop.silence_at_stop_ns(), 20 * kMs);
-  // Hold: the joints where the hand last said they were.
+  // Hold: the last set-points sent, so the hand keeps its grip.
   for (std::size_t f = 0; f < 4; ++f)
-    for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(d.sent[first_safe].q[f][j], d.next.q[f][j]);
+    for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(d.sent[first_safe].q[f][j], d.sent[first_safe - 1].q[f][j]);
 }
 
 TEST(RtLoop, OwnStallIsReportedNotTakenForASilentHand) {
