@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CameraFaults', 'CameraModel', 'Config', 'ConfigError', 'Contour', 'Error', 'ExecutionReport', 'ExhaustiveConfig', 'ExhaustiveResult', 'FINGER_NAMES', 'Finger', 'FingerGeometry', 'FingerKinematics', 'FingerReport', 'GAConfig', 'GAResult', 'GeneticAlgorithm', 'GraspEvaluation', 'GraspQuality', 'Hand', 'HandConfig', 'HandGeometry', 'HandKinematics', 'InputError', 'ObjectSpec', 'PhaseReport', 'PlanResult', 'PlanTiming', 'Planner', 'QualityConfig', 'RenderParams', 'Segmentation', 'Trajectory', 'TrajectoryConfig', 'TrialOutcome', 'TrialSpec', 'VisionConfig', 'default_hand_geometry', 'detect_leds', 'exhaustive_search', 'extract_contour', 'find_object_seed', 'frame_for_outline', 'object_names', 'object_spec', 'plan_trajectories', 'random_trial', 'read_image', 'render_object', 'run_trial', 'segment', 'solve_forces', 'to_grey', 'write_image']
+__all__: list[str] = ['CameraFaults', 'CameraModel', 'Config', 'ConfigError', 'Contour', 'Error', 'ExecutionReport', 'ExhaustiveConfig', 'ExhaustiveResult', 'FINGER_NAMES', 'Finger', 'FingerGeometry', 'FingerKinematics', 'FingerReport', 'GAConfig', 'GAResult', 'GeneticAlgorithm', 'GraspEvaluation', 'GraspQuality', 'Hand', 'HandConfig', 'HandGeometry', 'HandKinematics', 'InputError', 'ObjectSpec', 'PhaseReport', 'PlanResult', 'PlanTiming', 'Planner', 'QualityConfig', 'RenderParams', 'Segmentation', 'Trajectory', 'TrajectoryConfig', 'TrialOutcome', 'TrialSpec', 'VisionConfig', 'bare_sleep_loop', 'default_hand_geometry', 'detect_leds', 'exhaustive_search', 'extract_contour', 'find_object_seed', 'frame_for_outline', 'object_names', 'object_spec', 'parse_udp_url', 'plan_trajectories', 'random_trial', 'read_image', 'render_object', 'run_controller', 'run_trial', 'segment', 'solve_forces', 'to_grey', 'write_image']
 class Error(RuntimeError):
     pass
 class InputError(Error):
@@ -1054,6 +1054,10 @@ class TrialOutcome:
     @property
     def wall_time_s(self) -> float:
         ...
+def bare_sleep_loop(period_ms: typing.SupportsFloat | typing.SupportsIndex = 1.0, seconds: typing.SupportsFloat | typing.SupportsIndex = 1.0, fifo: bool = False, priority: typing.SupportsInt | typing.SupportsIndex = 80) -> dict:
+    """
+    A bare clock_nanosleep(TIMER_ABSTIME) loop on the calling thread: the machine's wake-up latency.
+    """
 def default_hand_geometry() -> HandGeometry:
     """
     The default hand geometry.
@@ -1086,6 +1090,10 @@ def object_spec(name: str) -> ObjectSpec:
     """
     One of object_names(); raises InputError otherwise.
     """
+def parse_udp_url(url: str) -> tuple[str, int]:
+    """
+    Splits "udp://HOST:PORT" into (host, port); InputError otherwise.
+    """
 def plan_trajectories(contour: Contour, hand: Hand, grasp: GraspEvaluation, config: TrajectoryConfig = ..., contact_tolerance_px: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> list[Trajectory]:
     """
     The four approach trajectories of a grasp (see Trajectory).
@@ -1101,6 +1109,10 @@ def read_image(path: str) -> numpy.ndarray:
 def render_object(outline_mm: typing.Any, params: RenderParams = ...) -> tuple[numpy.ndarray, numpy.typing.NDArray[numpy.float64], tuple]:
     """
     Renders an outline (mm): returns (image uint8 H x W x 3 RGB or H x W, true outline N x 2 px, true centroid).
+    """
+def run_controller(config: Config, driver: str | None = None, log: str | None = None, idle_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, handle_signals: bool = True) -> str:
+    """
+    Runs the embedded controller (a grasp, or idle_s seconds of holding) against the driver ("sim" or "udp://HOST:PORT"; default: the configuration's). Returns the result as JSON text.
     """
 def run_trial(spec: TrialSpec, config: Config = ...) -> TrialOutcome:
     """
