@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <future>
 #include <memory>
 #include <sstream>
@@ -73,7 +74,16 @@ std::string timing_json(const TimingSummary& t) {
       .add("late_p50_us", t.late_p50_us).add("late_p99_us", t.late_p99_us)
       .add("late_p999_us", t.late_p999_us).add("late_worst_us", t.late_worst_us)
       .add("jitter_p50_us", t.jitter_p50_us).add("jitter_p99_us", t.jitter_p99_us)
-      .add("jitter_p999_us", t.jitter_p999_us).add("jitter_worst_us", t.jitter_worst_us);
+      .add("jitter_p999_us", t.jitter_p999_us).add("jitter_worst_us", t.jitter_worst_us)
+      .add("worst_cycle", static_cast<long long>(t.worst_cycle));
+  // [[upper edge us (null: beyond the last), cycles], ...]
+  std::string h = "[";
+  for (std::size_t i = 0; i < t.jitter_histogram.size(); ++i) {
+    char edge[32] = "null";
+    if (i < CycleTiming::kBinEdgesUs.size()) std::snprintf(edge, sizeof edge, "%g", CycleTiming::kBinEdgesUs[i]);
+    h += std::string(i ? ", [" : "[") + edge + ", " + std::to_string(t.jitter_histogram[i]) + "]";
+  }
+  j.raw("jitter_histogram_us", h + "]");
   return j.str();
 }
 
@@ -113,6 +123,8 @@ TimingSummary summarize(const CycleTiming& t) {
   s.cycles = t.cycles();
   s.deadline_misses = t.misses();
   s.stalls = t.stalls();
+  s.worst_cycle = t.worst_cycle();
+  s.jitter_histogram = t.jitter_histogram();
   s.late_p50_us = percentile(t.lateness_us(), 50);
   s.late_p99_us = percentile(t.lateness_us(), 99);
   s.late_p999_us = percentile(t.lateness_us(), 99.9);

@@ -34,7 +34,8 @@ struct ControllerOptions {
 };
 
 struct TimingSummary {
-  std::uint64_t cycles = 0, deadline_misses = 0, stalls = 0;
+  std::uint64_t cycles = 0, deadline_misses = 0, stalls = 0, worst_cycle = 0;
+  std::array<std::uint64_t, 17> jitter_histogram{};  ///< bins of CycleTiming::kBinEdgesUs
   double late_p50_us = 0, late_p99_us = 0, late_p999_us = 0, late_worst_us = 0;
   double jitter_p50_us = 0, jitter_p99_us = 0, jitter_p999_us = 0, jitter_worst_us = 0;
 };

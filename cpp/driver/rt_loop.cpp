@@ -26,8 +26,14 @@ void CycleTiming::record(std::int64_t lateness_ns, std::int64_t period_ns, std::
   const double late_us = static_cast<double>(lateness_ns) * 1e-3;
   const double jitter_us = std::abs(static_cast<double>(period_ns - nominal_ns)) * 1e-3;
   ++cycles_;
-  worst_late_us_ = std::max(worst_late_us_, late_us);
+  if (late_us > worst_late_us_ || cycles_ == 1) {
+    worst_late_us_ = late_us;
+    worst_cycle_ = cycles_;
+  }
   worst_jitter_us_ = std::max(worst_jitter_us_, jitter_us);
+  std::size_t bin = 0;
+  while (bin < kBinEdgesUs.size() && jitter_us > kBinEdgesUs[bin]) ++bin;
+  ++hist_[bin];
   // capacity() was reserved up front: push_back below it never allocates.
   if (lateness_us_.size() < lateness_us_.capacity()) lateness_us_.push_back(static_cast<float>(late_us));
   if (period_us_.size() < period_us_.capacity()) period_us_.push_back(static_cast<float>(jitter_us));

@@ -83,6 +83,10 @@ struct RtEvent {
 /// extremes for every cycle.
 class CycleTiming {
  public:
+  /// Upper edges (µs) of the period-jitter histogram's bins; a last bin takes the rest.
+  static constexpr std::array<double, 16> kBinEdgesUs = {1, 2, 5, 10, 20, 50, 100, 200, 500,
+                                                         1e3, 2e3, 5e3, 1e4, 2e4, 5e4, 1e5};
+
   explicit CycleTiming(std::size_t capacity = 0) { lateness_us_.reserve(capacity); period_us_.reserve(capacity); }
   void record(std::int64_t lateness_ns, std::int64_t period_ns, std::int64_t nominal_ns) noexcept;
   void count_miss(std::uint64_t n = 1) noexcept { misses_ += n; }
@@ -92,14 +96,19 @@ class CycleTiming {
   std::uint64_t stalls() const noexcept { return stalls_; }
   double worst_lateness_us() const noexcept { return worst_late_us_; }
   double worst_jitter_us() const noexcept { return worst_jitter_us_; }
+  /// The cycle (counted from 1) that woke latest.
+  std::uint64_t worst_cycle() const noexcept { return worst_cycle_; }
+  /// Period jitter of every cycle, binned by kBinEdgesUs (bin i: up to edge i; last: beyond).
+  const std::array<std::uint64_t, 17>& jitter_histogram() const noexcept { return hist_; }
   /// Recorded samples (microseconds): wake-up lateness, and |period - nominal|.
   const std::vector<float>& lateness_us() const noexcept { return lateness_us_; }
   const std::vector<float>& jitter_us() const noexcept { return period_us_; }
 
  private:
   std::vector<float> lateness_us_, period_us_;
-  std::uint64_t cycles_ = 0, misses_ = 0, stalls_ = 0;
+  std::uint64_t cycles_ = 0, misses_ = 0, stalls_ = 0, worst_cycle_ = 0;
   double worst_late_us_ = 0, worst_jitter_us_ = 0;
+  std::array<std::uint64_t, 17> hist_{};
 };
 
 /// A percentile (0..100) of samples; NaN when empty. Not for the real-time path.

@@ -296,6 +296,12 @@ TEST(RtLoop, TimingStatisticsOnInjectedLateness) {
   EXPECT_NEAR(percentile(loop.timing().lateness_us(), 50), 0.0, 1e-9);
   EXPECT_NEAR(percentile(loop.timing().lateness_us(), 99.5), 300.0, 1e-3);
   EXPECT_NEAR(loop.timing().worst_jitter_us(), 300.0, 1e-6);  // late wake, then the short period after it
+  EXPECT_EQ(loop.timing().worst_cycle(), 51u);
+  // Histogram: 980 exact periods in the first bin, 20 off by 300 us (the late wake and the
+  // short period after it) in the (200, 500] bin.
+  const auto& h = loop.timing().jitter_histogram();
+  EXPECT_EQ(h[0], 980u);
+  EXPECT_EQ(h[8], 20u);
 }
 
 TEST(RtLoop, SpscHandOffAcrossThreads) {
