@@ -39,7 +39,7 @@ RtCounts count_end() {
   c.allocations = t_alloc;
   c.locks = t_locks;
   c.syscalls = t_sys;
-  for (std::uint64_t i = 0; i < t_sys && i < 8; ++i) c.syscall_numbers.push_back(t_sysnr[i]);
+  for (std::uint64_t i = 0; i < t_sys && i < 8; ++i) c.syscall_numbers[c.trapped_seen++] = t_sysnr[i];
   return c;
 }
 
@@ -61,6 +61,9 @@ void on_sigsys(int, siginfo_t* info, void*) {
 
 bool trap_unexpected_syscalls() {
 #if defined(__x86_64__)
+  // This thread's arena: a new thread's first allocation maps memory for it.
+  void* volatile warm = std::malloc(4096);
+  std::free(warm);
   struct sigaction sa {};
   sa.sa_sigaction = on_sigsys;
   sa.sa_flags = SA_SIGINFO;

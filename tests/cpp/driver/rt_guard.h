@@ -6,7 +6,6 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
 
 namespace vgrasp::testing {
 
@@ -14,7 +13,8 @@ struct RtCounts {
   std::uint64_t allocations = 0;
   std::uint64_t locks = 0;
   std::uint64_t syscalls = 0;
-  std::vector<long> syscall_numbers;  ///< the first few trapped (syscall numbers)
+  int trapped_seen = 0;               ///< how many of syscall_numbers are set
+  long syscall_numbers[8] = {};       ///< the first few trapped (syscall numbers)
 };
 
 /// Counting on/off for the calling thread; read() returns and clears this thread's counts.
@@ -23,8 +23,9 @@ RtCounts count_end();
 
 /// Installs, on the calling thread (irreversibly: use a thread of its own), a seccomp
 /// filter under which every system call but the I/O and sleep the loop may make traps
-/// and is counted while counting is on (the trapped call does not run). Returns false
-/// where seccomp is unavailable.
+/// and is counted while counting is on (the trapped call does not run). It first makes
+/// this thread's malloc arena exist (a new thread's first allocation maps memory), so
+/// allocations after it need no system call. Returns false where seccomp is unavailable.
 bool trap_unexpected_syscalls();
 
 /// Whether allocations and locks are interposed in this build (not under AddressSanitizer).

@@ -432,7 +432,7 @@ TEST(RtHygiene, UdpDriverTenThousandCyclesOnlyIoAndSleepSystemCalls) {
     EXPECT_EQ(c.locks, 0u);
   }
   if (trapped) {
-    EXPECT_EQ(c.syscalls, 0u) << "first trapped system call: " << (c.syscall_numbers.empty() ? -1 : c.syscall_numbers[0]);
+    EXPECT_EQ(c.syscalls, 0u) << "first trapped system call: " << (c.trapped_seen == 0 ? -1 : c.syscall_numbers[0]);
   } else {
     GTEST_LOG_(WARNING) << "seccomp unavailable: system calls not checked";
   }
