@@ -117,8 +117,10 @@ PHASES = ["calibrate", "plan", "preshape", "approach", "force", "lift", "manipul
 
 @pytest.mark.slow
 def test_grasp_over_udp_with_five_percent_loss_succeeds(emulator_factory, tmp_path):
-    emu = emulator_factory("--loss", "0.05", "--fault-seed", "3")
-    proc, log = start_controller(tmp_path, emu.url, link_timeout_ms=300)
+    emu = emulator_factory("--loss", "0.05", "--fault-seed", "3", "--max-catchup", "300")
+    # A window of a second: a host stall of the emulator's of 100 ms then costs the share
+    # a tenth, not a third (the 5 % loss keeps it near 0.95 against the 0.8 minimum).
+    proc, log = start_controller(tmp_path, emu.url, link_timeout_ms=300, degraded_window_ms=1000)
     code, r, err = finish(proc)
     assert code == 0, (r["outcome"], r["reason"], err)
     assert r["outcome"] == "success"
@@ -142,8 +144,8 @@ def test_grasp_over_udp_with_five_percent_loss_succeeds(emulator_factory, tmp_pa
 
 @pytest.mark.slow
 def test_fifty_percent_loss_stops_safely_through_the_degraded_link_rule(emulator_factory, tmp_path):
-    emu = emulator_factory("--loss", "0.5", "--fault-seed", "5")
-    proc, log = start_controller(tmp_path, emu.url, link_timeout_ms=300)
+    emu = emulator_factory("--loss", "0.5", "--fault-seed", "5", "--max-catchup", "300")
+    proc, log = start_controller(tmp_path, emu.url, link_timeout_ms=300, degraded_window_ms=1000)
     code, r, err = finish(proc)
     assert code == 5, (r["outcome"], r["reason"], err)
     assert r["stop"] == "degraded link"
