@@ -4,6 +4,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <optional>
 #include <string>
 
@@ -46,14 +49,14 @@ void bind_driver(py::module_& m) {
         if (!(seconds > 0 && seconds <= 3600)) throw InputError("seconds: expected 0 < seconds <= 3600");
         py::gil_scoped_release release;
         std::string err;
+        int old_policy = SCHED_OTHER;
+        sched_param old_param{};
+        pthread_getschedparam(pthread_self(), &old_policy, &old_param);
         const bool got = fifo && set_fifo(priority, err);
         const auto period_ns = static_cast<std::int64_t>(period_ms * 1e6);
         const TimingSummary t =
             summarize(bare_sleep_loop(period_ns, static_cast<std::uint64_t>(seconds * 1e3 / period_ms), 2'000'000));
-        if (got) {
-          sched_param p{};
-          pthread_setschedparam(pthread_self(), SCHED_OTHER, &p);
-        }
+        if (got) pthread_setschedparam(pthread_self(), old_policy, &old_param);  // the caller's thread as it was
         py::gil_scoped_acquire acquire;
         py::dict d;
         d["sched_fifo"] = got;

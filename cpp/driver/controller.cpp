@@ -25,45 +25,74 @@ namespace vgrasp {
 
 namespace {
 
-// ---- signals: the handler only stores atomics (async-signal-safe)
-std::atomic<RealTimeLoop*> g_loop{nullptr};
-std::atomic<int> g_signal{0};
+// ---- signals: the handler touches only these static atomics (async-signal-safe, and
+// valid whatever the loop's lifetime). The loop polls g_stop and mirrors its cycle count.
+std::atomic<bool> g_stop{false};
+std::atomic<std::uint64_t> g_cycle{0};
 std::atomic<std::uint64_t> g_signal_cycle{0};
+std::atomic<bool> g_running{false};  ///< one controller per process at a time
 
-extern "C" void on_stop_signal(int sig) {
-  g_signal.store(sig);
-  if (RealTimeLoop* l = g_loop.load()) {
-    g_signal_cycle.store(l->cycles());
-    l->request_stop();
-  }
+extern "C" void on_stop_signal(int) {
+  if (!g_stop.exchange(true)) g_signal_cycle.store(g_cycle.load() + 0);  // the stop first, then the cycle it came in
 }
 
-class SignalGuard {
+/// Installs the stop handlers for the controller's run (when asked) and restores the
+/// previous ones after; refuses a second controller in the same process.
+class RunGuard {
  public:
-  explicit SignalGuard(bool on) : on_(on) {
-    if (!on_) return;
-    g_signal.store(0);
+  explicit RunGuard(bool signals) : signals_(signals) {
+    if (g_running.exchange(true)) throw Error("controller: another controller is running in this process");
+    g_stop.store(false);
+    g_cycle.store(0);
     g_signal_cycle.store(0);
+    if (!signals_) return;
     struct sigaction sa {};
     sa.sa_handler = on_stop_signal;
+    sa.sa_flags = SA_RESTART;
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, &old_int_);
     sigaction(SIGTERM, &sa, &old_term_);
   }
-  ~SignalGuard() {
-    g_loop.store(nullptr);
-    if (!on_) return;
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
+  ~RunGuard() {
+    if (signals_) {
+      sigaction(SIGINT, &old_int_, nullptr);
+      sigaction(SIGTERM, &old_term_, nullptr);
+    }
+    g_running.store(false);
   }
-  void attach(RealTimeLoop& loop) {
-    g_loop.store(&loop);
-    if (g_signal.load() != 0) loop.request_stop();  // came before the loop existed
+  RunGuard(const RunGuard&) = delete;
+  RunGuard& operator=(const RunGuard&) = delete;
+
+ private:
+  bool signals_;
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+/// mlockall for the run, undone after it -- unless memory was locked before it began
+/// (the host program's own locks are left alone).
+class MemoryLock {
+ public:
+  bool lock(std::string& error) {
+    locked_before_ = vm_locked_kb() > 0;
+    locked_ = lock_memory(error);
+    return locked_;
+  }
+  ~MemoryLock() {
+    if (locked_ && !locked_before_) munlockall();
   }
 
  private:
-  bool on_;
-  struct sigaction old_int_ {}, old_term_ {};
+  static long vm_locked_kb() {
+    std::FILE* f = std::fopen("/proc/self/status", "r");
+    if (f == nullptr) return 0;
+    char line[256];
+    long kb = 0;
+    while (std::fgets(line, sizeof line, f) != nullptr)
+      if (std::sscanf(line, "VmLck: %ld kB", &kb) == 1) break;
+    std::fclose(f);
+    return kb;
+  }
+  bool locked_ = false, locked_before_ = false;
 };
 
 std::string timing_json(const TimingSummary& t) {
@@ -101,6 +130,8 @@ RtSettings settings_of(const Config& cfg, const HandKinematics& kin) {
   s.stall_threshold_ns = ns(d.stall_threshold_ms);
   s.safe_linger_cycles = static_cast<int>(std::lround(d.safe_linger_ms / d.period_ms));
   s.safe_mode = d.safe_state == "open" ? wire::Mode::Open : wire::Mode::Hold;
+  s.stop_flag = &g_stop;
+  s.cycle_mirror = &g_cycle;
   const double margin = d.joint_margin_deg * 3.14159265358979323846 / 180.0;
   for (int f = 0; f < 4; ++f) {
     const auto fi = static_cast<std::size_t>(f);
@@ -177,10 +208,12 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
   const DriverConfig& d = cfg.driver;
   const bool sim = d.driver == "sim";
 
+  RunGuard guard(opt.handle_signals);
   EventLog log(d.log);
   ControllerResult res;
   const HandKinematics kin(default_hand_geometry());
-  const RtSettings settings = settings_of(cfg, kin);
+  RtSettings settings = settings_of(cfg, kin);
+  settings.first_state_timeout_ns = static_cast<std::int64_t>(opt.first_state_timeout_s * 1e9);
   const double period_s = d.period_ms * 1e-3;
 
   // ---- the driver, the camera and the clock
@@ -214,8 +247,10 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
     clock = std::make_unique<MonotonicClock>();
   }
 
-  RealTimeLoop loop(*driver, *clock, settings, opt.timing_samples);
-  SignalGuard signals(opt.handle_signals);
+  // Samples for percentiles: at most ten minutes' worth (the histogram and counts cover all).
+  const std::size_t samples =
+      std::min<std::size_t>(opt.timing_samples, static_cast<std::size_t>(600.0 / period_s));
+  RealTimeLoop loop(*driver, *clock, settings, samples);
   log.write(JsonLine("start").add("driver", d.driver).add("period_ms", d.period_ms)
                 .add("strategy", cfg.execution.strategy).add("idle_s", opt.idle_s)
                 .add("link_timeout_ms", d.link_timeout_ms).add("safe_state", d.safe_state));
@@ -267,18 +302,30 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
   } join_logger{logging, logger};
 
   // ---- the real-time thread (udp) or lockstep (sim)
+  MemoryLock memory;
   std::thread rt;
-  std::atomic<int> go{0};
+  std::atomic<int> go{0};  // 0: wait, 1: run the loop, -1: leave without running it
+  std::promise<RealtimeGrant> granted;
+  std::future<RealtimeGrant> grant = granted.get_future();
+  struct RtJoiner {  // whatever happens on this thread, the real-time thread is stopped and joined
+    std::thread& t;
+    std::atomic<int>& go;
+    RealTimeLoop& loop;
+    ~RtJoiner() {
+      if (!t.joinable()) return;
+      if (go.load() == 0) go.store(-1);
+      loop.abort_internal();
+      t.join();
+    }
+  } join_rt{rt, go, loop};
   if (sim) {
     loop.start(clock->now_ns());
     log.write(JsonLine("realtime").add("mode", "lockstep").add("note", "sim driver: simulated time, no real-time thread"));
   } else {
     RealtimeGrant g;
     g.priority = d.rt_priority;
-    if (d.sched_fifo) g.mlockall = lock_memory(g.mlock_error);
+    if (d.sched_fifo) g.mlockall = memory.lock(g.mlock_error);
     else g.mlock_error = g.sched_error = "driver.sched_fifo is false";
-    std::promise<RealtimeGrant> granted;
-    auto got = granted.get_future();
     rt = std::thread([&, g]() mutable {
       if (d.sched_fifo) g.sched_fifo = set_fifo(d.rt_priority, g.sched_error);
       prefault_stack();
@@ -290,7 +337,7 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
       while (loop.cycle()) {
       }
     });
-    res.realtime = got.get();
+    res.realtime = grant.get();
     JsonLine rl("realtime");
     rl.add("mode", "thread").add("sched_fifo", res.realtime.sched_fifo).add("mlockall", res.realtime.mlockall)
         .add("stack_prefaulted", res.realtime.stack_prefaulted).add("priority", d.rt_priority);
@@ -299,7 +346,6 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
     if (!res.realtime.all() && d.require_realtime) {
       go.store(-1);
       rt.join();
-      if (res.realtime.mlockall) munlockall();
       res.exit_code = kExitRefusedRealtime;
       res.outcome = "refused";
       res.reason = "driver.require_realtime is set and the system did not grant " + res.realtime.missing();
@@ -310,23 +356,13 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
       std::fprintf(stderr, "vgrasp-controller: warning: running without %s\n", res.realtime.missing().c_str());
     go.store(1);
   }
-  signals.attach(loop);
-  struct RtJoiner {
-    std::thread& t;
-    RealTimeLoop& loop;
-    ~RtJoiner() {
-      if (t.joinable()) {
-        loop.request_stop();
-        t.join();
-      }
-    }
-  } join_rt{rt, loop};
 
   // ---- the vision/servo thread's work (this thread)
   RtHandIO io(loop, frames, period_s, sim);
   std::optional<ExecutionReport> report;
+  std::string hand_stopped, internal;
   try {
-    io.wait_for_hand(opt.first_state_timeout_s);
+    io.wait_for_hand(opt.first_state_timeout_s + 1.0);
     if (opt.idle_s > 0) {
       const auto n = static_cast<std::uint64_t>(std::llround(opt.idle_s / period_s));
       if (sim) {
@@ -344,14 +380,16 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
         if (!begun) j.add("ok", p.ok).add("message", p.message);
         log.write(j);
       });
-      if (sim)
-        exec.set_cycle_hook([&]() {
-          if (sim_driver->unstable()) loop.fault();
-        });
       report = cfg.execution.strategy == "tactile" ? exec.run_tactile() : exec.run_vision();
     }
   } catch (const HandStopped& s) {
-    log.write(JsonLine("hand_stopped").add("message", s.what()));
+    hand_stopped = s.what();
+    log.write(JsonLine("hand_stopped").add("message", hand_stopped));
+  } catch (const std::exception& e) {
+    // A failure of the vision/servo thread itself: the hand is stopped safely first.
+    internal = e.what();
+    loop.abort_internal();
+    log.write(JsonLine("internal_error").add("message", internal));
   }
   io.finish();
   if (sim) {
@@ -360,7 +398,6 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
   } else {
     rt.join();
   }
-  if (res.realtime.mlockall) munlockall();
   logging.store(false);
   logger.join();
 
@@ -370,25 +407,30 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
   res.silence_at_stop_ms = static_cast<double>(loop.silence_at_stop_ns()) * 1e-6;
   res.share_at_stop = loop.share_at_stop();
   res.since_last_valid_ms = static_cast<double>(loop.stop_time_ns() - loop.last_valid_at_stop_ns()) * 1e-6;
-  res.signal_cycle = g_signal_cycle.load();
+  res.signal_cycle = g_stop.load() ? g_signal_cycle.load() : 0;
   res.report = report;
   res.link = driver->counters();
   res.timing = summarize(loop.timing());
-  if (is_safety_stop(res.stop)) {
+  if (!internal.empty()) {
+    res.exit_code = kExitInternal;
+    res.outcome = "internal error";
+    res.reason = internal;
+  } else if (is_safety_stop(res.stop)) {
     res.exit_code = kExitSafetyStop;
     res.outcome = "safety stop";
     res.reason = stop_reason_name(res.stop);
     if (res.stop == StopReason::HandFault)
       res.reason += ": MuJoCo became unstable; lower simulation.servo_kp or simulation.timestep_s";
+  } else if (!hand_stopped.empty()) {
+    res.exit_code = kExitSafetyStop;
+    res.outcome = "safety stop";
+    res.reason = hand_stopped;
   } else if (report && !report->failure.empty()) {
-    const bool infeasible = report->failure.find("no feasible grasp") != std::string::npos;
+    const bool infeasible = (report->plan && !report->plan->feasible) ||
+                            report->failure.find("no feasible grasp") != std::string::npos;
     res.exit_code = infeasible ? kExitInfeasible : kExitExecutionFailed;
     res.outcome = infeasible ? "no feasible grasp" : "execution failed";
     res.reason = report->failed_phase + ": " + report->failure;
-  } else if (!report && opt.idle_s <= 0) {
-    res.exit_code = kExitSafetyStop;
-    res.outcome = "safety stop";
-    res.reason = "the hand stopped before the execution began";
   } else {
     res.exit_code = kExitOk;
     res.outcome = "success";

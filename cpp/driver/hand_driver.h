@@ -42,8 +42,12 @@ class HandDriver {
   virtual bool receive(HandState& out, std::int64_t now_ns) noexcept = 0;
   /// Sends the command for this cycle.
   virtual void send(const HandCommand& c, std::int64_t now_ns) noexcept = 0;
-  /// What became of every state datagram received (all zero but `accepted` in-process).
+  /// What became of every state datagram received. The loop's degraded-link rule reads
+  /// `accepted` (valid states per cycle), so a driver must count each valid state it took.
   virtual const wire::LinkCounters& counters() const noexcept = 0;
+  /// The hand is unusable (a fault of the driver's own: the simulation diverged, the
+  /// electronics reported an error). Checked every cycle: a safety stop (hand fault).
+  virtual bool faulted() const noexcept { return false; }
   virtual const char* name() const noexcept = 0;
 };
 

@@ -36,16 +36,14 @@ bool set_fifo(int priority, std::string& error) {
 }
 
 __attribute__((noinline)) void prefault_stack(std::size_t bytes) {
-  // A volatile buffer the compiler cannot drop; each page written once.
-  constexpr std::size_t kMax = 1 << 20;
-  volatile unsigned char buf[kMax];
+  // A buffer on this frame, just below the caller's, written page by page from the top
+  // down (the order the stack grows in), so the pages the cycle will use are resident.
+  constexpr std::size_t kMax = 256 * 1024;
+  unsigned char buf[kMax];
   const std::size_t n = bytes < kMax ? bytes : kMax;
-  unsigned sum = 0;
-  for (std::size_t i = 0; i < n; i += 4096) {
-    buf[i] = static_cast<unsigned char>(i);
-    sum += buf[i];
-  }
-  asm volatile("" : : "r"(sum) : "memory");
+  for (std::size_t i = 0; i < n; i += 4096) buf[kMax - 1 - i] = 1;
+  buf[kMax - n] = 1;
+  asm volatile("" : : "r"(buf) : "memory");  // the stores must happen
 }
 
 CycleTiming bare_sleep_loop(std::int64_t period_ns, std::uint64_t cycles, std::int64_t stall_threshold_ns) {

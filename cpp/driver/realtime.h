@@ -26,7 +26,8 @@ struct RealtimeGrant {
 bool lock_memory(std::string& error);
 /// Puts the calling thread at SCHED_FIFO `priority`.
 bool set_fifo(int priority, std::string& error);
-/// Touches `bytes` of the calling thread's stack so the cycle never page-faults on it.
+/// Touches `bytes` (at most 256 KiB) of the calling thread's stack below the caller's
+/// frame, so the cycle never page-faults on it.
 void prefault_stack(std::size_t bytes = 256 * 1024);
 
 /// A bare clock_nanosleep(TIMER_ABSTIME) loop of `cycles` periods on the calling thread,

@@ -58,10 +58,16 @@ void RtHandIO::cycle() {
     refresh();
   } else {
     // The next cycle after the one last seen; a caller slower than the loop catches up.
+    // A loop that neither cycles nor ends for a second has failed: stop the hand.
     const std::uint64_t target = cycles_seen_ + 1;
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(1);
     while (true) {
       refresh();
       if (cycles_seen_ >= target || !loop_.running()) break;
+      if (std::chrono::steady_clock::now() > give_up) {
+        loop_.abort_internal();
+        throw HandStopped("the real-time loop stopped cycling");
+      }
       std::this_thread::sleep_for(std::chrono::microseconds(100));
     }
   }

@@ -18,6 +18,7 @@ const char* stop_reason_name(StopReason r) noexcept {
     case StopReason::ForceLimit: return "force limit";
     case StopReason::Signal: return "signal";
     case StopReason::HandFault: return "hand fault";
+    case StopReason::Internal: return "internal error";
   }
   return "unknown";
 }
@@ -101,7 +102,9 @@ void RealTimeLoop::build_run_command() noexcept {
   for (std::size_t f = 0; f < 4; ++f) {
     // A finger pressing harder than the clamp squeezes no further: its set-point stays
     // where the finger is until the reading drops.
-    const bool over = have_state_ && state_.touch_n[f] > s_.force_clamp_n;
+    // With hysteresis: released only below force_release_share of the clamp.
+    const double level = clamped_[f] ? s_.force_clamp_n * s_.force_release_share : s_.force_clamp_n;
+    const bool over = have_state_ && state_.touch_n[f] > level;
     if (over && !clamped_[f]) {
       ++clamp_count_;
       emit(RtEvent::ForceClamp, deadline_, static_cast<double>(f), state_.touch_n[f]);
@@ -139,10 +142,12 @@ bool RealTimeLoop::cycle() noexcept {
     timing_.count_miss(static_cast<std::uint64_t>(missed));
     deadline_ += missed * s_.period_ns;
   }
-  // Watchdog time: one period per cycle at most, however long this one slept.
-  const std::int64_t credit = std::min(since_prev, s_.period_ns);
+  // Watchdog time: the time since the last cycle -- except after the controller's own
+  // stall, which counts one period, however long it slept.
+  const std::int64_t credit = lateness > s_.stall_threshold_ns ? s_.period_ns : since_prev;
   const std::uint64_t cyc = cycle_.load(std::memory_order_relaxed) + 1;
   cycle_.store(cyc, std::memory_order_release);
+  if (s_.cycle_mirror != nullptr) s_.cycle_mirror->store(cyc, std::memory_order_relaxed);
 
   // -- the hand's state
   if (drv_.receive(state_, now)) {
@@ -152,14 +157,17 @@ bool RealTimeLoop::cycle() noexcept {
   } else {
     silence_ns_ += credit;
   }
+  // The degraded-link window covers the cycles since the hand's first valid state.
   const std::uint64_t accepted = drv_.counters().accepted;
   const auto fresh = static_cast<std::uint16_t>(std::min<std::uint64_t>(accepted - accepted_before_, 65535));
   accepted_before_ = accepted;
-  window_sum_ -= window_[window_pos_];
-  window_[window_pos_] = fresh;
-  window_sum_ += fresh;
-  window_pos_ = (window_pos_ + 1) % window_.size();
-  window_fill_ = std::min(window_fill_ + 1, window_.size());
+  if (have_state_) {
+    window_sum_ -= window_[window_pos_];
+    window_[window_pos_] = fresh;
+    window_sum_ += fresh;
+    window_pos_ = (window_pos_ + 1) % window_.size();
+    window_fill_ = std::min(window_fill_ + 1, window_.size());
+  }
 
   // -- the vision/servo thread's newest set-point
   bool new_sp = false;
@@ -186,13 +194,16 @@ bool RealTimeLoop::cycle() noexcept {
 
   // -- safety rules, in order of precedence
   if (reason_.load(std::memory_order_relaxed) == StopReason::None) {
-    if (stop_requested_.load(std::memory_order_relaxed)) {
+    if (stop_requested_.load(std::memory_order_relaxed) ||
+        (s_.stop_flag != nullptr && s_.stop_flag->load(std::memory_order_relaxed))) {
       trip(StopReason::Signal, now);
-    } else if (fault_) {
+    } else if (internal_.load(std::memory_order_relaxed)) {
+      trip(StopReason::Internal, now);
+    } else if (drv_.faulted()) {
       trip(StopReason::HandFault, now);
     } else if (have_state_ && *std::max_element(state_.touch_n.begin(), state_.touch_n.end()) > s_.force_limit_n) {
       trip(StopReason::ForceLimit, now);
-    } else if (silence_ns_ >= s_.link_timeout_ns) {
+    } else if (silence_ns_ >= (have_state_ ? s_.link_timeout_ns : s_.first_state_timeout_ns)) {
       trip(StopReason::LinkTimeout, now);
     } else if (window_fill_ == window_.size() && current_share() < s_.degraded_min_share) {
       trip(StopReason::DegradedLink, now);
@@ -207,8 +218,18 @@ bool RealTimeLoop::cycle() noexcept {
   const StopReason reason = reason_.load(std::memory_order_relaxed);
   if (reason != StopReason::None) {
     const bool open = reason != StopReason::Finished && s_.safe_mode == wire::Mode::Open;
-    cmd_.mode = open ? wire::Mode::Open : wire::Mode::Hold;
-    for (std::size_t f = 0; f < 4; ++f) cmd_.q[f] = open ? s_.q_open[f] : safe_q_[f];
+    if (open) {
+      cmd_.mode = wire::Mode::Open;
+      cmd_.q = s_.q_open;
+    } else if (reason == StopReason::ForceLimit) {
+      // Squeezing too hard: holding the last set-points would keep squeezing, so the
+      // set-points become the measured joints (Run: the hand takes them), relaxing it.
+      cmd_.mode = wire::Mode::Run;
+      cmd_.q = state_.q;
+    } else {
+      cmd_.mode = wire::Mode::Hold;
+      cmd_.q = safe_q_;
+    }
     cmd_.lift_mm = safe_lift_;
   } else if (have_sp_) {
     build_run_command();

@@ -34,6 +34,7 @@ enum class StopReason : std::uint8_t {
   ForceLimit,     ///< a tactile reading above the absolute limit
   Signal,         ///< SIGINT / SIGTERM (or request_stop)
   HandFault,      ///< the driver reported the hand unusable (simulation diverged)
+  Internal,       ///< the vision/servo thread failed (an internal error): stop the hand
 };
 const char* stop_reason_name(StopReason r) noexcept;
 /// A stop for safety (exit code 5) rather than the normal end.
@@ -42,16 +43,22 @@ inline bool is_safety_stop(StopReason r) noexcept { return r != StopReason::None
 struct RtSettings {
   std::int64_t period_ns = 1'000'000;
   std::int64_t link_timeout_ns = 20'000'000;
+  std::int64_t first_state_timeout_ns = 2'000'000'000;  ///< silence allowed before the first valid state
   int degraded_window_cycles = 250;
   double degraded_min_share = 0.8;
   std::int64_t vision_timeout_ns = 500'000'000;
   double force_limit_n = 8.0;
   double force_clamp_n = 4.0;
+  double force_release_share = 0.9;   ///< a clamped finger is released below this share of the clamp
   std::int64_t stall_threshold_ns = 2'000'000;
   int safe_linger_cycles = 100;
   wire::Mode safe_mode = wire::Mode::Hold;
   std::array<JointVec, 4> q_min{}, q_max{};  ///< set-points are clamped into these
   std::array<JointVec, 4> q_open{};          ///< the open posture (safe_mode Open)
+  /// Optional, of static lifetime (signal handlers): a stop is requested when it is set,
+  /// and the loop mirrors its cycle count into `cycle_mirror` for them to read.
+  const std::atomic<bool>* stop_flag = nullptr;
+  std::atomic<std::uint64_t>* cycle_mirror = nullptr;
 };
 
 /// From the vision/servo thread to the loop.
@@ -123,8 +130,10 @@ class RealTimeLoop {
   bool post(const Setpoint& sp) noexcept { return setpoints_.push(sp); }
   /// The newest state the loop published since the last call.
   bool latest(StateSample& out) noexcept { return states_.read(out); }
-  /// Asks for a safe stop at the next cycle (signal handlers may call it: it only stores an atomic).
+  /// Asks for a safe stop at the next cycle (it only stores an atomic).
   void request_stop() noexcept { stop_requested_.store(true, std::memory_order_relaxed); }
+  /// The vision/servo thread failed: a safe stop at the next cycle, reason Internal.
+  void abort_internal() noexcept { internal_.store(true, std::memory_order_relaxed); }
 
   // ---- the real-time thread's side
   /// Sets the first deadline one period after `t0_ns`.
@@ -152,8 +161,6 @@ class RealTimeLoop {
   double current_share() const noexcept;
   /// Events for a logger thread.
   bool next_event(RtEvent& e) noexcept { return events_.pop(e); }
-  /// Stops the loop from inside a cycle for the driver's sake (HandFault).
-  void fault() noexcept { fault_ = true; }
 
  private:
   void trip(StopReason r, std::int64_t now) noexcept;
@@ -169,12 +176,12 @@ class RealTimeLoop {
   TripleBuffer<StateSample> states_;
   SpscRing<RtEvent, 256> events_;
   std::atomic<bool> stop_requested_{false};
+  std::atomic<bool> internal_{false};
 
   std::int64_t deadline_ = 0, prev_wake_ = 0;
   std::atomic<std::uint64_t> cycle_{0};
   std::atomic<StopReason> reason_{StopReason::None};
   std::atomic<bool> ended_{false};
-  bool fault_ = false;
 
   HandState state_{};
   bool have_state_ = false;

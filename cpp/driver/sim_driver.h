@@ -17,6 +17,7 @@ class SimDriver final : public HandDriver {
   void send(const HandCommand& c, std::int64_t now_ns) noexcept override;
   const wire::LinkCounters& counters() const noexcept override { return counters_; }
   const char* name() const noexcept override { return "sim"; }
+  bool faulted() const noexcept override { return unstable_; }
   /// MuJoCo diverged (the plant's readings are meaningless from then on).
   bool unstable() const noexcept { return unstable_; }
 

@@ -3,6 +3,7 @@
 #include <sys/socket.h>
 #include <sys/uio.h>
 
+#include <cerrno>
 #include <cstring>
 #include <ctime>
 
@@ -15,7 +16,8 @@ UdpDriver::UdpDriver(const std::string& host, int port, std::int64_t max_age_ns)
   kernel_stamps_ = setsockopt(sock_.fd(), SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) == 0;
 }
 
-long UdpDriver::receive_one(std::int64_t& arrival_ns) noexcept {
+long UdpDriver::receive_one(std::int64_t& realtime_stamp_ns, bool& stamped) noexcept {
+  stamped = false;
   iovec iov{rx_.data(), rx_.size()};
   alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec))];
   msghdr msg{};
@@ -23,15 +25,15 @@ long UdpDriver::receive_one(std::int64_t& arrival_ns) noexcept {
   msg.msg_iovlen = 1;
   msg.msg_control = control;
   msg.msg_controllen = sizeof control;
-  const ssize_t n = recvmsg(sock_.fd(), &msg, MSG_DONTWAIT | MSG_TRUNC);
+  ssize_t n = recvmsg(sock_.fd(), &msg, MSG_DONTWAIT | MSG_TRUNC);
+  if (n < 0 && errno == ECONNREFUSED) n = recvmsg(sock_.fd(), &msg, MSG_DONTWAIT | MSG_TRUNC);  // a reported refusal, not data
   if (n < 0) return -1;
   for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
     if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
       timespec ts{};
       std::memcpy(&ts, CMSG_DATA(c), sizeof ts);
-      // The kernel stamps with CLOCK_REALTIME; the filter only compares offsets, so a
-      // constant difference between clocks cancels out.
-      arrival_ns = static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+      realtime_stamp_ns = static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+      stamped = true;
     }
   }
   return static_cast<long>(n);
@@ -40,11 +42,19 @@ long UdpDriver::receive_one(std::int64_t& arrival_ns) noexcept {
 bool UdpDriver::receive(HandState& out, std::int64_t now_ns) noexcept {
   bool got = false;
   wire::State s;
+  // The kernel stamps arrivals with CLOCK_REALTIME. Each stamp is read as how long ago the
+  // datagram came and moved onto the loop's clock (`now_ns`), so a datagram that came on
+  // time while this thread slept is not late, and a step of the wall clock changes nothing.
+  timespec rt{};
+  clock_gettime(CLOCK_REALTIME, &rt);
+  const std::int64_t real_now = static_cast<std::int64_t>(rt.tv_sec) * 1'000'000'000 + rt.tv_nsec;
   for (int i = 0; i < kMaxDrain; ++i) {
-    std::int64_t arrival = now_ns;
-    const long n = receive_one(arrival);
+    std::int64_t stamp = 0;
+    bool stamped = false;
+    const long n = receive_one(stamp, stamped);
     if (n < 0) break;
-    if (!kernel_stamps_) arrival = now_ns;
+    const std::int64_t ago = stamped && kernel_stamps_ ? real_now - stamp : 0;
+    const std::int64_t arrival = now_ns - (ago > 0 ? ago : 0);
     const wire::DecodeError e = wire::decode(rx_.data(), static_cast<std::size_t>(n), s);
     if (e != wire::DecodeError::Ok) {
       filter_.count_decode_error(e);

@@ -1,8 +1,9 @@
 // A hand controller on the network (docs/protocol.md): commands go to HOST:PORT, states
 // come back to the same socket. Every datagram is decoded and filtered (wire::
 // SequenceFilter); only the newest valid, in-time state is handed to the loop. Arrival
-// times are the kernel's receive timestamps (SO_TIMESTAMPNS), so a datagram that came
-// on time but was read late -- the controller itself stalled -- is not called late.
+// times are the kernel's receive timestamps (SO_TIMESTAMPNS) moved onto the loop's
+// clock, so a datagram that came on time but was read late -- the controller itself
+// stalled -- is not called late.
 #pragma once
 
 #include <array>
@@ -27,7 +28,7 @@ class UdpDriver final : public HandDriver {
   std::uint64_t send_failures() const noexcept { return send_failures_; }
 
  private:
-  long receive_one(std::int64_t& arrival_ns) noexcept;
+  long receive_one(std::int64_t& realtime_stamp_ns, bool& stamped) noexcept;
 
   UdpSocket sock_;
   wire::SequenceFilter filter_;

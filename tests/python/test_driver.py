@@ -174,9 +174,10 @@ def test_emulator_killed_mid_grasp_the_hand_is_safe_after_the_link_timeout(emula
     code, r, err = finish(proc)
     assert code == 5, (r["outcome"], r["reason"], err)
     assert r["stop"] == "link timeout"
-    # On-time silence counted to the timeout, and the safe command in that same cycle:
-    # within the timeout plus one cycle of the last valid state.
-    assert timeout_ms <= r["silence_at_stop_ms"] <= timeout_ms + 1.0
+    # Silence counted to the timeout, and the safe command in that same cycle: within the
+    # timeout plus one cycle of the last valid state (a cycle late by less than the stall
+    # threshold counts its whole time, up to 2 ms more).
+    assert timeout_ms <= r["silence_at_stop_ms"] <= timeout_ms + 1.0 + 2.0
     assert r["execution"]["failed_phase"] in ("preshape", "approach")
     assert "safety stop (link timeout)" in r["execution"]["failure"]
     # In wall time the stop never came early (host stalls can only make it later, and are
@@ -244,7 +245,7 @@ def test_refuses_without_required_realtime(tmp_path):
 
 
 def test_no_hand_at_the_address_is_a_link_timeout(tmp_path):
-    # Nobody listens on the port: no state ever comes.
+    # Nobody listens on the port: no state ever comes (the start-up allowance is 2 s).
     cfg = config_file(tmp_path, driver="udp://127.0.0.1:9", link_timeout_ms=50)
     p = subprocess.run([CONTROLLER, "--config", cfg], capture_output=True, text=True, timeout=30)
     assert p.returncode == 5, p.stderr
@@ -299,12 +300,12 @@ def test_every_protocol_fault_is_counted_and_not_acted_upon(emulator_factory, tm
 
 @pytest.mark.slow
 def test_a_stalled_hand_is_a_silent_link(emulator_factory, tmp_path):
-    # The emulator stops for 150 ms: the controller woke on time and nothing came.
-    emu = emulator_factory("--stall-at", "0.5", "--stall-ms", "150")
+    # The emulator stops for a second: the controller woke on time and nothing came.
+    emu = emulator_factory("--stall-at", "0.5", "--stall-ms", "1000")
     code, r, err = idle_run(tmp_path, emu.url, 3, link_timeout_ms=60, degraded_min_share=0.5)
     assert code == 5, (r["outcome"], r["reason"], err)
     assert r["stop"] == "link timeout"
-    assert 60.0 <= r["silence_at_stop_ms"] <= 61.0
+    assert 60.0 <= r["silence_at_stop_ms"] <= 61.0 + 2.0  # a late (unstalled) cycle counts its whole time
 
 
 def test_python_run_rejects_a_bad_driver():

@@ -51,6 +51,8 @@ class ScriptedDriver final : public HandDriver {
   }
   const wire::LinkCounters& counters() const noexcept override { return c_; }
   const char* name() const noexcept override { return "scripted"; }
+  bool faulted() const noexcept override { return fault; }
+  bool fault = false;
 
  private:
   wire::LinkCounters c_{};
@@ -162,7 +164,7 @@ TEST(RtLoop, DegradedLinkTripsAtHalfTheStatesNotAtFivePercentLoss) {
     }
     if (drop_every == 2) {
       EXPECT_EQ(loop.stop_reason(), StopReason::DegradedLink);
-      EXPECT_EQ(cycles, 250);  // as soon as the window is full
+      EXPECT_EQ(cycles, 251);  // as soon as the window is full: 250 cycles from the first state (cycle 2)
       EXPECT_NEAR(loop.share_at_stop(), 0.5, 1e-12);
     } else {
       EXPECT_EQ(loop.stop_reason(), StopReason::None) << stop_reason_name(loop.stop_reason());
@@ -199,10 +201,85 @@ TEST(RtLoop, ForceLimitTripsInTheCycleItIsRead) {
     loop.cycle();
   }
   d.next.touch_n = {1.0, 8.5, 0.5, 0.5};  // over the 8 N limit
-  loop.post(setpoint(11));
+  d.next.q[1] = {0.02, 0.33, 0.31, 0.3};
+  loop.post(setpoint(11, 0.7));
   loop.cycle();
   EXPECT_EQ(loop.stop_reason(), StopReason::ForceLimit);
-  EXPECT_TRUE(is_safe(d.sent.back()));
+  // Holding the last set-points would keep squeezing: the set-points become the measured
+  // joints, so the fingers relax where they are.
+  for (std::size_t f = 0; f < 4; ++f)
+    for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(d.sent.back().q[f][j], d.next.q[f][j]);
+}
+
+TEST(RtLoop, LateButNotStalledCyclesCountTheirWholeTime) {
+  // Every other wake-up 1.5 ms late (under the 2 ms stall threshold) with the hand
+  // silent: the silence is counted in wall time, so the stop comes 20 ms after the last
+  // valid state however the wake-ups fall.
+  ScriptedDriver d;
+  ManualClock clock;
+  RealTimeLoop loop(d, clock, settings());
+  loop.start(0);
+  for (int i = 0; i < 10; ++i) {
+    loop.post(setpoint(static_cast<std::uint64_t>(i + 1)));
+    loop.cycle();
+  }
+  const std::int64_t last_valid = d.sent_at.back();
+  d.deliver = false;
+  int n = 0;
+  while (loop.stop_reason() == StopReason::None && n < 100) {
+    if (n % 2 == 0) clock.wake_late_once(1'500'000);
+    loop.post(setpoint(static_cast<std::uint64_t>(100 + n)));
+    loop.cycle();
+    ++n;
+  }
+  EXPECT_EQ(loop.stop_reason(), StopReason::LinkTimeout);
+  EXPECT_EQ(loop.timing().stalls(), 0u);
+  EXPECT_GE(d.sent_at.back() - last_valid, 20 * kMs);
+  EXPECT_LE(d.sent_at.back() - last_valid, 21 * kMs + 500'000);  // the cycle that trips may itself be 1.5 ms late
+}
+
+TEST(RtLoop, BeforeTheFirstStateTheStartupTimeoutApplies) {
+  ScriptedDriver d;
+  d.deliver = false;
+  ManualClock clock;
+  RtSettings s = settings();
+  s.first_state_timeout_ns = 500 * kMs;
+  RealTimeLoop loop(d, clock, s);
+  loop.start(0);
+  int n = 0;
+  while (loop.stop_reason() == StopReason::None && n < 1000) {
+    loop.cycle();
+    ++n;
+  }
+  EXPECT_EQ(loop.stop_reason(), StopReason::LinkTimeout);
+  EXPECT_EQ(n, 500);
+}
+
+TEST(RtLoop, DriverFaultAndInternalFailureStopTheHand) {
+  {
+    ScriptedDriver d;
+    ManualClock clock;
+    RealTimeLoop loop(d, clock, settings());
+    loop.start(0);
+    loop.post(setpoint(1));
+    loop.cycle();
+    d.fault = true;
+    loop.cycle();
+    EXPECT_EQ(loop.stop_reason(), StopReason::HandFault);
+    EXPECT_TRUE(is_safe(d.sent.back()));
+  }
+  {
+    ScriptedDriver d;
+    ManualClock clock;
+    RealTimeLoop loop(d, clock, settings());
+    loop.start(0);
+    loop.post(setpoint(1));
+    loop.cycle();
+    loop.abort_internal();
+    loop.cycle();
+    EXPECT_EQ(loop.stop_reason(), StopReason::Internal);
+    EXPECT_TRUE(is_safe(d.sent.back()));
+  }
 }
 
 TEST(RtLoop, ForceClampHoldsOnlyThePressingFinger) {
@@ -219,8 +296,12 @@ TEST(RtLoop, ForceClampHoldsOnlyThePressingFinger) {
   for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(c.q[1][j], d.next.q[1][j]);  // held where it is
   EXPECT_EQ(c.q[0][1], 0.6);                                                // the others track
   EXPECT_EQ(loop.force_clamps(), 1u);
-  d.next.touch_n = {0.5, 1.0, 0.5, 0.5};
+  d.next.touch_n = {0.5, 3.8, 0.5, 0.5};  // under the clamp, above the release level (3.6 N)
   loop.post(setpoint(2, 0.6));
+  loop.cycle();
+  EXPECT_EQ(d.sent.back().q[1][1], d.next.q[1][1]);  // still held: no flapping at the edge
+  d.next.touch_n = {0.5, 1.0, 0.5, 0.5};
+  loop.post(setpoint(3, 0.6));
   loop.cycle();
   EXPECT_EQ(d.sent.back().q[1][1], 0.6);  // released
   EXPECT_EQ(loop.stop_reason(), StopReason::None);
@@ -339,12 +420,17 @@ TEST(RtLoop, SpscHandOffAcrossThreads) {
 
 /// Runs `cycles` loop cycles on a thread of its own, counting allocations, locks and
 /// system calls outside the allowed list on that thread only.
-testing::RtCounts count_cycles(RealTimeLoop& loop, int cycles, bool trap_syscalls, bool& trapped) {
+/// At cycle `stop_at` a stop is requested, so the trip and the safe state's linger run
+/// inside the count too.
+testing::RtCounts count_cycles(RealTimeLoop& loop, int cycles, bool trap_syscalls, bool& trapped, int stop_at) {
   testing::RtCounts counts;
   std::thread t([&]() {
     trapped = trap_syscalls && testing::trap_unexpected_syscalls();
     testing::count_begin();
-    for (int i = 0; i < cycles; ++i) loop.cycle();
+    for (int i = 0; i < cycles; ++i) {
+      if (i == stop_at) loop.request_stop();
+      loop.cycle();
+    }
     counts = testing::count_end();
   });
   t.join();
@@ -356,10 +442,14 @@ TEST(RtHygiene, SimDriverTenThousandCyclesNoAllocationNoLock) {
   SimWorld w = make_world(scene_trial(cfg.scene), cfg);
   SimDriver d(*w.plant, 1);
   ManualClock clock;
-  RealTimeLoop loop(d, clock, settings(), 10000);
+  RtSettings s = settings();
+  s.vision_timeout_ns = std::int64_t{1} << 60;  // simulated time runs far ahead of the producer here
+  s.safe_linger_cycles = 100;
+  RealTimeLoop loop(d, clock, s, 10000);
   loop.start(0);
-  // A live set-point stream, and a finger pressing over the clamp now and then, so the
-  // clamp and event paths run too.
+  // A live set-point stream from another thread while the counted thread cycles; the
+  // stop, the safe state and its linger run inside the count (the UDP test below runs the
+  // force clamp's path too).
   for (int i = 0; i < 20; ++i) {
     loop.post(setpoint(static_cast<std::uint64_t>(i + 1)));
     loop.cycle();
@@ -374,11 +464,12 @@ TEST(RtHygiene, SimDriverTenThousandCyclesNoAllocationNoLock) {
       std::this_thread::sleep_for(std::chrono::microseconds(50));
     }
   });
-  const testing::RtCounts c = count_cycles(loop, 10000, false, trapped);
+  const testing::RtCounts c = count_cycles(loop, 10000, false, trapped, 9850);
   stop = true;
   producer.join();
-  EXPECT_EQ(loop.stop_reason(), StopReason::None) << stop_reason_name(loop.stop_reason());
-  EXPECT_EQ(loop.timing().cycles(), 10020u);
+  EXPECT_EQ(loop.stop_reason(), StopReason::Signal) << stop_reason_name(loop.stop_reason());
+  EXPECT_FALSE(loop.running());                      // tripped, lingered and ended inside the count
+  EXPECT_EQ(loop.timing().cycles(), 20u + 9850u + 101u);
   if (testing::malloc_interposed()) {
     EXPECT_EQ(c.allocations, 0u);
   }
@@ -403,6 +494,7 @@ TEST(RtHygiene, UdpDriverTenThousandCyclesOnlyIoAndSleepSystemCalls) {
       while (hand.receive(buf, sizeof buf, &from) > 0) {
         ++s.h.seq;
         s.h.stamp_ns = s.h.seq;
+        s.touch_n[1] = (s.h.seq / 500) % 2 == 1 ? 5.0 : 0.5;  // over the clamp now and then
         s.hand_time_ns = static_cast<std::int64_t>(s.h.seq) * kMs;
         const std::size_t n = wire::encode(s, out);
         hand.send_to(out, n, from);
@@ -420,10 +512,11 @@ TEST(RtHygiene, UdpDriverTenThousandCyclesOnlyIoAndSleepSystemCalls) {
   loop.start(clock.now_ns());
   loop.post(setpoint(1));
   bool trapped = false;
-  const testing::RtCounts c = count_cycles(loop, 10000, true, trapped);
+  const testing::RtCounts c = count_cycles(loop, 10000, true, trapped, 9800);
   stop = true;
   peer.join();
-  EXPECT_EQ(loop.stop_reason(), StopReason::None) << stop_reason_name(loop.stop_reason());
+  EXPECT_EQ(loop.stop_reason(), StopReason::Signal) << stop_reason_name(loop.stop_reason());
+  EXPECT_GT(loop.force_clamps(), 0u);  // the clamp's path ran too
   EXPECT_GT(d.counters().accepted, 1000u);  // the states came and were taken
   if (testing::malloc_interposed()) {
     EXPECT_EQ(c.allocations, 0u);
