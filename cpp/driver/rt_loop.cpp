@@ -19,6 +19,7 @@ const char* stop_reason_name(StopReason r) noexcept {
     case StopReason::Signal: return "signal";
     case StopReason::HandFault: return "hand fault";
     case StopReason::Internal: return "internal error";
+    case StopReason::CommandLost: return "commands not reaching the hand";
   }
   return "unknown";
 }
@@ -157,6 +158,12 @@ bool RealTimeLoop::cycle() noexcept {
   } else {
     silence_ns_ += credit;
   }
+  // The hand holding on its own watchdog while we were sending set-points: the command
+  // direction of the link is lost even though states still come.
+  if (have_state_ && cmd_.mode == wire::Mode::Run && (state_.status & wire::kStatusWatchdogHold) != 0)
+    commands_lost_ns_ += credit;
+  else
+    commands_lost_ns_ = 0;
   // The degraded-link window covers the cycles since the hand's first valid state.
   const std::uint64_t accepted = drv_.counters().accepted;
   const auto fresh = static_cast<std::uint16_t>(std::min<std::uint64_t>(accepted - accepted_before_, 65535));
@@ -205,6 +212,8 @@ bool RealTimeLoop::cycle() noexcept {
       trip(StopReason::ForceLimit, now);
     } else if (silence_ns_ >= (have_state_ ? s_.link_timeout_ns : s_.first_state_timeout_ns)) {
       trip(StopReason::LinkTimeout, now);
+    } else if (commands_lost_ns_ >= s_.link_timeout_ns) {
+      trip(StopReason::CommandLost, now);
     } else if (window_fill_ == window_.size() && current_share() < s_.degraded_min_share) {
       trip(StopReason::DegradedLink, now);
     } else if (have_sp_ && vision_silence_ns_ >= s_.vision_timeout_ns) {

@@ -35,6 +35,7 @@ enum class StopReason : std::uint8_t {
   Signal,         ///< SIGINT / SIGTERM (or request_stop)
   HandFault,      ///< the driver reported the hand unusable (simulation diverged)
   Internal,       ///< the vision/servo thread failed (an internal error): stop the hand
+  CommandLost,    ///< the hand says it holds on its own watchdog: our commands do not reach it
 };
 const char* stop_reason_name(StopReason r) noexcept;
 /// A stop for safety (exit code 5) rather than the normal end.
@@ -186,6 +187,7 @@ class RealTimeLoop {
   HandState state_{};
   bool have_state_ = false;
   std::int64_t silence_ns_ = 0;        ///< on-time time since the last valid state
+  std::int64_t commands_lost_ns_ = 0;  ///< time the hand has reported its own watchdog hold while we ran
   std::int64_t last_valid_ns_ = 0;
   Setpoint sp_{};
   bool have_sp_ = false;

@@ -255,6 +255,38 @@ TEST(RtLoop, BeforeTheFirstStateTheStartupTimeoutApplies) {
   EXPECT_EQ(n, 500);
 }
 
+TEST(RtLoop, HandHoldingOnItsOwnWatchdogMeansOurCommandsAreLost) {
+  // States keep coming, but they say the hand's command watchdog holds it: our commands
+  // do not reach it. A blip (after a stall of ours) is tolerated; 20 ms of it is a stop.
+  ScriptedDriver d;
+  ManualClock clock;
+  RealTimeLoop loop(d, clock, settings());
+  loop.start(0);
+  std::uint64_t seq = 0;
+  for (int i = 0; i < 10; ++i) {
+    loop.post(setpoint(++seq));
+    loop.cycle();
+  }
+  d.next.status = wire::kStatusWatchdogHold;
+  for (int i = 0; i < 5; ++i) {
+    loop.post(setpoint(++seq));
+    loop.cycle();
+  }
+  d.next.status = wire::kStatusRunning;
+  loop.post(setpoint(++seq));
+  loop.cycle();
+  EXPECT_EQ(loop.stop_reason(), StopReason::None);
+  d.next.status = wire::kStatusWatchdogHold;
+  int n = 0;
+  while (loop.stop_reason() == StopReason::None && n < 100) {
+    loop.post(setpoint(++seq));
+    loop.cycle();
+    ++n;
+  }
+  EXPECT_EQ(loop.stop_reason(), StopReason::CommandLost);
+  EXPECT_EQ(n, 20);
+}
+
 TEST(RtLoop, DriverFaultAndInternalFailureStopTheHand) {
   {
     ScriptedDriver d;
