@@ -12,8 +12,6 @@
 #include "core/config.h"
 #include "core/errors.h"
 #include "driver/controller.h"
-#include "driver/event_log.h"
-#include "driver/realtime.h"
 
 namespace {
 
@@ -38,29 +36,6 @@ double number(const std::string& flag, const char* v) {
   const double x = std::strtod(v, &end);
   if (end == v || *end != '\0' || !(x == x)) usage_error(flag + " expects a number, got \"" + v + "\"");
   return x;
-}
-
-int bare_loop(double seconds, double period_ms, bool fifo, int priority) {
-  using namespace vgrasp;
-  if (!(seconds > 0 && seconds <= 3600)) usage_error("--bare-loop expects 0 < SECONDS <= 3600");
-  if (!(period_ms >= 0.1 && period_ms <= 100)) usage_error("--period-ms expects 0.1..100");
-  RealtimeGrant g;
-  if (fifo) {
-    g.mlockall = lock_memory(g.mlock_error);
-    g.sched_fifo = set_fifo(priority, g.sched_error);
-  }
-  prefault_stack();
-  const auto period_ns = static_cast<std::int64_t>(period_ms * 1e6);
-  const auto cycles = static_cast<std::uint64_t>(seconds * 1e3 / period_ms);
-  const TimingSummary t = summarize(bare_sleep_loop(period_ns, cycles, 2'000'000));
-  JsonLine j("bare_loop");
-  j.add("sched_fifo", g.sched_fifo).add("mlockall", g.mlockall).add("cycles", static_cast<long long>(t.cycles))
-      .add("deadline_misses", static_cast<long long>(t.deadline_misses)).add("stalls", static_cast<long long>(t.stalls))
-      .add("late_p50_us", t.late_p50_us).add("late_p99_us", t.late_p99_us).add("late_p999_us", t.late_p999_us)
-      .add("late_worst_us", t.late_worst_us).add("jitter_p50_us", t.jitter_p50_us).add("jitter_p99_us", t.jitter_p99_us)
-      .add("jitter_p999_us", t.jitter_p999_us).add("jitter_worst_us", t.jitter_worst_us);
-  std::printf("%s\n", j.str().c_str());
-  return 0;
 }
 
 }  // namespace
@@ -102,7 +77,10 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    if (bare > 0) return bare_loop(bare, period_ms, !no_fifo, 80);
+    if (bare > 0) {
+      std::printf("%s\n", run_bare_loop(period_ms, bare, !no_fifo).c_str());
+      return kExitOk;
+    }
     Config cfg = config_path.empty() ? Config{} : Config::from_toml_file(config_path);
     if (!driver.empty()) cfg.driver.driver = driver;
     if (!log.empty()) cfg.driver.log = log;

@@ -1,5 +1,7 @@
 #include "driver/controller.h"
 
+#include <pthread.h>
+#include <sched.h>
 #include <sys/mman.h>
 
 #include <atomic>
@@ -33,7 +35,7 @@ std::atomic<std::uint64_t> g_signal_cycle{0};
 std::atomic<bool> g_running{false};  ///< one controller per process at a time
 
 extern "C" void on_stop_signal(int) {
-  if (!g_stop.exchange(true)) g_signal_cycle.store(g_cycle.load() + 0);  // the stop first, then the cycle it came in
+  if (!g_stop.exchange(true)) g_signal_cycle.store(g_cycle.load());  // the stop first, then the cycle it came in
 }
 
 /// Installs the stop handlers for the controller's run (when asked) and restores the
@@ -95,8 +97,9 @@ class MemoryLock {
   bool locked_ = false, locked_before_ = false;
 };
 
-std::string timing_json(const TimingSummary& t) {
-  JsonObject j;
+}  // namespace
+
+void add_timing(JsonObject& j, const TimingSummary& t) {
   j.add("cycles", static_cast<long long>(t.cycles))
       .add("deadline_misses", static_cast<long long>(t.deadline_misses))
       .add("stalls", static_cast<long long>(t.stalls))
@@ -113,6 +116,13 @@ std::string timing_json(const TimingSummary& t) {
     h += std::string(i ? ", [" : "[") + edge + ", " + std::to_string(t.jitter_histogram[i]) + "]";
   }
   j.raw("jitter_histogram_us", h + "]");
+}
+
+namespace {
+
+std::string timing_json(const TimingSummary& t) {
+  JsonObject j;
+  add_timing(j, t);
   return j.str();
 }
 
@@ -165,6 +175,31 @@ TimingSummary summarize(const CycleTiming& t) {
   s.jitter_p999_us = percentile(t.jitter_us(), 99.9);
   s.jitter_worst_us = t.worst_jitter_us();
   return s;
+}
+
+std::string run_bare_loop(double period_ms, double seconds, bool fifo, int priority) {
+  if (!(period_ms >= 0.1 && period_ms <= 100)) throw InputError("bare loop: the period must be 0.1..100 ms");
+  if (!(seconds > 0 && seconds <= 3600)) throw InputError("bare loop: the duration must be 0 < seconds <= 3600");
+  if (priority < 1 || priority > 99) throw InputError("bare loop: the SCHED_FIFO priority must be 1..99");
+  // The same grants as the controller's real-time thread, undone afterwards.
+  RealtimeGrant g;
+  MemoryLock memory;
+  int old_policy = SCHED_OTHER;
+  sched_param old_param{};
+  pthread_getschedparam(pthread_self(), &old_policy, &old_param);
+  if (fifo) {
+    g.mlockall = memory.lock(g.mlock_error);
+    g.sched_fifo = set_fifo(priority, g.sched_error);
+  }
+  prefault_stack();
+  const auto period_ns = static_cast<std::int64_t>(std::llround(period_ms * 1e6));
+  const auto cycles = static_cast<std::uint64_t>(seconds * 1e3 / period_ms);
+  const TimingSummary t = summarize(bare_sleep_loop(period_ns, cycles, 2'000'000));
+  if (g.sched_fifo) pthread_setschedparam(pthread_self(), old_policy, &old_param);
+  JsonLine j("bare_loop");
+  j.add("sched_fifo", g.sched_fifo).add("mlockall", g.mlockall);
+  add_timing(j, t);
+  return j.str();
 }
 
 std::string result_json(const ControllerResult& r) {

@@ -11,6 +11,7 @@
 
 #include "control/executor.h"
 #include "core/config.h"
+#include "driver/event_log.h"
 #include "driver/link.h"
 #include "driver/realtime.h"
 #include "driver/rt_loop.h"
@@ -40,6 +41,15 @@ struct TimingSummary {
   double jitter_p50_us = 0, jitter_p99_us = 0, jitter_p999_us = 0, jitter_worst_us = 0;
 };
 TimingSummary summarize(const CycleTiming& t);
+/// Adds a summary's fields (counts, percentiles, worst cycle, histogram) to `j`.
+void add_timing(JsonObject& j, const TimingSummary& t);
+
+/// A bare clock_nanosleep(TIMER_ABSTIME) loop on the calling thread, with the grants of
+/// the real-time thread when `fifo` (SCHED_FIFO at `priority`, mlockall, prefaulted
+/// stack; all undone after): the machine's own wake-up latency, as one JSON line
+/// {"event": "bare_loop", "sched_fifo", "mlockall", and add_timing's fields}. Throws
+/// InputError for a period outside 0.1..100 ms or a duration outside (0, 3600] s.
+std::string run_bare_loop(double period_ms, double seconds, bool fifo, int priority = 80);
 
 struct ControllerResult {
   int exit_code = kExitInternal;

@@ -12,8 +12,8 @@ namespace vgrasp {
 UdpDriver::UdpDriver(const std::string& host, int port, std::int64_t max_age_ns) : filter_(max_age_ns) {
   sock_.connect(host, port);
   sock_.set_receive_buffer(1 << 20);
-  int on = 1;
-  kernel_stamps_ = setsockopt(sock_.fd(), SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) == 0;
+  int on = 1;  // where the kernel cannot stamp arrivals, they count as "now" (receive_one reports none)
+  setsockopt(sock_.fd(), SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on);
 }
 
 long UdpDriver::receive_one(std::int64_t& realtime_stamp_ns, bool& stamped) noexcept {
@@ -53,7 +53,7 @@ bool UdpDriver::receive(HandState& out, std::int64_t now_ns) noexcept {
     bool stamped = false;
     const long n = receive_one(stamp, stamped);
     if (n < 0) break;
-    const std::int64_t ago = stamped && kernel_stamps_ ? real_now - stamp : 0;
+    const std::int64_t ago = stamped ? real_now - stamp : 0;
     const std::int64_t arrival = now_ns - (ago > 0 ? ago : 0);
     const wire::DecodeError e = wire::decode(rx_.data(), static_cast<std::size_t>(n), s);
     if (e != wire::DecodeError::Ok) {

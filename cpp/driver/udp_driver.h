@@ -36,7 +36,6 @@ class UdpDriver final : public HandDriver {
   std::array<std::uint8_t, wire::kCommandBytes> tx_{};
   std::uint32_t seq_ = 0;
   std::uint64_t send_failures_ = 0;
-  bool kernel_stamps_ = false;
 };
 
 }  // namespace vgrasp

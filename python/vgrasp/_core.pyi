@@ -1054,9 +1054,9 @@ class TrialOutcome:
     @property
     def wall_time_s(self) -> float:
         ...
-def bare_sleep_loop(period_ms: typing.SupportsFloat | typing.SupportsIndex = 1.0, seconds: typing.SupportsFloat | typing.SupportsIndex = 1.0, fifo: bool = False, priority: typing.SupportsInt | typing.SupportsIndex = 80) -> dict:
+def bare_sleep_loop(period_ms: typing.SupportsFloat | typing.SupportsIndex = 1.0, seconds: typing.SupportsFloat | typing.SupportsIndex = 1.0, fifo: bool = False, priority: typing.SupportsInt | typing.SupportsIndex = 80) -> str:
     """
-    A bare clock_nanosleep(TIMER_ABSTIME) loop on the calling thread: the machine's wake-up latency.
+    A bare clock_nanosleep(TIMER_ABSTIME) loop on the calling thread (the machine's wake-up latency); its figures as JSON text.
     """
 def default_hand_geometry() -> HandGeometry:
     """

@@ -50,5 +50,7 @@ def run(driver: Optional[str] = None, config: ConfigLike = None, log: Optional[s
 
 
 def bare_sleep_loop(period_ms: float = 1.0, seconds: float = 1.0, fifo: bool = False) -> Dict[str, Any]:
-    """The machine's bare wake-up latency: a clock_nanosleep loop with nothing in it."""
-    return dict(_core.bare_sleep_loop(period_ms, seconds, fifo))
+    """The machine's bare wake-up latency: a clock_nanosleep loop with nothing in it (with fifo: under
+    SCHED_FIFO with locked memory, as the controller's real-time thread). The figures of vgrasp-controller
+    --bare-loop, as a dict."""
+    return json.loads(_core.bare_sleep_loop(period_ms, seconds, fifo))

@@ -311,3 +311,13 @@ def test_a_stalled_hand_is_a_silent_link(emulator_factory, tmp_path):
 def test_python_run_rejects_a_bad_driver():
     with pytest.raises(vgrasp.ConfigError, match="driver.driver"):
         vgrasp.run(driver="serial:///dev/ttyS0")
+
+
+def test_bare_sleep_loop_counts_its_cycles():
+    r = vgrasp.bare_sleep_loop(period_ms=1.0, seconds=0.05)
+    assert r["event"] == "bare_loop"
+    assert r["cycles"] == 50
+    assert r["late_p50_us"] >= 0 and r["late_worst_us"] >= r["late_p50_us"]
+    assert sum(n for _, n in r["jitter_histogram_us"]) == 50
+    with pytest.raises(vgrasp.InputError, match="period"):
+        vgrasp.bare_sleep_loop(period_ms=0.01, seconds=0.05)
