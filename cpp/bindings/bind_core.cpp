@@ -36,7 +36,12 @@ void bind_core(py::module_& m) {
       .def_readwrite("eps", &QualityConfig::eps)
       .def_readwrite("force_model", &QualityConfig::force_model)
       .def_readwrite("fingertip_fit", &QualityConfig::fingertip_fit)
-      .def_readwrite("fingertip_fit_tolerance_px", &QualityConfig::fingertip_fit_tolerance_px);
+      .def_readwrite("fingertip_fit_tolerance_px", &QualityConfig::fingertip_fit_tolerance_px)
+      .def_readwrite("friction", &QualityConfig::friction)
+      .def_readwrite("require_force_closure", &QualityConfig::require_force_closure)
+      .def_readonly("preset", &QualityConfig::preset)
+      .def("apply_preset", [](QualityConfig& q, const std::string& name) { apply_quality_preset(q, name); }, py::arg("name"),
+           "Resets the section to the preset \"default\" or \"paper\".");
   py::class_<GAConfig>(m, "GAConfig", "[ga] section.")
       .def(py::init<>())
       .def_readwrite("population", &GAConfig::population)
@@ -52,7 +57,14 @@ void bind_core(py::module_& m) {
       .def_readwrite("extrapolation_beta", &GAConfig::extrapolation_beta)
       .def_readwrite("elitism", &GAConfig::elitism)
       .def_readwrite("polish", &GAConfig::polish)
-      .def_readwrite("init", &GAConfig::init);
+      .def_readwrite("init", &GAConfig::init)
+      .def_readwrite("islands", &GAConfig::islands)
+      .def_readwrite("migration_interval", &GAConfig::migration_interval)
+      .def_readwrite("polish_elites", &GAConfig::polish_elites)
+      .def_readwrite("elite_separation", &GAConfig::elite_separation)
+      .def_readonly("preset", &GAConfig::preset)
+      .def("apply_preset", [](GAConfig& g, const std::string& name) { apply_ga_preset(g, name); }, py::arg("name"),
+           "Resets the section to the preset \"default\" or \"paper\".");
   py::class_<ExhaustiveConfig>(m, "ExhaustiveConfig", "[exhaustive] section.")
       .def(py::init<>())
       .def_readwrite("samples", &ExhaustiveConfig::samples);

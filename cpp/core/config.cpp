@@ -285,16 +285,30 @@ Config parse_table(const toml::table& root) {
     }
     read_table(as_table(n, k), k, hh);
   };
+  // A section's `preset` is applied first, whatever its place in the file; the section's
+  // other keys then override it.
+  auto preset_of = [](const toml::node& n, const std::string& k, auto apply) {
+    if (const toml::table* t = n.as_table())
+      if (const toml::node* p = t->get("preset")) apply(as_string(*p, k + ".preset"), k + ".preset");
+  };
   top["quality"] = [&](const toml::node& n, const std::string& k) {
+    preset_of(n, k, [&](const std::string& name, const std::string& key) { apply_quality_preset(c.quality, name, key); });
     read_table(as_table(n, k), k,
                {{"eps", num(c.quality.eps)}, {"force_model", str(c.quality.force_model)},
                 {"fingertip_fit", boolean(c.quality.fingertip_fit)},
-                {"fingertip_fit_tolerance_px", num(c.quality.fingertip_fit_tolerance_px)}});
+                {"fingertip_fit_tolerance_px", num(c.quality.fingertip_fit_tolerance_px)},
+                {"friction", num(c.quality.friction)},
+                {"require_force_closure", boolean(c.quality.require_force_closure)},
+                {"preset", [](const toml::node&, const std::string&) {}}});
   };
   top["ga"] = [&](const toml::node& n, const std::string& k) {
     GAConfig& g = c.ga;
+    preset_of(n, k, [&](const std::string& name, const std::string& key) { apply_ga_preset(g, name, key); });
     read_table(as_table(n, k), k,
-               {{"population", integer(g.population)}, {"generations", integer(g.generations)},
+               {{"preset", [](const toml::node&, const std::string&) {}},
+                {"islands", integer(g.islands)}, {"migration_interval", integer(g.migration_interval)},
+                {"polish_elites", integer(g.polish_elites)}, {"elite_separation", num(g.elite_separation)},
+                {"population", integer(g.population)}, {"generations", integer(g.generations)},
                 {"random_seed", [&g](const toml::node& n2, const std::string& k2) {
                    const long long v = as_int(n2, k2);
                    if (v < 0) fail(k2, "expected a non-negative integer, got " + std::to_string(v));
@@ -404,6 +418,32 @@ toml::table fields_to_toml(const std::vector<Field>& fields) {
 
 }  // namespace
 
+void apply_quality_preset(QualityConfig& q, const std::string& name, const std::string& key) {
+  if (name == "default") {
+    q = QualityConfig{};
+  } else if (name == "paper") {
+    q = QualityConfig{};
+    q.require_force_closure = false;
+  } else {
+    fail(key, "expected \"default\" or \"paper\", got \"" + name + "\"");
+  }
+  q.preset = name;
+}
+
+void apply_ga_preset(GAConfig& g, const std::string& name, const std::string& key) {
+  if (name == "default") {
+    g = GAConfig{};
+  } else if (name == "paper") {
+    g = GAConfig{};
+    g.islands = 1;
+    g.polish_elites = 1;
+  } else {
+    fail(key, "expected \"default\" or \"paper\", got \"" + name + "\"");
+  }
+  g.preset = name;
+}
+
+
 void Config::validate() const {
   // Values set from C++ or Python bypass the TOML reader: every real number must be finite.
   const std::pair<const char*, double> reals[] = {
@@ -502,6 +542,16 @@ void Config::validate() const {
   require(ga.mutation_sigma_final > 0 && ga.mutation_sigma_final <= 1, "ga.mutation_sigma_final",
           "expected more than 0 and at most 1, got " + num_str(ga.mutation_sigma_final));
   require(ga.extrapolation_beta > 0, "ga.extrapolation_beta", "expected beta > 0, got " + num_str(ga.extrapolation_beta));
+  require(quality.friction >= 0 && quality.friction <= 10, "quality.friction",
+          "expected a friction coefficient in [0, 10], got " + num_str(quality.friction));
+  require(ga.islands >= 1 && ga.islands <= ga.population / 2, "ga.islands",
+          "expected 1 .. population / 2 islands (each of at least 2 individuals), got " + std::to_string(ga.islands));
+  require(ga.migration_interval >= 1, "ga.migration_interval",
+          "expected a positive number of generations, got " + std::to_string(ga.migration_interval));
+  require(ga.polish_elites >= 1 && ga.polish_elites <= 64, "ga.polish_elites",
+          "expected 1 .. 64 elites, got " + std::to_string(ga.polish_elites));
+  require(ga.elite_separation >= 0 && ga.elite_separation <= 0.5, "ga.elite_separation",
+          "expected a distance in s within [0, 0.5], got " + num_str(ga.elite_separation));
   require(ga.init == "range" || ga.init == "uniform", "ga.init", "expected \"range\" or \"uniform\", got \"" + ga.init + "\"");
 
   require(exhaustive.samples >= 4 && exhaustive.samples <= 512, "exhaustive.samples",
@@ -602,7 +652,10 @@ std::string Config::to_toml() const {
   root.insert("quality", toml::table{{"eps", quality.eps},
                                      {"force_model", quality.force_model},
                                      {"fingertip_fit", quality.fingertip_fit},
-                                     {"fingertip_fit_tolerance_px", quality.fingertip_fit_tolerance_px}});
+                                     {"fingertip_fit_tolerance_px", quality.fingertip_fit_tolerance_px},
+                                     {"friction", quality.friction},
+                                     {"require_force_closure", quality.require_force_closure},
+                                     {"preset", quality.preset}});
   root.insert("ga", toml::table{{"population", ga.population},
                                 {"generations", ga.generations},
                                 {"random_seed", static_cast<int64_t>(ga.random_seed)},
@@ -616,7 +669,12 @@ std::string Config::to_toml() const {
                                 {"extrapolation_beta", ga.extrapolation_beta},
                                 {"elitism", ga.elitism},
                                 {"polish", ga.polish},
-                                {"init", ga.init}});
+                                {"init", ga.init},
+                                {"islands", ga.islands},
+                                {"migration_interval", ga.migration_interval},
+                                {"polish_elites", ga.polish_elites},
+                                {"elite_separation", ga.elite_separation},
+                                {"preset", ga.preset}});
   root.insert("exhaustive", toml::table{{"samples", exhaustive.samples}});
   root.insert("trajectory", toml::table{{"approach_distance_px", trajectory.approach_distance_px},
                                         {"clearance_px", trajectory.clearance_px},

@@ -51,6 +51,14 @@ struct QualityConfig {
   /// "grasps that are not achievable with real (non point) fingers".
   bool fingertip_fit = true;
   double fingertip_fit_tolerance_px = 0.5;  ///< overlap allowed before a contact counts as unreachable
+  /// Coulomb friction coefficient between fingertip and object for the Ferrari-Canny
+  /// epsilon reported beside Q (force closure).
+  double friction = 0.5;
+  /// Return a force-closure grasp (epsilon > 0) whenever the search finds one; otherwise the
+  /// best-Q grasp with epsilon = 0 and a warning. The paper preset turns it off.
+  bool require_force_closure = true;
+  /// "default" or "paper": set as a key, it applies that preset before the section's other keys.
+  std::string preset = "default";
 };
 
 /// §5.1 genetic algorithm. Rates are relative weights (normalised to sum 1).
@@ -74,7 +82,28 @@ struct GAConfig {
   /// Not in the paper; false returns the GA's individual untouched.
   bool polish = true;
   std::string init = "range";        ///< "range": genes drawn inside each finger's range; "uniform": on all [0,1)
+  /// Islands: the population is split into this many sub-populations that evolve apart
+  /// (restarts in one run, the same evaluation budget), the best of each migrating to the
+  /// next every `migration_interval` generations. 1: one population (the paper).
+  int islands = 4;
+  int migration_interval = 25;
+  /// Polish from the best few distinct elites: the compass search starts from up to this many
+  /// individuals of the final populations whose grasps differ (some contact more than
+  /// `elite_separation` apart in s), and keeps the best. 1: the best individual alone.
+  int polish_elites = 4;
+  double elite_separation = 0.02;
+  /// "default" or "paper": set as a key, it applies that preset before the section's other keys.
+  std::string preset = "default";
 };
+
+/// Presets (docs/configuration.md): "default" is the struct's defaults; "paper" is the
+/// paper's search (one population, fitness-proportional selection, its five operators at
+/// vgrasp's documented rates; the polish of the best individual alone, as vgrasp did
+/// before the presets) and Q alone (no force-closure requirement): vgrasp's results of
+/// before the presets, bit for bit.
+/// Throws ConfigError naming `key` for another name.
+void apply_quality_preset(QualityConfig& q, const std::string& name, const std::string& key = "quality.preset");
+void apply_ga_preset(GAConfig& g, const std::string& name, const std::string& key = "ga.preset");
 
 /// Exhaustive reference search (§5.1 held against it).
 struct ExhaustiveConfig {

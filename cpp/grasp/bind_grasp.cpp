@@ -1,8 +1,10 @@
 // Grasp planning (§5): quality, GA, exhaustive reference, trajectories, whole planner.
 #include <pybind11/pybind11.h>
+#include <chrono>
 #include <pybind11/stl.h>
 
 #include "bindings/numpy_conv.h"
+#include "grasp/epsilon.h"
 #include "grasp/exhaustive.h"
 #include "grasp/ga.h"
 #include "grasp/planner.h"
@@ -52,6 +54,7 @@ void bind_grasp(py::module_& m) {
       .def_property_readonly("cos_psi", [](const GraspEvaluation& e) { return std::vector<double>(e.cos_psi.begin(), e.cos_psi.end()); })
       .def_property_readonly("tip_fits", [](const GraspEvaluation& e) { return std::vector<bool>(e.tip_fits.begin(), e.tip_fits.end()); },
                              "per contact: the fingertip touching there stays out of the object")
+      .def_readonly("epsilon", &GraspEvaluation::epsilon, "Ferrari-Canny epsilon (L1, quality.friction); 0: not force closure")
       .def_property_readonly("range_ratio",
                              [](const GraspEvaluation& e) { return std::vector<double>(e.range_ratio.begin(), e.range_ratio.end()); });
 
@@ -82,6 +85,14 @@ void bind_grasp(py::module_& m) {
              if (f < 0 || f > 3) throw InputError("finger: expected 0..3, got " + std::to_string(f));
              return q.samples_in_range(f);
            }, py::arg("finger"), "Contour sample indices inside the finger's range.")
+      .def("fitness", [](const GraspQuality& q, const py::object& s) {
+             bool fc = false;
+             const double f = q.fitness(to_params(s), &fc);
+             return py::make_tuple(f, fc);
+           }, py::arg("s"), "The search's objective and whether s is force closure: (fitness, force_closure).")
+      .def("epsilon", [](const GraspQuality& q, const py::object& s) { return q.epsilon(to_params(s)); }, py::arg("s"),
+           "Ferrari-Canny epsilon of the contacts of s.")
+      .def_property_readonly("friction", &GraspQuality::friction)
       .def_property_readonly("contour", &GraspQuality::contour)
       .def_property_readonly("hand", &GraspQuality::hand);
 
@@ -93,6 +104,10 @@ void bind_grasp(py::module_& m) {
       .def_readonly("evaluations", &GAResult::evaluations)
       .def_readonly("ga_q", &GAResult::ga_q, "best Q of the final population, before the polish")
       .def_readonly("polish_evaluations", &GAResult::polish_evaluations)
+      .def_readonly("force_closure", &GAResult::force_closure)
+      .def_readonly("force_closure_found", &GAResult::force_closure_found)
+      .def_readonly("islands", &GAResult::islands)
+      .def_readonly("polished_elites", &GAResult::polished_elites)
       .def_property_readonly("operator_counts", [](const GAResult& r) {
         py::dict d;
         const char* names[5] = {"replication", "crossover", "mutation", "interpolation", "extrapolation"};
@@ -132,15 +147,27 @@ void bind_grasp(py::module_& m) {
       .def_readonly("samples", &ExhaustiveResult::samples)
       .def_property_readonly("candidates", [](const ExhaustiveResult& r) { return std::vector<int>(r.candidates.begin(), r.candidates.end()); })
       .def_readonly("combinations", &ExhaustiveResult::combinations)
-      .def_readonly("evaluations", &ExhaustiveResult::evaluations);
+      .def_readonly("evaluations", &ExhaustiveResult::evaluations)
+      .def_readonly("force_closure", &ExhaustiveResult::force_closure);
   m.def(
       "exhaustive_search",
-      [](const GraspQuality& q, int samples) {
+      [](const GraspQuality& q, int samples, bool fc) {
         py::gil_scoped_release release;
-        return exhaustive_search(q, samples);
+        return exhaustive_search(q, samples, fc);
       },
-      py::arg("quality"), py::arg("samples") = 128,
-      "Exact best Q over N samples per finger, restricted to the samples inside each finger's range.");
+      py::arg("quality"), py::arg("samples") = 128, py::arg("require_force_closure") = false,
+      "Exact best Q over N samples per finger, restricted to the samples inside each finger's range "
+      "(with require_force_closure: the best among the force-closure grasps when there is one).");
+  m.def(
+      "ferrari_canny_epsilon",
+      [](const py::object& contacts, const py::object& normals, const py::object& centre, double mu, double scale) {
+        const Polygon p = numpy_to_points(contacts, "contacts"), n = numpy_to_points(normals, "normals");
+        if (p.size() != n.size() || p.empty() || p.size() > 4)
+          throw InputError("epsilon: expected 1..4 contacts and as many inward normals");
+        return ferrari_canny_epsilon(p.data(), n.data(), p.size(), to_vec2(centre, "centre"), mu, scale);
+      },
+      py::arg("contacts"), py::arg("inward_normals"), py::arg("centre"), py::arg("friction") = 0.5, py::arg("torque_scale") = 1.0,
+      "Planar Ferrari-Canny epsilon (L1) of up to 4 point contacts with friction; 0 when not force closure.");
 
   py::class_<Trajectory>(m, "Trajectory", "A finger's path from its start to the fingertip centre at contact (image px).")
       .def_property_readonly("points", [](const Trajectory& t) { return points_to_numpy(t.points); })
@@ -161,7 +188,12 @@ void bind_grasp(py::module_& m) {
       .def_readonly("vision_ms", &PlanTiming::vision_ms)
       .def_readonly("plan_ms", &PlanTiming::plan_ms)
       .def_readonly("trajectory_ms", &PlanTiming::trajectory_ms)
-      .def_readonly("total_ms", &PlanTiming::total_ms);
+      .def_readonly("total_ms", &PlanTiming::total_ms)
+      .def_readonly("decode_ms", &PlanTiming::decode_ms)
+      .def_readonly("setup_ms", &PlanTiming::setup_ms)
+      .def_readonly("ga_ms", &PlanTiming::ga_ms)
+      .def_readonly("polish_ms", &PlanTiming::polish_ms)
+      .def_readonly("epsilon_ms", &PlanTiming::epsilon_ms);
   py::class_<PlanResult>(m, "PlanResult", "Everything a plan produced (image pixels).")
       .def_readonly("from_image", &PlanResult::from_image)
       .def_readonly("image_width", &PlanResult::image_width)
@@ -174,6 +206,7 @@ void bind_grasp(py::module_& m) {
       .def_readonly("contour", &PlanResult::contour)
       .def_readonly("hand", &PlanResult::hand)
       .def_readonly("feasible", &PlanResult::feasible)
+      .def_readonly("warning", &PlanResult::warning, "one line when no force-closure grasp was found; empty otherwise")
       .def_readonly("grasp", &PlanResult::grasp)
       .def_readonly("ga", &PlanResult::ga)
       .def_property_readonly("trajectories", [](const PlanResult& r) { return std::vector<Trajectory>(r.trajectories.begin(), r.trajectories.end()); })
@@ -187,8 +220,13 @@ void bind_grasp(py::module_& m) {
             const cv::Mat view = image_view(image);
             const Vec2 s = to_vec2(seed, "seed");
             py::gil_scoped_release release;
+            const auto t0 = std::chrono::steady_clock::now();
             const cv::Mat grey = to_grey(view, true);
-            return p.plan_image(grey, s);
+            const double d = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            PlanResult r = p.plan_image(grey, s);
+            r.timing.decode_ms = d;
+            r.timing.total_ms += d;
+            return r;
           },
           py::arg("image"), py::arg("seed"), "Plans on a uint8 grey or RGB array; seed = (x, y) inside the object.")
       .def(
@@ -196,7 +234,13 @@ void bind_grasp(py::module_& m) {
           [](Planner& p, const std::string& path, const py::object& seed) {
             const Vec2 s = to_vec2(seed, "seed");
             py::gil_scoped_release release;
-            return p.plan_image(read_grey_image(path), s);
+            const auto t0 = std::chrono::steady_clock::now();
+            const cv::Mat grey = read_grey_image(path);
+            const double d = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            PlanResult r = p.plan_image(grey, s);
+            r.timing.decode_ms = d;
+            r.timing.total_ms += d;
+            return r;
           },
           py::arg("path"), py::arg("seed"), "Plans on an image file (decoded by the core).")
       .def(

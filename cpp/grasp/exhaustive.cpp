@@ -7,7 +7,7 @@
 
 namespace vgrasp {
 
-ExhaustiveResult exhaustive_search(const GraspQuality& q, int samples) {
+ExhaustiveResult exhaustive_search(const GraspQuality& q, int samples, bool require_force_closure) {
   if (samples < 4 || samples > 512)
     throw InputError("exhaustive search: expected 4..512 samples per finger, got " + std::to_string(samples));
   ExhaustiveResult r;
@@ -47,7 +47,8 @@ ExhaustiveResult exhaustive_search(const GraspQuality& q, int samples) {
   const double rest3_v = min_v[3], rest3_r = min_rho[3];
   const double rest23_v = min_v[2] + min_v[3], rest23_r = min_rho[2] + min_rho[3];
   const double rest123_v = min_v[1] + rest23_v, rest123_r = min_rho[1] + rest23_r;
-  GraspParams s;
+  GraspParams s, any_s{};
+  double any_q = 0.0;
   for (const Cand& a : cand[0]) {
     if (bound(a.v + rest123_v, a.rho + rest123_r) <= r.best_q) continue;
     s[0] = a.s;
@@ -64,13 +65,23 @@ ExhaustiveResult exhaustive_search(const GraspQuality& q, int samples) {
           s[3] = d.s;
           ++r.evaluations;
           const double Q = q(s);
-          if (Q > r.best_q) {
+          if (Q > r.best_q && (!require_force_closure || q.force_closure(s))) {
             r.best_q = Q;
             r.best_s = s;
+            r.force_closure = require_force_closure;
+          } else if (require_force_closure && !r.force_closure && Q > any_q) {
+            // No force-closure grasp so far: the bound prunes nothing above 0 yet, so the
+            // best Q of all is exact whenever no force-closure grasp exists.
+            any_q = Q;
+            any_s = s;
           }
         }
       }
     }
+  }
+  if (require_force_closure && !r.force_closure && any_q > 0.0) {
+    r.best_q = any_q;
+    r.best_s = any_s;
   }
   return r;
 }

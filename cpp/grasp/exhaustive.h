@@ -17,8 +17,11 @@ struct ExhaustiveResult {
   std::array<int, 4> candidates{};   ///< samples inside each finger's range
   long long combinations = 0;        ///< product of the candidates
   long long evaluations = 0;         ///< Q evaluated (the rest were bounded out)
+  bool force_closure = false;        ///< best_s is force closure (tested only when required)
 };
 
-ExhaustiveResult exhaustive_search(const GraspQuality& q, int samples);
+/// With `require_force_closure`, the best Q among the force-closure grasps (Q > 0 and
+/// epsilon > 0 at the quality's friction), or, when there is none, the best Q of all.
+ExhaustiveResult exhaustive_search(const GraspQuality& q, int samples, bool require_force_closure = false);
 
 }  // namespace vgrasp

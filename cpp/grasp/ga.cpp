@@ -62,17 +62,14 @@ GraspParams GeneticAlgorithm::extrapolate(const GraspParams& x, const GraspParam
   return c;
 }
 
-void GeneticAlgorithm::build_selection() {
-  const std::size_t n = fit_.size();
+bool GeneticAlgorithm::build_selection(std::size_t b, std::size_t e) {
+  const std::size_t n = e - b;
   double total = 0.0;
-  for (double f : fit_) total += f;
-  all_zero_ = !(total > 0.0);
-  if (all_zero_) return;
-  alias_prob_.resize(n);
-  alias_.resize(n);
+  for (std::size_t i = b; i < e; ++i) total += fit_[i];
+  if (!(total > 0.0)) return true;
   small_.clear();
   large_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = b; i < e; ++i) {
     alias_prob_[i] = fit_[i] * static_cast<double>(n) / total;
     alias_[i] = static_cast<int>(i);
     (alias_prob_[i] < 1.0 ? small_ : large_).push_back(static_cast<int>(i));
@@ -89,15 +86,17 @@ void GeneticAlgorithm::build_selection() {
   }
   for (int i : large_) alias_prob_[static_cast<std::size_t>(i)] = 1.0;  // rounding leftovers
   for (int i : small_) alias_prob_[static_cast<std::size_t>(i)] = 1.0;
+  return false;
 }
 
-int GeneticAlgorithm::select(Rng& rng) const {
-  const int n = static_cast<int>(fit_.size());
+int GeneticAlgorithm::select(Rng& rng, std::size_t b, std::size_t e, bool all_zero) const {
+  const int n = static_cast<int>(e - b);
   const double u = rng.uniform() * n;
   int i = static_cast<int>(u);
   if (i >= n) i = n - 1;
-  if (all_zero_) return i;
-  return (u - i) < alias_prob_[static_cast<std::size_t>(i)] ? i : alias_[static_cast<std::size_t>(i)];
+  const std::size_t g = b + static_cast<std::size_t>(i);
+  if (all_zero) return static_cast<int>(g);
+  return (u - i) < alias_prob_[g] ? static_cast<int>(g) : alias_[g];
 }
 
 GAOperator GeneticAlgorithm::draw_operator(Rng& rng) const {
@@ -122,14 +121,51 @@ GraspParams GeneticAlgorithm::random_individual(const GraspQuality& q, Rng& rng)
   return s;
 }
 
+void GeneticAlgorithm::polish(const GraspQuality& q, GraspParams& s, double& f, bool& fc, long long& evaluations) const {
+  // Compass search on the objective: each gene in turn, one step either way, keep what
+  // improves it; halve the step when no move helps. Bounded: 5 step sizes, 20 sweeps each.
+  const double sample = 1.0 / static_cast<double>(q.contour().size());
+  for (double step = 4.0 * sample; step >= 0.25 * sample - 1e-15; step *= 0.5) {
+    for (int sweep = 0; sweep < 20; ++sweep) {
+      bool improved = false;
+      for (std::size_t g = 0; g < 4; ++g)
+        for (double dir : {1.0, -1.0}) {
+          GraspParams c = s;
+          c[g] = wrap01(c[g] + dir * step);
+          bool cfc = false;
+          const double cf = q.fitness(c, &cfc);
+          ++evaluations;
+          if (cf > f) {
+            f = cf;
+            s = c;
+            fc = cfc;
+            improved = true;
+          }
+        }
+      if (!improved) break;
+    }
+  }
+}
+
 const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long seed) {
   Rng rng(seed);
   const std::size_t P = static_cast<std::size_t>(cfg_.population);
+  const std::size_t K = static_cast<std::size_t>(std::clamp(cfg_.islands, 1, std::max(1, cfg_.population / 2)));
+  // Island k holds individuals [bounds[k], bounds[k + 1]); the first P % K islands get one more.
+  std::vector<std::size_t>& bounds = order_;
+  bounds.assign(K + 1, 0);
+  for (std::size_t k = 0; k < K; ++k) bounds[k + 1] = bounds[k] + P / K + (k < P % K ? 1 : 0);
   GAResult& r = result_;
   r.history_best.clear();
   r.history_mean.clear();
   r.evaluations = 0;
   r.operator_counts = {};
+  r.islands = static_cast<int>(K);
+  r.force_closure = r.force_closure_found = false;
+  r.polished_elites = 0;
+  const bool need_fc = q.requires_force_closure();
+  GraspParams best_fc_s{};
+  double best_fc_f = -1.0;
 
   auto record = [&](const std::vector<double>& f) {
     double best = 0, sum = 0;
@@ -140,12 +176,24 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
     r.history_best.push_back(best);
     r.history_mean.push_back(sum / static_cast<double>(f.size()));
   };
+  auto evaluate = [&](const GraspParams& c, std::vector<double>& f, std::vector<unsigned char>& fc) {
+    bool cfc = false;
+    f.push_back(q.fitness(c, &cfc));
+    fc.push_back(cfc ? 1 : 0);
+    if (cfc && f.back() > best_fc_f) {
+      best_fc_f = f.back();
+      best_fc_s = c;
+    }
+  };
 
   pop_.resize(P);
-  fit_.resize(P);
+  fit_.clear();
+  fc_.clear();
+  alias_prob_.resize(P);
+  alias_.resize(P);
   for (std::size_t i = 0; i < P; ++i) {
     pop_[i] = random_individual(q, rng);
-    fit_[i] = q(pop_[i]);
+    evaluate(pop_[i], fit_, fc_);
   }
   r.evaluations += static_cast<long long>(P);
   record(fit_);
@@ -155,92 +203,150 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
     const double sigma = cfg_.generations > 1
                              ? cfg_.mutation_sigma * std::pow(sigma_ratio, static_cast<double>(gen) / (cfg_.generations - 1))
                              : cfg_.mutation_sigma;
-    build_selection();
     next_.clear();
     next_fit_.clear();
-    if (cfg_.elitism) {
-      const std::size_t b = static_cast<std::size_t>(std::max_element(fit_.begin(), fit_.end()) - fit_.begin());
-      next_.push_back(pop_[b]);
-      next_fit_.push_back(fit_[b]);
-    }
-    auto add = [&](const GraspParams& c) {
-      next_.push_back(c);
-      next_fit_.push_back(q(c));
-      ++r.evaluations;
-    };
-    while (next_.size() < P) {
-      const GAOperator op = draw_operator(rng);
-      const std::size_t before = next_.size();
-      switch (op) {
-        case GAOperator::Replication: {
-          const std::size_t a = static_cast<std::size_t>(select(rng));
-          next_.push_back(pop_[a]);
-          next_fit_.push_back(fit_[a]);
-          break;
-        }
-        case GAOperator::Crossover: {
-          const std::size_t a = static_cast<std::size_t>(select(rng)), b = static_cast<std::size_t>(select(rng));
-          GraspParams c1, c2;
-          crossover(pop_[a], pop_[b], rng.below(3), c1, c2);
-          add(c1);
-          if (next_.size() < P) add(c2);
-          break;
-        }
-        case GAOperator::Mutation: {
-          const std::size_t a = static_cast<std::size_t>(select(rng));
-          add(mutate(pop_[a], sigma, rng));
-          break;
-        }
-        case GAOperator::Interpolation: {
-          const std::size_t a = static_cast<std::size_t>(select(rng)), b = static_cast<std::size_t>(select(rng));
-          add(interpolate(pop_[a], pop_[b]));
-          break;
-        }
-        case GAOperator::Extrapolation: {
-          std::size_t a = static_cast<std::size_t>(select(rng)), b = static_cast<std::size_t>(select(rng));
-          if (fit_[a] == fit_[b]) {
-            add(mutate(pop_[a], sigma, rng));
-          } else {
-            if (fit_[a] < fit_[b]) std::swap(a, b);
-            add(extrapolate(pop_[a], pop_[b], cfg_.extrapolation_beta));
-          }
-          break;
-        }
+    next_fc_.clear();
+    for (std::size_t k = 0; k < K; ++k) {
+      const std::size_t b = bounds[k], e = bounds[k + 1], end = e;  // island k, in pop_ and (same places) in next_
+      const bool all_zero = build_selection(b, e);
+      if (cfg_.elitism) {
+        const std::size_t bi = static_cast<std::size_t>(std::max_element(fit_.begin() + static_cast<long>(b),
+                                                                          fit_.begin() + static_cast<long>(e)) - fit_.begin());
+        next_.push_back(pop_[bi]);
+        next_fit_.push_back(fit_[bi]);
+        next_fc_.push_back(fc_[bi]);
       }
-      r.operator_counts[static_cast<std::size_t>(op)] += static_cast<long long>(next_.size() - before);
+      auto add = [&](const GraspParams& c) {
+        next_.push_back(c);
+        evaluate(c, next_fit_, next_fc_);
+        ++r.evaluations;
+      };
+      auto sel = [&]() { return static_cast<std::size_t>(select(rng, b, e, all_zero)); };
+      while (next_.size() < end) {
+        const GAOperator op = draw_operator(rng);
+        const std::size_t before = next_.size();
+        switch (op) {
+          case GAOperator::Replication: {
+            const std::size_t a = sel();
+            next_.push_back(pop_[a]);
+            next_fit_.push_back(fit_[a]);
+            next_fc_.push_back(fc_[a]);
+            break;
+          }
+          case GAOperator::Crossover: {
+            const std::size_t a = sel(), bb = sel();
+            GraspParams c1, c2;
+            crossover(pop_[a], pop_[bb], rng.below(3), c1, c2);
+            add(c1);
+            if (next_.size() < end) add(c2);
+            break;
+          }
+          case GAOperator::Mutation: {
+            const std::size_t a = sel();
+            add(mutate(pop_[a], sigma, rng));
+            break;
+          }
+          case GAOperator::Interpolation: {
+            const std::size_t a = sel(), bb = sel();
+            add(interpolate(pop_[a], pop_[bb]));
+            break;
+          }
+          case GAOperator::Extrapolation: {
+            std::size_t a = sel(), bb = sel();
+            if (fit_[a] == fit_[bb]) {
+              add(mutate(pop_[a], sigma, rng));
+            } else {
+              if (fit_[a] < fit_[bb]) std::swap(a, bb);
+              add(extrapolate(pop_[a], pop_[bb], cfg_.extrapolation_beta));
+            }
+            break;
+          }
+        }
+        r.operator_counts[static_cast<std::size_t>(op)] += static_cast<long long>(next_.size() - before);
+      }
     }
     pop_.swap(next_);
     fit_.swap(next_fit_);
+    fc_.swap(next_fc_);
+    if (K > 1 && (gen + 1) % cfg_.migration_interval == 0 && gen + 1 < cfg_.generations) {
+      // Ring migration: a copy of island k's best replaces island k+1's worst.
+      std::array<std::size_t, 64> best_of{};
+      const std::size_t KK = std::min<std::size_t>(K, best_of.size());
+      for (std::size_t k = 0; k < KK; ++k)
+        best_of[k] = static_cast<std::size_t>(std::max_element(fit_.begin() + static_cast<long>(bounds[k]),
+                                                               fit_.begin() + static_cast<long>(bounds[k + 1])) - fit_.begin());
+      std::array<GraspParams, 64> bs;
+      std::array<double, 64> bf;
+      std::array<unsigned char, 64> bc;
+      for (std::size_t k = 0; k < KK; ++k) bs[k] = pop_[best_of[k]], bf[k] = fit_[best_of[k]], bc[k] = fc_[best_of[k]];
+      for (std::size_t k = 0; k < KK; ++k) {
+        const std::size_t to = (k + 1) % KK;
+        const std::size_t w = static_cast<std::size_t>(std::min_element(fit_.begin() + static_cast<long>(bounds[to]),
+                                                                        fit_.begin() + static_cast<long>(bounds[to + 1])) - fit_.begin());
+        pop_[w] = bs[k];
+        fit_[w] = bf[k];
+        fc_[w] = bc[k];
+      }
+    }
     record(fit_);
   }
   const std::size_t b = static_cast<std::size_t>(std::max_element(fit_.begin(), fit_.end()) - fit_.begin());
   r.best_s = pop_[b];
   r.best_q = fit_[b];
+  bool best_fc = fc_[b] != 0;
   r.ga_q = r.best_q;
   r.polish_evaluations = 0;
+  // Under the requirement the answer is ranked by (force closure, objective): a force-closure
+  // grasp found anywhere in the run beats every grasp that is not.
+  auto better = [&](bool fa, double qa, bool fb, double qb) { return need_fc && fa != fb ? fa : qa > qb; };
+  if (need_fc && best_fc_f > 0.0 && !best_fc) {
+    r.best_s = best_fc_s;
+    r.best_q = best_fc_f;
+    best_fc = true;
+  }
   if (cfg_.polish && r.best_q > 0.0) {
-    // Compass search: each gene in turn, one step either way, keep what improves Q;
-    // halve the step when no move helps. Bounded: 5 step sizes, 20 sweeps each at most.
-    const double sample = 1.0 / static_cast<double>(q.contour().size());
-    for (double step = 4.0 * sample; step >= 0.25 * sample - 1e-15; step *= 0.5) {
-      for (int sweep = 0; sweep < 20; ++sweep) {
-        bool improved = false;
-        for (std::size_t g = 0; g < 4; ++g)
-          for (double dir : {1.0, -1.0}) {
-            GraspParams c = r.best_s;
-            c[g] = wrap01(c[g] + dir * step);
-            const double f = q(c);
-            ++r.polish_evaluations;
-            if (f > r.best_q) {
-              r.best_q = f;
-              r.best_s = c;
-              improved = true;
-            }
-          }
-        if (!improved) break;
+    // Start points: the best individual, then up to polish_elites - 1 more of the final
+    // population in order of fitness, each differing from every one taken so far (some
+    // contact more than elite_separation apart in s).
+    std::array<GraspParams, 64> start;
+    std::array<double, 64> start_f;
+    std::array<bool, 64> start_fc;
+    std::size_t n_start = 0;
+    start[n_start] = r.best_s, start_f[n_start] = r.best_q, start_fc[n_start] = best_fc, ++n_start;
+    const std::size_t want = static_cast<std::size_t>(std::clamp(cfg_.polish_elites, 1, 64));
+    if (want > 1) {
+      std::vector<std::size_t>& idx = order_;  // the island bounds are no longer needed
+      idx.resize(P);
+      std::iota(idx.begin(), idx.end(), std::size_t{0});
+      std::sort(idx.begin(), idx.end(), [&](std::size_t x, std::size_t y) { return fit_[x] > fit_[y] || (fit_[x] == fit_[y] && x < y); });
+      for (std::size_t j = 0; j < P && n_start < want; ++j) {
+        const std::size_t i = idx[j];
+        if (!(fit_[i] > 0.0)) break;
+        bool distinct = true;
+        for (std::size_t t = 0; distinct && t < n_start; ++t) {
+          double d = 0.0;
+          for (std::size_t g = 0; g < 4; ++g) d = std::max(d, std::abs(periodic_diff(pop_[i][g], start[t][g])));
+          distinct = d > cfg_.elite_separation;
+        }
+        if (distinct) start[n_start] = pop_[i], start_f[n_start] = fit_[i], start_fc[n_start] = fc_[i] != 0, ++n_start;
       }
     }
+    for (std::size_t t = 0; t < n_start; ++t) {
+      polish(q, start[t], start_f[t], start_fc[t], r.polish_evaluations);
+      if (t == 0 || better(start_fc[t], start_f[t], best_fc, r.best_q)) {
+        r.best_s = start[t];
+        r.best_q = start_f[t];
+        best_fc = start_fc[t];
+      }
+    }
+    r.polished_elites = static_cast<int>(n_start);
     r.evaluations += r.polish_evaluations;
+  }
+  r.force_closure = best_fc;
+  r.force_closure_found = best_fc_f > 0.0 || best_fc;
+  if (need_fc && !best_fc && r.best_q > 0.0) {
+    r.best_q = q(r.best_s);  // the objective was the penalised Q: report Q itself
+    ++r.evaluations;
   }
   return r;
 }

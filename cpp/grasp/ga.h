@@ -10,6 +10,12 @@
 // Parents are drawn in proportion to fitness (uniformly when every fitness is zero),
 // through an alias table (Walker/Vose) so that a draw costs one random number.
 // Differences and averages follow the shortest arc; every result wraps into [0, 1).
+//
+// Around that core (docs/design-decisions.md, each switchable, all off in the `paper`
+// preset): islands (ga.islands sub-populations evolving apart, the best of each migrating
+// to the next every ga.migration_interval generations), a polish from the best few
+// distinct elites (ga.polish_elites), and the objective GraspQuality::fitness, which
+// under quality.require_force_closure prefers force-closure grasps.
 #pragma once
 
 #include <array>
@@ -33,6 +39,10 @@ struct GAResult {
   long long polish_evaluations = 0;
   std::array<long long, 5> operator_counts{};  ///< children made by each operator drawn (an extrapolation
                                                ///< that fell back to mutation counts as extrapolation)
+  bool force_closure = false;        ///< best_s is force closure (only tested under quality.require_force_closure)
+  bool force_closure_found = false;  ///< some individual evaluated was force closure (likewise)
+  int islands = 1;                   ///< sub-populations used
+  int polished_elites = 0;           ///< distinct elites the polish started from
 };
 
 class GeneticAlgorithm {
@@ -51,19 +61,23 @@ class GeneticAlgorithm {
   static GraspParams extrapolate(const GraspParams& x, const GraspParams& y, double beta);
 
  private:
-  int select(Rng& rng) const;
+  // Selection within island [b, e) of the current population.
+  int select(Rng& rng, std::size_t b, std::size_t e, bool all_zero) const;
   GAOperator draw_operator(Rng& rng) const;
   GraspParams random_individual(const GraspQuality& q, Rng& rng) const;
+  bool build_selection(std::size_t b, std::size_t e);  // returns "every fitness is zero"
+  void polish(const GraspQuality& q, GraspParams& s, double& f, bool& fc, long long& evaluations) const;
 
   GAConfig cfg_;
   std::array<double, 5> op_cum_{};
   std::vector<GraspParams> pop_, next_;
-  void build_selection();
   std::vector<double> fit_, next_fit_;
-  // Fitness-proportional selection in O(1) per draw: Walker's alias table, rebuilt per generation.
+  std::vector<unsigned char> fc_, next_fc_;  // force closure of each individual (under the requirement)
+  // Fitness-proportional selection in O(1) per draw: Walker's alias table, rebuilt per generation
+  // (per island; alias_ holds population indices).
   std::vector<double> alias_prob_;
   std::vector<int> alias_, small_, large_;
-  bool all_zero_ = true;
+  std::vector<std::size_t> order_;
   GAResult result_;
 };
 

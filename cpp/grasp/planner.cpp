@@ -86,10 +86,23 @@ void Planner::finish(PlanResult& r, double t0, const Hand* hand) {
   const double t1 = now_ms();
   r.hand = hand ? *hand : Hand::for_frame(r.frame[0], r.frame[1], r.frame[2], r.frame[3], cfg_.hand);
   const GraspQuality quality(r.contour, r.hand, cfg_.quality);
+  const double t_setup = now_ms();
   r.ga = ga_.run(quality);
+  const double t_ga = now_ms();
   r.grasp = quality.evaluate(r.ga.best_s);
   r.feasible = r.grasp.Q > 0.0;
+  r.warning.clear();
+  if (r.feasible && cfg_.quality.require_force_closure && !(r.grasp.epsilon > 0.0))
+    r.warning = "no force-closure grasp found at friction " + std::to_string(cfg_.quality.friction).substr(0, 4) +
+                "; returning the best-Q grasp (epsilon 0)";
   const double t2 = now_ms();
+  r.timing.setup_ms = t_setup - t1;
+  // The polish runs inside the GA's call; split the GA's time by the share of evaluations.
+  const double run_ms = t_ga - t_setup;
+  const double share = r.ga.evaluations > 0 ? static_cast<double>(r.ga.polish_evaluations) / static_cast<double>(r.ga.evaluations) : 0.0;
+  r.timing.polish_ms = run_ms * share;
+  r.timing.ga_ms = run_ms - r.timing.polish_ms;
+  r.timing.epsilon_ms = t2 - t_ga;
   r.timing.plan_ms = t2 - t1;
   if (r.feasible) r.trajectories = plan_trajectories(r.contour, r.hand, r.grasp, cfg_.trajectory,
                                                     cfg_.quality.fingertip_fit ? cfg_.quality.fingertip_fit_tolerance_px : 0.5);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 #include <opencv2/core.hpp>
 
 #include "core/config.h"
@@ -18,9 +19,14 @@ namespace vgrasp {
 
 struct PlanTiming {
   double vision_ms = 0;      ///< segmentation + contour
-  double plan_ms = 0;        ///< quality set-up + GA
+  double plan_ms = 0;        ///< quality set-up + GA (+ polish + epsilon): setup + ga + polish + epsilon
   double trajectory_ms = 0;
   double total_ms = 0;
+  double decode_ms = 0;      ///< image decoding (a file) or conversion to grey (an array); filled by the caller
+  double setup_ms = 0;       ///< hand layout and the quality's tables (ranges, fingertip fit)
+  double ga_ms = 0;          ///< the GA's generations
+  double polish_ms = 0;      ///< the polish from the elites (part of the GA's run, estimated by its share of evaluations)
+  double epsilon_ms = 0;     ///< the final evaluation with epsilon
 };
 
 struct PlanResult {
@@ -33,6 +39,9 @@ struct PlanResult {
   Contour contour;
   Hand hand;
   bool feasible = false;                        ///< Q > 0 somewhere the GA searched
+  /// Under quality.require_force_closure, a one-line warning when the search found no
+  /// force-closure grasp (the best-Q grasp is returned with epsilon = 0); empty otherwise.
+  std::string warning;
   GraspEvaluation grasp;
   GAResult ga;
   std::array<Trajectory, 4> trajectories;

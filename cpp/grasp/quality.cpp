@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/errors.h"
+#include "grasp/epsilon.h"
 
 namespace vgrasp {
 
@@ -119,8 +120,10 @@ bool solve_forces(const std::array<Vec2, 4>& u, ForceModel model, double limit, 
 }
 
 GraspQuality::GraspQuality(Contour contour, Hand hand, const QualityConfig& cfg)
-    : contour_(std::move(contour)), hand_(std::move(hand)), eps_(cfg.eps) {
+    : contour_(std::move(contour)), hand_(std::move(hand)), eps_(cfg.eps), mu_(cfg.friction),
+      cone_cos_(1.0 / std::sqrt(1.0 + cfg.friction * cfg.friction)), require_fc_(cfg.require_force_closure) {
   if (contour_.size() < 3) throw InputError("grasp quality: the contour has fewer than 3 samples");
+  if (!(mu_ >= 0.0) || !std::isfinite(mu_)) throw ConfigError("quality.friction: expected a finite coefficient >= 0");
   if (cfg.force_model == "paper") model_ = ForceModel::Paper;
   else if (cfg.force_model == "relaxed") model_ = ForceModel::Relaxed;
   else throw ConfigError("quality.force_model: expected \"paper\" or \"relaxed\", got \"" + cfg.force_model + "\"");
@@ -138,7 +141,9 @@ GraspQuality::GraspQuality(Contour contour, Hand hand, const QualityConfig& cfg)
   }
 }
 
-double GraspQuality::operator()(const GraspParams& s) const {
+double GraspQuality::operator()(const GraspParams& s) const { return q_fast(s, nullptr); }
+
+double GraspQuality::q_fast(const GraspParams& s, Contacts* out) const {
   for (double x : s)
     if (!std::isfinite(x)) return 0.0;
   const std::vector<Vec2>& P = contour_.points();
@@ -183,13 +188,64 @@ double GraspQuality::operator()(const GraspParams& s) const {
   for (std::size_t i = 0; i < 4; ++i) {
     const Vec2 n = (1.0 - t[i]) * Nrm[k[i]] + t[i] * Nrm[k1[i]];
     const double len = n.norm();
-    g2 = std::min(g2, len > 0 ? u[i].dot(n) / len : u[i].dot(Nrm[k[i]]));
+    const double c = len > 0 ? u[i].dot(n) / len : u[i].dot(Nrm[k[i]]);
+    g2 = std::min(g2, c);
+    if (out) {
+      out->p[i] = p[i];
+      out->n[i] = len > 0 ? n : Nrm[k[i]];
+      out->cos_psi[i] = c;
+    }
   }
   if (g2 <= 0.0) return 0.0;
+  if (out) out->m = m;
   const double g1 = std::exp(-(std::abs(m[1] - 0.5) + std::abs(m[2] - 0.5) + std::abs(m[3] - 0.5)));
   // g3: contacts near the centre of mass.
   const double g3 = std::clamp((4.0 * L_ - sum_v + eps_) / (4.0 * (L_ - l_) + eps_), 0.0, 1.0);
   return g1 * g2 * g3 * g4;
+}
+
+bool GraspQuality::closure_of(const Contacts& c) const {
+  // Sufficient and cheap: the equilibrium forces of Q (through the centre of mass, all
+  // positive) lie strictly inside every friction cone. A zero net wrench made of interior
+  // points of the contact wrench cones makes their sum a linear subspace, and with two or
+  // more distinct contacts and friction it spans the planar wrench space: force closure.
+  bool interior = mu_ > 0.0;
+  for (std::size_t i = 0; interior && i < 4; ++i) interior = c.m[i] > 1e-9 && c.cos_psi[i] > cone_cos_ + 1e-9;
+  if (interior) return true;
+  std::array<Vec2, 4> inward;
+  for (std::size_t i = 0; i < 4; ++i) inward[i] = -c.n[i];
+  return ferrari_canny_epsilon(c.p, inward, contour_.centroid(), mu_, L_) > 0.0;
+}
+
+double GraspQuality::fitness(const GraspParams& s, bool* force_closure) const {
+  if (!require_fc_) {
+    if (force_closure) *force_closure = false;
+    return q_fast(s, nullptr);
+  }
+  Contacts c;
+  const double Q = q_fast(s, &c);
+  const bool fc = Q > 0.0 && closure_of(c);
+  if (force_closure) *force_closure = fc;
+  return fc ? Q : kNonClosurePenalty * Q;
+}
+
+bool GraspQuality::force_closure(const GraspParams& s) const {
+  Contacts c;
+  return q_fast(s, &c) > 0.0 && closure_of(c);
+}
+
+double GraspQuality::epsilon(const GraspParams& s) const {
+  std::array<Vec2, 4> p, n;
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (!std::isfinite(s[i])) return 0.0;
+    std::size_t k, k1;
+    double t;
+    contour_.locate(wrap01(s[i]), k, k1, t);
+    p[i] = (1.0 - t) * contour_.points()[k] + t * contour_.points()[k1];
+    const Vec2 nn = (1.0 - t) * contour_.normals()[k] + t * contour_.normals()[k1];
+    n[i] = -(nn.norm() > 0 ? nn : contour_.normals()[k]);
+  }
+  return ferrari_canny_epsilon(p, n, contour_.centroid(), mu_, L_);
 }
 
 GraspEvaluation GraspQuality::evaluate(const GraspParams& s_in) const {
@@ -245,6 +301,7 @@ GraspEvaluation GraspQuality::evaluate(const GraspParams& s_in) const {
           (hand_.fingers[i].tip_radius + hand_.fingers[j].tip_radius) * (hand_.fingers[i].tip_radius + hand_.fingers[j].tip_radius))
         e.g[4] = 0.0;
   e.Q = e.g[0] * e.g[1] * e.g[2] * e.g[3] * e.g[4];
+  e.epsilon = ferrari_canny_epsilon(e.contacts, e.inward_normals, contour_.centroid(), mu_, L_);
   return e;
 }
 

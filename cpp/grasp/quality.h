@@ -26,6 +26,7 @@ struct GraspEvaluation {
   std::array<double, 4> cos_psi{};    ///< cos of the angle between F_i and the inward normal
   std::array<double, 4> range_ratio{};///< rho_i = |p_i - d_i| / r_i
   std::array<bool, 4> tip_fits{};     ///< the fingertip touching at p_i stays out of the object
+  double epsilon = 0;                 ///< Ferrari-Canny epsilon at quality.friction (0: no force closure)
 };
 
 enum class ForceModel { Paper, Relaxed };
@@ -42,8 +43,21 @@ class GraspQuality {
 
   /// Q alone, with early exits: the GA's fitness.
   double operator()(const GraspParams& s) const;
-  /// Q with every component (no early exit).
+  /// Q with every component (no early exit), epsilon included.
   GraspEvaluation evaluate(const GraspParams& s) const;
+  /// The search's objective. Without quality.require_force_closure it is Q itself. With it,
+  /// Q for a force-closure grasp and kNonClosurePenalty * Q otherwise, so that the search
+  /// still climbs through grasps that are not force closure toward those that are;
+  /// `force_closure` (when given) receives whether the grasp is force closure (Q > 0 and
+  /// epsilon > 0; false when the requirement is off and Q alone was computed).
+  double fitness(const GraspParams& s, bool* force_closure = nullptr) const;
+  /// Whether the grasp has Q > 0 and epsilon > 0.
+  bool force_closure(const GraspParams& s) const;
+  /// Ferrari-Canny epsilon of the contacts of s (quality.friction; torques over max_radius).
+  double epsilon(const GraspParams& s) const;
+  bool requires_force_closure() const { return require_fc_; }
+  double friction() const { return mu_; }
+  static constexpr double kNonClosurePenalty = 0.1;
 
   const Contour& contour() const { return contour_; }
   const Hand& hand() const { return hand_; }
@@ -55,10 +69,19 @@ class GraspQuality {
   const std::vector<int>& samples_in_range(int finger) const { return in_range_[static_cast<std::size_t>(finger)]; }
 
  private:
+  struct Contacts {  // what the fast path keeps for the force-closure test
+    std::array<Vec2, 4> p, n;  // contacts, outward normals (interpolated, not normalised)
+    std::array<double, 4> m, cos_psi;
+  };
+  double q_fast(const GraspParams& s, Contacts* out) const;
+  bool closure_of(const Contacts& c) const;
   Contour contour_;
   Hand hand_;
   ForceModel model_;
   double eps_;
+  double mu_ = 0.5;
+  double cone_cos_ = 1.0;  // cos of the friction cone's half angle, 1 / sqrt(1 + mu^2)
+  bool require_fc_ = false;
   double L_, l_;
   std::array<std::vector<int>, 4> in_range_;
   std::array<std::vector<double>, 4> rho_;  // rho of each finger at each contour sample

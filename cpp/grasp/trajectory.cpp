@@ -13,15 +13,25 @@ namespace {
 /// Signed distance from the contour's outline: negative inside the object.
 class Clearance {
  public:
-  explicit Clearance(const Contour& c) : poly_(c.points()) {}
+  explicit Clearance(const Contour& c) : poly_(c.points()), box_(bounding_box(c.points())) {}
   double operator()(const Vec2& p) const {
     const double d = distance_to_polyline(poly_, p);
     return point_in_polygon(poly_, p) ? -d : d;
+  }
+  /// Whether the clearance at p is at least `need` (> 0): the same answer as
+  /// (*this)(p) >= need, but a point whose distance to the outline's bounding box is
+  /// already `need` or more is outside and far enough without looking at the outline.
+  bool at_least(const Vec2& p, double need) const {
+    const double dx = std::max({box_.x0 - p.x(), 0.0, p.x() - box_.x1});
+    const double dy = std::max({box_.y0 - p.y(), 0.0, p.y() - box_.y1});
+    if (need > 0 && dx * dx + dy * dy >= need * need) return true;
+    return (*this)(p) >= need;
   }
   const Polygon& polygon() const { return poly_; }
 
  private:
   const Polygon& poly_;
+  Box box_;
 };
 
 Vec2 hermite(const Vec2& p0, const Vec2& m0, const Vec2& p1, const Vec2& m1, double t) {
@@ -220,7 +230,8 @@ std::array<Trajectory, 4> plan_trajectories(const Contour& contour, const Hand& 
     for (const double share : {1.0, 0.5, 0.15, 0.0}) {
       const double need = r + share * cfg.clearance_px;
       auto route_ok = [&](const std::vector<Vec2>& rt, bool with_range) {
-        if (min_clearance(rt, clearance) < need) return false;
+        for (const Vec2& x : rt)
+          if (!clearance.at_least(x, need)) return false;
         if (with_range)
           for (const Vec2& x : rt)
             if (!in_range(x)) return false;

@@ -52,6 +52,7 @@ from ._core import (  # noqa: F401  (re-exports)
     random_trial,
     run_trial,
     exhaustive_search,
+    ferrari_canny_epsilon,
     extract_contour,
     frame_for_outline,
     object_names,

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CameraFaults', 'CameraModel', 'Config', 'ConfigError', 'Contour', 'Error', 'ExecutionReport', 'ExhaustiveConfig', 'ExhaustiveResult', 'FINGER_NAMES', 'Finger', 'FingerGeometry', 'FingerKinematics', 'FingerReport', 'GAConfig', 'GAResult', 'GeneticAlgorithm', 'GraspEvaluation', 'GraspQuality', 'Hand', 'HandConfig', 'HandGeometry', 'HandKinematics', 'InputError', 'ObjectSpec', 'PhaseReport', 'PlanResult', 'PlanTiming', 'Planner', 'QualityConfig', 'RenderParams', 'Segmentation', 'Trajectory', 'TrajectoryConfig', 'TrialOutcome', 'TrialSpec', 'VisionConfig', 'bare_sleep_loop', 'default_hand_geometry', 'detect_leds', 'exhaustive_search', 'extract_contour', 'find_object_seed', 'frame_for_outline', 'object_names', 'object_spec', 'parse_udp_url', 'plan_trajectories', 'random_trial', 'read_image', 'render_object', 'run_controller', 'run_trial', 'segment', 'solve_forces', 'to_grey', 'write_image']
+__all__: list[str] = ['CameraFaults', 'CameraModel', 'Config', 'ConfigError', 'Contour', 'Error', 'ExecutionReport', 'ExhaustiveConfig', 'ExhaustiveResult', 'FINGER_NAMES', 'Finger', 'FingerGeometry', 'FingerKinematics', 'FingerReport', 'GAConfig', 'GAResult', 'GeneticAlgorithm', 'GraspEvaluation', 'GraspQuality', 'Hand', 'HandConfig', 'HandGeometry', 'HandKinematics', 'InputError', 'ObjectSpec', 'PhaseReport', 'PlanResult', 'PlanTiming', 'Planner', 'QualityConfig', 'RenderParams', 'Segmentation', 'Trajectory', 'TrajectoryConfig', 'TrialOutcome', 'TrialSpec', 'VisionConfig', 'bare_sleep_loop', 'default_hand_geometry', 'detect_leds', 'exhaustive_search', 'extract_contour', 'ferrari_canny_epsilon', 'find_object_seed', 'frame_for_outline', 'object_names', 'object_spec', 'parse_udp_url', 'plan_trajectories', 'random_trial', 'read_image', 'render_object', 'run_controller', 'run_trial', 'segment', 'solve_forces', 'to_grey', 'write_image']
 class Error(RuntimeError):
     pass
 class InputError(Error):
@@ -1066,9 +1066,16 @@ def detect_leds(image: numpy.ndarray) -> numpy.typing.NDArray[numpy.float64]:
     """
     Bright-blob centroids of a grey image (px).
     """
-def exhaustive_search(quality: GraspQuality, samples: typing.SupportsInt | typing.SupportsIndex = 128) -> ExhaustiveResult:
+def exhaustive_search(quality: GraspQuality, samples: typing.SupportsInt | typing.SupportsIndex = 128,
+                      require_force_closure: bool = False) -> ExhaustiveResult:
     """
-    Exact best Q over N samples per finger, restricted to the samples inside each finger's range.
+    Exact best Q over N samples per finger, restricted to the samples inside each finger's range
+    (with require_force_closure: the best among the force-closure grasps when there is one).
+    """
+def ferrari_canny_epsilon(contacts: typing.Any, inward_normals: typing.Any, centre: typing.Any,
+                          friction: float = 0.5, torque_scale: float = 1.0) -> float:
+    """
+    Planar Ferrari-Canny epsilon (L1) of up to 4 point contacts with friction; 0 when not force closure.
     """
 def extract_contour(image: numpy.ndarray, segmentation: Segmentation, config: VisionConfig = ...) -> Contour:
     """

@@ -59,7 +59,7 @@ def _summary_line(name: str, plan) -> str:
     r = plan.result
     g = " ".join(f"{x:.3f}" for x in r.grasp.g)
     t = r.timing
-    return (f"{name:<10} Q={r.grasp.Q:.4f}  g=[{g}]  vision {t.vision_ms:.2f} ms  "
+    return (f"{name:<10} Q={r.grasp.Q:.4f}  eps={r.grasp.epsilon:.4f}  g=[{g}]  vision {t.vision_ms:.2f} ms  "
             f"GA {t.plan_ms:.2f} ms  total {t.total_ms:.2f} ms")
 
 
@@ -93,6 +93,8 @@ def cmd_plan(args) -> int:
     else:
         json.dump(data, sys.stdout, indent=1, allow_nan=False)
         sys.stdout.write("\n")
+    if plan.warning:
+        print(f"vgrasp: warning: {name}: {plan.warning}", file=sys.stderr)
     if not plan.feasible:
         print(f"vgrasp: no feasible grasp for {name}: Q = 0 everywhere the GA searched", file=sys.stderr)
         return EXIT_INFEASIBLE
@@ -138,17 +140,17 @@ def cmd_demo(args) -> int:
         write_json_atomic(os.path.join(out, f"{name}.json"), plan.to_dict())
         save_plan_figure(plan, os.path.join(out, f"{name}.png"), title=name)
         r = plan.result
-        rows.append((name, r.grasp.Q, list(r.grasp.g), r.timing.vision_ms, r.timing.plan_ms, r.timing.total_ms,
-                     r.feasible))
+        rows.append((name, r.grasp.Q, r.grasp.epsilon, list(r.grasp.g), r.timing.vision_ms, r.timing.plan_ms,
+                     r.timing.total_ms, r.feasible))
         print(_summary_line(name, plan))
     save_mosaic(plans, os.path.join(out, "all_objects.png"))
     lines = [
-        "| object | Q | g1 | g2 | g3 | g4 | g5 | vision ms | GA ms | total ms |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "| object | Q | epsilon | g1 | g2 | g3 | g4 | g5 | vision ms | GA ms | total ms |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
-    for name, q, g, tv, tp, tt, _ in rows:
+    for name, q, eps, g, tv, tp, tt, _ in rows:
         gs = " | ".join(f"{x:.3f}" for x in g)
-        lines.append(f"| {name} | {q:.4f} | {gs} | {tv:.2f} | {tp:.2f} | {tt:.2f} |")
+        lines.append(f"| {name} | {q:.4f} | {eps:.4f} | {gs} | {tv:.2f} | {tp:.2f} | {tt:.2f} |")
     table = "\n".join(lines) + "\n"
     _atomic.write_text_atomic(os.path.join(out, "summary.md"), "# vgrasp demo: the paper's nine objects\n\n" + table)
     print()

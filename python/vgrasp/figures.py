@@ -78,7 +78,8 @@ def draw_plan(ax, plan, title: Optional[str] = None, show_ranges: bool = True) -
                         arrowprops=dict(arrowstyle="-", color="white", lw=1.0, ls=":", shrinkA=0, shrinkB=0))
     gs = " ".join(f"{x:.2f}" for x in g.g)
     head = title + "  " if title else ""
-    ax.set_title(f"{head}Q={g.Q:.3f}  g=[{gs}]" if r.feasible else f"{head}no feasible grasp", fontsize=8)
+    title = f"{head}Q={g.Q:.3f}  eps={g.epsilon:.3f}  g=[{gs}]" if r.feasible else f"{head}no feasible grasp"
+    ax.set_title(title, fontsize=8)
     ax.set_xticks([])
     ax.set_yticks([])
 

@@ -8,6 +8,7 @@ DESIGN.md, "Output of a plan"). Image-frame pixels throughout.
 from __future__ import annotations
 
 import os
+import time
 from typing import Any, Optional, Sequence, Tuple, Union
 
 import numpy as np
@@ -29,6 +30,17 @@ class Plan:
         self.image_path = image_path
         self.contour_path = contour_path
         self.image = image  #: the image planned on (array), when there was one
+        self.decode_ms = 0.0  #: reading the image file, when the plan was given a path
+
+    @property
+    def epsilon(self) -> float:
+        """Ferrari-Canny epsilon of the grasp at quality.friction (0: not force closure)."""
+        return float(self.result.grasp.epsilon)
+
+    @property
+    def warning(self) -> Optional[str]:
+        """One line when force closure was required and none was found; None otherwise."""
+        return self.result.warning or None
 
     # Short-hands users reach for first.
     @property
@@ -99,6 +111,8 @@ class Plan:
                 "history_best": [float(x) for x in r.ga.history_best],
                 "history_mean": [float(x) for x in r.ga.history_mean],
                 "operator_counts": dict(r.ga.operator_counts),
+                "islands_used": int(r.ga.islands),
+                "polished_elites": int(r.ga.polished_elites),
             }
         )
         e = r.grasp
@@ -113,6 +127,8 @@ class Plan:
             "cos_psi": [float(x) for x in e.cos_psi],
             "range_ratio": [float(x) for x in e.range_ratio],
             "tip_fits": [bool(x) for x in e.tip_fits],
+            "epsilon": float(e.epsilon),
+            "force_closure": bool(e.epsilon > 0.0),
         }
         trajs = r.trajectories if r.feasible else None
         t = r.timing
@@ -126,6 +142,7 @@ class Plan:
             "trajectory_config": dict(cfg["trajectory"]),
             "ga": ga,
             "feasible": bool(r.feasible),
+            "warning": r.warning or None,
             "grasp": grasp,
             # four entries always, thumb first; empty (null) when no grasp is feasible
             "trajectories": [tr.points.tolist() for tr in trajs] if trajs else [[] for _ in range(4)],
@@ -135,7 +152,13 @@ class Plan:
                 "vision": float(t.vision_ms),
                 "plan": float(t.plan_ms),
                 "trajectory": float(t.trajectory_ms),
-                "total": float(t.total_ms),
+                "total": float(t.total_ms) + self.decode_ms,
+                "decode": float(t.decode_ms) + self.decode_ms,
+                "setup": float(t.setup_ms),
+                "ga": float(t.ga_ms),
+                "polish": float(t.polish_ms),
+                "epsilon": float(t.epsilon_ms),
+                "trajectories": float(t.trajectory_ms),
             },
         }
 
@@ -179,8 +202,12 @@ def plan(image: ImageLike, seed: Sequence[float], config: ConfigLike = None,
         path = os.fspath(image)
         from ._core import read_image
 
+        t0 = time.perf_counter()
         arr = read_image(path)
-        return Plan(planner.plan_image(arr, s), cfg, path, None, arr)
+        decode_ms = (time.perf_counter() - t0) * 1e3
+        p = Plan(planner.plan_image(arr, s), cfg, path, None, arr)
+        p.decode_ms = decode_ms
+        return p
     if not isinstance(image, np.ndarray):
         raise InputError(f"image: expected a path or a numpy uint8 array, got {type(image).__name__}")
     arr = np.ascontiguousarray(image)

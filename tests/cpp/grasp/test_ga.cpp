@@ -203,7 +203,8 @@ TEST(GARun, OperatorCountsAddUpToTheChildren) {
     cfg.elitism = elitism;
     GeneticAlgorithm ga(cfg);
     const GAResult& r = ga.run(q, 9);
-    const long long children = static_cast<long long>(cfg.generations) * (cfg.population - (elitism ? 1 : 0));
+    // One elite per island is carried over (the default preset runs several islands).
+    const long long children = static_cast<long long>(cfg.generations) * (cfg.population - (elitism ? r.islands : 0));
     const long long total = std::accumulate(r.operator_counts.begin(), r.operator_counts.end(), 0LL);
     EXPECT_EQ(total, children) << "operator_counts are documented as children made by each operator";
     for (long long n : r.operator_counts) EXPECT_GT(n, 0);
@@ -237,7 +238,7 @@ TEST(GARun, ReplicationOnlyEvaluatesNothingNew) {
   GeneticAlgorithm ga(cfg);
   const GAResult& r = ga.run(q, 1);
   EXPECT_EQ(r.evaluations - r.polish_evaluations, 20);
-  EXPECT_EQ(r.operator_counts[0], 6 * 19);
+  EXPECT_EQ(r.operator_counts[0], 6 * (20 - r.islands));  // all but the islands' elites
   // Replication cannot create anything new: the best never changes.
   for (double b : r.history_best) EXPECT_EQ(b, r.history_best.front());
 }
@@ -246,8 +247,17 @@ TEST(GARun, EvaluationsOfTheDefaultRun) {
   const GraspQuality q = circle_quality();
   GeneticAlgorithm ga;
   const GAResult& r = ga.run(q, 1);
-  EXPECT_EQ(r.evaluations - r.polish_evaluations, 200 + 100LL * 199 - r.operator_counts[0]);
+  EXPECT_EQ(r.islands, 4);
+  EXPECT_EQ(r.evaluations - r.polish_evaluations, 200 + 100LL * (200 - r.islands) - r.operator_counts[0]);
   EXPECT_GT(r.evaluations, 100LL * 150);
+  // The paper preset: one population, one elite, the polish of the best alone.
+  GAConfig paper;
+  apply_ga_preset(paper, "paper");
+  GeneticAlgorithm pga(paper);
+  const GAResult& pr = pga.run(q, 1);
+  EXPECT_EQ(pr.islands, 1);
+  EXPECT_EQ(pr.polished_elites, 1);
+  EXPECT_EQ(pr.evaluations - pr.polish_evaluations, 200 + 100LL * 199 - pr.operator_counts[0]);
 }
 
 TEST(GARun, ZeroGenerationsGiveTheBestOfTheInitialPopulation) {
@@ -344,7 +354,8 @@ TEST(GAvsExhaustive, NineObjectsN96TenSeeds) {
   for (const std::string& name : object_names()) {
     SCOPED_TRACE(name);
     const GraspQuality q = object_quality(name);
-    const ExhaustiveResult ex = exhaustive_search(q, kN);
+    // Under the same constraints: the default requires force closure where one exists.
+    const ExhaustiveResult ex = exhaustive_search(q, kN, q.requires_force_closure());
     ASSERT_GT(ex.best_q, 0.0) << "no feasible grasp on the exhaustive grid";
     std::vector<double> qs;
     int pass = 0, pass_ga_only = 0;
