@@ -192,12 +192,74 @@ def bench_python_ga(vgrasp, name, nq, cpp_ga_ms, np_ms, args):
           + ("" if gens == 100 else "   (extrapolated)"))
 
 
+def bench_corpus(vgrasp, seeds=10):
+    """The GA against the exhaustive reference on the shape corpus, both presets (bench/corpus_eval.py)."""
+    import corpus_eval
+
+    shapes = corpus_eval.shape_corpus.corpus(0)
+    print(f"\nCorpus: {len(shapes)} shapes (tests/shape_corpus.py, seed 0), GA seeds 1..{seeds}, exhaustive "
+          f"N = {EXHAUSTIVE_N} under the same constraints; ratio = Q_GA / Q_exhaustive")
+    summaries = {}
+    for preset in ("default", "paper"):
+        cfg = vgrasp.load_config({"quality": {"preset": preset}, "ga": {"preset": preset}})
+        need = "required" if cfg.quality.require_force_closure else "not required"
+        print(f"\npreset {preset} (force closure {need})")
+        print(f"{'shape':20s} {'kind':10s} {'Qex':>7s} {'fc?':>4s} {'median':>7s} {'worst':>7s} {'>=0.98':>7s} "
+              f"{'fc runs':>7s}")
+        rows = []
+        for shape in shapes:
+            row = corpus_eval.evaluate_shape(vgrasp, shape, cfg, seeds=range(1, seeds + 1), samples=EXHAUSTIVE_N)
+            rows.append(row)
+            ratios = [r["ratio"] for r in row["runs"]]
+            fc = sum(r["epsilon"] > 0 for r in row["runs"])
+            fc_exists = "yes" if row["fc_exists"] else "no"
+            at = sum(x >= TARGET_Q_RATIO for x in ratios)
+            print(f"{row['name']:20s} {row['kind']:10s} {row['exhaustive_q']:7.4f} {fc_exists:>4s} "
+                  f"{statistics.median(ratios):7.4f} {min(ratios):7.4f} {at:4d}/{len(ratios):<2d} "
+                  f"{fc:4d}/{len(ratios):<2d}", flush=True)
+        sm = corpus_eval.summarise(rows, TARGET_Q_RATIO)
+        summaries[preset] = sm
+        print(f"summary {preset}: {sm['runs']} runs, {100 * sm['share_at_threshold']:.1f} % >= {TARGET_Q_RATIO}, "
+              f"median ratio {sm['median_ratio']:.4f}, worst {sm['worst_ratio']:.4f}; force closure in "
+              f"{100 * sm['fc_share']:.1f} % of the runs on the {sm['fc_shapes']} shapes where the exhaustive search "
+              f"finds a force-closure grasp")
+    return summaries
+
+
+def bench_user_calls(vgrasp, runs, tmpdir):
+    """vgrasp.plan(array, seed) and vgrasp.plan(path, seed) as a user calls them, with timing_ms's parts."""
+    image, _, centroid = vgrasp.render_paper_object("hexagon")
+    grey = vgrasp.to_grey(image)
+    path = os.path.join(tmpdir, "hexagon.png")
+    vgrasp.write_image(path, image)
+    print(f"\nUser calls on the hexagon (640 x 480), medians of {runs} runs, one process:")
+    parts = ("decode", "vision", "setup", "ga", "polish", "epsilon", "trajectories", "total")
+    print(f"{'call':28s} {'wall':>7s} " + " ".join(f"{k:>8s}" for k in parts))
+    out = {}
+    calls = (("plan(decoded grey array)", grey), ("plan(decoded RGB array)", image), ("plan(PNG path)", path))
+    for label, arg in calls:
+        dicts = []
+
+        def call(i, arg=arg, dicts=dicts):
+            p = vgrasp.plan(arg, seed=centroid, random_seed=i + 1)
+            dicts.append(p.to_dict()["timing_ms"])
+            return p
+
+        wall, _, _ = timed(call, runs)
+        med = {k: statistics.median(d[k] for d in dicts) for k in parts}
+        out[label] = (wall, med)
+        print(f"{label:28s} {wall:7.2f} " + " ".join(f"{med[k]:8.2f}" for k in parts))
+    return out
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="fewer runs (7 C++, 3 NumPy, 200 self-check samples)")
     ap.add_argument("--objects", default=None, help="comma-separated subset of vgrasp.object_names()")
     ap.add_argument("--no-python-ga", action="store_true", help="skip the pure-Python GA")
     ap.add_argument("--python-ga-object", default="cross")
+    ap.add_argument("--corpus", action="store_true",
+                    help="only the shape corpus table (both presets) and the user calls")
     args = ap.parse_args(argv)
     args.runs = 7 if args.quick else 51
     args.np_runs = 3 if args.quick else 11
@@ -229,6 +291,14 @@ def main(argv=None):
           f"exhaustive reference N = {EXHAUSTIVE_N} samples per finger (in-range only)")
 
     t0 = time.perf_counter()
+    if args.corpus:
+        import tempfile
+
+        with tempfile.TemporaryDirectory() as d:
+            bench_user_calls(vgrasp, max(21, args.runs // 2), d)
+        bench_corpus(vgrasp)
+        print(f"\nwall time {time.perf_counter() - t0:.1f} s, load average at the end {load_average()}")
+        return 0
     print(f"\nSelf-check: NumPy Q == C++ GraspQuality(contour, hand)(s), {args.check_samples} random in-range s "
           f"(+ {args.check_samples} uniform s) per object, tolerance 1e-9")
     worst = numpy_ga.self_check(vgrasp, names, samples=args.check_samples, verbose=False)

@@ -14,7 +14,7 @@ import vgrasp
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 import shape_corpus  # noqa: E402
 
-spatial = pytest.importorskip("scipy.spatial")
+from scipy import spatial  # noqa: E402  (test extra: the independent hull)
 
 
 def epsilon_qhull(contacts, inward_normals, centre, mu, rho):
