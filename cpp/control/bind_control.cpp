@@ -175,8 +175,51 @@ void bind_control(py::module_& m) {
       .def_readonly("object_mass_g", &TrialOutcome::object_mass_g)
       .def_readonly("wall_time_s", &TrialOutcome::wall_time_s)
       .def_readonly("sim_time_s", &TrialOutcome::sim_time_s);
-  m.def("run_trial", &run_trial, py::arg("spec"), py::arg("config") = Config{}, py::call_guard<py::gil_scoped_release>(),
+  m.def("run_trial", py::overload_cast<const TrialSpec&, const Config&>(&run_trial), py::arg("spec"),
+        py::arg("config") = Config{}, py::call_guard<py::gil_scoped_release>(),
         "Runs one simulated trial (releases the GIL: trials may run in threads).");
+  auto rows4 = [](const std::vector<std::array<double, 4>>& v) {
+    py::array_t<double> a({static_cast<py::ssize_t>(v.size()), static_cast<py::ssize_t>(4)});
+    auto w = a.mutable_unchecked<2>();
+    for (std::size_t i = 0; i < v.size(); ++i)
+      for (int j = 0; j < 4; ++j) w(static_cast<py::ssize_t>(i), j) = v[i][static_cast<std::size_t>(j)];
+    return a;
+  };
+  py::class_<TrialRecording>(m, "TrialRecording",
+                             "A playback of a trial: observer-camera frames at a reduced rate and size, tactile "
+                             "and true forces over time (see sim/trial.h). Read the lists after the trial.")
+      .def(py::init<>())
+      .def_readwrite("frame_period_s", &TrialRecording::frame_period_s)
+      .def_readwrite("frame_scale", &TrialRecording::frame_scale)
+      .def_readwrite("max_frames", &TrialRecording::max_frames)
+      .def_readwrite("force_period_s", &TrialRecording::force_period_s)
+      .def_property_readonly("sim_time_s", [](const TrialRecording& r) { return r.sim_time_s.load(); },
+                             "Simulated time so far (may be read while the trial runs).")
+      .def_property_readonly("frame_t_s", [](const TrialRecording& r) { return r.frame_t_s; })
+      .def_property_readonly("frames",
+                             [](const TrialRecording& r) {
+                               py::list l;
+                               for (const cv::Mat& f : r.frames) l.append(image_to_numpy(f));
+                               return l;
+                             })
+      .def_property_readonly("force_t_s", [](const TrialRecording& r) { return r.force_t_s; })
+      .def_property_readonly("touch_n", [rows4](const TrialRecording& r) { return rows4(r.touch_n); })
+      .def_property_readonly("true_force_n", [rows4](const TrialRecording& r) { return rows4(r.true_force_n); });
+  m.def("run_trial", py::overload_cast<const TrialSpec&, const Config&, TrialRecording&>(&run_trial), py::arg("spec"),
+        py::arg("config"), py::arg("recording"), py::call_guard<py::gil_scoped_release>(),
+        "Runs one simulated trial, filling `recording` (the outcome is the same as without it).");
+  m.def(
+      "first_camera_frame",
+      [](const TrialSpec& spec, const Config& cfg) {
+        cv::Mat f;
+        {
+          py::gil_scoped_release release;
+          f = first_camera_frame(spec, cfg);
+        }
+        return image_to_numpy(f);
+      },
+      py::arg("spec"), py::arg("config") = Config{},
+        "The simulated camera's first view of a trial's scene (uint8 grey), before anything moves.");
   m.def(
       "detect_leds", [](const py::array& img) { return points_to_numpy(detect_leds(grey_view(img))); }, py::arg("image"),
       "Bright-blob centroids of a grey image (px).");

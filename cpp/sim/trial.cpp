@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "core/errors.h"
 #include "grasp/rng.h"
@@ -107,7 +108,30 @@ TrialSpec scene_trial(const SceneConfig& scene) {
   return t;
 }
 
-TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg_in) {
+namespace {
+TrialOutcome run_trial_impl(const TrialSpec& spec, const Config& cfg_in, TrialRecording* rec);
+}
+
+TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg) { return run_trial_impl(spec, cfg, nullptr); }
+
+TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg, TrialRecording& recording) {
+  if (!(recording.frame_period_s > 0) || !(recording.force_period_s > 0) || !(recording.frame_scale > 0) ||
+      recording.frame_scale > 1 || recording.max_frames < 0)
+    throw InputError("recording: expected frame_period_s > 0, force_period_s > 0, 0 < frame_scale <= 1 and "
+                     "max_frames >= 0");
+  return run_trial_impl(spec, cfg, &recording);
+}
+
+cv::Mat first_camera_frame(const TrialSpec& spec, const Config& cfg) {
+  SimWorld world = make_world(spec, cfg);
+  SimulatedHandIO io(*world.plant, *world.camera, 1);
+  std::optional<cv::Mat> frame = io.capture();
+  if (!frame) throw InputError("camera: the trial's first frame is dropped (a fault); no view to show");
+  return *frame;
+}
+
+namespace {
+TrialOutcome run_trial_impl(const TrialSpec& spec, const Config& cfg_in, TrialRecording* rec) {
   const auto wall0 = std::chrono::steady_clock::now();
   const Config cfg = cfg_in;
   TrialOutcome out;
@@ -129,10 +153,36 @@ TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg_in) {
   f_log.reserve(20000);
   GraspExecutor exec(cfg, kin, io);
   exec.keep_frames(spec.keep_frames);
+  std::unique_ptr<SimCamera> observer;
+  double next_frame_s = 0, next_force_s = 0;
+  if (rec) {
+    observer = std::make_unique<SimCamera>(world.camera_model, cfg.camera, spec.noise_seed ^ 0x0B5E7E4ULL);
+    rec->sim_time_s.store(0.0);
+  }
+  auto record = [&]() {
+    const double t = plant.time_s();
+    rec->sim_time_s.store(t);
+    if (t + 1e-9 >= next_force_s) {
+      next_force_s += rec->force_period_s;
+      rec->force_t_s.push_back(t);
+      rec->touch_n.push_back(plant.touch());
+      rec->true_force_n.push_back(plant.contact_normal_force());
+    }
+    if (t + 1e-9 >= next_frame_s && static_cast<int>(rec->frames.size()) < rec->max_frames) {
+      next_frame_s += rec->frame_period_s;
+      if (std::optional<cv::Mat> f = observer->render(io.scene())) {
+        cv::Mat small;
+        cv::resize(*f, small, cv::Size(), rec->frame_scale, rec->frame_scale, cv::INTER_AREA);
+        rec->frame_t_s.push_back(t);
+        rec->frames.push_back(small);
+      }
+    }
+  };
   exec.set_cycle_hook([&]() {
     t_log.push_back(plant.time_s());
     z_log.push_back(plant.object_pose().position_mm.z());
     f_log.push_back(plant.contact_normal_force());
+    if (rec) record();
   });
   // A user's click inside the object: its centroid as the camera images it.
   const auto click = out.camera.project(Eigen::Vector3d(obj.position_mm.x(), obj.position_mm.y(), 0.0));
@@ -146,7 +196,10 @@ TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg_in) {
   // However the executor ended, the scene runs on for half a second with the set-points
   // held, so that an object on its way down is judged where it lands.
   const int settle = static_cast<int>(std::lround(0.5 / io.period_s()));
-  for (int i = 0; i < settle; ++i) io.cycle();
+  for (int i = 0; i < settle; ++i) {
+    io.cycle();
+    if (rec) record();
+  }
   out.final_height_mm = plant.object_pose().position_mm.z();
 
   // The paper's classes: picked up = the lift ended with the object up; held = it was
@@ -164,5 +217,6 @@ TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg_in) {
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return out;
 }
+}  // namespace
 
 }  // namespace vgrasp

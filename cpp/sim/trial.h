@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -98,5 +99,33 @@ TrialSpec scene_trial(const SceneConfig& scene);
 
 /// Runs one trial. Throws InputError for an unknown object or a bad outline.
 TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg = {});
+
+/// A playback of a trial for people watching it (the web page): frames of an observer
+/// camera with the trial camera's pose and intrinsics (its own noise, no faults, so that
+/// recording changes nothing in the trial) every `frame_period_s` of simulated time,
+/// scaled by `frame_scale`, at most `max_frames` of them (later ones are not kept); and
+/// every `force_period_s` the tactile readings and the true normal forces. Memory: at
+/// most max_frames x (width x height x frame_scale^2) bytes of frames plus 72 bytes per
+/// force sample. `sim_time_s` may be read from another thread while the trial runs.
+struct TrialRecording {
+  double frame_period_s = 0.1;
+  double frame_scale = 0.5;
+  int max_frames = 300;
+  double force_period_s = 0.01;
+  std::atomic<double> sim_time_s{0};     ///< progress: the trial's simulated time so far
+  std::vector<double> frame_t_s;         ///< simulated time of each frame
+  std::vector<cv::Mat> frames;           ///< CV_8UC1
+  std::vector<double> force_t_s;
+  std::vector<std::array<double, 4>> touch_n;       ///< what the tactile sensors read (N)
+  std::vector<std::array<double, 4>> true_force_n;  ///< the simulation's true normal forces (N)
+};
+
+/// Runs one trial as run_trial does, filling `recording` as it goes (the outcome is the
+/// same as without it).
+TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg, TrialRecording& recording);
+
+/// The simulated camera's view of a trial's scene before anything moves (its first frame,
+/// the one a user would click on), CV_8UC1. Throws as make_world does.
+cv::Mat first_camera_frame(const TrialSpec& spec, const Config& cfg = {});
 
 }  // namespace vgrasp

@@ -9,6 +9,7 @@
                     [--json OUT] [--figures DIR] [--config FILE] [fault options]
     vgrasp experiment table1 [--trials 10] [--out DIR]
     vgrasp experiment figures OUTDIR
+    vgrasp serve [--host 127.0.0.1] [--port 8000] [--config FILE] [--open]
 
 Exit codes (DESIGN.md): 0 success, 1 internal error, 2 bad input or usage, 3 no feasible
 grasp (the JSON is still written, with "feasible": false), 4 execution failed (the
@@ -303,6 +304,23 @@ def cmd_simulate(args) -> int:
     return EXIT_OK if ok == len(trials) else EXIT_EXECUTION
 
 
+def cmd_serve(args) -> int:
+    if not 0 <= args.port <= 65535:
+        raise UsageError(f"--port: expected 0..65535, got {args.port}")
+    if args.max_upload_mb <= 0 or args.max_megapixels <= 0:
+        raise UsageError("--max-upload-mb and --max-megapixels must be positive")
+    try:
+        from .web import serve
+    except ImportError as e:
+        raise UsageError(f"serve: the web server's packages are missing ({e}); pip install 'vgrasp'") from None
+    try:
+        serve(host=args.host, port=args.port, config=args.config, open_browser=args.open,
+              max_upload_bytes=int(args.max_upload_mb * 1024 * 1024), max_pixels=int(args.max_megapixels * 1e6))
+    except OSError as e:
+        raise UsageError(f"serve: cannot listen on {args.host}:{args.port}: {e.strerror or e}") from None
+    return EXIT_OK
+
+
 def cmd_experiment(args) -> int:
     from .experiments import run_figures, run_table1, table1_text, write_table1
 
@@ -413,6 +431,15 @@ def build_parser() -> argparse.ArgumentParser:
     pr.add_argument("--json", help="write the result here")
     pr.add_argument("--idle", type=float, help="hold the hand for SECONDS instead of grasping (loop benchmark)")
     pr.set_defaults(func=cmd_run)
+
+    pw = sub.add_parser("serve", help="a local web page: click the object, see the grasp (docs/web.md)")
+    pw.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1, loopback only)")
+    pw.add_argument("--port", type=int, default=8000, help="port (default 8000; 0 picks a free one)")
+    pw.add_argument("--config", help="TOML configuration file (a request's config overrides it key by key)")
+    pw.add_argument("--open", action="store_true", help="open the page in the default browser")
+    pw.add_argument("--max-upload-mb", type=float, default=20.0, help="largest image upload (default 20 MB)")
+    pw.add_argument("--max-megapixels", type=float, default=40.0, help="largest image (default 40 megapixels)")
+    pw.set_defaults(func=cmd_serve)
 
     pe = sub.add_parser("experiment", help="the paper's experiments in simulation (table1, figures)")
     pe.add_argument("which", choices=["table1", "figures"])

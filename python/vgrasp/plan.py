@@ -101,19 +101,7 @@ class Plan:
                 "operator_counts": dict(r.ga.operator_counts),
             }
         )
-        e = r.grasp
-        grasp = {
-            "s": [float(x) for x in e.s],
-            "contacts": e.contacts.tolist(),
-            "inward_normals": e.inward_normals.tolist(),
-            "forces": [float(x) for x in e.forces],
-            "forces_feasible": bool(e.forces_feasible),
-            "quality": float(e.Q),
-            "g": [float(x) for x in e.g],
-            "cos_psi": [float(x) for x in e.cos_psi],
-            "range_ratio": [float(x) for x in e.range_ratio],
-            "tip_fits": [bool(x) for x in e.tip_fits],
-        }
+        grasp = grasp_dict(r.grasp)
         trajs = r.trajectories if r.feasible else None
         t = r.timing
         return {
@@ -142,6 +130,22 @@ class Plan:
     def __repr__(self) -> str:
         g = ", ".join(f"{x:.3f}" for x in self.g)
         return f"<vgrasp.Plan feasible={self.feasible} Q={self.quality:.4f} g=[{g}]>"
+
+
+def grasp_dict(e) -> dict:
+    """The "grasp" part of the plan JSON for one evaluation of the quality (a GraspEvaluation)."""
+    return {
+        "s": [float(x) for x in e.s],
+        "contacts": e.contacts.tolist(),
+        "inward_normals": e.inward_normals.tolist(),
+        "forces": [float(x) for x in e.forces],
+        "forces_feasible": bool(e.forces_feasible),
+        "quality": float(e.Q),
+        "g": [float(x) for x in e.g],
+        "cos_psi": [float(x) for x in e.cos_psi],
+        "range_ratio": [float(x) for x in e.range_ratio],
+        "tip_fits": [bool(x) for x in e.tip_fits],
+    }
 
 
 def _with_seed(config: ConfigLike, random_seed: Optional[int]):
