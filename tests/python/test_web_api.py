@@ -161,7 +161,7 @@ def test_bad_inputs_get_the_cli_message(server, objects_dir, manifest, tmp_path,
     for seed in ("8,8", "-10,3", "700,20", "12;3"):
         st, r = post_plan(server, {"object": "hexagon", "seed": seed})
         assert st == 400, (seed, r)
-        msg = cli_error(["plan", "hexagon.png", "--seed", seed], capsys, tmp_path)
+        msg = cli_error(["plan", "hexagon.png", f"--seed={seed}"], capsys, tmp_path)
         assert r["error"] == msg.replace("--seed", "seed", 1), seed
     # Unknown object.
     st, r = post_plan(server, {"object": "spoon", "seed": "1,1"})

@@ -64,7 +64,10 @@ def _refused_keys(d: Mapping[str, Any], where: str = ""):
     for k, v in d.items():
         name = f"{where}.{k}" if where else str(k)
         if not where and k in REFUSED_SECTIONS:
-            yield name
+            if isinstance(v, Mapping) and v:
+                yield from (f"{name}.{sub}" for sub in v)
+            else:
+                yield name
         elif _REFUSED_KEY.search(str(k)):
             yield name
         elif isinstance(v, Mapping):
