@@ -3,7 +3,8 @@ time from a click to the finished drawing, measured in the browser (headless Chr
 
     .venv/bin/python bench/bench_web.py [--requests 100] [--clicks 30] [--screenshot docs/images/web.png]
 
-Goals: /api/plan median <= 20 ms (server side: from the request's arrival to the answer),
+Goals: /api/plan median <= 20 ms (server side: from the request's arrival to the start of
+the answer, its JSON encoded, read from the Server-Timing header),
 click-to-drawing median <= 100 ms. The client-side round trip of /api/plan is printed
 beside the server's figure, and the plan's own time (vision + GA + trajectories) beside
 both, so that the server's overhead can be read as a difference within one run.
@@ -40,7 +41,8 @@ def post_plan(port, fields):
     c.close()
     if r.status != 200:
         raise SystemExit(f"bench_web: /api/plan answered {r.status}: {data[:200]!r}")
-    return json.loads(data), rtt
+    server = float(r.getheader("Server-Timing").split("dur=")[1])
+    return json.loads(data), rtt, server
 
 
 def main(argv=None) -> int:
@@ -51,9 +53,7 @@ def main(argv=None) -> int:
     ap.add_argument("--chromium", default="/usr/bin/chromium")
     args = ap.parse_args(argv)
 
-    from vgrasp.web import ServerThread
-
-    with ServerThread() as srv:
+    with ServeProcess() as srv:
         info = json.loads(_get(srv.port, "/api/info"))
         names = list(info["objects"])
         # Warm-up: the nine images are rendered on first use.
@@ -64,12 +64,14 @@ def main(argv=None) -> int:
         for i in range(args.requests):
             n = names[i % len(names)]
             s = info["objects"][n]
-            d, rtt = post_plan(srv.port, {"object": n, "seed": f"{s[0]},{s[1]}"})
-            server_ms.append(d["timing_ms"]["server"])
+            d, rtt, server = post_plan(srv.port, {"object": n, "seed": f"{s[0]},{s[1]}"})
+            server_ms.append(server)
             core_ms.append(d["timing_ms"]["total"])
             rtt_ms.append(rtt)
         print(f"POST /api/plan, {args.requests} requests over the nine objects (GA 200 x 100):")
-        for label, xs in (("server side", server_ms), ("client round trip", rtt_ms), ("plan itself (core)", core_ms)):
+        over = [a - b for a, b in zip(server_ms, core_ms)]
+        for label, xs in (("server side", server_ms), ("client round trip", rtt_ms), ("plan itself (core)", core_ms),
+                          ("server minus plan", over)):
             print(f"  {label:<20} median {statistics.median(xs):6.2f} ms   p95 {pct(xs, 95):6.2f} ms")
         print(f"  goal: server-side median <= 20 ms -> {'holds' if statistics.median(server_ms) <= 20 else 'MISSED'}")
 
@@ -114,6 +116,31 @@ def main(argv=None) -> int:
                 print(f"wrote {args.screenshot}")
             b.close()
     return 0
+
+
+class ServeProcess:
+    """`vgrasp serve --port 0` in a process of its own (so that the client here does not
+    share its interpreter lock), stopped with SIGTERM at the end."""
+
+    def __enter__(self):
+        import subprocess
+
+        self.proc = subprocess.Popen([sys.executable, "-m", "vgrasp.cli", "serve", "--port", "0"],
+                                     stdout=subprocess.PIPE, text=True)
+        line = self.proc.stdout.readline()
+        if not line.startswith("vgrasp serve: http://"):
+            self.proc.kill()
+            raise SystemExit(f"bench_web: the server did not start: {line!r}")
+        self.url = line.split()[2]
+        self.port = int(self.url.rstrip("/").rsplit(":", 1)[1])
+        return self
+
+    def __exit__(self, *exc):
+        self.proc.terminate()
+        try:
+            self.proc.wait(timeout=10)
+        except Exception:  # noqa: BLE001
+            self.proc.kill()
 
 
 def _get(port, path):

@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 import logging
 import os
+import time
 from typing import Iterable, Optional
 
 from starlette.applications import Starlette
@@ -76,7 +77,17 @@ class GuardMiddleware:
                     raise BodyTooLarge()
             return msg
 
-        return await self.app(scope, counted, send)
+        t0 = time.perf_counter()
+
+        async def timed_send(msg):
+            # Server-Timing: from the request's arrival to the answer's start (the body encoded).
+            if msg["type"] == "http.response.start":
+                dur = (time.perf_counter() - t0) * 1e3
+                msg = dict(msg)
+                msg["headers"] = list(msg.get("headers", [])) + [(b"server-timing", f"app;dur={dur:.3f}".encode())]
+            await send(msg)
+
+        return await self.app(scope, counted, timed_send)
 
 
 def create_app(config: Optional[str] = None, host: str = "127.0.0.1", port: int = 8000,

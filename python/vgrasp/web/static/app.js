@@ -89,8 +89,8 @@ async function init() {
 function makeMarkers() {
   const defs = $("markers");
   COLOURS.forEach((c, i) => {
-    const m = el("marker", { id: `arrow${i}`, viewBox: "0 0 10 10", refX: "8", refY: "5", markerWidth: "4",
-      markerHeight: "4", orient: "auto-start-reverse" }, defs);
+    const m = el("marker", { id: `arrow${i}`, viewBox: "0 0 10 10", refX: "8", refY: "5", markerWidth: "5",
+      markerHeight: "5", orient: "auto-start-reverse" }, defs);
     el("path", { d: "M0,0 L10,5 L0,10 z", fill: c, stroke: "white", "stroke-width": "1" }, m);
   });
 }
