@@ -141,6 +141,7 @@ class ServeProcess:
             self.proc.wait(timeout=10)
         except Exception:  # noqa: BLE001
             self.proc.kill()
+        self.proc.stdout.close()
 
 
 def _get(port, path):

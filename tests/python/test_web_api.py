@@ -297,3 +297,32 @@ def test_simulation_job_with_playback(server):
     assert st == 200 and im.shape[0] > 100 and im.dtype == np.uint8
     st, r = request(server, "GET", f"/api/jobs/{job['id']}/frames/{n}.png")
     assert st == 404 and "frames 0.." in r["error"]
+
+
+def test_vgrasp_serve_command(tmp_path):
+    import subprocess
+    import sys
+
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[ga]\npopulaton = 3\n")
+    r = subprocess.run([sys.executable, "-m", "vgrasp.cli", "serve", "--port", "0", "--config", str(bad)],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "populaton" in r.stderr and "Traceback" not in r.stderr
+    with subprocess.Popen([sys.executable, "-m", "vgrasp.cli", "serve", "--port", "0"], stdout=subprocess.PIPE,
+                          stderr=subprocess.DEVNULL, text=True) as p:
+        _serve_and_fetch(p)
+
+
+def _serve_and_fetch(p):
+    try:
+        line = p.stdout.readline()
+        assert line.startswith("vgrasp serve: http://127.0.0.1:"), line
+        port = int(line.split()[2].rstrip("/").rsplit(":", 1)[1])
+        c = http.client.HTTPConnection("127.0.0.1", port, timeout=30)
+        c.request("GET", "/")
+        resp = c.getresponse()
+        assert resp.status == 200 and b"vgrasp" in resp.read()
+        c.close()
+    finally:
+        p.terminate()
+        p.wait(timeout=20)
