@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CameraFaults', 'CameraModel', 'Config', 'ConfigError', 'Contour', 'Error', 'ExecutionReport', 'ExhaustiveConfig', 'ExhaustiveResult', 'FINGER_NAMES', 'Finger', 'FingerGeometry', 'FingerKinematics', 'FingerReport', 'GAConfig', 'GAResult', 'GeneticAlgorithm', 'GraspEvaluation', 'GraspQuality', 'Hand', 'HandConfig', 'HandGeometry', 'HandKinematics', 'InputError', 'ObjectSpec', 'PhaseReport', 'PlanResult', 'PlanTiming', 'Planner', 'QualityConfig', 'RenderParams', 'Segmentation', 'Trajectory', 'TrajectoryConfig', 'TrialOutcome', 'TrialSpec', 'VisionConfig', 'bare_sleep_loop', 'default_hand_geometry', 'detect_leds', 'exhaustive_search', 'extract_contour', 'find_object_seed', 'frame_for_outline', 'object_names', 'object_spec', 'parse_udp_url', 'plan_trajectories', 'random_trial', 'read_image', 'render_object', 'run_controller', 'run_trial', 'segment', 'solve_forces', 'to_grey', 'write_image']
+__all__: list[str] = ['CameraFaults', 'CameraModel', 'Config', 'ConfigError', 'Contour', 'Error', 'ExecutionReport', 'ExhaustiveConfig', 'ExhaustiveResult', 'FINGER_NAMES', 'Finger', 'FingerGeometry', 'FingerKinematics', 'FingerReport', 'GAConfig', 'GAResult', 'GeneticAlgorithm', 'GraspEvaluation', 'GraspQuality', 'Hand', 'HandConfig', 'HandGeometry', 'HandKinematics', 'InputError', 'ObjectSpec', 'PhaseReport', 'PlanResult', 'PlanTiming', 'Planner', 'QualityConfig', 'RenderParams', 'Segmentation', 'Trajectory', 'TrajectoryConfig', 'TrialOutcome', 'TrialRecording', 'TrialSpec', 'VisionConfig', 'bare_sleep_loop', 'default_hand_geometry', 'detect_leds', 'exhaustive_search', 'extract_contour', 'find_object_seed', 'first_camera_frame', 'frame_for_outline', 'object_names', 'object_spec', 'parse_udp_url', 'plan_trajectories', 'random_trial', 'read_image', 'render_object', 'run_controller', 'run_trial', 'segment', 'solve_forces', 'to_grey', 'write_image']
 class Error(RuntimeError):
     pass
 class InputError(Error):
@@ -1054,6 +1054,40 @@ class TrialOutcome:
     @property
     def wall_time_s(self) -> float:
         ...
+class TrialRecording:
+    """
+    A playback of a trial: observer-camera frames at a reduced rate and size, tactile and true forces over time (see sim/trial.h). Read the lists after the trial.
+    """
+    frame_period_s: float
+    frame_scale: float
+    max_frames: int
+    force_period_s: float
+    def __init__(self) -> None:
+        ...
+    @property
+    def sim_time_s(self) -> float:
+        """
+        Simulated time so far (may be read while the trial runs).
+        """
+    @property
+    def frame_t_s(self) -> list[float]:
+        ...
+    @property
+    def frames(self) -> list[numpy.ndarray]:
+        ...
+    @property
+    def force_t_s(self) -> list[float]:
+        ...
+    @property
+    def touch_n(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def true_force_n(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+def first_camera_frame(spec: TrialSpec, config: Config = ...) -> numpy.ndarray:
+    """
+    The simulated camera's first view of a trial's scene (uint8 grey), before anything moves.
+    """
 def bare_sleep_loop(period_ms: typing.SupportsFloat | typing.SupportsIndex = 1.0, seconds: typing.SupportsFloat | typing.SupportsIndex = 1.0, fifo: bool = False, priority: typing.SupportsInt | typing.SupportsIndex = 80) -> str:
     """
     A bare clock_nanosleep(TIMER_ABSTIME) loop on the calling thread (the machine's wake-up latency); its figures as JSON text.
@@ -1114,9 +1148,15 @@ def run_controller(config: Config, driver: str | None = None, log: str | None = 
     """
     Runs the embedded controller (a grasp, or idle_s seconds of holding) against the driver ("sim" or "udp://HOST:PORT"; default: the configuration's). Returns the result as JSON text.
     """
+@typing.overload
 def run_trial(spec: TrialSpec, config: Config = ...) -> TrialOutcome:
     """
     Runs one simulated trial (releases the GIL: trials may run in threads).
+    """
+@typing.overload
+def run_trial(spec: TrialSpec, config: Config, recording: TrialRecording) -> TrialOutcome:
+    """
+    Runs one simulated trial, filling `recording` (the outcome is the same as without it).
     """
 def segment(image: numpy.ndarray, seed: typing.Any, config: VisionConfig = ...) -> Segmentation:
     """

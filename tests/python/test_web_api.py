@@ -326,3 +326,21 @@ def _serve_and_fetch(p):
     finally:
         p.terminate()
         p.wait(timeout=20)
+
+
+def test_plan_on_a_simulated_camera_frame(server):
+    from PIL import Image
+
+    st, png = request(server, "GET", "/api/objects/triangle.png?camera=2")
+    assert st == 200
+    frame = np.asarray(Image.open(io.BytesIO(png)))
+    spec = vgrasp.random_trial("triangle", "vision", 2 * 1000003)  # trial 0 of random seed 2
+    assert np.array_equal(frame, vgrasp.first_camera_frame(spec))
+    seed = vgrasp.find_object_seed(frame)
+    assert seed is not None
+    st, web = post_plan(server, {"object": "triangle", "camera": "2", "seed": f"{seed[0]},{seed[1]}"})
+    assert st == 200, web
+    ref = vgrasp.plan(frame, seed=tuple(seed)).to_dict(include_contour=True)
+    assert strip(web) == strip(ref) and web["input"]["camera"] == 2
+    st, r = post_plan(server, {"object": "triangle", "camera": "x", "seed": "1,1"})
+    assert st == 400 and r["error"].startswith("camera: expected an integer")
