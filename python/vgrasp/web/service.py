@@ -313,16 +313,21 @@ class Job:
         self.random_seed = random_seed
         self.state = "queued"  # queued, running, done, failed
         self.error: Optional[str] = None
-        self.recording = _core.TrialRecording()
+        self.recording: Optional[_core.TrialRecording] = _core.TrialRecording()  # dropped once encoded
+        self.sim_time_s = 0.0
         self.trial: Optional[dict] = None
         self.playback: Optional[dict] = None
         self.frames_png: list = []
         self.created = time.time()
 
+    def progress_s(self) -> float:
+        rec = self.recording
+        return float(rec.sim_time_s) if rec is not None else self.sim_time_s
+
     def to_dict(self) -> dict:
         d: Dict[str, Any] = {"id": self.id, "object": self.object_name, "random_seed": self.random_seed,
                              "state": self.state,
-                             "progress": {"sim_time_s": round(float(self.recording.sim_time_s), 3)}}
+                             "progress": {"sim_time_s": round(self.progress_s(), 3)}}
         if self.error:
             d["error"] = self.error
         if self.state == "done":
@@ -408,11 +413,13 @@ class JobService:
                 "true_force_n": np.round(rec.true_force_n, 4).tolist(),
             }
             job.trial = trial.to_dict()
+            job.sim_time_s = float(rec.sim_time_s)
+            job.recording = None  # the raw frames: only the PNGs are kept
             job.state = "done"
         except (_core.InputError, _core.ConfigError) as e:
-            job.error, job.state = str(e), "failed"
+            job.error, job.state, job.recording = str(e), "failed", None
         except Exception as e:  # noqa: BLE001  (reported to the page, never raised into the pool)
-            job.error, job.state = f"internal error: {type(e).__name__}", "failed"
+            job.error, job.state, job.recording = f"internal error: {type(e).__name__}", "failed", None
 
     def get(self, job_id: str) -> Job:
         with self._lock:
