@@ -81,7 +81,9 @@ void run_preset(const std::string& preset, bool worst_target) {
   }
   std::printf("  %d of %d runs >= 0.98, worst %.4f\n", pass, runs, worst);
   EXPECT_GE(pass, 0.95 * runs);
-  if (worst_target) EXPECT_GE(worst, 0.95);
+  if (worst_target) {
+    EXPECT_GE(worst, 0.95);
+  }
 }
 
 }  // namespace
