@@ -18,11 +18,15 @@ namespace {
 const char* kUsage =
     "usage: vgrasp-controller [--config FILE] [--driver sim|udp://HOST:PORT] [--log FILE|-]\n"
     "                         [--idle SECONDS] [--no-fifo] [--require-realtime] [--link-timeout-ms MS]\n"
+    "                         [--tolerate-host-stalls] [--bench-without-safety-layer]\n"
     "       vgrasp-controller --bare-loop SECONDS [--no-fifo] [--period-ms MS]\n"
     "\n"
     "Runs a grasp (the [execution] strategy) against the configured driver. --idle holds the\n"
     "hand for SECONDS instead (a loop benchmark); --bare-loop measures a bare clock_nanosleep\n"
-    "loop. The result is printed as one JSON line; the exit code says how it went\n"
+    "loop. --tolerate-host-stalls sets an overrun budget for a virtual machine whose host\n"
+    "stalls it for tens of milliseconds (docs/driver.md); --bench-without-safety-layer (with\n"
+    "--idle only) leaves the command limits and monitors out, to measure their cost.\n"
+    "The result is printed as one JSON line; the exit code says how it went\n"
     "(0 ok, 1 internal, 2 input, 3 no feasible grasp, 4 execution failed, 5 safety stop,\n"
     "6 refused without real-time guarantees).\n";
 
@@ -44,7 +48,7 @@ int main(int argc, char** argv) {
   using namespace vgrasp;
   std::string config_path, driver, log;
   double idle = 0, bare = 0, period_ms = 1.0, link_timeout = -1;
-  bool no_fifo = false, require_rt = false;
+  bool no_fifo = false, require_rt = false, tolerate_stalls = false, no_safety = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> const char* {
@@ -72,6 +76,10 @@ int main(int argc, char** argv) {
       no_fifo = true;
     } else if (a == "--require-realtime") {
       require_rt = true;
+    } else if (a == "--tolerate-host-stalls") {
+      tolerate_stalls = true;
+    } else if (a == "--bench-without-safety-layer") {
+      no_safety = true;
     } else {
       usage_error("unknown argument \"" + a + "\"");
     }
@@ -87,10 +95,19 @@ int main(int argc, char** argv) {
     if (no_fifo) cfg.driver.sched_fifo = false;
     if (require_rt) cfg.driver.require_realtime = true;
     if (link_timeout > 0) cfg.driver.link_timeout_ms = link_timeout;
+    if (tolerate_stalls) {
+      // This kind of virtual machine: the host takes the processors away for tens of
+      // milliseconds several times a minute (up to a few hundred now and then).
+      cfg.driver.overrun_max_stall_ms = 1000;
+      cfg.driver.overrun_max_late = 63;
+      cfg.driver.overrun_window_ms = 1000;
+    }
+    if (no_safety && !(idle > 0)) usage_error("--bench-without-safety-layer needs --idle");
     if (idle < 0 || idle > 86400) usage_error("--idle expects 0..86400 seconds");
     cfg.validate();
     ControllerOptions opt;
     opt.idle_s = idle;
+    opt.bench_without_safety_layer = no_safety;
     if (idle > 0) opt.timing_samples = static_cast<std::size_t>(idle * 1e3 / cfg.driver.period_ms) + 16;
     const ControllerResult r = run_controller(cfg, opt);
     std::printf("%s\n", result_json(r).c_str());

@@ -213,7 +213,32 @@ std::vector<Field> fields_of(DriverConfig& d) {
           boolean_f("sched_fifo", d.sched_fifo),
           boolean_f("require_realtime", d.require_realtime),
           integer_f("rt_priority", d.rt_priority, 1, 99),
-          choice("log", d.log, "**")};
+          choice("log", d.log, "**"),
+          real("joint_speed_max_rad_s", d.joint_speed_max_rad_s, 0.01, 1000),
+          real("joint_accel_max_rad_s2", d.joint_accel_max_rad_s2, 0.1, 1e6),
+          real("joint_jerk_max_rad_s3", d.joint_jerk_max_rad_s3, 1, 1e9),
+          real("lift_min_mm", d.lift_min_mm, 0, 500),
+          real("lift_max_mm", d.lift_max_mm, 0, 500),
+          real("lift_speed_max_mm_s", d.lift_speed_max_mm_s, 0.1, 5000),
+          real("lift_accel_max_mm_s2", d.lift_accel_max_mm_s2, 1, 1e6),
+          real("joint_stop_tolerance_deg", d.joint_stop_tolerance_deg, 0, 90),
+          real("joint_speed_stop_rad_s", d.joint_speed_stop_rad_s, 0.01, 1e4),
+          real("max_state_age_ms", d.max_state_age_ms, 0.1, 60000),
+          real("overrun_max_stall_ms", d.overrun_max_stall_ms, 0.1, 60000),
+          real("overrun_window_ms", d.overrun_window_ms, 1, 600000),
+          integer_f("overrun_max_late", d.overrun_max_late, 0, 63),
+          integer_f("force_filter_n", d.force_filter_n, 1, 32),
+          integer_f("force_filter_m", d.force_filter_m, 1, 32),
+          real("tactile_negative_n", d.tactile_negative_n, -1000, 0),
+          real("tactile_stuck_n", d.tactile_stuck_n, 0, 1000),
+          real("press_error_deg", d.press_error_deg, 0.1, 180),
+          real("tactile_stuck_ms", d.tactile_stuck_ms, 1, 600000),
+          integer_f("send_fail_cycles", d.send_fail_cycles, 1, 1000000),
+          real("holding_n", d.holding_n, 0, 1000),
+          boolean_f("open_releases_object", d.open_releases_object),
+          choice("safe_lift", d.safe_lift, "hold|lower"),
+          real("safe_lower_speed_mm_s", d.safe_lower_speed_mm_s, 0.01, 1000),
+          real("backoff_speed_rad_s", d.backoff_speed_rad_s, 0.001, 100)};
 }
 
 template <class Section>
@@ -534,6 +559,15 @@ void Config::validate() const {
     require(driver.force_clamp_n <= driver.force_limit_n, "driver.force_clamp_n",
             "expected at most driver.force_limit_n (" + num_str(driver.force_limit_n) + "), got " +
                 num_str(driver.force_clamp_n));
+    require(driver.force_filter_n <= driver.force_filter_m, "driver.force_filter_n",
+            "expected at most driver.force_filter_m (" + std::to_string(driver.force_filter_m) + "), got " +
+                std::to_string(driver.force_filter_n));
+    require(driver.lift_min_mm <= driver.lift_max_mm, "driver.lift_min_mm",
+            "expected at most driver.lift_max_mm (" + num_str(driver.lift_max_mm) + "), got " +
+                num_str(driver.lift_min_mm));
+    require(execution.lift_mm <= driver.lift_max_mm, "driver.lift_max_mm",
+            "expected at least execution.lift_mm (" + num_str(execution.lift_mm) + "), got " +
+                num_str(driver.lift_max_mm));
     require(driver.link_timeout_ms >= driver.period_ms, "driver.link_timeout_ms",
             "expected at least one period (driver.period_ms = " + num_str(driver.period_ms) + "), got " +
                 num_str(driver.link_timeout_ms));

@@ -183,7 +183,7 @@ struct DriverConfig {
   double vision_timeout_ms = 500.0;     ///< the vision/servo thread silent for this long: safety stop
   double force_limit_n = 8.0;           ///< any tactile reading above: safety stop
   double force_clamp_n = 4.0;           ///< a finger reading above stops squeezing (set-point held where it is)
-  double joint_margin_deg = 0.0;        ///< set-points clamped this far inside the joint limits
+  double joint_margin_deg = 1.0;        ///< set-points clamped this far inside the joint limits
   std::string safe_state = "hold";      ///< "hold" (keep the joints where they are) or "open"
   double safe_linger_ms = 100.0;        ///< the safe command is repeated this long before the controller exits
   double stall_threshold_ms = 2.0;      ///< a cycle woken later than this is the controller's own stall
@@ -193,6 +193,32 @@ struct DriverConfig {
   bool require_realtime = false;        ///< refuse to run (exit 6) without SCHED_FIFO, mlockall and a prefaulted stack
   int rt_priority = 80;                 ///< SCHED_FIFO priority of the real-time thread
   std::string log = "";                 ///< JSON-lines event log ("" : none, "-" : standard error)
+  // ---- the safety layer (docs/driver.md, "Command limits" and "Fault table")
+  double joint_speed_max_rad_s = 8.0;   ///< commanded joint velocity limit
+  double joint_accel_max_rad_s2 = 400.0;
+  double joint_jerk_max_rad_s3 = 40000.0;
+  double lift_min_mm = 0.0;             ///< commanded lift range
+  double lift_max_mm = 150.0;
+  double lift_speed_max_mm_s = 100.0;
+  double lift_accel_max_mm_s2 = 2000.0;
+  double joint_stop_tolerance_deg = 5.0;  ///< a measured joint this far beyond its limit: safety stop
+  double joint_speed_stop_rad_s = 25.0;   ///< a measured joint velocity above (over 10 states): safety stop
+  double max_state_age_ms = 10.0;       ///< no command is computed from an older state
+  double overrun_max_stall_ms = 10.0;   ///< one wake-up later than this: safety stop (overrun)
+  double overrun_window_ms = 1000.0;
+  int overrun_max_late = 5;             ///< more own stalls than this within the window: safety stop
+  int force_filter_n = 3;               ///< force limit / negative tactile: N of the last M states
+  int force_filter_m = 5;
+  double tactile_negative_n = -0.2;     ///< a reading below is implausible
+  double tactile_stuck_n = 0.05;        ///< a reading at most this while pressing (see press_error_deg) ...
+  double press_error_deg = 17.0;        ///< ... a flexion joint this far behind its command ...
+  double tactile_stuck_ms = 150.0;      ///< ... for this long: sensor fault
+  int send_fail_cycles = 10;            ///< sends failing this many cycles in a row: safety stop
+  double holding_n = 0.3;               ///< two fingers reading this: an object is held
+  bool open_releases_object = false;    ///< safe_state "open" opens even while an object is held
+  std::string safe_lift = "hold";       ///< the lift in the safe state: "hold" or "lower" (slowly)
+  double safe_lower_speed_mm_s = 5.0;
+  double backoff_speed_rad_s = 0.5;     ///< a force-limit stop backs the offending finger off this fast
 };
 
 struct Config {

@@ -107,7 +107,8 @@ void add_timing(JsonObject& j, const TimingSummary& t) {
       .add("late_p999_us", t.late_p999_us).add("late_worst_us", t.late_worst_us)
       .add("jitter_p50_us", t.jitter_p50_us).add("jitter_p99_us", t.jitter_p99_us)
       .add("jitter_p999_us", t.jitter_p999_us).add("jitter_worst_us", t.jitter_worst_us)
-      .add("worst_cycle", static_cast<long long>(t.worst_cycle));
+      .add("worst_cycle", static_cast<long long>(t.worst_cycle))
+      .add("compute_p50_us", t.compute_p50_us).add("compute_p99_us", t.compute_p99_us);
   // [[upper edge us (null: beyond the last), cycles], ...]
   std::string h = "[";
   for (std::size_t i = 0; i < t.jitter_histogram.size(); ++i) {
@@ -142,13 +143,46 @@ RtSettings settings_of(const Config& cfg, const HandKinematics& kin) {
   s.safe_mode = d.safe_state == "open" ? wire::Mode::Open : wire::Mode::Hold;
   s.stop_flag = &g_stop;
   s.cycle_mirror = &g_cycle;
-  const double margin = d.joint_margin_deg * 3.14159265358979323846 / 180.0;
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  const double margin = d.joint_margin_deg * kDeg;
+  const double tolerance = d.joint_stop_tolerance_deg * kDeg;
+  // The safety layer (docs/driver.md): command limits, monitors, the safe state.
+  s.joint_speed_max = d.joint_speed_max_rad_s;
+  s.joint_accel_max = d.joint_accel_max_rad_s2;
+  s.joint_jerk_max = d.joint_jerk_max_rad_s3;
+  s.lift_min_mm = d.lift_min_mm;
+  s.lift_max_mm = d.lift_max_mm;
+  s.lift_speed_max = d.lift_speed_max_mm_s;
+  s.lift_accel_max = d.lift_accel_max_mm_s2;
+  s.joint_speed_stop = d.joint_speed_stop_rad_s;
+  s.max_state_age_ns = ns(d.max_state_age_ms);
+  s.overrun_max_stall_ns = ns(d.overrun_max_stall_ms);
+  s.overrun_window_ns = ns(d.overrun_window_ms);
+  s.overrun_max_late = d.overrun_max_late;
+  s.force_filter_n = d.force_filter_n;
+  s.force_filter_m = d.force_filter_m;
+  s.tactile_negative_n = d.tactile_negative_n;
+  s.stuck_zero_n = d.tactile_stuck_n;
+  s.press_error_rad = d.press_error_deg * kDeg;
+  s.stuck_cycles = std::max(1, static_cast<int>(std::lround(d.tactile_stuck_ms / d.period_ms)));
+  s.send_fail_cycles = d.send_fail_cycles;
+  s.holding_n = d.holding_n;
+  s.open_releases_object = d.open_releases_object;
+  s.safe_lower = d.safe_lift == "lower";
+  s.safe_lower_speed = d.safe_lower_speed_mm_s;
+  s.backoff_speed = d.backoff_speed_rad_s;
+  // Braking from full speed, backing off or lowering: the safe state's motion gets the
+  // time it needs (lowering from the top at the configured speed), plus a second.
+  s.safe_settle_max_cycles = static_cast<int>(
+      std::lround((1000.0 + 1000.0 * d.lift_max_mm / d.safe_lower_speed_mm_s) / d.period_ms));
   for (int f = 0; f < 4; ++f) {
     const auto fi = static_cast<std::size_t>(f);
     const FingerGeometry& g = kin.finger(f).geometry();
     for (std::size_t j = 0; j < 4; ++j) {
       s.q_min[fi][j] = g.q_min[j] + margin;
       s.q_max[fi][j] = std::max(s.q_min[fi][j], g.q_max[j] - margin);
+      s.q_stop_min[fi][j] = g.q_min[j] - tolerance;
+      s.q_stop_max[fi][j] = g.q_max[j] + tolerance;
     }
     JointVec q = g.q_comfort;
     if (!kin.finger(f).inverse(g.start_mm, q)) throw Error("controller: the " + g.name + "'s start is out of its reach");
@@ -174,6 +208,8 @@ TimingSummary summarize(const CycleTiming& t) {
   s.jitter_p99_us = percentile(t.jitter_us(), 99);
   s.jitter_p999_us = percentile(t.jitter_us(), 99.9);
   s.jitter_worst_us = t.worst_jitter_us();
+  s.compute_p50_us = percentile(t.compute_us(), 50);
+  s.compute_p99_us = percentile(t.compute_us(), 99);
   return s;
 }
 
@@ -208,7 +244,10 @@ std::string result_json(const ControllerResult& r) {
       .add("stop", stop_reason_name(r.stop)).add("stop_cycle", static_cast<long long>(r.stop_cycle))
       .add("silence_at_stop_ms", r.silence_at_stop_ms)
       .add("since_last_valid_ms", r.since_last_valid_ms).add("share_at_stop", r.share_at_stop)
-      .add("signal_cycle", static_cast<long long>(r.signal_cycle)).add("wall_s", r.wall_s);
+      .add("signal_cycle", static_cast<long long>(r.signal_cycle)).add("wall_s", r.wall_s)
+      .add("events_dropped", static_cast<long long>(r.events_dropped))
+      .add("limited_cycles", static_cast<long long>(r.limited_cycles))
+      .add("stale_states", static_cast<long long>(r.stale_states));
   JsonObject rt;
   rt.add("sched_fifo", r.realtime.sched_fifo).add("mlockall", r.realtime.mlockall)
       .add("stack_prefaulted", r.realtime.stack_prefaulted).add("priority", r.realtime.priority);
@@ -248,6 +287,10 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
   ControllerResult res;
   const HandKinematics kin(default_hand_geometry());
   RtSettings settings = settings_of(cfg, kin);
+  if (opt.bench_without_safety_layer) {
+    if (!(opt.idle_s > 0)) throw InputError("controller: the safety layer can only be left out of an idle benchmark");
+    settings.limiter = false;
+  }
   settings.first_state_timeout_ns = static_cast<std::int64_t>(opt.first_state_timeout_s * 1e9);
   const double period_s = d.period_ms * 1e-3;
 
@@ -309,7 +352,8 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
         case RtEvent::SafeState:
           log.write(JsonLine("safe_state").add("cycle", static_cast<long long>(e.cycle))
                         .add("reason", stop_reason_name(static_cast<StopReason>(static_cast<int>(e.a))))
-                        .add("silence_ms", e.b).add("mode", d.safe_state));
+                        .add("silence_ms", e.b).add("mode", d.safe_state).add("lift", d.safe_lift)
+                        .add("holding", loop.holding_at_stop()));
           break;
         case RtEvent::Stopped:
           log.write(JsonLine("loop_stopped").add("cycle", static_cast<long long>(e.cycle)));
@@ -317,6 +361,21 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
         case RtEvent::BadSetpoint:
           log.write(JsonLine("bad_setpoint").add("cycle", static_cast<long long>(e.cycle)));
           break;
+        case RtEvent::StaleState:
+          log.write(JsonLine("stale_state").add("cycle", static_cast<long long>(e.cycle)).add("age_ms", e.a));
+          break;
+        case RtEvent::StopDetail: {
+          JsonLine j("stop_detail");
+          j.add("cycle", static_cast<long long>(e.cycle)).add("value", e.b);
+          const StopReason r = loop.stop_reason();
+          const auto what = static_cast<std::size_t>(e.a);
+          if (r == StopReason::JointLimit || r == StopReason::JointSpeed)
+            j.add("finger", kFingerNames[what / 4 % 4]).add("joint", static_cast<int>(what % 4));
+          else if (what < 4)
+            j.add("finger", kFingerNames[what]);
+          log.write(j);
+          break;
+        }
       }
     }
   };
@@ -446,6 +505,9 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
   res.report = report;
   res.link = driver->counters();
   res.timing = summarize(loop.timing());
+  res.events_dropped = loop.events_dropped();
+  res.limited_cycles = loop.limited_cycles();
+  res.stale_states = loop.stale_states();
   if (!internal.empty()) {
     res.exit_code = kExitInternal;
     res.outcome = "internal error";
@@ -473,6 +535,9 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   log.write(JsonLine("link").raw("counters", link_counters_json(res.link)));
   log.write(JsonLine("timing").raw("summary", timing_json(res.timing)));
+  log.write(JsonLine("safety").add("limited_cycles", static_cast<long long>(res.limited_cycles))
+                .add("stale_states", static_cast<long long>(res.stale_states))
+                .add("events_dropped", static_cast<long long>(res.events_dropped)));
   log.write(JsonLine("end").add("exit_code", res.exit_code).add("outcome", res.outcome).add("reason", res.reason)
                 .add("stop", stop_reason_name(res.stop)).add("stop_cycle", static_cast<long long>(res.stop_cycle))
                 .add("silence_at_stop_ms", res.silence_at_stop_ms)

@@ -32,6 +32,9 @@ struct ControllerOptions {
   bool handle_signals = true;
   /// Wall-clock time allowed for the hand's first state.
   double first_state_timeout_s = 2.0;
+  /// Benchmarks only, with idle_s > 0: the loop without command limits and monitors, to
+  /// measure what they cost (bench/bench_rt.py). Refused for a grasp.
+  bool bench_without_safety_layer = false;
 };
 
 struct TimingSummary {
@@ -39,6 +42,7 @@ struct TimingSummary {
   std::array<std::uint64_t, 17> jitter_histogram{};  ///< bins of CycleTiming::kBinEdgesUs
   double late_p50_us = 0, late_p99_us = 0, late_p999_us = 0, late_worst_us = 0;
   double jitter_p50_us = 0, jitter_p99_us = 0, jitter_p999_us = 0, jitter_worst_us = 0;
+  double compute_p50_us = 0, compute_p99_us = 0;  ///< wake-up to send
 };
 TimingSummary summarize(const CycleTiming& t);
 /// Adds a summary's fields (counts, percentiles, worst cycle, histogram) to `j`.
@@ -66,6 +70,9 @@ struct ControllerResult {
   wire::LinkCounters link;
   TimingSummary timing;
   double wall_s = 0;
+  std::uint64_t events_dropped = 0;      ///< lesser events the logger missed (safety events never are)
+  std::uint64_t limited_cycles = 0;      ///< cycles in which the command limiter changed the command
+  std::uint64_t stale_states = 0;        ///< states refused for being older than driver.max_state_age_ms
 };
 
 /// Runs the controller. Throws ConfigError / InputError for bad configuration (exit 2)

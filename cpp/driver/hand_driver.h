@@ -52,6 +52,9 @@ class HandDriver {
   /// The hand is unusable (a fault of the driver's own: the simulation diverged, the
   /// electronics reported an error). Checked every cycle: a safety stop (hand fault).
   virtual bool faulted() const noexcept { return false; }
+  /// Commands send() could not pass on, counted since the start. Repeated failures (a
+  /// failure in send_fail_cycles cycles in a row) are a safety stop.
+  virtual std::uint64_t send_failures() const noexcept { return 0; }
   virtual const char* name() const noexcept = 0;
 };
 

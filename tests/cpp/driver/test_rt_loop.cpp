@@ -6,6 +6,8 @@
 
 #include <atomic>
 #include <cmath>
+#include <mutex>
+#include <random>
 #include <thread>
 #include <vector>
 
@@ -22,6 +24,7 @@ namespace vgrasp {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
+constexpr double kPi = 3.14159265358979323846;
 
 /// A hand the test scripts cycle by cycle: whether a state arrives, and what it reads.
 class ScriptedDriver final : public HandDriver {
@@ -36,14 +39,19 @@ class ScriptedDriver final : public HandDriver {
     sent_at.reserve(100000);
     for (auto& q : next.q) q = {0.0, 0.3, 0.3, 0.3};
   }
-  bool receive(HandState& out, std::int64_t) noexcept override {
+  bool receive(HandState& out, std::int64_t now) noexcept override {
     if (!deliver) return false;
     out = next;
+    // A hand whose clock runs with ours (unless frozen) and that applies every command.
+    if (!freeze_clock) out.hand_time_ns = now - next.age_ns;
+    if (echo) out.command_seq = sends;
     ++c_.received;
     ++c_.accepted;
     return true;
   }
   void send(const HandCommand& c, std::int64_t now) noexcept override {
+    ++sends;
+    if (fail_sends) ++failures;
     if (sent.size() < sent.capacity()) {
       sent.push_back(c);
       sent_at.push_back(now);
@@ -52,22 +60,15 @@ class ScriptedDriver final : public HandDriver {
   const wire::LinkCounters& counters() const noexcept override { return c_; }
   const char* name() const noexcept override { return "scripted"; }
   bool faulted() const noexcept override { return fault; }
+  std::uint64_t send_failures() const noexcept override { return failures; }
   bool fault = false;
+  bool echo = true, freeze_clock = false, fail_sends = false;
+  std::uint32_t sends = 0;
+  std::uint64_t failures = 0;
 
  private:
   wire::LinkCounters c_{};
 };
-
-RtSettings settings() {
-  RtSettings s;  // the defaults of [driver]: 1 ms, 20 ms link timeout, 250-cycle window at 0.8
-  for (std::size_t f = 0; f < 4; ++f) {
-    s.q_min[f] = {-0.5, -0.2, 0.0, 0.0};
-    s.q_max[f] = {0.5, 1.0, 1.6, 1.4};
-    s.q_open[f] = {0.0, 0.1, 0.2, 0.2};
-  }
-  s.safe_linger_cycles = 5;
-  return s;
-}
 
 Setpoint setpoint(std::uint64_t seq, double q1 = 0.4) {
   Setpoint sp;
@@ -76,6 +77,31 @@ Setpoint setpoint(std::uint64_t seq, double q1 = 0.4) {
   sp.lift_mm = 1.0;
   return sp;
 }
+
+RtSettings settings() {
+  RtSettings s;  // the defaults of [driver]: 1 ms, 20 ms link timeout, 250-cycle window at 0.8
+  for (std::size_t f = 0; f < 4; ++f) {
+    s.q_min[f] = {-0.5, -0.2, 0.0, 0.0};
+    s.q_max[f] = {0.5, 1.0, 1.6, 1.4};
+    s.q_open[f] = {0.0, 0.1, 0.2, 0.2};
+    s.q_stop_min[f] = {-0.6, -0.3, -0.1, -0.1};
+    s.q_stop_max[f] = {0.6, 1.1, 1.7, 1.5};
+  }
+  s.safe_linger_cycles = 5;
+  return s;
+}
+
+/// Runs cycles, posting the same set-point, until the loop stops or `max` cycles pass; returns the count.
+int run_until_stop(RealTimeLoop& loop, int max, std::uint64_t& seq, double q1 = 0.4) {
+  int n = 0;
+  while (loop.stop_reason() == StopReason::None && n < max) {
+    loop.post(setpoint(++seq, q1));
+    loop.cycle();
+    ++n;
+  }
+  return n;
+}
+
 
 bool is_safe(const HandCommand& c) { return c.mode == wire::Mode::Hold || c.mode == wire::Mode::Open; }
 
@@ -109,17 +135,25 @@ TEST(RtLoop, LinkTimeoutSafeWithinTimeoutPlusOneCycle) {
     for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(d.sent[first_safe].q[f][j], d.sent[first_safe - 1].q[f][j]);
 }
 
+RtSettings tolerant(RtSettings s) {
+  // The wall-clock budget (--tolerate-host-stalls): stalls of up to a second, 63 a second.
+  s.overrun_max_stall_ns = 1000 * kMs;
+  s.overrun_max_late = 63;
+  return s;
+}
+
 TEST(RtLoop, OwnStallIsReportedNotTakenForASilentHand) {
+  // With a budget that tolerates it: the host takes the processor away for 100 ms; the
+  // hand's states were waiting. A stall, 100 misses, no trip.
   ScriptedDriver d;
   ManualClock clock;
-  RealTimeLoop loop(d, clock, settings());
+  RealTimeLoop loop(d, clock, tolerant(settings()));
   loop.start(0);
   std::uint64_t seq = 0;
   for (int i = 0; i < 300; ++i) {
     loop.post(setpoint(++seq));
     loop.cycle();
   }
-  // The host takes the processor away for 100 ms; the hand's states were waiting.
   clock.wake_late_once(100 * kMs);
   loop.post(setpoint(++seq));
   ASSERT_TRUE(loop.cycle());
@@ -132,23 +166,328 @@ TEST(RtLoop, OwnStallIsReportedNotTakenForASilentHand) {
     if (e.kind == RtEvent::Stall) stall_event = std::abs(e.a - 100.0) < 1e-9;
   EXPECT_TRUE(stall_event);
 
-  // Stalled and silent together: the stall adds one period of silence, not 100 ms; only
-  // on-time silent cycles bring the timeout.
+  // Stalled and silent together: the stall's time is silence too (the hand had 100 ms to
+  // send), judged once the loop has been on time for stall_grace_cycles (2): the stop
+  // comes 102 ms after the last valid state, not after 20 more on-time cycles.
+  const std::int64_t last_valid = d.sent_at.back();
   d.deliver = false;
   clock.wake_late_once(100 * kMs);
   loop.post(setpoint(++seq));
   ASSERT_TRUE(loop.cycle());
   EXPECT_EQ(loop.stop_reason(), StopReason::None);
-  int more = 0;
-  while (loop.stop_reason() == StopReason::None && more < 100) {
-    loop.post(setpoint(++seq));
-    loop.cycle();
-    ++more;
-  }
+  const int more = run_until_stop(loop, 100, seq);
   EXPECT_EQ(loop.stop_reason(), StopReason::LinkTimeout);
-  EXPECT_EQ(more, 19);  // 1 (stalled) + 19 on time = 20 ms of silence
+  EXPECT_EQ(more, 2);
+  EXPECT_EQ(d.sent_at.back() - last_valid, 103 * kMs);  // 1 + 100 (stalled) + 2 periods
 }
 
+TEST(RtLoop, OneStallLongerThanTheBoundIsAnOverrunStop) {
+  // The defaults (a real-time machine): one wake-up more than 10 ms late is a safety stop,
+  // in the cycle that woke; 9 ms is a stall, not a stop.
+  ScriptedDriver d;
+  ManualClock clock;
+  RealTimeLoop loop(d, clock, settings());
+  loop.start(0);
+  std::uint64_t seq = 0;
+  run_until_stop(loop, 50, seq);
+  clock.wake_late_once(9 * kMs);
+  run_until_stop(loop, 1, seq);
+  EXPECT_EQ(loop.stop_reason(), StopReason::None);
+  clock.wake_late_once(100 * kMs);
+  run_until_stop(loop, 1, seq);
+  EXPECT_EQ(loop.stop_reason(), StopReason::Overrun);
+  EXPECT_EQ(loop.stop_cycle(), 52u);
+  EXPECT_TRUE(is_safe(d.sent.back()));
+}
+
+TEST(RtLoop, RepeatedStallsStopWithinTheOverrunBudget) {
+  // 100 ms stalls every 50 cycles, each tolerated alone (a bound of a second): the sixth
+  // within the 1 s window exceeds the budget of 5 -- the stop comes at the sixth stall.
+  ScriptedDriver d;
+  ManualClock clock;
+  RtSettings s = settings();
+  s.overrun_max_stall_ns = 1000 * kMs;
+  RealTimeLoop loop(d, clock, s);
+  loop.start(0);
+  std::uint64_t seq = 0;
+  int stalls = 0;
+  for (int i = 0; i < 2000 && loop.stop_reason() == StopReason::None; ++i) {
+    if (i % 50 == 49) {
+      clock.wake_late_once(100 * kMs);
+      ++stalls;
+    }
+    run_until_stop(loop, 1, seq);
+  }
+  EXPECT_EQ(loop.stop_reason(), StopReason::Overrun);
+  EXPECT_EQ(stalls, 6);
+  EXPECT_EQ(loop.timing().stalls(), 6u);
+}
+
+TEST(RtLoop, RepeatedStallsNoLongerStretchTheLinkTimeout) {
+  // A silent hand and 100 ms stalls every 5 cycles, under the wall-clock budget: the link
+  // stop comes within the link timeout plus one stall plus the grace, not seconds later.
+  ScriptedDriver d;
+  ManualClock clock;
+  RealTimeLoop loop(d, clock, tolerant(settings()));
+  loop.start(0);
+  std::uint64_t seq = 0;
+  run_until_stop(loop, 50, seq);
+  const std::int64_t last_valid = d.sent_at.back();
+  d.deliver = false;
+  for (int i = 0; i < 2000 && loop.stop_reason() == StopReason::None; ++i) {
+    if (i % 5 == 0) clock.wake_late_once(100 * kMs);
+    run_until_stop(loop, 1, seq);
+  }
+  EXPECT_EQ(loop.stop_reason(), StopReason::LinkTimeout);
+  EXPECT_LE(loop.stop_time_ns() - last_valid, (20 + 101 + 3) * kMs);
+}
+
+TEST(RtLoop, NoCommandIsComputedFromAStaleState) {
+  // States keep coming but 15 ms old (over the 10 ms age limit): they are refused; the
+  // fingers come to rest, a force reading in them changes nothing, and the link times out.
+  ScriptedDriver d;
+  ManualClock clock;
+  RealTimeLoop loop(d, clock, settings());
+  loop.start(0);
+  std::uint64_t seq = 0;
+  run_until_stop(loop, 100, seq);
+  const HandCommand before = d.sent.back();
+  d.next.age_ns = 15 * kMs;
+  d.next.touch_n = {0.5, 5.0, 0.5, 0.5};    // would clamp the index
+  d.next.q[1] = {0.1, 0.9, 0.9, 0.9};       // would be where it is held
+  const int n = run_until_stop(loop, 100, seq, 0.8);  // and the set-points move on
+  EXPECT_EQ(loop.stop_reason(), StopReason::LinkTimeout);
+  EXPECT_EQ(n, 20);
+  EXPECT_EQ(loop.force_clamps(), 0u);
+  EXPECT_GE(loop.stale_states(), 19u);
+  for (std::size_t i = d.sent.size() - 20; i < d.sent.size(); ++i)
+    for (std::size_t f = 0; f < 4; ++f)
+      for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(d.sent[i].q[f][j], before.q[f][j]);
+  // The newest state is judged by its age at now: 9 ms old is used, at 10 ms it is stale.
+  ScriptedDriver d2;
+  ManualClock clock2;
+  RealTimeLoop loop2(d2, clock2, settings());
+  loop2.start(0);
+  seq = 0;
+  d2.next.age_ns = 9 * kMs;
+  run_until_stop(loop2, 100, seq, 0.5);
+  EXPECT_EQ(loop2.stop_reason(), StopReason::None);
+  EXPECT_NEAR(d2.sent.back().q[0][1], 0.5, 1e-12);
+}
+
+TEST(RtLoop, AFrozenHandClockIsAStopWithinTheLinkTimeout) {
+  ScriptedDriver d;
+  ManualClock clock;
+  RealTimeLoop loop(d, clock, settings());
+  loop.start(0);
+  std::uint64_t seq = 0;
+  run_until_stop(loop, 50, seq);
+  d.freeze_clock = true;  // states keep coming, their time stands still
+  d.next.hand_time_ns = 49 * kMs;
+  const int n = run_until_stop(loop, 100, seq);
+  EXPECT_EQ(loop.stop_reason(), StopReason::HandClockFrozen);
+  EXPECT_EQ(n, 20);
+}
+
+TEST(RtLoop, CommandsNotAppliedAreAStop) {
+  // The hand's echo of our command sequence stops following: for the link timeout's worth
+  // of states (20), a stop. A blip of 5 does not.
+  ScriptedDriver d;
+  ManualClock clock;
+  RealTimeLoop loop(d, clock, settings());
+  loop.start(0);
+  std::uint64_t seq = 0;
+  run_until_stop(loop, 50, seq);
+  d.echo = false;
+  d.next.command_seq = d.sends;
+  run_until_stop(loop, 5, seq);
+  d.echo = true;
+  run_until_stop(loop, 5, seq);
+  EXPECT_EQ(loop.stop_reason(), StopReason::None);
+  d.echo = false;
+  d.next.command_seq = d.sends;
+  const int n = run_until_stop(loop, 100, seq);
+  EXPECT_EQ(loop.stop_reason(), StopReason::CommandLost);
+  EXPECT_EQ(n, 20);
+}
+
+TEST(RtLoop, RepeatedSendFailuresAreAStop) {
+  ScriptedDriver d;
+  ManualClock clock;
+  RealTimeLoop loop(d, clock, settings());
+  loop.start(0);
+  std::uint64_t seq = 0;
+  run_until_stop(loop, 20, seq);
+  d.fail_sends = true;
+  run_until_stop(loop, 5, seq);
+  d.fail_sends = false;
+  run_until_stop(loop, 5, seq);
+  EXPECT_EQ(loop.stop_reason(), StopReason::None);
+  d.fail_sends = true;
+  const int n = run_until_stop(loop, 100, seq);
+  EXPECT_EQ(loop.stop_reason(), StopReason::SendFailure);
+  EXPECT_EQ(n, 11);  // ten failed sends, judged in the next cycle
+}
+
+TEST(RtLoop, MeasuredJointsBeyondTheirLimitsOrTooFastAreAStop) {
+  {
+    ScriptedDriver d;
+    ManualClock clock;
+    RealTimeLoop loop(d, clock, settings());
+    loop.start(0);
+    std::uint64_t seq = 0;
+    run_until_stop(loop, 20, seq);
+    d.next.q[2][2] = 1.72;  // over 1.6 + the tolerance (1.7)
+    run_until_stop(loop, 1, seq);
+    EXPECT_EQ(loop.stop_reason(), StopReason::JointLimit);
+  }
+  {
+    // 0.5 rad in 10 ms (50 rad/s over the baseline) is a stop; realistic noise is not:
+    // 0.1 deg of reading noise and 0.5 deg of backlash switching every 7 states.
+    ScriptedDriver d;
+    ManualClock clock;
+    RealTimeLoop loop(d, clock, settings());
+    loop.start(0);
+    std::uint64_t seq = 0;
+    std::mt19937 rng(3);
+    std::normal_distribution<double> noise(0, 0.1 * kPi / 180);
+    for (int i = 0; i < 5000 && loop.stop_reason() == StopReason::None; ++i) {
+      for (std::size_t f = 0; f < 4; ++f)
+        for (std::size_t j = 0; j < 4; ++j)
+          d.next.q[f][j] = 0.3 + noise(rng) + ((i / 7) % 2 ? 0.5 : 0.0) * kPi / 180;
+      run_until_stop(loop, 1, seq, 0.3);
+    }
+    EXPECT_EQ(loop.stop_reason(), StopReason::None) << stop_reason_name(loop.stop_reason());
+    for (int i = 0; i < 20 && loop.stop_reason() == StopReason::None; ++i) {
+      d.next.q[3][1] += 0.05;
+      run_until_stop(loop, 1, seq, 0.3);
+    }
+    EXPECT_EQ(loop.stop_reason(), StopReason::JointSpeed);
+  }
+}
+
+TEST(RtLoop, TactilePlausibility) {
+  // Realistic readings do not trip: noise 0.01 N, a 0.02 N dead zone, 15 % gain error, a
+  // slow drift, a finger pressing at 1-3 N while its set-point leads by 0.1 rad.
+  auto realistic = [](ScriptedDriver& d, std::mt19937& rng, int i) {
+    std::normal_distribution<double> noise(0, 0.01);
+    for (std::size_t f = 0; f < 4; ++f) {
+      const double truth = f == 0 ? 0.0 : 2.0 + std::sin(1e-3 * i);
+      double r = (truth * 1.15 + noise(rng) + 0.02 * std::sin(1e-4 * i));
+      if (std::abs(r) < 0.02) r = 0;
+      d.next.touch_n[f] = r;
+    }
+  };
+  {
+    ScriptedDriver d;
+    ManualClock clock;
+    RealTimeLoop loop(d, clock, settings());
+    loop.start(0);
+    std::uint64_t seq = 0;
+    std::mt19937 rng(5);
+    for (int i = 0; i < 5000 && loop.stop_reason() == StopReason::None; ++i) {
+      realistic(d, rng, i);
+      run_until_stop(loop, 1, seq, 0.4);
+    }
+    EXPECT_EQ(loop.stop_reason(), StopReason::None) << stop_reason_name(loop.stop_reason());
+  }
+  {
+    // Negative: one reading is a spike, three of five are a sensor fault.
+    ScriptedDriver d;
+    ManualClock clock;
+    RealTimeLoop loop(d, clock, settings());
+    loop.start(0);
+    std::uint64_t seq = 0;
+    run_until_stop(loop, 20, seq);
+    d.next.touch_n[2] = -1.0;
+    run_until_stop(loop, 1, seq);
+    d.next.touch_n[2] = 0.1;
+    run_until_stop(loop, 10, seq);
+    EXPECT_EQ(loop.stop_reason(), StopReason::None);
+    d.next.touch_n[2] = -1.0;
+    EXPECT_EQ(run_until_stop(loop, 10, seq), 3);
+    EXPECT_EQ(loop.stop_reason(), StopReason::SensorFault);
+  }
+  {
+    // Stuck at zero while pressing: the index's joints trail its set-point by 0.4 rad and
+    // it reads 0 N: a sensor fault after tactile_stuck (150 states).
+    ScriptedDriver d;
+    ManualClock clock;
+    RealTimeLoop loop(d, clock, settings());
+    loop.start(0);
+    std::uint64_t seq = 0;
+    run_until_stop(loop, 100, seq, 0.7);  // every finger reaches 0.7 (the measured stays 0.3)
+    EXPECT_EQ(loop.stop_reason(), StopReason::None);
+    d.next.touch_n = {0.5, 0.0, 0.5, 0.5};
+    const int n = run_until_stop(loop, 400, seq, 0.7);
+    EXPECT_EQ(loop.stop_reason(), StopReason::SensorFault);
+    EXPECT_EQ(n, 150);
+  }
+}
+
+TEST(RtLoop, HoldingAnObjectIsNotReleasedAndTheLiftLowersOnlyIfConfigured) {
+  for (const bool release : {false, true}) {
+    ScriptedDriver d;
+    ManualClock clock;
+    RtSettings s = settings();
+    s.safe_mode = wire::Mode::Open;
+    s.open_releases_object = release;
+    s.safe_lower = true;
+    s.safe_lower_speed = 5.0;
+    RealTimeLoop loop(d, clock, s);
+    loop.start(0);
+    d.next.touch_n = {1.0, 1.0, 1.0, 0.0};  // three fingers hold something
+    d.next.lift_mm = 0;
+    std::uint64_t seq = 0;
+    run_until_stop(loop, 200, seq);  // lifted to 1 mm
+    loop.request_stop();
+    run_until_stop(loop, 1, seq);
+    EXPECT_TRUE(loop.holding_at_stop());
+    while (loop.cycle()) {
+    }
+    const HandCommand& last = d.sent.back();
+    if (release) {
+      EXPECT_EQ(last.mode, wire::Mode::Open);
+      EXPECT_EQ(last.q[1], s.q_open[1]);
+    } else {
+      EXPECT_EQ(last.mode, wire::Mode::Hold);
+      EXPECT_NEAR(last.q[1][1], 0.4, 1e-9);  // the grip stays
+    }
+    EXPECT_NEAR(last.lift_mm, 0.0, 1e-9);  // lowered from 1 mm at 5 mm/s
+    for (std::size_t i = 1; i < d.sent.size(); ++i)
+      EXPECT_LE(std::abs(d.sent[i].lift_mm - d.sent[i - 1].lift_mm), s.lift_speed_max * 1e-3 + 1e-12);
+  }
+}
+
+TEST(RtLoop, SafetyEventsAlwaysReachTheLogAndDropsAreCounted) {
+  // Nobody drains the events; 400 stalls overflow the 256 lesser ones. The stop, its
+  // detail and the end are still there, and the drops are counted.
+  ScriptedDriver d;
+  ManualClock clock;
+  RealTimeLoop loop(d, clock, tolerant(settings()));
+  loop.start(0);
+  std::uint64_t seq = 0;
+  for (int i = 0; i < 400; ++i) {
+    if (i % 2 == 0) clock.wake_late_once(3 * kMs);
+    run_until_stop(loop, 1, seq);
+  }
+  EXPECT_EQ(loop.stop_reason(), StopReason::None);
+  d.next.q[0][0] = 0.9;  // beyond its limit: a stop with a detail
+  run_until_stop(loop, 1, seq);
+  while (loop.cycle()) {
+  }
+  EXPECT_EQ(loop.events_dropped(), 400u - 256u + 0u);
+  RtEvent e;
+  int safe = 0, detail = 0, stopped = 0;
+  while (loop.next_event(e)) {
+    safe += e.kind == RtEvent::SafeState;
+    detail += e.kind == RtEvent::StopDetail && e.a == 0 && e.b == 0.9;
+    stopped += e.kind == RtEvent::Stopped;
+  }
+  EXPECT_EQ(safe, 1);
+  EXPECT_EQ(detail, 1);
+  EXPECT_EQ(stopped, 1);
+}
 TEST(RtLoop, DegradedLinkTripsAtHalfTheStatesNotAtFivePercentLoss) {
   for (int drop_every : {2, 20}) {
     ScriptedDriver d;
@@ -191,26 +530,43 @@ TEST(RtLoop, VisionThreadStallTripsOnlyOnceArmed) {
   EXPECT_EQ(n, 501);  // the set-point's cycle, then 500 ms without one
 }
 
-TEST(RtLoop, ForceLimitTripsInTheCycleItIsRead) {
+TEST(RtLoop, ForceLimitNeedsNOfMStatesAndBacksOffOnlyTheOffendingFinger) {
   ScriptedDriver d;
   ManualClock clock;
   RealTimeLoop loop(d, clock, settings());
   loop.start(0);
-  for (int i = 0; i < 10; ++i) {
-    loop.post(setpoint(static_cast<std::uint64_t>(i + 1)));
-    loop.cycle();
-  }
-  d.next.touch_n = {1.0, 8.5, 0.5, 0.5};  // over the 8 N limit
+  std::uint64_t seq = 0;
+  run_until_stop(loop, 100, seq, 0.7);
+  // One spike over the 8 N limit (and another four states later): no stop.
+  d.next.touch_n = {1.0, 8.5, 0.5, 0.5};
+  run_until_stop(loop, 1, seq, 0.7);
+  d.next.touch_n = {1.0, 1.0, 0.5, 0.5};
+  run_until_stop(loop, 3, seq, 0.7);
+  d.next.touch_n = {1.0, 8.5, 0.5, 0.5};
+  run_until_stop(loop, 1, seq, 0.7);
+  d.next.touch_n = {1.0, 1.0, 0.5, 0.5};
+  run_until_stop(loop, 5, seq, 0.7);
+  EXPECT_EQ(loop.stop_reason(), StopReason::None);
+  // Sustained: the third state over the limit (2 periods after the first) stops.
+  const HandCommand before = d.sent.back();
+  d.next.touch_n = {1.0, 8.5, 0.5, 0.5};
   d.next.q[1] = {0.02, 0.33, 0.31, 0.3};
-  loop.post(setpoint(11, 0.7));
-  loop.cycle();
+  EXPECT_EQ(run_until_stop(loop, 10, seq, 0.7), 3);
   EXPECT_EQ(loop.stop_reason(), StopReason::ForceLimit);
-  // Holding the last set-points would keep squeezing: the set-points become the measured
-  // joints, so the fingers relax where they are.
-  for (std::size_t f = 0; f < 4; ++f)
-    for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(d.sent.back().q[f][j], d.next.q[f][j]);
+  // Still pressing: the index backs off, from its measured joints toward the open
+  // posture; the others hold where they were, and so does the lift.
+  for (int i = 0; i < 60; ++i) loop.cycle();
+  const HandCommand& c = d.sent.back();
+  EXPECT_LT(c.q[1][1], 0.33);
+  EXPECT_GT(c.q[1][1], 0.1);
+  for (std::size_t f : {0u, 2u, 3u}) EXPECT_EQ(c.q[f], before.q[f]);
+  EXPECT_EQ(c.lift_mm, before.lift_mm);
+  // Below the limit's clamp level: the backing off ends, the hand holds.
+  d.next.touch_n = {1.0, 3.0, 0.5, 0.5};
+  while (loop.cycle()) {
+  }
+  EXPECT_EQ(d.sent.back().mode, wire::Mode::Hold);
 }
-
 TEST(RtLoop, LateButNotStalledCyclesCountTheirWholeTime) {
   // Every other wake-up 1.5 ms late (under the 2 ms stall threshold) with the hand
   // silent: the silence is counted in wall time, so the stop comes 20 ms after the last
@@ -319,48 +675,64 @@ TEST(RtLoop, ForceClampHoldsOnlyThePressingFinger) {
   ManualClock clock;
   RealTimeLoop loop(d, clock, settings());
   loop.start(0);
+  std::uint64_t seq = 0;
+  d.next.touch_n = {0.5, 0.5, 0.5, 0.5};
+  run_until_stop(loop, 100, seq, 0.6);
   d.next.touch_n = {0.5, 5.0, 0.5, 0.5};  // index over the 4 N clamp, under the limit
   d.next.q[1] = {0.01, 0.35, 0.31, 0.32};
-  loop.post(setpoint(1, 0.6));
-  loop.cycle();
+  run_until_stop(loop, 100, seq, 0.6);
   const HandCommand& c = d.sent.back();
   EXPECT_EQ(c.mode, wire::Mode::Run);
-  for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(c.q[1][j], d.next.q[1][j]);  // held where it is
-  EXPECT_EQ(c.q[0][1], 0.6);                                                // the others track
+  for (std::size_t j = 0; j < 4; ++j) EXPECT_NEAR(c.q[1][j], d.next.q[1][j], 1e-12);  // held where it is
+  EXPECT_NEAR(c.q[0][1], 0.6, 1e-12);                                                 // the others track
   EXPECT_EQ(loop.force_clamps(), 1u);
   d.next.touch_n = {0.5, 3.8, 0.5, 0.5};  // under the clamp, above the release level (3.6 N)
-  loop.post(setpoint(2, 0.6));
-  loop.cycle();
-  EXPECT_EQ(d.sent.back().q[1][1], d.next.q[1][1]);  // still held: no flapping at the edge
+  run_until_stop(loop, 10, seq, 0.6);
+  EXPECT_NEAR(d.sent.back().q[1][1], d.next.q[1][1], 1e-12);  // still held: no flapping at the edge
   d.next.touch_n = {0.5, 1.0, 0.5, 0.5};
-  loop.post(setpoint(3, 0.6));
-  loop.cycle();
-  EXPECT_EQ(d.sent.back().q[1][1], 0.6);  // released
+  run_until_stop(loop, 1, seq, 0.6);
+  EXPECT_LT(d.sent.back().q[1][1], 0.36);  // released, and the limiter takes it back smoothly
+  run_until_stop(loop, 100, seq, 0.6);
+  EXPECT_NEAR(d.sent.back().q[1][1], 0.6, 1e-12);
   EXPECT_EQ(loop.stop_reason(), StopReason::None);
 }
-
-TEST(RtLoop, JointLimitsClampSetPointsAndNonFiniteOnesAreRefused) {
+TEST(RtLoop, OutOfRangeSetPointsAreApproachedWithinTheLimitsNotJumpedTo) {
+  // A set-point far outside the joint range is clamped into it, and the command gets
+  // there at the velocity and acceleration limits -- never in one cycle.
   ScriptedDriver d;
   ManualClock clock;
-  RealTimeLoop loop(d, clock, settings());
+  const RtSettings s = settings();
+  RealTimeLoop loop(d, clock, s);
   loop.start(0);
   Setpoint sp = setpoint(1);
   sp.q[2] = {2.0, -3.0, 5.0, 0.7};
   loop.post(sp);
   loop.cycle();
-  const HandCommand& c = d.sent.back();
-  EXPECT_EQ(c.q[2][0], 0.5);
-  EXPECT_EQ(c.q[2][1], -0.2);
-  EXPECT_EQ(c.q[2][2], 1.6);
-  EXPECT_EQ(c.q[2][3], 0.7);
   EXPECT_EQ(loop.joint_clamps(), 3u);
-  Setpoint bad = setpoint(2, 0.9);
+  const double dt = 1e-3;
+  EXPECT_LE(std::abs(d.sent.back().q[2][2] - 0.3), s.joint_accel_max * dt * dt + 1e-12);  // from rest
+  for (int i = 0; i < 1000; ++i) {
+    ++sp.seq;
+    loop.post(sp);
+    loop.cycle();
+  }
+  const HandCommand& c = d.sent.back();
+  EXPECT_NEAR(c.q[2][0], 0.5, 1e-12);
+  EXPECT_NEAR(c.q[2][1], -0.2, 1e-12);
+  EXPECT_NEAR(c.q[2][2], 1.6, 1e-12);
+  EXPECT_NEAR(c.q[2][3], 0.7, 1e-12);
+  for (std::size_t i = 1; i < d.sent.size(); ++i)
+    for (std::size_t j = 0; j < 4; ++j) {
+      EXPECT_LE(std::abs(d.sent[i].q[2][j] - d.sent[i - 1].q[2][j]), s.joint_speed_max * dt + 1e-12);
+      EXPECT_LE(d.sent[i].q[2][j], s.q_max[2][j]);
+      EXPECT_GE(d.sent[i].q[2][j], s.q_min[2][j]);
+    }
+  Setpoint bad = setpoint(5000, 0.9);
   bad.q[0][1] = std::nan("");
   loop.post(bad);
-  loop.cycle();
-  EXPECT_EQ(d.sent.back().q[0][1], 0.4);  // still the last good set-point
+  for (int i = 0; i < 200; ++i) loop.cycle();
+  EXPECT_NEAR(d.sent.back().q[0][1], 0.4, 1e-12);  // still the last good set-point
 }
-
 TEST(RtLoop, StopRequestIsSafeInTheNextCycleThenLingersAndEnds) {
   for (const char* mode : {"hold", "open"}) {
     ScriptedDriver d;
@@ -369,7 +741,7 @@ TEST(RtLoop, StopRequestIsSafeInTheNextCycleThenLingersAndEnds) {
     s.safe_mode = std::string(mode) == "open" ? wire::Mode::Open : wire::Mode::Hold;
     RealTimeLoop loop(d, clock, s);
     loop.start(0);
-    for (int i = 0; i < 50; ++i) {
+    for (int i = 0; i < 100; ++i) {
       loop.post(setpoint(static_cast<std::uint64_t>(i + 1)));
       loop.cycle();
     }
@@ -378,20 +750,24 @@ TEST(RtLoop, StopRequestIsSafeInTheNextCycleThenLingersAndEnds) {
     loop.cycle();
     EXPECT_EQ(loop.stop_reason(), StopReason::Signal);
     EXPECT_EQ(loop.stop_cycle(), at + 1);
+    // Hold: at rest already, the safe mode at once. Open: the move to the open posture
+    // goes through the limiter (Run), then the safe mode.
+    if (s.safe_mode == wire::Mode::Hold) {
+      EXPECT_EQ(d.sent.back().mode, wire::Mode::Hold);
+    }
+    int lingered = 0;
+    while (loop.cycle()) ++lingered;
+    EXPECT_GE(lingered, s.safe_linger_cycles - 1);
     EXPECT_EQ(d.sent.back().mode, s.safe_mode);
     if (s.safe_mode == wire::Mode::Open) {
       EXPECT_EQ(d.sent.back().q[3], s.q_open[3]);
     }
-    int lingered = 0;
-    while (loop.cycle()) ++lingered;
-    EXPECT_EQ(lingered, s.safe_linger_cycles - 1);
     for (std::size_t i = d.sent.size() - static_cast<std::size_t>(s.safe_linger_cycles); i < d.sent.size(); ++i)
       EXPECT_TRUE(is_safe(d.sent[i]));
     EXPECT_FALSE(loop.running());
     EXPECT_FALSE(loop.cycle());
   }
 }
-
 TEST(RtLoop, TimingStatisticsOnInjectedLateness) {
   ScriptedDriver d;
   ManualClock clock;
@@ -424,6 +800,7 @@ TEST(RtLoop, SpscHandOffAcrossThreads) {
   ManualClock clock;
   RtSettings s = settings();
   s.vision_timeout_ns = std::int64_t{1} << 60;  // simulated time runs far ahead of the producer here
+  for (auto& q : d.next.q) q[1] = 0.3;
   RealTimeLoop loop(d, clock, s);
   loop.start(0);
   std::atomic<bool> done{false};
@@ -434,20 +811,116 @@ TEST(RtLoop, SpscHandOffAcrossThreads) {
   });
   double last = 0;
   bool monotone = true;
-  while (true) {
-    const bool finished = done.load();
+  int after = 0;
+  while (after < 200) {  // until well after the producer's last post
+    if (done.load()) ++after;
     ASSERT_TRUE(loop.cycle());
     const double q = d.sent.back().q[0][1];
     monotone = monotone && q >= last;
     last = q;
     d.sent.clear();
-    if (finished) break;  // the cycle after the producer's last post took it
   }
   producer.join();
   EXPECT_TRUE(monotone);
   EXPECT_NEAR(last, 0.3 + 1e-7 * 20000, 1e-12);
 }
 
+TEST(RtLoop, PropertyNoCommandedStepExceedsTheLimits) {
+  // 10^5 cycles over episodes: random set-points (anywhere, out of range too), random
+  // measured poses and tactile readings (clamps engage and release), random faults (a
+  // signal, silence, stale states, a sustained force, a frozen clock, a driver fault, a
+  // joint beyond its limit) and the safe state after each. Every commanded step from the
+  // first Run command on: positions within the limits, |velocity| <= v_max,
+  // |acceleration| <= a_max, and the lift's likewise.
+  std::mt19937_64 rng(1234);
+  std::uniform_real_distribution<double> u(0, 1);
+  const RtSettings s = settings();
+  const double dt = 1e-3;
+  long cycles = 0, episodes = 0, clamps = 0, violations = 0;
+  double worst_v = 0, worst_a = 0, worst_lv = 0, worst_la = 0;
+  while (cycles < 100000) {
+    ScriptedDriver d;
+    ManualClock clock;
+    RtSettings es = s;
+    es.safe_mode = u(rng) < 0.5 ? wire::Mode::Open : wire::Mode::Hold;
+    es.safe_lower = u(rng) < 0.3;
+    es.open_releases_object = u(rng) < 0.5;
+    RealTimeLoop loop(d, clock, es);
+    loop.start(0);
+    const int fault_at = 50 + static_cast<int>(u(rng) * 3000);
+    const int fault = static_cast<int>(u(rng) * 8);
+    std::uint64_t seq = 0;
+    Setpoint sp = setpoint(0);
+    for (auto& q : d.next.q) q = {0.0, 0.3, 0.3, 0.3};
+    for (int i = 0; i < 20000 && loop.running(); ++i) {
+      if (u(rng) < 0.02) {  // a new goal: anywhere, out of range too
+        for (auto& q : sp.q)
+          for (double& v : q) v = -2.0 + 4.0 * u(rng);
+        sp.lift_mm = -50 + 300 * u(rng);
+      }
+      sp.seq = ++seq;
+      if (loop.stop_reason() == StopReason::None) loop.post(sp);
+      // The measured pose follows the command loosely, with noise; the index presses now and then.
+      const HandCommand& last = d.sent.empty() ? HandCommand{} : d.sent.back();
+      for (std::size_t f = 0; f < 4; ++f)
+        for (std::size_t j = 0; j < 4; ++j)
+          d.next.q[f][j] += 0.05 * ((d.sent.empty() ? 0.3 : last.q[f][j]) - d.next.q[f][j]) + 1e-3 * (u(rng) - 0.5);
+      d.next.touch_n[1] = u(rng) < 0.3 ? 4.0 + 3.0 * u(rng) : 1.0 * u(rng);
+      d.next.touch_n[0] = u(rng) < 0.01 ? 9.0 : 0.5;  // single spikes over the limit
+      if (i == fault_at) {
+        switch (fault) {
+          case 0: loop.request_stop(); break;
+          case 1: d.deliver = false; break;
+          case 2: d.next.age_ns = 50 * kMs; break;
+          case 3: d.next.touch_n[2] = 9.0; break;
+          case 4: d.freeze_clock = true; d.next.hand_time_ns = clock.now_ns(); break;
+          case 5: d.fault = true; break;
+          case 6: d.next.q[3][0] = 1.0; break;
+          default: loop.abort_internal(); break;
+        }
+      }
+      if (i > fault_at && fault == 3) d.next.touch_n[2] = 9.0;
+      if (i > fault_at && fault == 6) d.next.q[3][0] = 1.0;
+      loop.cycle();
+      ++cycles;
+    }
+    clamps += static_cast<long>(loop.force_clamps());
+    ++episodes;
+    // Check the commanded motion from the first Run command on.
+    std::size_t first = 0;
+    while (first < d.sent.size() && d.sent[first].mode != wire::Mode::Run) ++first;
+    double pv[4][4] = {}, plv = 0;
+    for (std::size_t i = first + 1; i < d.sent.size(); ++i) {
+      const HandCommand& a = d.sent[i - 1];
+      const HandCommand& b = d.sent[i];
+      for (std::size_t f = 0; f < 4; ++f)
+        for (std::size_t j = 0; j < 4; ++j) {
+          const double v = (b.q[f][j] - a.q[f][j]) / dt;
+          const double acc = (v - pv[f][j]) / dt;
+          worst_v = std::max(worst_v, std::abs(v) / s.joint_speed_max);
+          worst_a = std::max(worst_a, std::abs(acc) / s.joint_accel_max);
+          violations += b.q[f][j] > s.q_max[f][j] + 1e-12 || b.q[f][j] < s.q_min[f][j] - 1e-12;
+          pv[f][j] = v;
+        }
+      const double lv = (b.lift_mm - a.lift_mm) / dt;
+      worst_lv = std::max(worst_lv, std::abs(lv) / s.lift_speed_max);
+      worst_la = std::max(worst_la, std::abs((lv - plv) / dt) / s.lift_accel_max);
+      violations += b.lift_mm > s.lift_max_mm + 1e-12 || b.lift_mm < s.lift_min_mm - 1e-12;
+      plv = lv;
+    }
+  }
+  EXPECT_GE(cycles, 100000);
+  EXPECT_GT(episodes, 20);
+  EXPECT_GT(clamps, 100);  // the clamp engaged and released often
+  EXPECT_EQ(violations, 0);
+  // Relative to the limit (1 = at it): floating-point rounding only.
+  EXPECT_LE(worst_v, 1 + 1e-9);
+  EXPECT_LE(worst_a, 1 + 1e-6);
+  EXPECT_LE(worst_lv, 1 + 1e-9);
+  EXPECT_LE(worst_la, 1 + 1e-6);
+  EXPECT_GT(worst_v, 0.99);  // and the limits were reached: the test drove the limiter hard
+  EXPECT_GT(worst_a, 0.99);
+}
 // ---- the real-time path's hygiene
 
 /// Runs `cycles` loop cycles on a thread of its own, counting allocations, locks and
@@ -469,7 +942,16 @@ testing::RtCounts count_cycles(RealTimeLoop& loop, int cycles, bool trap_syscall
   return counts;
 }
 
+/// The instruments cannot work under AddressSanitizer (it owns malloc and the threads'
+/// system calls): a test that relies on them says so instead of passing unchecked.
+#define SKIP_WITHOUT_INSTRUMENTS()                                                               \
+  if (!testing::malloc_interposed())                                                             \
+  GTEST_SKIP() << "built with AddressSanitizer: allocations, locks and system calls cannot be " \
+                  "counted (the sanitizer owns malloc and makes system calls of its own); the "  \
+                  "ordinary build checks them"
+
 TEST(RtHygiene, SimDriverTenThousandCyclesNoAllocationNoLock) {
+  SKIP_WITHOUT_INSTRUMENTS();
   Config cfg;
   SimWorld w = make_world(scene_trial(cfg.scene), cfg);
   SimDriver d(*w.plant, 1);
@@ -502,15 +984,12 @@ TEST(RtHygiene, SimDriverTenThousandCyclesNoAllocationNoLock) {
   EXPECT_EQ(loop.stop_reason(), StopReason::Signal) << stop_reason_name(loop.stop_reason());
   EXPECT_FALSE(loop.running());                      // tripped, lingered and ended inside the count
   EXPECT_EQ(loop.timing().cycles(), 20u + 9850u + 101u);
-  if (testing::malloc_interposed()) {
-    EXPECT_EQ(c.allocations, 0u);
-  }
-  if (testing::malloc_interposed()) {
-    EXPECT_EQ(c.locks, 0u);
-  }
+  EXPECT_EQ(c.allocations, 0u);
+  EXPECT_EQ(c.locks, 0u);
 }
 
 TEST(RtHygiene, UdpDriverTenThousandCyclesOnlyIoAndSleepSystemCalls) {
+  SKIP_WITHOUT_INSTRUMENTS();
   // A peer playing the hand controller: answers every command with a state.
   UdpSocket hand;
   hand.bind("127.0.0.1", 0);
@@ -540,6 +1019,10 @@ TEST(RtHygiene, UdpDriverTenThousandCyclesOnlyIoAndSleepSystemCalls) {
   s.link_timeout_ns = 60'000 * kMs;  // wall-clock stalls of this machine must not end the count early
   s.degraded_min_share = 0;
   s.vision_timeout_ns = 60'000 * kMs;
+  s.max_state_age_ns = 60'000 * kMs;
+  s.overrun_max_stall_ns = 60'000 * kMs;
+  s.overrun_window_ns = 0;  // the overrun budget off: this is a wall-clock count on a virtual machine
+  s.joint_speed_stop = 1e9;
   RealTimeLoop loop(d, clock, s, 10000);
   loop.start(clock.now_ns());
   loop.post(setpoint(1));
@@ -550,20 +1033,17 @@ TEST(RtHygiene, UdpDriverTenThousandCyclesOnlyIoAndSleepSystemCalls) {
   EXPECT_EQ(loop.stop_reason(), StopReason::Signal) << stop_reason_name(loop.stop_reason());
   EXPECT_GT(loop.force_clamps(), 0u);  // the clamp's path ran too
   EXPECT_GT(d.counters().accepted, 1000u);  // the states came and were taken
-  if (testing::malloc_interposed()) {
-    EXPECT_EQ(c.allocations, 0u);
-  }
-  if (testing::malloc_interposed()) {
-    EXPECT_EQ(c.locks, 0u);
-  }
+  EXPECT_EQ(c.allocations, 0u);
+  EXPECT_EQ(c.locks, 0u);
   if (trapped) {
     EXPECT_EQ(c.syscalls, 0u) << "first trapped system call: " << (c.trapped_seen == 0 ? -1 : c.syscall_numbers[0]);
   } else {
-    GTEST_LOG_(WARNING) << "seccomp unavailable: system calls not checked";
+    GTEST_SKIP() << "seccomp unavailable here: allocations and locks were checked, system calls could not be";
   }
 }
 
 TEST(RtHygiene, TheInstrumentsSeeWhatTheyShould) {
+  SKIP_WITHOUT_INSTRUMENTS();
   // The counters are not blind: an allocation, a lock and a stray system call on a
   // counted thread are all seen.
   testing::RtCounts c;
@@ -580,15 +1060,10 @@ TEST(RtHygiene, TheInstrumentsSeeWhatTheyShould) {
     c = testing::count_end();
   });
   t.join();
-  if (testing::malloc_interposed()) {
-    EXPECT_GE(c.allocations, 1u);
-  }
-  if (testing::malloc_interposed()) {
-    EXPECT_EQ(c.locks, 1u);
-  }
-  if (trapped) {
-    EXPECT_EQ(c.syscalls, 1u);
-  }
+  EXPECT_GE(c.allocations, 1u);
+  EXPECT_EQ(c.locks, 1u);
+  if (!trapped) GTEST_SKIP() << "seccomp unavailable here: the system-call instrument cannot be shown to work";
+  EXPECT_EQ(c.syscalls, 1u);
 }
 
 }  // namespace

@@ -1,0 +1,74 @@
+#include "driver/command_limiter.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vgrasp {
+
+namespace {
+double sgn(double x) noexcept { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }
+}  // namespace
+
+bool limit_axis(AxisState& st, double target, const AxisLimits& lim, double dt) noexcept {
+  const double x = std::clamp(target, lim.lo, lim.hi);
+  const double e = x - st.p;
+  // The fastest speed toward the target from which a deceleration of a_max / 2 stops on
+  // it (half the limit: the discrete steps and the jerk ramp need the rest), never past
+  // it in one step, never over v_max.
+  const double brake = 0.5 * lim.a_max;
+  const double mag = std::min({lim.v_max, std::sqrt(2.0 * brake * std::abs(e)), std::abs(e) / dt});
+  const double v_des = sgn(e) * mag;
+  double a_des = (v_des - st.v) / dt;
+  const bool braking = st.v != 0 && (sgn(v_des) != sgn(st.v) || std::abs(v_des) < std::abs(st.v));
+  if (!braking) a_des = std::clamp(a_des, st.a - lim.j_max * dt, st.a + lim.j_max * dt);
+  double a_new = std::clamp(a_des, -lim.a_max, lim.a_max);
+  double v_new = std::clamp(st.v + a_new * dt, -lim.v_max, lim.v_max);
+  double p_new = st.p + v_new * dt;
+  // Arrived: snap onto the target (the last velocity was at most a_max * dt).
+  if (std::abs(x - p_new) < 1e-12 && std::abs(v_new) <= lim.a_max * dt) {
+    p_new = x;
+    v_new = (p_new - st.p) / dt;
+  }
+  // Never further out of the range than the last command (a run may start from a
+  // measured pose inside the margin).
+  if (p_new > lim.hi && p_new > st.p) p_new = std::max(st.p, lim.hi);
+  if (p_new < lim.lo && p_new < st.p) p_new = std::min(st.p, lim.lo);
+  v_new = (p_new - st.p) / dt;
+  a_new = (v_new - st.v) / dt;
+  st.p = p_new;
+  st.v = v_new;
+  st.a = a_new;
+  if (p_new == x && std::abs(v_new) < 1e-15) st.v = 0;
+  return p_new != x;
+}
+
+void CommandLimiter::reset(const std::array<JointVec, 4>& q, double lift_mm) noexcept {
+  for (std::size_t f = 0; f < 4; ++f)
+    for (std::size_t j = 0; j < 4; ++j) q_[f][j] = AxisState{q[f][j], 0, 0};
+  lift_ = AxisState{lift_mm, 0, 0};
+  init_ = true;
+}
+
+void CommandLimiter::step(const std::array<JointVec, 4>& q_target, double lift_target, std::array<JointVec, 4>& q_out,
+                          double& lift_out) noexcept {
+  if (!init_) reset(q_target, lift_target);
+  bool limited = false;
+  for (std::size_t f = 0; f < 4; ++f)
+    for (std::size_t j = 0; j < 4; ++j) {
+      limited = limit_axis(q_[f][j], q_target[f][j], lim_.joint[f][j], dt_) || limited;
+      q_out[f][j] = q_[f][j].p;
+    }
+  limited = limit_axis(lift_, lift_target, lim_.lift, dt_) || limited;
+  lift_out = lift_.p;
+  limited_ += limited;
+}
+
+bool CommandLimiter::at_rest() const noexcept {
+  if (std::abs(lift_.v) > 1e-9) return false;
+  for (const auto& finger : q_)
+    for (const AxisState& s : finger)
+      if (std::abs(s.v) > 1e-9) return false;
+  return true;
+}
+
+}  // namespace vgrasp
