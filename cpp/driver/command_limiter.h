@@ -5,13 +5,14 @@
 //     margin), the lift inside [lift_min, lift_max];
 //   - velocity limits:     |q[k] - q[k-1]| / dt            <= v_max   (rad/s; lift mm/s)
 //   - acceleration limits: |v[k] - v[k-1]| / dt            <= a_max   (rad/s^2; lift mm/s^2)
-//   - jerk limits:         |a[k] - a[k-1]| / dt            <= j_max   (rad/s^3), except
-//     when braking (the target is nearer than the stopping distance, or behind): braking
-//     may raise the deceleration at once, up to a_max.
+//   - jerk limits:         an acceleration in the direction of motion grows by at most
+//     j_max * dt per cycle (rad/s^3): speeding up is smooth. Slowing down is bounded by
+//     a_max only, so braking (to a target, to a stop) is never delayed by the jerk limit.
 // Velocity, acceleration and position limits hold in every cycle whatever the targets
 // (tests/cpp/driver/test_rt_loop.cpp checks it over 10^5 random cycles). The motion
-// toward a target slows in time to stop on it (a braking curve at a_max / 2), so it
-// does not overshoot. Allocation-free, noexcept, bounded: 17 scalar updates per cycle.
+// toward a target slows in time to stop on it (a braking curve at a_max / 2), and never
+// runs faster than it could stop at the end of the range, so the position limits hold
+// even for a target that moves and stops at them. Allocation-free, noexcept, bounded: 17 scalar updates per cycle.
 #pragma once
 
 #include <array>
@@ -33,9 +34,10 @@ struct AxisState {
   double p = 0, v = 0, a = 0;
 };
 
-/// Moves `st` one step of `dt` seconds toward `target` within `lim`. Returns true when the
-/// step differs from simply jumping to the (position-clamped) target.
-bool limit_axis(AxisState& st, double target, const AxisLimits& lim, double dt) noexcept;
+/// Moves `st` one step of `dt` seconds toward `target` within `lim`, at most `v_cap` fast
+/// (a speed above it slows down at a_max). Returns true when the step differs from simply
+/// jumping to the (position-clamped) target.
+bool limit_axis(AxisState& st, double target, const AxisLimits& lim, double dt, double v_cap) noexcept;
 
 struct CommandLimits {
   std::array<std::array<AxisLimits, 4>, 4> joint{};  ///< [finger][joint], rad
@@ -51,8 +53,9 @@ class CommandLimiter {
   void reset(const std::array<JointVec, 4>& q, double lift_mm) noexcept;
   bool initialised() const noexcept { return init_; }
   /// One cycle toward the targets; writes the limited command into q_out / lift_out.
+  /// `lift_speed_cap` lowers the lift's speed limit for this step (the safe state's slow lowering).
   void step(const std::array<JointVec, 4>& q_target, double lift_target, std::array<JointVec, 4>& q_out,
-            double& lift_out) noexcept;
+            double& lift_out, double lift_speed_cap = 1e300) noexcept;
   /// Every axis at rest (velocity and acceleration zero).
   bool at_rest() const noexcept;
   /// Cycles in which the limiter changed anything, and in which braking set the jerk limit aside.

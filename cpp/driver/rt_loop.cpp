@@ -281,6 +281,7 @@ void RealTimeLoop::build_safe_command() noexcept {
   bool backing = false;
   for (std::size_t f = 0; f < 4; ++f) {
     if (!backoff_[f] || !state_fresh_ || state_.touch_n[f] <= s_.force_clamp_n * s_.force_release_share) continue;
+    if (safe_q_[f] == s_.q_open[f]) continue;  // backed off all the way
     // Still pressing: move the set-point toward the open posture, backoff_speed per joint.
     backing = true;
     for (std::size_t j = 0; j < 4; ++j) {
@@ -288,10 +289,12 @@ void RealTimeLoop::build_safe_command() noexcept {
       safe_q_[f][j] += std::clamp(s_.q_open[f][j] - safe_q_[f][j], -step, step);
     }
   }
-  const bool lowering = s_.safe_lower && safe_lift_ > s_.lift_min_mm;
-  if (lowering) safe_lift_ = std::max(s_.lift_min_mm, safe_lift_ - s_.safe_lower_speed * dt);
-  limiter_.step(safe_open_ ? s_.q_open : safe_q_, safe_lift_, cmd_.q, cmd_.lift_mm);
-  safe_moving_ = backing || lowering || !limiter_.at_rest();
+  // Lowering: toward the bottom of the lift's range at safe_lower_speed (the limiter brakes
+  // onto it); holding: where the lift comes to rest.
+  const double lift_target = s_.safe_lower ? s_.lift_min_mm : safe_lift_;
+  const double lift_cap = s_.safe_lower ? s_.safe_lower_speed : 1e300;
+  limiter_.step(safe_open_ ? s_.q_open : safe_q_, lift_target, cmd_.q, cmd_.lift_mm, lift_cap);
+  safe_moving_ = backing || !limiter_.at_rest() || (s_.safe_lower && cmd_.lift_mm != s_.lift_min_mm);
   // Moving to the safe pose: Run, through the limiter; there: the safe mode itself.
   cmd_.mode = safe_moving_ ? wire::Mode::Run : (safe_open_ ? wire::Mode::Open : wire::Mode::Hold);
 }

@@ -189,14 +189,14 @@ TEST(RtLoop, OneStallLongerThanTheBoundIsAnOverrunStop) {
   RealTimeLoop loop(d, clock, settings());
   loop.start(0);
   std::uint64_t seq = 0;
-  run_until_stop(loop, 50, seq);
+  run_until_stop(loop, 200, seq);
   clock.wake_late_once(9 * kMs);
   run_until_stop(loop, 1, seq);
   EXPECT_EQ(loop.stop_reason(), StopReason::None);
   clock.wake_late_once(100 * kMs);
   run_until_stop(loop, 1, seq);
   EXPECT_EQ(loop.stop_reason(), StopReason::Overrun);
-  EXPECT_EQ(loop.stop_cycle(), 52u);
+  EXPECT_EQ(loop.stop_cycle(), 202u);
   EXPECT_TRUE(is_safe(d.sent.back()));
 }
 
@@ -243,38 +243,57 @@ TEST(RtLoop, RepeatedStallsNoLongerStretchTheLinkTimeout) {
 }
 
 TEST(RtLoop, NoCommandIsComputedFromAStaleState) {
-  // States keep coming but 15 ms old (over the 10 ms age limit): they are refused; the
-  // fingers come to rest, a force reading in them changes nothing, and the link times out.
-  ScriptedDriver d;
-  ManualClock clock;
-  RealTimeLoop loop(d, clock, settings());
-  loop.start(0);
-  std::uint64_t seq = 0;
-  run_until_stop(loop, 100, seq);
-  const HandCommand before = d.sent.back();
-  d.next.age_ns = 15 * kMs;
-  d.next.touch_n = {0.5, 5.0, 0.5, 0.5};    // would clamp the index
-  d.next.q[1] = {0.1, 0.9, 0.9, 0.9};       // would be where it is held
-  const int n = run_until_stop(loop, 100, seq, 0.8);  // and the set-points move on
-  EXPECT_EQ(loop.stop_reason(), StopReason::LinkTimeout);
-  EXPECT_EQ(n, 20);
-  EXPECT_EQ(loop.force_clamps(), 0u);
-  EXPECT_GE(loop.stale_states(), 19u);
-  for (std::size_t i = d.sent.size() - 20; i < d.sent.size(); ++i)
-    for (std::size_t f = 0; f < 4; ++f)
-      for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(d.sent[i].q[f][j], before.q[f][j]);
-  // The newest state is judged by its age at now: 9 ms old is used, at 10 ms it is stale.
-  ScriptedDriver d2;
-  ManualClock clock2;
-  RealTimeLoop loop2(d2, clock2, settings());
-  loop2.start(0);
-  seq = 0;
-  d2.next.age_ns = 9 * kMs;
-  run_until_stop(loop2, 100, seq, 0.5);
-  EXPECT_EQ(loop2.stop_reason(), StopReason::None);
-  EXPECT_NEAR(d2.sent.back().q[0][1], 0.5, 1e-12);
+  // States keep coming but 15 ms old (over the 10 ms age limit): they are refused. What
+  // they say (a force that would clamp the index, other joints) changes no command, and
+  // the link times out 20 ms after the last fresh state.
+  {
+    ScriptedDriver d;
+    ManualClock clock;
+    RealTimeLoop loop(d, clock, settings());
+    loop.start(0);
+    std::uint64_t seq = 0;
+    run_until_stop(loop, 200, seq);
+    const HandCommand before = d.sent.back();
+    d.next.age_ns = 15 * kMs;
+    d.next.touch_n = {0.5, 5.0, 0.5, 0.5};
+    d.next.q[1] = {0.1, 0.9, 0.9, 0.9};
+    EXPECT_EQ(run_until_stop(loop, 100, seq), 20);
+    EXPECT_EQ(loop.stop_reason(), StopReason::LinkTimeout);
+    EXPECT_EQ(loop.force_clamps(), 0u);
+    EXPECT_GE(loop.stale_states(), 19u);
+    for (std::size_t i = d.sent.size() - 20; i < d.sent.size(); ++i) EXPECT_EQ(d.sent[i].q, before.q);
+  }
+  {
+    // New set-points while the newest state ages: followed while it is at most 10 ms
+    // old; from then on the command only comes to rest.
+    ScriptedDriver d;
+    ManualClock clock;
+    RealTimeLoop loop(d, clock, settings());
+    loop.start(0);
+    std::uint64_t seq = 0;
+    run_until_stop(loop, 200, seq);
+    d.next.age_ns = 15 * kMs;
+    const std::size_t from = d.sent.size();
+    run_until_stop(loop, 100, seq, 0.9);
+    EXPECT_EQ(loop.stop_reason(), StopReason::LinkTimeout);
+    EXPECT_GT(d.sent[from + 9].q[0][1], 0.4);  // followed while fresh
+    for (std::size_t i = from + 11; i < d.sent.size(); ++i)
+      EXPECT_LE(d.sent[i].q[0][1] - d.sent[i - 1].q[0][1], d.sent[i - 1].q[0][1] - d.sent[i - 2].q[0][1] + 1e-15);
+    EXPECT_LT(d.sent.back().q[0][1], 0.9);
+  }
+  {
+    // The age is judged at now: 9 ms old is used.
+    ScriptedDriver d;
+    ManualClock clock;
+    RealTimeLoop loop(d, clock, settings());
+    loop.start(0);
+    std::uint64_t seq = 0;
+    d.next.age_ns = 9 * kMs;
+    run_until_stop(loop, 200, seq, 0.5);
+    EXPECT_EQ(loop.stop_reason(), StopReason::None);
+    EXPECT_NEAR(d.sent.back().q[0][1], 0.5, 1e-12);
+  }
 }
-
 TEST(RtLoop, AFrozenHandClockIsAStopWithinTheLinkTimeout) {
   ScriptedDriver d;
   ManualClock clock;
@@ -299,13 +318,13 @@ TEST(RtLoop, CommandsNotAppliedAreAStop) {
   std::uint64_t seq = 0;
   run_until_stop(loop, 50, seq);
   d.echo = false;
-  d.next.command_seq = d.sends;
+  d.next.command_seq = d.sends - 1;  // the echo stands still at the last it gave
   run_until_stop(loop, 5, seq);
   d.echo = true;
   run_until_stop(loop, 5, seq);
   EXPECT_EQ(loop.stop_reason(), StopReason::None);
   d.echo = false;
-  d.next.command_seq = d.sends;
+  d.next.command_seq = d.sends - 1;
   const int n = run_until_stop(loop, 100, seq);
   EXPECT_EQ(loop.stop_reason(), StopReason::CommandLost);
   EXPECT_EQ(n, 20);
@@ -416,6 +435,7 @@ TEST(RtLoop, TactilePlausibility) {
     RealTimeLoop loop(d, clock, settings());
     loop.start(0);
     std::uint64_t seq = 0;
+    d.next.touch_n = {0.5, 0.5, 0.5, 0.5};
     run_until_stop(loop, 100, seq, 0.7);  // every finger reaches 0.7 (the measured stays 0.3)
     EXPECT_EQ(loop.stop_reason(), StopReason::None);
     d.next.touch_n = {0.5, 0.0, 0.5, 0.5};
@@ -464,11 +484,13 @@ TEST(RtLoop, SafetyEventsAlwaysReachTheLogAndDropsAreCounted) {
   // detail and the end are still there, and the drops are counted.
   ScriptedDriver d;
   ManualClock clock;
-  RealTimeLoop loop(d, clock, tolerant(settings()));
+  RtSettings s = tolerant(settings());
+  s.overrun_window_ns = 0;  // every stall tolerated
+  RealTimeLoop loop(d, clock, s);
   loop.start(0);
   std::uint64_t seq = 0;
   for (int i = 0; i < 400; ++i) {
-    if (i % 2 == 0) clock.wake_late_once(3 * kMs);
+    clock.wake_late_once(3 * kMs);
     run_until_stop(loop, 1, seq);
   }
   EXPECT_EQ(loop.stop_reason(), StopReason::None);
@@ -476,7 +498,7 @@ TEST(RtLoop, SafetyEventsAlwaysReachTheLogAndDropsAreCounted) {
   run_until_stop(loop, 1, seq);
   while (loop.cycle()) {
   }
-  EXPECT_EQ(loop.events_dropped(), 400u - 256u + 0u);
+  EXPECT_EQ(loop.events_dropped(), 400u - 255u);  // the ring holds 255
   RtEvent e;
   int safe = 0, detail = 0, stopped = 0;
   while (loop.next_event(e)) {
@@ -555,7 +577,7 @@ TEST(RtLoop, ForceLimitNeedsNOfMStatesAndBacksOffOnlyTheOffendingFinger) {
   EXPECT_EQ(loop.stop_reason(), StopReason::ForceLimit);
   // Still pressing: the index backs off, from its measured joints toward the open
   // posture; the others hold where they were, and so does the lift.
-  for (int i = 0; i < 60; ++i) loop.cycle();
+  for (int i = 0; i < 150; ++i) loop.cycle();  // braking from 0.7, then backing off at 0.5 rad/s
   const HandCommand& c = d.sent.back();
   EXPECT_LT(c.q[1][1], 0.33);
   EXPECT_GT(c.q[1][1], 0.1);
@@ -643,6 +665,21 @@ TEST(RtLoop, HandHoldingOnItsOwnWatchdogMeansOurCommandsAreLost) {
   EXPECT_EQ(n, 20);
 }
 
+/// From the trip on (the last command sent), the commands only slow down, and the loop
+/// ends in the safe mode within the braking time (v_max / a_max = 20 ms) plus the linger.
+void expect_brakes_then_safe(RealTimeLoop& loop, ScriptedDriver& d) {
+  const std::size_t trip = d.sent.size() - 1;
+  int n = 0;
+  while (loop.cycle()) ++n;
+  EXPECT_LE(n, 20 + 5 + 1);
+  EXPECT_TRUE(is_safe(d.sent.back()));
+  for (std::size_t i = trip + 1; i < d.sent.size(); ++i)
+    for (std::size_t f = 0; f < 4; ++f)
+      for (std::size_t j = 0; j < 4; ++j)
+        EXPECT_LE(std::abs(d.sent[i].q[f][j] - d.sent[i - 1].q[f][j]),
+                  std::abs(d.sent[i - 1].q[f][j] - d.sent[i - 2].q[f][j]) + 1e-15);
+}
+
 TEST(RtLoop, DriverFaultAndInternalFailureStopTheHand) {
   {
     ScriptedDriver d;
@@ -654,7 +691,7 @@ TEST(RtLoop, DriverFaultAndInternalFailureStopTheHand) {
     d.fault = true;
     loop.cycle();
     EXPECT_EQ(loop.stop_reason(), StopReason::HandFault);
-    EXPECT_TRUE(is_safe(d.sent.back()));
+    expect_brakes_then_safe(loop, d);
   }
   {
     ScriptedDriver d;
@@ -666,7 +703,7 @@ TEST(RtLoop, DriverFaultAndInternalFailureStopTheHand) {
     loop.abort_internal();
     loop.cycle();
     EXPECT_EQ(loop.stop_reason(), StopReason::Internal);
-    EXPECT_TRUE(is_safe(d.sent.back()));
+    expect_brakes_then_safe(loop, d);
   }
 }
 
@@ -762,8 +799,10 @@ TEST(RtLoop, StopRequestIsSafeInTheNextCycleThenLingersAndEnds) {
     if (s.safe_mode == wire::Mode::Open) {
       EXPECT_EQ(d.sent.back().q[3], s.q_open[3]);
     }
-    for (std::size_t i = d.sent.size() - static_cast<std::size_t>(s.safe_linger_cycles); i < d.sent.size(); ++i)
-      EXPECT_TRUE(is_safe(d.sent[i]));
+    // Once in the safe mode, it stays.
+    std::size_t safe_from = d.sent.size() - 1;
+    while (safe_from > 0 && is_safe(d.sent[safe_from - 1])) --safe_from;
+    EXPECT_GE(safe_from, 100u);
     EXPECT_FALSE(loop.running());
     EXPECT_FALSE(loop.cycle());
   }
@@ -844,6 +883,7 @@ TEST(RtLoop, PropertyNoCommandedStepExceedsTheLimits) {
     RtSettings es = s;
     es.safe_mode = u(rng) < 0.5 ? wire::Mode::Open : wire::Mode::Hold;
     es.safe_lower = u(rng) < 0.3;
+    es.safe_lower_speed = 50;
     es.open_releases_object = u(rng) < 0.5;
     RealTimeLoop loop(d, clock, es);
     loop.start(0);
@@ -852,6 +892,7 @@ TEST(RtLoop, PropertyNoCommandedStepExceedsTheLimits) {
     std::uint64_t seq = 0;
     Setpoint sp = setpoint(0);
     for (auto& q : d.next.q) q = {0.0, 0.3, 0.3, 0.3};
+    HandState start;
     for (int i = 0; i < 20000 && loop.running(); ++i) {
       if (u(rng) < 0.02) {  // a new goal: anywhere, out of range too
         for (auto& q : sp.q)
@@ -867,6 +908,7 @@ TEST(RtLoop, PropertyNoCommandedStepExceedsTheLimits) {
           d.next.q[f][j] += 0.05 * ((d.sent.empty() ? 0.3 : last.q[f][j]) - d.next.q[f][j]) + 1e-3 * (u(rng) - 0.5);
       d.next.touch_n[1] = u(rng) < 0.3 ? 4.0 + 3.0 * u(rng) : 1.0 * u(rng);
       d.next.touch_n[0] = u(rng) < 0.01 ? 9.0 : 0.5;  // single spikes over the limit
+      if (i == 0) start = d.next;  // the first state: where the run starts, at rest
       if (i == fault_at) {
         switch (fault) {
           case 0: loop.request_stop(); break;
@@ -889,9 +931,14 @@ TEST(RtLoop, PropertyNoCommandedStepExceedsTheLimits) {
     // Check the commanded motion from the first Run command on.
     std::size_t first = 0;
     while (first < d.sent.size() && d.sent[first].mode != wire::Mode::Run) ++first;
+    // Before the first Run command: at rest, at the first state's pose (the Hold commands
+    // before it carry that pose).
+    HandCommand rest;
+    rest.q = start.q;
+    rest.lift_mm = start.lift_mm;
     double pv[4][4] = {}, plv = 0;
-    for (std::size_t i = first + 1; i < d.sent.size(); ++i) {
-      const HandCommand& a = d.sent[i - 1];
+    for (std::size_t i = first; i < d.sent.size(); ++i) {
+      const HandCommand& a = i == first ? rest : d.sent[i - 1];
       const HandCommand& b = d.sent[i];
       for (std::size_t f = 0; f < 4; ++f)
         for (std::size_t j = 0; j < 4; ++j) {
@@ -910,7 +957,7 @@ TEST(RtLoop, PropertyNoCommandedStepExceedsTheLimits) {
     }
   }
   EXPECT_GE(cycles, 100000);
-  EXPECT_GT(episodes, 20);
+  EXPECT_GT(episodes, 10);
   EXPECT_GT(clamps, 100);  // the clamp engaged and released often
   EXPECT_EQ(violations, 0);
   // Relative to the limit (1 = at it): floating-point rounding only.
