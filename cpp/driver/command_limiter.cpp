@@ -58,7 +58,7 @@ bool limit_axis(AxisState& st, double target, const AxisLimits& lim, double dt, 
   st.v = v_new;
   st.a = a_new;
   if (p_new == x && std::abs(v_new) < 1e-15) st.v = 0;
-  return p_new != x;
+  return std::abs(p_new - x) > 1e-9;
 }
 
 void CommandLimiter::reset(const std::array<JointVec, 4>& q, double lift_mm) noexcept {
