@@ -13,7 +13,9 @@ per core but one, --hogs), each with SCHED_FIFO (priority 80, mlockall) and with
             nothing else, the machine's own wake-up latency;
   3. loop   `vgrasp-controller --driver udp://127.0.0.1:P --idle S`: the real-time loop
             holding the hand over UDP (read the state, the watchdogs, clamps, the command);
-  4. stop the emulator (SIGTERM; its stats are kept) and the hogs.
+  4. plain  the same loop with `--bench-without-safety-layer`: no command limiter, no
+            plausibility monitors, no overrun budget (the loop as it was before them);
+  5. stop the emulator (SIGTERM; its stats are kept) and the hogs.
 The two segments run back to back, not at once (they would compete for the two cores), with
 the emulator running during both so the bare loop sees the same background. They run
 sequentially rather than in interleaved pieces because each binary reports percentiles, not
@@ -30,8 +32,12 @@ Figures (microseconds), from the controller's own timing (the same CycleTiming c
   cycles   cycles run (the loop's include its start-up and the 100 ms safe linger)
 Then loop - bare for each figure: what the loop adds to the bare wake-up latency, the figure
 that matters on a virtual machine whose processors the host takes away (BUILD-NOTES.md).
+And the cycle's compute time, wake-up to send (the steady clock read at wake-up and just
+before the send: receive, rules, monitors, limiter, command), p50 and p99, with the safety
+layer (loop) and without it (plain), and the difference: what the safety layer costs.
 The watchdogs that a host stall would trip are relaxed for the benchmark (a temporary
-config: link_timeout_ms 5000, degraded_min_share 0, vision_timeout_ms 600000); a controller
+config: link_timeout_ms 5000, degraded_min_share 0, vision_timeout_ms 600000, and the
+overrun budget of --tolerate-host-stalls); a controller
 exit other than 0 still ends the benchmark. Figures are printed, never asserted.
 """
 
@@ -269,6 +275,9 @@ def figures(d: dict) -> dict:
         for p in PERCENTILES:
             v = t[f"{kind}_{p}_us"]
             out[f"{kind}_{p}_us"] = None if v is None else float(v)
+    for p in ("p50", "p99"):
+        v = t.get(f"compute_{p}_us")
+        out[f"compute_{p}_us"] = None if v is None else float(v)
     rt = d.get("realtime", d)
     out["sched_fifo"] = bool(rt.get("sched_fifo", False))
     out["mlockall"] = bool(rt.get("mlockall", False))
@@ -284,6 +293,10 @@ def write_config(workdir: str) -> str:
                 "degraded_min_share = 0.0\n"
                 "vision_timeout_ms = 600000.0\n"
                 f"stall_threshold_ms = {STALL_THRESHOLD_MS}\n"
+                "overrun_max_stall_ms = 1000.0\n"
+                "overrun_max_late = 63\n"
+                "overrun_window_ms = 1000.0\n"
+                "max_state_age_ms = 5000.0\n"
                 f"rt_priority = {RT_PRIORITY}\n")
     return path
 
@@ -304,9 +317,10 @@ def run_condition(cond: str, rnd: int, args, ctrl: str, emu_path: str, config: s
         bare_cmd = [ctrl, "--bare-loop", f"{args.seconds:g}"] + no_fifo
         loop_cmd = [ctrl, "--config", config, "--driver", f"udp://127.0.0.1:{emu.port}", "--idle",
                     f"{args.seconds:g}", "--link-timeout-ms", f"{LINK_TIMEOUT_MS:g}"] + no_fifo
-        for what in (("bare", "loop") if bare_first else ("loop", "bare")):
+        plain_cmd = loop_cmd + ["--bench-without-safety-layer"]
+        for what in (("bare", "loop", "plain") if bare_first else ("plain", "loop", "bare")):
             emu.check_alive()
-            cmd = bare_cmd if what == "bare" else loop_cmd
+            cmd = {"bare": bare_cmd, "loop": loop_cmd, "plain": plain_cmd}[what]
             seg = f"{cond} round {rnd}, {what}"
             print(f"  {seg}: {args.seconds:g} s ...", file=sys.stderr, flush=True)
             d, rc, err = run_json(cmd, seg, args.seconds)
@@ -426,6 +440,18 @@ def print_emulator(records: list[dict], rounds: int) -> None:
               f"worst wake-up {s.get('worst_wake_late_ms', '-')} ms, watchdog holds {s.get('watchdog_holds', '-')}")
 
 
+def print_compute(records: list[dict], rounds: int) -> None:
+    print(f"{'condition':<16} {'with p50':>9} {'p99':>7} {'without p50':>12} {'p99':>7} {'added p50':>10} {'p99':>7}")
+    for r in records:
+        w, wo = r["loop"]["figures"], r["plain"]["figures"]
+        if w.get("compute_p50_us") is None or wo.get("compute_p50_us") is None:
+            continue
+        add50 = w["compute_p50_us"] - wo["compute_p50_us"]
+        add99 = w["compute_p99_us"] - wo["compute_p99_us"]
+        print(f"{label(r, rounds):<16} {us(w['compute_p50_us']):>9} {us(w['compute_p99_us']):>7} "
+              f"{us(wo['compute_p50_us']):>12} {us(wo['compute_p99_us']):>7} {signed(add50):>10} {signed(add99):>7}")
+
+
 def write_json(path: str, data: dict) -> None:
     tmp = path + ".part"
     with open(tmp, "w", encoding="utf-8") as f:
@@ -498,8 +524,9 @@ def main(argv=None) -> int:
         print(f"source: {header['source']}")
         print(f"controller: {header['controller']}")
         print(f"emulator:   {header['emulator']}")
-        n_seg = 2 * len(conds) * args.rounds
-        print(f"{args.seconds:g} s per segment, {len(conds)} condition(s) x {args.rounds} round(s) x (bare, loop): "
+        n_seg = 3 * len(conds) * args.rounds
+        print(f"{args.seconds:g} s per segment, {len(conds)} condition(s) x {args.rounds} round(s) "
+              "x (bare, loop, plain): "
               f"{n_seg * args.seconds:g} s of measurement; loaded = {args.hogs} busy-loop process(es); "
               f"1 ms period, FIFO priority {RT_PRIORITY}")
         with tempfile.TemporaryDirectory(prefix="vgrasp-bench-rt-") as workdir:
@@ -521,6 +548,9 @@ def main(argv=None) -> int:
         print_table(done, args.rounds)
         print("\nWhat the loop adds (loop - bare; p99.9 and worst are dominated by host stalls here: read p50, p99):")
         medians = print_deltas(done, args.rounds)
+        print("\nCompute time of a cycle, wake-up to send (us), with the safety layer (limiter, monitors) "
+              "and without it:")
+        print_compute(done, args.rounds)
         print("\nEmulator (its own 1 kHz stepping, SCHED_OTHER):")
         print_emulator(done, args.rounds)
         refused = [label(r, args.rounds) for r in done for w in ("bare", "loop")

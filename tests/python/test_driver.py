@@ -80,7 +80,14 @@ def emulator_factory(tmp_path):
         e.stop()
 
 
+# The wall-clock runs here tolerate this machine's host stalls (tens of milliseconds,
+# several times a minute): the overrun budget of `vgrasp-controller --tolerate-host-stalls`
+# (docs/driver.md). The defaults, for a real-time machine, are proven on an injected clock.
+WALL_CLOCK_BUDGET = {"overrun_max_stall_ms": 1000, "overrun_max_late": 63, "overrun_window_ms": 1000}
+
+
 def config_file(tmp_path, **driver):
+    driver = {**WALL_CLOCK_BUDGET, **driver}
     lines = ["[driver]"]
     for k, v in driver.items():
         lines.append(f"{k} = {json.dumps(v)}" if not isinstance(v, bool) else f"{k} = {'true' if v else 'false'}")
