@@ -31,7 +31,7 @@ Figures (microseconds), from the controller's own timing (the same CycleTiming c
   stalls   cycles woken more than 2 ms late (the controller's "own stall" threshold)
   cycles   cycles run (the loop's include its start-up and the 100 ms safe linger)
 Then loop - bare for each figure: what the loop adds to the bare wake-up latency, the figure
-that matters on a virtual machine whose processors the host takes away (BUILD-NOTES.md).
+that matters on a virtual machine whose processors the host takes away (docs/driver.md).
 And the cycle's compute time, wake-up to send (the steady clock read at wake-up and just
 before the send: receive, rules, monitors, limiter, command), p50 and p99, with the safety
 layer (loop) and without it (plain), and the difference: what the safety layer costs.
