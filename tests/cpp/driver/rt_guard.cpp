@@ -17,6 +17,10 @@
 // and the counts are reported as unavailable (the ordinary build checks them).
 #if defined(__SANITIZE_ADDRESS__)
 #define VGRASP_NO_MALLOC_HOOK 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define VGRASP_NO_MALLOC_HOOK 1
+#endif
 #endif
 
 namespace {
