@@ -25,6 +25,10 @@ struct HandState {
   std::array<JointVec, 4> q{};         ///< rad
   std::array<double, 4> touch_n{};     ///< N
   double lift_mm = 0;
+  /// The state's estimated age at the loop's `now_ns` of the receive() call that returned
+  /// it: how long ago the hand took these readings, on the loop's clock (UdpDriver: from
+  /// the link filter's clock model; SimDriver: 0, the plant steps in lockstep).
+  std::int64_t age_ns = 0;
 };
 
 struct HandCommand {
@@ -48,6 +52,9 @@ class HandDriver {
   /// The hand is unusable (a fault of the driver's own: the simulation diverged, the
   /// electronics reported an error). Checked every cycle: a safety stop (hand fault).
   virtual bool faulted() const noexcept { return false; }
+  /// Commands send() could not pass on, counted since the start. Repeated failures (a
+  /// failure in send_fail_cycles cycles in a row) are a safety stop.
+  virtual std::uint64_t send_failures() const noexcept { return 0; }
   virtual const char* name() const noexcept = 0;
 };
 
