@@ -25,7 +25,10 @@ void bind_core(py::module_& m) {
       .def_readwrite("smoothing_sigma_px", &VisionConfig::smoothing_sigma_px)
       .def_readwrite("band_px", &VisionConfig::band_px)
       .def_readwrite("sample_spacing_px", &VisionConfig::sample_spacing_px)
-      .def_readwrite("normal_width_px", &VisionConfig::normal_width_px);
+      .def_readwrite("normal_width_px", &VisionConfig::normal_width_px)
+      .def_readwrite("fill_holes", &VisionConfig::fill_holes)
+      .def_readwrite("seed_window_px", &VisionConfig::seed_window_px)
+      .def_readwrite("edge_reach_px", &VisionConfig::edge_reach_px);
   py::class_<HandConfig>(m, "HandConfig", "[hand] section (per-finger overrides only through TOML or a dict).")
       .def(py::init<>())
       .def_readwrite("force_limit", &HandConfig::force_limit)

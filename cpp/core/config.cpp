@@ -265,7 +265,8 @@ Config parse_table(const toml::table& root) {
                 {"connectivity", integer(v.connectivity)}, {"median_size", integer(v.median_size)},
                 {"min_area_px", integer(v.min_area_px)}, {"smoothing_sigma_px", num(v.smoothing_sigma_px)},
                 {"band_px", num(v.band_px)}, {"sample_spacing_px", num(v.sample_spacing_px)},
-                {"normal_width_px", num(v.normal_width_px)}});
+                {"normal_width_px", num(v.normal_width_px)}, {"fill_holes", boolean(v.fill_holes)},
+                {"seed_window_px", integer(v.seed_window_px)}, {"edge_reach_px", integer(v.edge_reach_px)}});
   };
   top["hand"] = [&](const toml::node& n, const std::string& k) {
     HandConfig& h = c.hand;
@@ -451,6 +452,10 @@ void Config::validate() const {
           "expected 0.1..1000 px, got " + num_str(v.sample_spacing_px));
   require(v.normal_width_px > 0 && v.normal_width_px <= 200, "vision.normal_width_px",
           "expected more than 0 and at most 200 px, got " + num_str(v.normal_width_px));
+  require(v.seed_window_px >= 1 && v.seed_window_px % 2 == 1 && v.seed_window_px <= 31, "vision.seed_window_px",
+          "expected an odd size from 1 to 31 px, got " + std::to_string(v.seed_window_px));
+  require(v.edge_reach_px >= 0 && v.edge_reach_px <= 20, "vision.edge_reach_px",
+          "expected 0..20 px, got " + std::to_string(v.edge_reach_px));
 
   require(hand.force_limit > 0, "hand.force_limit", "expected a positive ratio, got " + num_str(hand.force_limit));
   require(hand.range_scale > 0 && hand.range_scale <= 100, "hand.range_scale",
@@ -582,7 +587,10 @@ std::string Config::to_toml() const {
                                     {"smoothing_sigma_px", vision.smoothing_sigma_px},
                                     {"band_px", vision.band_px},
                                     {"sample_spacing_px", vision.sample_spacing_px},
-                                    {"normal_width_px", vision.normal_width_px}});
+                                    {"normal_width_px", vision.normal_width_px},
+                                    {"fill_holes", vision.fill_holes},
+                                    {"seed_window_px", vision.seed_window_px},
+                                    {"edge_reach_px", vision.edge_reach_px}});
   toml::table h{{"force_limit", hand.force_limit}, {"range_scale", hand.range_scale}};
   if (hand.tip_radius_px) h.insert("tip_radius_px", *hand.tip_radius_px);
   for (std::size_t i = 0; i < 4; ++i) {

@@ -1,6 +1,9 @@
 #include "vision/segmentation.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdlib>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
@@ -8,7 +11,83 @@
 
 namespace vgrasp {
 
+namespace {
+
+/// Median of the 8-bit grey levels under a non-zero mask (both of one size); -1 when the mask is empty.
+int median_under(const cv::Mat& grey, const cv::Mat& mask) {
+  std::array<long, 256> hist{};
+  long n = 0;
+  for (int y = 0; y < grey.rows; ++y) {
+    const uchar* g = grey.ptr<uchar>(y);
+    const uchar* m = mask.ptr<uchar>(y);
+    for (int x = 0; x < grey.cols; ++x)
+      if (m[x]) {
+        ++hist[g[x]];
+        ++n;
+      }
+  }
+  if (n == 0) return -1;
+  long acc = 0;
+  for (int v = 0; v < 256; ++v) {
+    acc += hist[static_cast<std::size_t>(v)];
+    if (2 * acc >= n) return v;
+  }
+  return 255;
+}
+
+const cv::Mat& disk(int radius) {
+  static thread_local std::array<cv::Mat, 32> cache;
+  cv::Mat& k = cache[static_cast<std::size_t>(std::clamp(radius, 0, 31))];
+  if (k.empty()) k = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1));
+  return k;
+}
+
+}  // namespace
+
 Segmenter::Segmenter(const VisionConfig& cfg) : cfg_(cfg) {}
+
+// Holes: zero pixels not connected (4-neighbours) to the outside of the region's box.
+void Segmenter::fill_holes(cv::Mat& m) {
+  tmp_.create(m.rows + 2, m.cols + 2, CV_8UC1);
+  tmp_.setTo(0);
+  m.copyTo(tmp_(cv::Rect(1, 1, m.cols, m.rows)));
+  cv::floodFill(tmp_, cv::Point(0, 0), cv::Scalar(128), nullptr, cv::Scalar(0), cv::Scalar(0), 4);
+  cv::compare(tmp_(cv::Rect(1, 1, m.cols, m.rows)), cv::Scalar(128), m, cv::CMP_NE);
+}
+
+// Keeps the 8-connected part of m that holds `seed` (if the seed is on it; else m stays).
+void Segmenter::keep_component(cv::Mat& m, cv::Point seed) {
+  if (!m.at<uchar>(seed)) return;
+  keep_mask_.create(m.rows + 2, m.cols + 2, CV_8UC1);
+  keep_mask_.setTo(0);
+  cv::floodFill(m, keep_mask_, seed, cv::Scalar(), nullptr, cv::Scalar(0), cv::Scalar(0),
+                8 | cv::FLOODFILL_MASK_ONLY | (255 << 8) | cv::FLOODFILL_FIXED_RANGE);
+  keep_mask_(cv::Rect(1, 1, m.cols, m.rows)).copyTo(m);
+}
+
+// One growth step to where the object ends: the object's grey is the median over the
+// region, the background's the median over a ring 4-6 px outside it; the region takes in
+// the pixels within edge_reach_px of it whose smoothed grey is still on the object's
+// side of the level halfway between the two (connected to it), then is cleaned as the
+// flood fill's region is.
+void Segmenter::reach_edge(const cv::Mat& grey_roi, cv::Mat& m, cv::Point seed) {
+  cv::dilate(m, ring_, disk(6));
+  cv::dilate(m, grow_, disk(3));
+  cv::bitwise_and(ring_, ~grow_, ring_);
+  const int fg = median_under(grey_roi, m), bg = median_under(grey_roi, ring_);
+  if (fg < 0 || bg < 0 || std::abs(fg - bg) < 4) return;  // no measurable contrast: keep the flood's edge
+  const double level = 0.5 * (fg + bg);
+  cv::threshold(smooth_, grow_, level, 255, fg > bg ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV);
+  cv::dilate(m, ring_, disk(cfg_.edge_reach_px));
+  cv::bitwise_and(grow_, ring_, grow_);
+  cv::bitwise_or(grow_, m, m);
+  keep_component(m, seed);
+  if (cfg_.median_size > 1) {
+    cv::medianBlur(m, grow_, cfg_.median_size);
+    if (grow_.at<uchar>(seed)) grow_.copyTo(m);
+  }
+  if (cfg_.fill_holes) fill_holes(m);
+}
 
 const Segmentation& Segmenter::segment(const cv::Mat& grey, const Vec2& seed) {
   if (grey.empty() || grey.type() != CV_8UC1) throw InputError("segment: expected a non-empty 8-bit grey image");
@@ -21,45 +100,78 @@ const Segmentation& Segmenter::segment(const cv::Mat& grey, const Vec2& seed) {
     throw InputError(os.str());
   }
   const int W = grey.cols, H = grey.rows;
+  const bool fixed = cfg_.flood_range == "fixed";
+  // The flood's reference grey: the median of a window at the seed. The flood starts at
+  // the window's pixel nearest the seed whose grey lies within the tolerance of it.
+  const cv::Rect win = cv::Rect(sx - cfg_.seed_window_px / 2, sy - cfg_.seed_window_px / 2, cfg_.seed_window_px,
+                                cfg_.seed_window_px) & cv::Rect(0, 0, W, H);
+  int ref = grey.at<uchar>(sy, sx);
+  cv::Point start(sx, sy);
+  if (fixed && win.area() > 1) {
+    tmp_.create(win.size(), CV_8UC1);
+    tmp_.setTo(255);
+    ref = median_under(grey(win), tmp_);
+    int best = -1;
+    for (int y = win.y; y < win.y + win.height; ++y)
+      for (int x = win.x; x < win.x + win.width; ++x) {
+        if (std::abs(static_cast<int>(grey.at<uchar>(y, x)) - ref) > cfg_.flood_tolerance) continue;
+        const int d = (x - sx) * (x - sx) + (y - sy) * (y - sy);
+        if (best < 0 || d < best) {
+          best = d;
+          start = cv::Point(x, y);
+        }
+      }
+  }
   flood_mask_.create(H + 2, W + 2, CV_8UC1);
   flood_mask_.setTo(0);
   int flags = cfg_.connectivity | cv::FLOODFILL_MASK_ONLY | (255 << 8);
-  if (cfg_.flood_range == "fixed") flags |= cv::FLOODFILL_FIXED_RANGE;
-  const cv::Scalar tol(cfg_.flood_tolerance);
+  if (fixed) flags |= cv::FLOODFILL_FIXED_RANGE;
+  const int g0 = grey.at<uchar>(start);
+  const cv::Scalar lo(fixed ? g0 - (ref - cfg_.flood_tolerance) : cfg_.flood_tolerance);
+  const cv::Scalar up(fixed ? (ref + cfg_.flood_tolerance) - g0 : cfg_.flood_tolerance);
   cv::Rect box;
-  cv::floodFill(grey, flood_mask_, cv::Point(sx, sy), cv::Scalar(), &box, tol, tol, flags);
-  if (box.x <= 0 || box.y <= 0 || box.x + box.width >= W || box.y + box.height >= H) {
+  cv::floodFill(grey, flood_mask_, start, cv::Scalar(), &box, lo, up, flags);
+  auto reaches_border = [W, H](const cv::Rect& b) {
+    return b.x <= 0 || b.y <= 0 || b.x + b.width >= W || b.y + b.height >= H;
+  };
+  auto border_error = [&]() {
     std::ostringstream os;
     os << "the region grown from seed (" << sx << ", " << sy << ") reaches the image border: the seed lies on the"
        << " background, or the object is cut by the image's edge (seed grey " << static_cast<int>(grey.at<uchar>(sy, sx))
        << ", tolerance " << cfg_.flood_tolerance << ")";
-    throw InputError(os.str());
-  }
+    return InputError(os.str());
+  };
+  if (reaches_border(box)) throw border_error();
   Segmentation& r = result_;
   r.seed_grey = grey.at<uchar>(sy, sx);
-  r.mask.create(H, W, CV_8UC1);
-  r.mask.setTo(0);
-  // Median-filter only the region's neighbourhood: the rest of the mask is zero.
-  const int m = cfg_.median_size / 2 + 1;
+  r.reference_grey = ref;
+  // Work on the region's neighbourhood only: the rest of the mask is zero.
+  const int reach = cfg_.edge_reach_px > 0 ? 2 * cfg_.edge_reach_px + 7 : 0;
+  const int m = cfg_.median_size / 2 + 1 + reach;
   const cv::Rect roi = (box + cv::Size(2 * m, 2 * m) - cv::Point(m, m)) & cv::Rect(0, 0, W, H);
+  const cv::Point seed_roi = start - roi.tl();
   const cv::Mat region = flood_mask_(roi + cv::Point(1, 1));
   if (cfg_.median_size > 1) {
-    cv::medianBlur(region, filtered_, cfg_.median_size);
+    cv::medianBlur(region, work_, cfg_.median_size);
   } else {
-    region.copyTo(filtered_);
+    region.copyTo(work_);
   }
-  filtered_.copyTo(r.mask(roi));
   // The filter can split a thin region; keep the part that holds the seed, or,
   // if the seed pixel itself was filtered away, keep the region as it stands.
-  cv::Mat roi_mask = r.mask(roi);
-  if (roi_mask.at<uchar>(sy - roi.y, sx - roi.x)) {
-    keep_mask_.create(roi.height + 2, roi.width + 2, CV_8UC1);
-    keep_mask_.setTo(0);
-    cv::floodFill(roi_mask, keep_mask_, cv::Point(sx - roi.x, sy - roi.y), cv::Scalar(), nullptr, cv::Scalar(0),
-                  cv::Scalar(0), 8 | cv::FLOODFILL_MASK_ONLY | (255 << 8) | cv::FLOODFILL_FIXED_RANGE);
-    keep_mask_(cv::Rect(1, 1, roi.width, roi.height)).copyTo(roi_mask);
+  keep_component(work_, seed_roi);
+  if (cfg_.fill_holes) fill_holes(work_);
+  if (cfg_.edge_reach_px > 0 && work_.at<uchar>(seed_roi)) {
+    const cv::Mat grey_roi = grey(roi);
+    const double sigma = cfg_.smoothing_sigma_px;
+    if (sigma > 0) {
+      const int k = 2 * static_cast<int>(std::ceil(3 * sigma)) + 1;
+      cv::GaussianBlur(grey_roi, smooth_, cv::Size(k, k), sigma, sigma, cv::BORDER_REPLICATE);
+    } else {
+      grey_roi.copyTo(smooth_);
+    }
+    for (int it = 0; it < 2; ++it) reach_edge(grey_roi, work_, seed_roi);
   }
-  const cv::Moments mo = cv::moments(r.mask(roi), true);
+  const cv::Moments mo = cv::moments(work_, true);
   r.area_px = static_cast<long long>(std::llround(mo.m00));
   if (r.area_px < cfg_.min_area_px) {
     std::ostringstream os;
@@ -67,8 +179,12 @@ const Segmentation& Segmenter::segment(const cv::Mat& grey, const Vec2& seed) {
        << " px, fewer than vision.min_area_px = " << cfg_.min_area_px << ": too small to grasp";
     throw InputError(os.str());
   }
+  r.bbox = cv::boundingRect(work_) + roi.tl();
+  if (reaches_border(r.bbox)) throw border_error();
   r.centroid = Vec2(roi.x + mo.m10 / mo.m00, roi.y + mo.m01 / mo.m00);
-  r.bbox = cv::boundingRect(r.mask(roi)) + roi.tl();
+  r.mask.create(H, W, CV_8UC1);
+  r.mask.setTo(0);
+  work_.copyTo(r.mask(roi));
   return r;
 }
 

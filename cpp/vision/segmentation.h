@@ -1,5 +1,14 @@
 // §4 segmentation: seeded flood-fill region growing, a median filter on the region's
 // mask, and the centre of mass as the mean pixel coordinate. Frame: image pixels.
+//
+// For photographs (texture, print, highlights, soft shadows) three steps follow the
+// paper's flood fill, each switchable in [vision]: the flood's reference grey is the
+// median of a window at the seed (seed_window_px), so a seed on a dark line of print
+// still grows the object; the region's holes are filled (fill_holes), so the centre of
+// mass is that of the outline's area; and the region grows, twice, by up to
+// edge_reach_px into the pixels still on the object's side of the level halfway between
+// the object's and the background's median grey (edge_reach_px), so that the edge lies
+// where the object ends rather than where its texture changes.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -15,6 +24,7 @@ struct Segmentation {
   Vec2 centroid;       ///< mean (x, y) of the region's pixels
   long long area_px = 0;
   int seed_grey = 0;   ///< grey level at the seed
+  int reference_grey = 0;  ///< the flood's reference: the median of vision.seed_window_px at the seed
 };
 
 /// Working memory of the segmenter, reused across calls so repeated calls allocate
@@ -34,7 +44,11 @@ class Segmenter {
   cv::Mat flood_mask_;  // (H + 2) x (W + 2), as cv::floodFill wants it
   cv::Mat filtered_;
   cv::Mat keep_mask_;  // (roi + 2) for the second fill that keeps the seed's part
+  cv::Mat work_, smooth_, grow_, ring_, tmp_;  // the region's neighbourhood (roi)
   Segmentation result_;
+  void fill_holes(cv::Mat& m);
+  void reach_edge(const cv::Mat& grey_roi, cv::Mat& m, cv::Point seed);
+  void keep_component(cv::Mat& m, cv::Point seed);
 };
 
 }  // namespace vgrasp

@@ -190,11 +190,19 @@ TEST(ContourExtraction, OuterBoundaryOfAnObjectWithAHole) {
       uchar& px = ro.image.at<uchar>(y, x);
       px = cv::saturate_cast<uchar>((1 - a) * px + a * 200.0);
     }
-  Segmenter segmenter;
+  // With vision.fill_holes off, the hole is not part of the region: the centre of mass
+  // moves away from it. By default the hole is filled: the centre of mass is the disk's.
+  VisionConfig keep_holes;
+  keep_holes.fill_holes = false;
+  Segmenter segmenter(keep_holes);
   const Segmentation& seg = segmenter.segment(ro.image, c - Vec2(40, -20));
-  // The hole is not part of the region: the centre of mass moves away from it.
   EXPECT_LT(seg.centroid.x(), c.x() - 1.0);
   EXPECT_GT(seg.centroid.y(), c.y() + 1.0);
+  Segmenter filling;
+  const Segmentation& filled = filling.segment(ro.image, c - Vec2(40, -20));
+  EXPECT_LT((filled.centroid - c).norm(), 0.3);
+  EXPECT_NEAR(static_cast<double>(filled.area_px), M_PI * 96 * 96, 0.01 * M_PI * 96 * 96);
+  EXPECT_GT(filled.area_px, seg.area_px + 1800);  // the hole's pi * 25^2 = 1963 px
   ContourExtractor ex;
   const Contour contour = ex.extract(ro.image, seg);
   EXPECT_LT(signed_area(contour.points()), 0.0);
