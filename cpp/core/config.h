@@ -26,7 +26,7 @@ struct VisionConfig {
   double normal_width_px = 6.0;         ///< the tangent is the chord over this arc length (smoothing width)
   bool fill_holes = true;               ///< fill the region's holes: the centre of mass is that of the outline's area
   int seed_window_px = 7;               ///< odd; the flood's reference grey is the median of this window at the seed
-  int edge_reach_px = 4;                ///< px the region may grow, twice, to where the object meets the background; 0 = off
+  int edge_reach_px = 8;                ///< px the region may grow to where the object meets the background; 0 = off
 };
 
 /// Per-finger overrides of the default hand; anything left unset comes from the layout.

@@ -35,11 +35,11 @@ int median_under(const cv::Mat& grey, const cv::Mat& mask) {
   return 255;
 }
 
-const cv::Mat& disk(int radius) {
-  static thread_local std::array<cv::Mat, 32> cache;
-  cv::Mat& k = cache[static_cast<std::size_t>(std::clamp(radius, 0, 31))];
-  if (k.empty()) k = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1));
-  return k;
+/// The median filter of a 0/255 mask: the majority of the window (exactly what
+/// cv::medianBlur gives on such a mask, borders replicated, at a fraction of its cost).
+void median_of_mask(const cv::Mat& src, cv::Mat& dst, int size) {
+  cv::blur(src, dst, cv::Size(size, size), cv::Point(-1, -1), cv::BORDER_REPLICATE);
+  cv::threshold(dst, dst, 127, 255, cv::THRESH_BINARY);
 }
 
 }  // namespace
@@ -65,25 +65,51 @@ void Segmenter::keep_component(cv::Mat& m, cv::Point seed) {
   keep_mask_(cv::Rect(1, 1, m.cols, m.rows)).copyTo(m);
 }
 
-// One growth step to where the object ends: the object's grey is the median over the
-// region, the background's the median over a ring 4-6 px outside it; the region takes in
-// the pixels within edge_reach_px of it whose smoothed grey is still on the object's
-// side of the level halfway between the two (connected to it), then is cleaned as the
-// flood fill's region is.
+// The growth to where the object ends: the object's grey is the median over the region,
+// the background's the median over the ring 3-6 px outside it; the region takes in the
+// pixels within edge_reach_px of it whose smoothed grey is still on the object's side of
+// the level halfway between the two (connected to it), then is cleaned as the flood
+// fill's region is. One distance transform gives both the ring and the reach.
 void Segmenter::reach_edge(const cv::Mat& grey_roi, cv::Mat& m, cv::Point seed) {
-  cv::dilate(m, ring_, disk(6));
-  cv::dilate(m, grow_, disk(3));
-  cv::bitwise_and(ring_, ~grow_, ring_);
-  const int fg = median_under(grey_roi, m), bg = median_under(grey_roi, ring_);
-  if (fg < 0 || bg < 0 || std::abs(fg - bg) < 4) return;  // no measurable contrast: keep the flood's edge
-  const double level = 0.5 * (fg + bg);
-  cv::threshold(smooth_, grow_, level, 255, fg > bg ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV);
-  cv::dilate(m, ring_, disk(cfg_.edge_reach_px));
-  cv::bitwise_and(grow_, ring_, grow_);
-  cv::bitwise_or(grow_, m, m);
+  cv::bitwise_not(m, grow_);
+  cv::distanceTransform(grow_, dist_, cv::DIST_L2, cv::DIST_MASK_3, CV_32F);
+  std::array<long, 256> hf{}, hb{};
+  long nf = 0, nb = 0;
+  for (int y = 0; y < m.rows; ++y) {
+    const uchar* g = grey_roi.ptr<uchar>(y);
+    const uchar* in = m.ptr<uchar>(y);
+    const float* d = dist_.ptr<float>(y);
+    for (int x = 0; x < m.cols; ++x) {
+      if (in[x]) {
+        ++hf[g[x]];
+        ++nf;
+      } else if (d[x] > 3.f && d[x] <= 6.f) {
+        ++hb[g[x]];
+        ++nb;
+      }
+    }
+  }
+  auto median = [](const std::array<long, 256>& h, long n) {
+    long acc = 0;
+    for (int v = 0; v < 256; ++v)
+      if (2 * (acc += h[static_cast<std::size_t>(v)]) >= n) return v;
+    return 255;
+  };
+  if (nf == 0 || nb == 0) return;
+  const int fg = median(hf, nf), bg = median(hb, nb);
+  if (std::abs(fg - bg) < 4) return;  // no measurable contrast: keep the flood's edge
+  const float level = 0.5f * static_cast<float>(fg + bg), sgn = fg > bg ? 1.f : -1.f;
+  const float reach = static_cast<float>(cfg_.edge_reach_px);
+  for (int y = 0; y < m.rows; ++y) {
+    const uchar* g = smooth_.ptr<uchar>(y);
+    uchar* in = m.ptr<uchar>(y);
+    const float* d = dist_.ptr<float>(y);
+    for (int x = 0; x < m.cols; ++x)
+      if (!in[x] && d[x] <= reach && sgn * (static_cast<float>(g[x]) - level) > 0.f) in[x] = 255;
+  }
   keep_component(m, seed);
   if (cfg_.median_size > 1) {
-    cv::medianBlur(m, grow_, cfg_.median_size);
+    median_of_mask(m, grow_, cfg_.median_size);
     if (grow_.at<uchar>(seed)) grow_.copyTo(m);
   }
   if (cfg_.fill_holes) fill_holes(m);
@@ -146,13 +172,13 @@ const Segmentation& Segmenter::segment(const cv::Mat& grey, const Vec2& seed) {
   r.seed_grey = grey.at<uchar>(sy, sx);
   r.reference_grey = ref;
   // Work on the region's neighbourhood only: the rest of the mask is zero.
-  const int reach = cfg_.edge_reach_px > 0 ? 2 * cfg_.edge_reach_px + 7 : 0;
+  const int reach = cfg_.edge_reach_px > 0 ? std::max(cfg_.edge_reach_px, 6) + 2 : 0;
   const int m = cfg_.median_size / 2 + 1 + reach;
   const cv::Rect roi = (box + cv::Size(2 * m, 2 * m) - cv::Point(m, m)) & cv::Rect(0, 0, W, H);
   const cv::Point seed_roi = start - roi.tl();
   const cv::Mat region = flood_mask_(roi + cv::Point(1, 1));
   if (cfg_.median_size > 1) {
-    cv::medianBlur(region, work_, cfg_.median_size);
+    median_of_mask(region, work_, cfg_.median_size);
   } else {
     region.copyTo(work_);
   }
@@ -169,7 +195,7 @@ const Segmentation& Segmenter::segment(const cv::Mat& grey, const Vec2& seed) {
     } else {
       grey_roi.copyTo(smooth_);
     }
-    for (int it = 0; it < 2; ++it) reach_edge(grey_roi, work_, seed_roi);
+    reach_edge(grey_roi, work_, seed_roi);
   }
   const cv::Moments mo = cv::moments(work_, true);
   r.area_px = static_cast<long long>(std::llround(mo.m00));

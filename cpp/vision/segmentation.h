@@ -5,9 +5,9 @@
 // paper's flood fill, each switchable in [vision]: the flood's reference grey is the
 // median of a window at the seed (seed_window_px), so a seed on a dark line of print
 // still grows the object; the region's holes are filled (fill_holes), so the centre of
-// mass is that of the outline's area; and the region grows, twice, by up to
-// edge_reach_px into the pixels still on the object's side of the level halfway between
-// the object's and the background's median grey (edge_reach_px), so that the edge lies
+// mass is that of the outline's area; and the region grows by up to edge_reach_px into
+// the pixels still on the object's side of the level halfway between the object's and
+// the background's median grey, so that the edge lies
 // where the object ends rather than where its texture changes.
 #pragma once
 
@@ -44,7 +44,7 @@ class Segmenter {
   cv::Mat flood_mask_;  // (H + 2) x (W + 2), as cv::floodFill wants it
   cv::Mat filtered_;
   cv::Mat keep_mask_;  // (roi + 2) for the second fill that keeps the seed's part
-  cv::Mat work_, smooth_, grow_, ring_, tmp_;  // the region's neighbourhood (roi)
+  cv::Mat work_, smooth_, grow_, dist_, tmp_;  // the region's neighbourhood (roi)
   Segmentation result_;
   void fill_holes(cv::Mat& m);
   void reach_edge(const cv::Mat& grey_roi, cv::Mat& m, cv::Point seed);
