@@ -138,8 +138,13 @@ Contour ContourExtractor::extract(const cv::Mat& grey, const Segmentation& seg) 
   cv::dilate(mask, outer_, kb);
   cv::dilate(mask, ring_, kr);
   cv::bitwise_and(ring_, ~outer_, ring_);
-  const bool has_inner = cv::countNonZero(inner_) > 0;
-  fg_ = cv::mean(smooth_, has_inner ? inner_ : mask)[0];
+  // The object's grey next to its edge (a ring just inside, as the background's just
+  // outside): filled holes, print and texture deeper inside do not move the level.
+  cv::erode(mask, tmp_, kr);
+  cv::bitwise_and(inner_, ~tmp_, tmp_);
+  const bool has_ring = cv::countNonZero(tmp_) > 0;
+  const bool has_inner = has_ring || cv::countNonZero(inner_) > 0;
+  fg_ = cv::mean(smooth_, has_ring ? tmp_ : has_inner ? inner_ : mask)[0];
   bg_ = cv::mean(smooth_, ring_)[0];
   const double contrast = fg_ - bg_;
   if (std::abs(contrast) < 4.0)
