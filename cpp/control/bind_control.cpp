@@ -160,6 +160,7 @@ void bind_control(py::module_& m) {
       .def_readonly("dropped_frames", &ExecutionReport::dropped_frames)
       .def_readonly("sim_time_s", &ExecutionReport::sim_time_s)
       .def_readonly("grasp_tips_mm", &ExecutionReport::grasp_tips_mm)
+      .def_readonly("led_search_steps", &ExecutionReport::led_search_steps)
       .def_property_readonly("frame_initial", [](const ExecutionReport& r) { return frame_or_none(r.frame_initial); })
       .def_property_readonly("frame_grasped", [](const ExecutionReport& r) { return frame_or_none(r.frame_grasped); })
       .def_property_readonly("frame_lifted", [](const ExecutionReport& r) { return frame_or_none(r.frame_lifted); });

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "control/hand_mask.h"
 #include "core/errors.h"
 
 namespace vgrasp {
@@ -16,6 +17,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kGravity = 9.81;
 /// Frames an LED may stay unseen, or the camera deliver nothing, before a phase gives up.
 constexpr int kLostFramesMax = 25;
+/// The fingers painted out of the planning frame are this much wider than the fingertip.
+constexpr double kFingerMaskMargin_mm = 1.5;
 
 /// Thrown inside a phase; run_vision/run_tactile turn it into the report's failure.
 struct ExecutionFailure {
@@ -160,18 +163,6 @@ void GraspExecutor::identify_and_calibrate(ExecutionReport& rep) {
   const int led_timeout = kLostFramesMax;
   const double frame_s = e.frame_period_s;
 
-  // Frames with all four LEDs, waiting out dropped frames and hidden LEDs.
-  auto four_blobs = [&](const char* when) {
-    bool any_frame = false;
-    for (int tries = 0; tries < led_timeout; ++tries) {
-      wait(frame_s);
-      auto blobs = observe_blobs();
-      any_frame = any_frame || blobs.has_value();
-      if (blobs && blobs->size() == 4) return *blobs;
-    }
-    if (!any_frame) fail("the camera delivered no frame for " + std::to_string(led_timeout) + " frames");
-    fail(std::string("LED lost: four fingertip LEDs not seen ") + when);
-  };
   // The blob nearest to `near` within `gate`, waiting out drops and hidden LEDs.
   auto blob_near = [&](int f, const Vec2& near, double gate) {
     for (int tries = 0; tries < led_timeout; ++tries) {
@@ -190,7 +181,43 @@ void GraspExecutor::identify_and_calibrate(ExecutionReport& rep) {
   };
 
   wait(0.2);  // let the hand settle at its start posture
-  std::vector<Vec2> rest = four_blobs("at the start");
+  // Fingertips out of view at the start (a camera that does not see the whole hand): the
+  // fingertips move toward the hand's centre in steps until all four LEDs are seen
+  // (docs/camera.md); a touch on the way, or no luck after the last step, fails the trial.
+  std::vector<Vec2> rest;
+  constexpr int kInwardSteps = 4;
+  constexpr double kInwardStep_mm = 3.0;
+  std::size_t seen = 0;
+  for (int step = 0; rest.empty(); ++step) {
+    const int tries = step == 0 ? led_timeout : 5;
+    bool any_frame = false;
+    for (int t = 0; t < tries && rest.empty(); ++t) {
+      if (t > 0 || step > 0) wait(frame_s);
+      auto blobs = observe_blobs();
+      any_frame = any_frame || blobs.has_value();
+      if (blobs) seen = blobs->size();
+      if (blobs && blobs->size() == 4) rest = *blobs;
+    }
+    if (!rest.empty()) break;
+    if (!any_frame) fail("the camera delivered no frame for " + std::to_string(tries) + " frames");
+    if (seen > 4 || step == kInwardSteps)
+      fail("LED lost: " + std::to_string(seen) + " bright blobs where the four fingertip LEDs were expected at the " +
+           "start" + (step > 0 ? ", after moving the fingertips " + fmt(step * kInwardStep_mm, 0) +
+                                    " mm toward the hand's centre"
+                               : std::string()) +
+           " (the camera does not see the whole hand: check its mount and field of view)");
+    std::array<Vec2, 4> goal = tip_cmd_;
+    for (std::size_t f = 0; f < 4; ++f)
+      goal[f] = tip_cmd_[f] - kInwardStep_mm * (tip_cmd_[f].norm() > 1e-9 ? Vec2(tip_cmd_[f].normalized()) : Vec2::Zero());
+    move_tips(goal, 20.0, {true, true, true, true});
+    wait(0.1);
+    const auto touch = io_.touch();
+    for (std::size_t f = 0; f < 4; ++f)
+      if (touch[f] > 4 * e.contact_threshold_n)
+        fail("collision: the " + std::string(kFingerNames[f]) +
+             " touched something while the fingertips moved toward the hand's centre to bring their LEDs into view");
+    ++rep.led_search_steps;
+  }
   const double d = e.calibration_move_mm;
   const double gate = 10.0 + 12.0 * d;  // no camera images a millimetre as more than 12 px here
   std::array<Vec2, 4> p0{};
@@ -277,6 +304,22 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
   }
   if (!frame) fail("no camera frame for planning");
   if (keep_frames_) rep.frame_initial = *frame;  // shared: planning only reads it
+  // The fingers, where the controller expects them (its model, joint readings and the
+  // image Jacobians, anchored at the tracked LEDs), are painted out of the frames used to
+  // find and to segment the object (as bright as the table), so a finger whose silhouette
+  // touches the object's does not grow into its region. The seed is looked for with the
+  // fingers wholly painted out; the planner's frame keeps, under the fingers, what is as
+  // dark as the object at the seed (a finger reaching over the object is hidden by it).
+  std::array<std::array<Vec2, 4>, 4> chains{};
+  std::array<double, 4> finger_r{};
+  for (int f = 0; f < 4; ++f) {
+    const auto fi = static_cast<std::size_t>(f);
+    chains[fi] = finger_chain_px(finger_chain_mm(kin_.finger(f).geometry(), io_.joint_positions(f)),
+                                 tracker_.last()[fi], J_[fi]);
+    finger_r[fi] = (kin_.geometry().tip_radius_mm + kFingerMaskMargin_mm) * std::sqrt(std::abs(J_[fi].determinant()));
+  }
+  cv::Mat no_fingers = frame->clone();
+  erase_fingers(no_fingers, chains, finger_r);
 
   // Where to seed the segmentation: the experiment's click, or found in the image.
   if (e.seed == "given" && seed_px) {
@@ -288,9 +331,20 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
     for (std::size_t f = 0; f < 4; ++f)
       tip_px = std::max(tip_px, kin_.geometry().tip_radius_mm * std::sqrt(std::abs(J_[f].determinant())));
     const std::vector<Vec2> leds(tracker_.last().begin(), tracker_.last().end());
-    rep.seed_px = find_object_seed(*frame, cfg_.vision.min_area_px, leds, tip_px + 4.0);
+    rep.seed_px = find_object_seed(no_fingers, cfg_.vision.min_area_px, leds, tip_px + 4.0);
     rep.seed_source = "auto";
     if (!rep.seed_px) fail("no object found in the image");
+  }
+  {
+    const Vec2 s = *rep.seed_px;
+    const int sx = std::clamp(static_cast<int>(std::lround(s.x())), 2, no_fingers.cols - 3);
+    const int sy = std::clamp(static_cast<int>(std::lround(s.y())), 2, no_fingers.rows - 3);
+    std::array<uchar, 25> patch{};
+    for (int k = 0; k < 25; ++k) patch[static_cast<std::size_t>(k)] = no_fingers.at<uchar>(sy - 2 + k / 5, sx - 2 + k % 5);
+    std::nth_element(patch.begin(), patch.begin() + 12, patch.end());
+    cv::Mat planning = frame->clone();
+    erase_fingers(planning, chains, finger_r, 255, patch[12] + cfg_.vision.flood_tolerance / 2);
+    frame = planning;
   }
 
   // The hand in the image: each finger's range and tip mapped through its Jacobian,

@@ -76,6 +76,8 @@ struct ExecutionReport {
   cv::Mat frame_initial, frame_grasped, frame_lifted;
   /// Commanded fingertip positions (hand frame) at the end of grasping.
   std::array<Vec2, 4> grasp_tips_mm{};
+  /// Steps toward the hand's centre taken at the start to bring every LED into view.
+  int led_search_steps = 0;
 };
 
 class GraspExecutor {

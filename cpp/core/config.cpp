@@ -146,7 +146,16 @@ std::vector<Field> fields_of(CameraConfig& c) {
           real("background_level", c.background_level, 0, 255),
           real("fingertip_level", c.fingertip_level, 0, 255),
           real("led_level", c.led_level, 0, 255),
-          real("led_radius_mm", c.led_radius_mm, 0.1, 20)};
+          real("led_radius_mm", c.led_radius_mm, 0.1, 20),
+          real("mirror_probability", c.mirror_probability, 0, 1),
+          real("distortion_max", c.distortion_max, 0, 0.2),
+          real("vignette", c.vignette, 0, 0.9),
+          real("light_gradient_max", c.light_gradient_max, 0, 0.5),
+          real("flicker", c.flicker, 0, 0.5),
+          real("led_bloom_px", c.led_bloom_px, 0, 20),
+          real("led_bloom_gain", c.led_bloom_gain, 0, 4),
+          boolean_f("hand_silhouette", c.hand_silhouette),
+          real("link_level", c.link_level, 0, 255)};
 }
 
 std::vector<Field> fields_of(ExecutionConfig& e) {

@@ -120,6 +120,17 @@ struct CameraConfig {
   double noise_sigma = 3.0;             ///< grey levels
   double object_level = 55, background_level = 200, fingertip_level = 120, led_level = 255;
   double led_radius_mm = 2.0;
+  // Realism of the mount, the lens and the light (docs/camera.md); the defaults are the
+  // ideal world's (off). The realism profiles set them (cpp/core/camera_profile.cpp).
+  double mirror_probability = 0.0;      ///< chance a trial's camera is mirrored (when mirror is false)
+  double distortion_max = 0.0;          ///< radial distortion at the image corner, +- this fraction of the radius
+  double vignette = 0.12;               ///< the table's light falls off by this fraction to the image corner
+  double light_gradient_max = 0.0;      ///< illumination varies linearly across the image by up to +- this fraction
+  double flicker = 0.0;                 ///< illumination changes by up to +- this fraction from frame to frame
+  double led_bloom_px = 0.0;            ///< width (sigma) of the halo an over-exposed LED blooms into; 0 = none
+  double led_bloom_gain = 0.0;          ///< the halo's peak, as a fraction of led_level
+  bool hand_silhouette = false;         ///< draw the finger links as the camera sees them from below
+  double link_level = 120;              ///< grey level of the finger links' silhouettes
 };
 
 /// Grasp execution (§6). Hand-frame millimetres and seconds unless a key says px.

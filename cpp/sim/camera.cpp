@@ -17,8 +17,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
-/// Relative fall-off of the table's light from the principal point to the image corners.
-constexpr double kVignette = 0.12;
 
 std::string num(double v) {
   std::ostringstream os;
@@ -50,6 +48,10 @@ void check_model_settings(const CameraConfig& c) {
           "expected 0..180 degrees, got " + num(c.yaw_max_deg));
   require(std::isfinite(c.shift_max_mm) && c.shift_max_mm >= 0, "shift_max_mm",
           "expected a non-negative shift, got " + num(c.shift_max_mm));
+  require(std::isfinite(c.mirror_probability) && c.mirror_probability >= 0 && c.mirror_probability <= 1,
+          "mirror_probability", "expected a probability 0..1, got " + num(c.mirror_probability));
+  require(std::isfinite(c.distortion_max) && c.distortion_max >= 0 && c.distortion_max <= 0.2, "distortion_max",
+          "expected 0..0.2 (a fraction of the corner's radius), got " + num(c.distortion_max));
 }
 
 /// The settings that shape the rendering.
@@ -66,6 +68,18 @@ void check_render_settings(const CameraConfig& c) {
     require(std::isfinite(v) && v >= 0 && v <= 255, key, "expected 0..255 grey levels, got " + num(v));
   require(std::isfinite(c.led_radius_mm) && c.led_radius_mm > 0, "led_radius_mm",
           "expected a positive radius, got " + num(c.led_radius_mm));
+  require(std::isfinite(c.link_level) && c.link_level >= 0 && c.link_level <= 255, "link_level",
+          "expected 0..255 grey levels, got " + num(c.link_level));
+  require(std::isfinite(c.vignette) && c.vignette >= 0 && c.vignette < 1, "vignette",
+          "expected a fraction 0..1, got " + num(c.vignette));
+  require(std::isfinite(c.light_gradient_max) && c.light_gradient_max >= 0 && c.light_gradient_max < 1,
+          "light_gradient_max", "expected a fraction 0..1, got " + num(c.light_gradient_max));
+  require(std::isfinite(c.flicker) && c.flicker >= 0 && c.flicker < 1, "flicker",
+          "expected a fraction 0..1, got " + num(c.flicker));
+  require(std::isfinite(c.led_bloom_px) && c.led_bloom_px >= 0 && c.led_bloom_px <= 20, "led_bloom_px",
+          "expected 0..20 px, got " + num(c.led_bloom_px));
+  require(std::isfinite(c.led_bloom_gain) && c.led_bloom_gain >= 0 && c.led_bloom_gain <= 4, "led_bloom_gain",
+          "expected 0..4, got " + num(c.led_bloom_gain));
 }
 
 /// splitmix64 finaliser: a well-mixed 64-bit value of (seed, frame).
@@ -96,8 +110,9 @@ class Rasteriser {
  public:
   Rasteriser(cv::Mat& img, std::vector<float>& acc) : img_(img), acc_(acc) {}
 
-  /// Blends `level` into the image with the polygon's coverage as opacity.
-  void paint(const std::vector<Vec2>& poly, float level) {
+  /// Blends `level` into the image with the polygon's coverage as opacity; with `light`
+  /// (CV_32F, the image's size), the level is lit by light(r, c) * scale.
+  void paint(const std::vector<Vec2>& poly, float level, const cv::Mat* light = nullptr, float scale = 1.0f) {
     if (poly.size() < 3) return;
     // Not finite, or so far out (a point next to the camera's plane) that the cell
     // indices would overflow: not drawn.
@@ -126,6 +141,16 @@ class Rasteriser {
       const float* a = &acc_[static_cast<std::size_t>(r - row0_) * stride_];
       float* px = img_.ptr<float>(r);
       float cover = 0.0f;
+      if (light) {
+        const float* g = light->ptr<float>(r);
+        const float lit = level * scale;
+        for (int c = col0; c <= col1; ++c) {
+          cover += a[c];
+          const float alpha = std::min(std::abs(cover), 1.0f);
+          px[c] += alpha * (lit * g[c] - px[c]);
+        }
+        continue;
+      }
       for (int c = col0; c <= col1; ++c) {
         cover += a[c];
         const float alpha = std::min(std::abs(cover), 1.0f);
@@ -197,6 +222,46 @@ void disc_polygon(const Vec2& c, double r, std::vector<Vec2>& out) {
   for (int k = 0; k < n; ++k) out.emplace_back(c.x() + r_eq * std::cos(k * step), c.y() + r_eq * std::sin(k * step));
 }
 
+/// A link's silhouette: the hull of two discs (centres a, b; radii ra, rb) as one polygon,
+/// each end a half circle (the tangents of the taper are taken perpendicular to a -> b,
+/// which is exact for equal radii and off by well under a pixel for a link's taper).
+void capsule_polygon(const Vec2& a, double ra, const Vec2& b, double rb, std::vector<Vec2>& out) {
+  const Vec2 d = b - a;
+  const double len = d.norm();
+  if (len < 1e-9) {
+    disc_polygon(a, std::max(ra, rb), out);
+    return;
+  }
+  const double phi = std::atan2(d.y(), d.x());
+  const int n = std::clamp(static_cast<int>(std::ceil(kPi * std::max(ra, rb) / 1.5)), 8, 128);
+  out.clear();
+  for (int k = 0; k <= n; ++k) {  // around b, from +normal through +d to -normal
+    const double t = phi + 0.5 * kPi - kPi * k / n;
+    out.emplace_back(b.x() + rb * std::cos(t), b.y() + rb * std::sin(t));
+  }
+  for (int k = 0; k <= n; ++k) {  // around a, from -normal through -d to +normal
+    const double t = phi - 0.5 * kPi - kPi * k / n;
+    out.emplace_back(a.x() + ra * std::cos(t), a.y() + ra * std::sin(t));
+  }
+}
+
+/// Whether p lies inside the polygon (crossing number).
+bool inside_polygon(const std::vector<Vec2>& poly, const Vec2& p) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Vec2 &a = poly[i], &b = poly[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+      in = !in;
+  }
+  return in;
+}
+
+/// k1 that puts a radial distortion of `fraction` at the image corner of a model.
+double k1_for_corner(const CameraModel& m, double fraction) {
+  const double rx = 0.5 * m.width / std::abs(m.fx), ry = 0.5 * m.height / std::abs(m.fy);
+  return fraction / (rx * rx + ry * ry);
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------
@@ -206,20 +271,31 @@ void disc_polygon(const Vec2& c, double r, std::vector<Vec2>& out) {
 std::optional<Vec2> CameraModel::project(const Eigen::Vector3d& world_mm) const noexcept {
   const Eigen::Vector3d c = R * world_mm + t;
   if (!(c.z() > 1e-6)) return std::nullopt;
-  return Vec2(fx * c.x() / c.z() + cx, fy * c.y() / c.z() + cy);
+  const double x = c.x() / c.z(), y = c.y() / c.z();
+  if (k1 == 0.0) return Vec2(fx * x + cx, fy * y + cy);
+  const double r2 = x * x + y * y;
+  // Barrel distortion folds back beyond the radius where r (1 + k1 r^2) stops growing.
+  if (k1 < 0.0 && !(r2 < -1.0 / (3.0 * k1))) return std::nullopt;
+  const double s = 1.0 + k1 * r2;
+  return Vec2(fx * x * s + cx, fy * y * s + cy);
 }
 
 std::optional<Eigen::Matrix2d> CameraModel::plane_jacobian(const Eigen::Vector3d& world_mm) const noexcept {
   const Eigen::Vector3d c = R * world_mm + t;
   if (!(c.z() > 1e-6)) return std::nullopt;
-  Eigen::Matrix2d J;
-  const double z2 = c.z() * c.z();
+  const double x = c.x() / c.z(), y = c.y() / c.z(), r2 = x * x + y * y;
+  if (k1 < 0.0 && !(r2 < -1.0 / (3.0 * k1))) return std::nullopt;
+  // d(distorted) / d(x, y): s I + 2 k1 (x, y)^T (x, y), with s = 1 + k1 r^2.
+  const double s = 1.0 + k1 * r2;
+  Eigen::Matrix2d D;
+  D << s + 2 * k1 * x * x, 2 * k1 * x * y, 2 * k1 * x * y, s + 2 * k1 * y * y;
+  Eigen::Matrix2d N;  // d(x, y) / d(world x, world y), the point moving in its horizontal plane
   for (int k = 0; k < 2; ++k) {  // moving along world x (k = 0) or y (k = 1) moves c by R.col(k)
     const Eigen::Vector3d dc = R.col(k);
-    J(0, k) = fx * (dc.x() * c.z() - c.x() * dc.z()) / z2;
-    J(1, k) = fy * (dc.y() * c.z() - c.y() * dc.z()) / z2;
+    N(0, k) = (dc.x() * c.z() - c.x() * dc.z()) / (c.z() * c.z());
+    N(1, k) = (dc.y() * c.z() - c.y() * dc.z()) / (c.z() * c.z());
   }
-  return J;
+  return Eigen::DiagonalMatrix<double, 2>(fx, fy) * D * N;
 }
 
 CameraModel CameraModel::nominal(const CameraConfig& cfg) {
@@ -232,6 +308,7 @@ CameraModel CameraModel::nominal(const CameraConfig& cfg) {
   m.cy = 0.5 * (cfg.height - 1);
   m.R.setIdentity();
   m.t = Eigen::Vector3d(0.0, 0.0, cfg.distance_mm);  // -R * (0, 0, -distance)
+  m.mount.distance_mm = cfg.distance_mm;
   return m;
 }
 
@@ -262,8 +339,14 @@ CameraModel CameraModel::random(const CameraConfig& cfg, std::uint64_t seed) {
   // point images at the principal point whatever the tilt.
   const Eigen::Vector3d centre = Eigen::Vector3d(aim.x(), aim.y(), 0.0) - distance * cam_to_world.col(2);
   m.R = cam_to_world.transpose();
-  if (cfg.mirror) m.R.row(0) *= -1.0;  // a mirror in the optical path flips the image's x
+  // Draws added after the original ones, so a seed gives the same pose as before.
+  const bool mirror_draw = rng.uniform() < cfg.mirror_probability;
+  const double distortion = sym(cfg.distortion_max);
+  const bool mirrored = cfg.mirror || mirror_draw;
+  if (mirrored) m.R.row(0) *= -1.0;  // a mirror in the optical path flips the image's x
   m.t = -m.R * centre;
+  m.k1 = k1_for_corner(m, distortion);
+  m.mount = {tilt, toward, yaw, distance, aim, mirrored, distortion};
   return m;
 }
 
@@ -281,16 +364,30 @@ SimCamera::SimCamera(const CameraModel& model, const CameraConfig& cfg, std::uin
           "expected -1 (none) or a finger 0..3, got " + std::to_string(faults_.hide_led_finger));
   require(std::isfinite(faults_.extra_noise_sigma) && faults_.extra_noise_sigma >= 0, "faults.extra_noise_sigma",
           "expected a non-negative sigma, got " + num(faults_.extra_noise_sigma));
+  // The light: a linear gradient across the image, drawn per camera from the noise seed
+  // (amplitude uniform up to light_gradient_max at the corner's distance, direction
+  // uniform), on the table and on every shape; the LEDs shine by themselves.
+  const double rmax = 0.5 * std::hypot(double(model.width), double(model.height));
+  double grad = 0.0, gdir = 0.0;
+  if (cfg.light_gradient_max > 0) {
+    Rng rng(mix(noise_seed ^ 0x6C16A7ULL, 0));
+    grad = cfg.light_gradient_max * rng.uniform();
+    gdir = 2.0 * kPi * rng.uniform();
+    light_.create(model.height, model.width, CV_32F);
+  }
   // The lit table: brightest at the principal point (the lens's axis), falling off
-  // quadratically to 1 - kVignette at the image's corner distance.
+  // quadratically to 1 - vignette at the image's corner distance.
   background_.create(model.height, model.width, CV_32F);
-  const double r2max = 0.25 * (double(model.width) * model.width + double(model.height) * model.height);
+  const double gx = grad * std::cos(gdir) / rmax, gy = grad * std::sin(gdir) / rmax;
   for (int y = 0; y < model.height; ++y) {
     float* b = background_.ptr<float>(y);
+    float* g = light_.empty() ? nullptr : light_.ptr<float>(y);
     const double dy = y - model.cy;
     for (int x = 0; x < model.width; ++x) {
       const double dx = x - model.cx;
-      b[x] = static_cast<float>(cfg.background_level * (1.0 - kVignette * (dx * dx + dy * dy) / r2max));
+      const double lit = 1.0 + gx * dx + gy * dy;
+      if (g) g[x] = static_cast<float>(lit);
+      b[x] = static_cast<float>(cfg.background_level * lit * (1.0 - cfg.vignette * (dx * dx + dy * dy) / (rmax * rmax)));
     }
   }
 }
@@ -301,52 +398,133 @@ std::optional<cv::Mat> SimCamera::render(const CameraScene& scene) {
     return std::nullopt;
   if (!(std::isfinite(scene.tip_radius_mm) && scene.tip_radius_mm > 0))
     throw InputError("camera scene: tip_radius_mm must be positive, got " + num(scene.tip_radius_mm));
-  background_.copyTo(work_);
+  // This frame's light: the flicker scales the table and every shape alike.
+  float flick = 1.0f;
+  if (cfg_.flicker > 0) {
+    Rng rng(mix(seed_ ^ 0xF11CE5ULL, static_cast<std::uint64_t>(frame)));
+    flick = static_cast<float>(1.0 + cfg_.flicker * (2.0 * rng.uniform() - 1.0));
+  }
+  if (flick != 1.0f) {
+    background_.convertTo(work_, CV_32F, flick);
+  } else {
+    background_.copyTo(work_);
+  }
+  const cv::Mat* light = light_.empty() ? nullptr : &light_;
   Rasteriser raster(work_, acc_);
+  const auto paint_lit = [&](const std::vector<Vec2>& poly, double level) {
+    if (light || flick != 1.0f) {
+      if (light) {
+        raster.paint(poly, static_cast<float>(level), light, flick);
+      } else {
+        raster.paint(poly, static_cast<float>(level * flick));
+      }
+    } else {
+      raster.paint(poly, static_cast<float>(level));
+    }
+  };
   const double f_mean = 0.5 * (std::abs(model_.fx) + std::abs(model_.fy));
 
   // The footprint, projected vertex by vertex (vertices behind the camera are skipped).
+  // Under a distorting lens straight edges image as curves: they are cut into pieces of
+  // at most 2 mm first.
   poly_px_.clear();
   double z_bottom = std::numeric_limits<double>::infinity();
   if (!scene.object_bottom.empty()) {
     z_bottom = 0.0;
-    for (const Eigen::Vector3d& p : scene.object_bottom) {
-      z_bottom += p.z();
-      if (const auto q = model_.project(p)) poly_px_.push_back(*q);
-    }
+    for (const Eigen::Vector3d& p : scene.object_bottom) z_bottom += p.z();
     z_bottom /= static_cast<double>(scene.object_bottom.size());
+    const std::size_t n = scene.object_bottom.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector3d& a = scene.object_bottom[i];
+      if (model_.k1 == 0.0) {
+        if (const auto q = model_.project(a)) poly_px_.push_back(*q);
+        continue;
+      }
+      const Eigen::Vector3d& b = scene.object_bottom[i + 1 == n ? 0 : i + 1];
+      const int pieces = std::clamp(static_cast<int>(std::ceil((b - a).norm() / 2.0)), 1, 256);
+      for (int k = 0; k < pieces; ++k)
+        if (const auto q = model_.project(a + (b - a) * (static_cast<double>(k) / pieces))) poly_px_.push_back(*q);
+    }
   }
 
   const bool hiding = frame >= faults_.hide_led_from && frame < faults_.hide_led_from + faults_.hide_led_frames;
+  // The size in pixels of a length r at a point (the lens's local magnification).
+  const auto radius_px = [&](const Eigen::Vector3d& p, double r) {
+    const Eigen::Vector3d c = model_.R * p + model_.t;
+    const double r2 = (c.x() * c.x() + c.y() * c.y()) / (c.z() * c.z());
+    return f_mean * (1.0 + model_.k1 * r2) * r / c.z();
+  };
   const auto draw_disc = [&](int i) {
     const Eigen::Vector3d& centre = scene.fingertips[static_cast<std::size_t>(i)];
-    const Eigen::Vector3d cam = model_.R * centre + model_.t;
     const auto c = model_.project(centre);
     if (!c) return;
-    disc_polygon(*c, f_mean * scene.tip_radius_mm / cam.z(), disc_px_);
-    raster.paint(disc_px_, static_cast<float>(cfg_.fingertip_level));
+    disc_polygon(*c, radius_px(centre, scene.tip_radius_mm), disc_px_);
+    paint_lit(disc_px_, cfg_.fingertip_level);
   };
-  const auto draw_led = [&](int i) {
+  std::array<std::optional<Vec2>, 4> led_px{};  // LEDs drawn and not hidden by the footprint
+  std::array<double, 4> led_r{};
+  const auto draw_led = [&](int i, bool back) {
     if (hiding && i == faults_.hide_led_finger) return;
     const Eigen::Vector3d led = led_point(scene.fingertips[static_cast<std::size_t>(i)], scene.tip_radius_mm);
     const auto l = model_.project(led);
     if (!l) return;
-    disc_polygon(*l, f_mean * cfg_.led_radius_mm / (model_.R * led + model_.t).z(), disc_px_);
+    const double r = radius_px(led, cfg_.led_radius_mm);
+    disc_polygon(*l, r, disc_px_);
     raster.paint(disc_px_, static_cast<float>(cfg_.led_level));
+    if (!(back && poly_px_.size() >= 3 && inside_polygon(poly_px_, *l)))
+      led_px[static_cast<std::size_t>(i)] = *l, led_r[static_cast<std::size_t>(i)] = r;
+  };
+  // The finger links, seen from below: each a capsule's outline.
+  const bool links = cfg_.hand_silhouette && scene.link_radius_mm > 0;
+  const auto draw_links = [&](int i, bool back) {
+    const auto& chain = scene.finger_chains[static_cast<std::size_t>(i)];
+    for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+      const bool is_back = std::min(chain[k].z(), chain[k + 1].z()) - scene.link_radius_mm > z_bottom;
+      if (is_back != back) continue;
+      const auto a = model_.project(chain[k]), b = model_.project(chain[k + 1]);
+      if (!a || !b) continue;
+      capsule_polygon(*a, radius_px(chain[k], scene.link_radius_mm), *b, radius_px(chain[k + 1], scene.link_radius_mm),
+                      disc_px_);
+      paint_lit(disc_px_, cfg_.link_level);
+    }
   };
   // Painter's order by depth (the camera looks up, so lower is nearer): fingertips whose
   // lowest point is above the object's bottom face are behind the footprint. Within a
-  // layer, the LEDs come after every disc: an LED is its sphere's lowest point, which no
-  // other fingertip at the same height can hide from below.
+  // layer, the links come first (they are above their tips), and the LEDs after every
+  // disc: an LED is its sphere's lowest point, which no other fingertip at the same height
+  // can hide from below.
   const auto behind = [&](int i) {
     return scene.fingertips[static_cast<std::size_t>(i)].z() - scene.tip_radius_mm > z_bottom;
   };
   for (const bool back : {true, false}) {
+    if (links)
+      for (int i = 0; i < 4; ++i) draw_links(i, back);
     for (int i = 0; i < 4; ++i)
       if (behind(i) == back) draw_disc(i);
     for (int i = 0; i < 4; ++i)
-      if (behind(i) == back) draw_led(i);
-    if (back) raster.paint(poly_px_, static_cast<float>(cfg_.object_level));
+      if (behind(i) == back) draw_led(i, back);
+    if (back) paint_lit(poly_px_, cfg_.object_level);
+  }
+  // Blooming: an over-exposed LED spills into a halo around its disc, flat on the disc and
+  // falling off as a Gaussian of led_bloom_px beyond its rim (added light, clipped later).
+  if (cfg_.led_bloom_px > 0 && cfg_.led_bloom_gain > 0) {
+    const double sig = cfg_.led_bloom_px, peak = cfg_.led_bloom_gain * cfg_.led_level;
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (!led_px[i]) continue;
+      const Vec2 c = *led_px[i];
+      const double reach = led_r[i] + 4.0 * sig;
+      const int x0 = std::max(0, static_cast<int>(std::floor(c.x() - reach)));
+      const int x1 = std::min(work_.cols - 1, static_cast<int>(std::ceil(c.x() + reach)));
+      const int y0 = std::max(0, static_cast<int>(std::floor(c.y() - reach)));
+      const int y1 = std::min(work_.rows - 1, static_cast<int>(std::ceil(c.y() + reach)));
+      for (int y = y0; y <= y1; ++y) {
+        float* px = work_.ptr<float>(y);
+        for (int x = x0; x <= x1; ++x) {
+          const double d = std::max(0.0, std::hypot(x - c.x(), y - c.y()) - led_r[i]);
+          px[x] += static_cast<float>(peak * std::exp(-0.5 * d * d / (sig * sig)));
+        }
+      }
+    }
   }
 
   if (cfg_.blur_sigma_px > 0)

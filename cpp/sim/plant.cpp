@@ -692,4 +692,31 @@ std::array<double, 4> Plant::contact_normal_force() const noexcept {
   return out;
 }
 
+// --- truth for the camera: the finger links (kept at the end, a separate accessor) ---
+
+FingerChain Plant::finger_chain_world_mm(int finger) const noexcept {
+  FingerChain out;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (auto& p : out.points) p = Eigen::Vector3d::Constant(nan);
+  if (finger < 0 || finger > 3) return out;
+  const mjModel* m = impl_->m.get();
+  const mjData* d = impl_->d.get();
+  out.points[3] = fingertip_world_mm(finger);
+  // From the tip inwards: each link's proximal end is its end farther from the next point.
+  for (int k = 3; k >= 1; --k) {
+    const std::string name = "f" + std::to_string(finger) + "_link" + std::to_string(k);
+    const int g = mj_name2id(m, mjOBJ_GEOM, name.c_str());
+    if (g < 0 || m->geom_type[g] != mjGEOM_CAPSULE) return out;
+    const mjtNum* c = d->geom_xpos + 3 * g;
+    const mjtNum* r = d->geom_xmat + 9 * g;
+    const Eigen::Vector3d centre(c[0], c[1], c[2]), axis(r[2], r[5], r[8]);
+    const double half = m->geom_size[3 * g + 1];
+    const Eigen::Vector3d e1 = (centre + half * axis) / kMm, e2 = (centre - half * axis) / kMm;
+    const Eigen::Vector3d& next = out.points[static_cast<std::size_t>(k)];
+    out.points[static_cast<std::size_t>(k - 1)] = (e1 - next).norm() > (e2 - next).norm() ? e1 : e2;
+    if (k == 3) out.radius_mm = m->geom_size[3 * g] / kMm;
+  }
+  return out;
+}
+
 }  // namespace vgrasp

@@ -63,6 +63,8 @@ struct ObjectPose {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity(); ///< object frame -> world
 };
 
+struct FingerChain;  // the finger links' truth, at the end of this file
+
 class Plant {
  public:
   /// Builds and loads the scene; the fingers start at their start postures (IK of start_mm),
@@ -104,6 +106,8 @@ class Plant {
   std::array<double, 4> contact_normal_force() const noexcept;
   const std::string& mjcf() const noexcept { return mjcf_; }
   const HandGeometry& hand() const noexcept { return hand_; }
+  /// The finger's links as capsules (truth, for the camera), read from the model's geoms.
+  FingerChain finger_chain_world_mm(int finger) const noexcept;
   const SceneObject& object() const noexcept { return object_; }
 
  private:
@@ -112,6 +116,14 @@ class Plant {
   HandGeometry hand_;
   SceneObject object_;
   std::string mjcf_;
+};
+
+/// A finger's links as the camera sees them (truth): points[k] to points[k + 1] is link
+/// k + 1 (proximal, middle, distal; points[3] is the tip sphere's centre), world mm, each a
+/// capsule of radius_mm. NaN points when the finger or the model's link geoms are missing.
+struct FingerChain {
+  std::array<Eigen::Vector3d, 4> points{};
+  double radius_mm = 0.0;
 };
 
 }  // namespace vgrasp

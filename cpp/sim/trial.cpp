@@ -29,6 +29,11 @@ CameraScene SimulatedHandIO::scene() const {
   s.object_bottom = plant_.object_bottom_world();
   for (int f = 0; f < 4; ++f) s.fingertips[static_cast<std::size_t>(f)] = plant_.fingertip_world_mm(f);
   s.tip_radius_mm = plant_.hand().tip_radius_mm;
+  for (int f = 0; f < 4; ++f) {  // the links, for a camera that draws the whole hand
+    const FingerChain c = plant_.finger_chain_world_mm(f);
+    s.finger_chains[static_cast<std::size_t>(f)] = c.points;
+    s.link_radius_mm = c.radius_mm;
+  }
   return s;
 }
 

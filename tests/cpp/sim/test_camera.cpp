@@ -8,11 +8,15 @@
 #include <tuple>
 
 #include "../test_support.h"
+#include "control/hand_mask.h"
 #include "control/leds.h"
+#include "core/profiles.h"
 #include "core/errors.h"
 #include "grasp/planner.h"
 #include "sim/camera.h"
 #include "sim/objects.h"
+#include "sim/plant.h"
+#include "sim/trial.h"
 
 using namespace vgrasp;
 
@@ -457,4 +461,318 @@ TEST(SimCamera, RenderTime) {
     ASSERT_TRUE(frame);
   }
   std::printf("SimCamera::render 640x480: median %.2f ms per frame\n", test::median(ms));
+}
+
+// ---------------------------------------------------------------------------------------
+// The realistic mount, lens and light (realism profiles), and the controller coping with them.
+// ---------------------------------------------------------------------------------------
+
+namespace {
+
+CameraConfig profile_camera(const char* profile) {
+  CameraConfig c;
+  apply_camera_profile(c, profile);
+  return c;
+}
+
+/// Rodrigues' formula, written out: v turned by `angle` about the unit axis k.
+Eigen::Vector3d turned(const Eigen::Vector3d& v, const Eigen::Vector3d& k, double angle) {
+  return v * std::cos(angle) + k.cross(v) * std::sin(angle) + k * k.dot(v) * (1 - std::cos(angle));
+}
+
+/// The pixel of a world point for a camera described by its mount, built from the
+/// documented construction alone (docs/camera.md): the axis leans by tilt toward
+/// `toward`, the image turns by yaw about it, a mirror negates the camera's x, and the
+/// lens scales the normalised point by 1 + k1 r^2 with k1 putting `distortion` at the corner.
+std::optional<Vec2> independent_pixel(const CameraModel& m, const Eigen::Vector3d& p) {
+  const CameraModel::Mount& mt = m.mount;
+  const Eigen::Vector3d hinge(-std::sin(mt.toward_rad), std::cos(mt.toward_rad), 0);
+  const Eigen::Vector3d ez = turned(Eigen::Vector3d::UnitZ(), hinge, mt.tilt_rad);
+  const Eigen::Vector3d ex0 = turned(Eigen::Vector3d::UnitX(), hinge, mt.tilt_rad);
+  const Eigen::Vector3d ey0 = turned(Eigen::Vector3d::UnitY(), hinge, mt.tilt_rad);
+  Eigen::Vector3d ex = std::cos(mt.yaw_rad) * ex0 + std::sin(mt.yaw_rad) * ey0;
+  const Eigen::Vector3d ey = -std::sin(mt.yaw_rad) * ex0 + std::cos(mt.yaw_rad) * ey0;
+  if (mt.mirrored) ex = -ex;
+  const Eigen::Vector3d centre = Eigen::Vector3d(mt.aim_mm.x(), mt.aim_mm.y(), 0) - mt.distance_mm * ez;
+  const Eigen::Vector3d v = p - centre;
+  if (v.dot(ez) <= 1e-6) return std::nullopt;
+  const double x = v.dot(ex) / v.dot(ez), y = v.dot(ey) / v.dot(ez);
+  const double corner2 = std::pow(0.5 * m.width / m.fx, 2) + std::pow(0.5 * m.height / m.fy, 2);
+  const double s = 1 + mt.distortion / corner2 * (x * x + y * y);
+  return Vec2(m.fx * x * s + m.cx, m.fy * y * s + m.cy);
+}
+
+}  // namespace
+
+TEST(CameraMount, ProjectionMatchesAnIndependentConstruction) {
+  for (const char* profile : {"realistic", "harsh"}) {
+    const CameraConfig cfg = profile_camera(profile);
+    for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+      SCOPED_TRACE(std::string(profile) + " seed " + std::to_string(seed));
+      const CameraModel m = CameraModel::random(cfg, seed);
+      for (const Eigen::Vector3d& p : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(70, -50, 6), Eigen::Vector3d(-70, -50, 6),
+                                       Eigen::Vector3d(0, 56, 6), Eigen::Vector3d(-35, 20, 40), Eigen::Vector3d(90, 80, 0)}) {
+        const auto a = m.project(p), b = independent_pixel(m, p);
+        ASSERT_TRUE(a && b);
+        EXPECT_NEAR(a->x(), b->x(), 1e-7);
+        EXPECT_NEAR(a->y(), b->y(), 1e-7);
+      }
+      // Aimed: the aim point images at the principal point, whatever the tilt.
+      const Vec2 aim = *m.project(Eigen::Vector3d(m.mount.aim_mm.x(), m.mount.aim_mm.y(), 0));
+      EXPECT_NEAR(aim.x(), m.cx, 1e-7);
+      EXPECT_NEAR(aim.y(), m.cy, 1e-7);
+      EXPECT_NEAR(m.R.determinant(), m.mount.mirrored ? -1.0 : 1.0, 1e-12);
+    }
+  }
+}
+
+TEST(CameraMount, RealisticDrawsCoverTheirBounds) {
+  const CameraConfig cfg = profile_camera("realistic");
+  double tilt_max = 0, yaw_min = 1e9, yaw_max = -1e9, dist_max = 0, f_lo = 1e9, f_hi = 0;
+  int mirrored = 0;
+  const int n = 400;
+  for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(n); ++seed) {
+    const CameraModel m = CameraModel::random(cfg, seed);
+    tilt_max = std::max(tilt_max, m.mount.tilt_rad / kDeg);
+    yaw_min = std::min(yaw_min, m.mount.yaw_rad / kDeg), yaw_max = std::max(yaw_max, m.mount.yaw_rad / kDeg);
+    dist_max = std::max(dist_max, std::abs(m.mount.distortion));
+    f_lo = std::min(f_lo, m.fx), f_hi = std::max(f_hi, m.fx);
+    mirrored += m.mount.mirrored;
+    EXPECT_LE(std::abs(m.cx - 319.5), 20.0);
+    EXPECT_LE(std::abs(m.cy - 239.5), 20.0);
+    // The distortion at the image corner is the drawn fraction of its radius.
+    const double cx = 0.5 * m.width / m.fx, cy = 0.5 * m.height / m.fy;
+    EXPECT_NEAR(m.k1 * (cx * cx + cy * cy), m.mount.distortion, 1e-12);
+  }
+  EXPECT_LE(tilt_max, 10.0);
+  EXPECT_GT(tilt_max, 9.0);
+  EXPECT_LT(yaw_min, -170.0);  // any rotation about the axis
+  EXPECT_GT(yaw_max, 170.0);
+  EXPECT_GT(mirrored, n * 4 / 10);
+  EXPECT_LT(mirrored, n * 6 / 10);
+  EXPECT_LE(dist_max, 0.02);
+  EXPECT_GT(dist_max, 0.018);
+  EXPECT_GE(f_lo, 0.9 * cfg.focal_px - 1e-9);
+  EXPECT_LE(f_hi, 1.1 * cfg.focal_px + 1e-9);
+  EXPECT_LT(f_lo, 0.92 * cfg.focal_px);
+}
+
+TEST(CameraMount, PlaneJacobianWithDistortionMatchesFiniteDifferences) {
+  const CameraConfig cfg = profile_camera("harsh");
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const CameraModel m = CameraModel::random(cfg, seed);
+    for (const Eigen::Vector3d& w : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(70, -50, 6), Eigen::Vector3d(-60, 40, 30)}) {
+      const Eigen::Matrix2d J = *m.plane_jacobian(w);
+      const double h = 1e-4;
+      for (int k = 0; k < 2; ++k) {
+        Eigen::Vector3d d = Eigen::Vector3d::Zero();
+        d[k] = h;
+        const Vec2 fd = (*m.project(w + d) - *m.project(w - d)) / (2 * h);
+        EXPECT_NEAR(J(0, k), fd.x(), 1e-5);
+        EXPECT_NEAR(J(1, k), fd.y(), 1e-5);
+      }
+    }
+  }
+}
+
+TEST(CameraMount, RealisticBoundsKeepTheStartLedsInView) {
+  const double d = ExecutionConfig{}.calibration_move_mm;
+  for (const char* profile : {"realistic", "harsh"}) {
+    const CameraConfig cfg = profile_camera(profile);
+    double worst = 1e9;
+    int cameras_losing_one = 0;
+    const int n = 2000;
+    for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(n); ++seed) {
+      const CameraModel m = CameraModel::random(cfg, seed);
+      double cam_worst = 1e9;
+      for (const Eigen::Vector3d& tip : kStartTips)
+        for (const double dx : {-d, 0.0, d})
+          for (const double dy : {-d, 0.0, d}) {
+            const Eigen::Vector3d led = led_point(tip + Eigen::Vector3d(dx, dy, 0), 6.0);
+            const Vec2 p = *m.project(led);
+            const double r = m.fx * cfg.led_radius_mm / (m.R * led + m.t).z();
+            cam_worst = std::min({cam_worst, p.x() - r + 0.5, p.y() - r + 0.5, m.width - 0.5 - (p.x() + r),
+                                  m.height - 0.5 - (p.y() + r)});
+          }
+      worst = std::min(worst, cam_worst);
+      cameras_losing_one += cam_worst < 0;
+    }
+    std::printf("%s: start LEDs at least %.1f px inside the image over %d cameras; %d cameras lose one\n", profile,
+                worst, n, cameras_losing_one);
+    if (std::string(profile) == "realistic") {
+      EXPECT_GT(worst, 2.0);
+    } else {
+      EXPECT_LT(cameras_losing_one, n / 10);  // the rest are brought into view by the executor
+    }
+  }
+}
+
+TEST(SimCamera, LightVariesAcrossTheImageAndBetweenFrames) {
+  CameraConfig cfg = profile_camera("realistic");
+  cfg.noise_sigma = 0;
+  cfg.blur_sigma_px = 0;
+  cfg.vignette = 0;
+  const CameraModel m = CameraModel::nominal(cfg);
+  CameraScene empty;
+  empty.fingertips = {Eigen::Vector3d(0, 0, -1e4), Eigen::Vector3d(0, 0, -1e4), Eigen::Vector3d(0, 0, -1e4),
+                      Eigen::Vector3d(0, 0, -1e4)};  // behind the camera: nothing but the table
+  double widest = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    SimCamera cam(m, cfg, seed);
+    std::vector<double> means;
+    for (int f = 0; f < 8; ++f) {
+      const cv::Mat img = *cam.render(empty);
+      means.push_back(cv::mean(img)[0]);
+      // The gradient is linear: opposite corners differ by at most 2 x 10 %, the centre is the mean.
+      const double a = img.at<uchar>(0, 0), b = img.at<uchar>(479, 639), c = img.at<uchar>(0, 639), e = img.at<uchar>(479, 0);
+      widest = std::max({widest, std::abs(a - b) / (a + b) * 2, std::abs(c - e) / (c + e) * 2});
+      EXPECT_LE(std::abs(a - b), 0.2 * 180 * 1.03 + 1);
+    }
+    const auto [lo, hi] = std::minmax_element(means.begin(), means.end());
+    EXPECT_GT(*hi - *lo, 0.2);                  // the light flickers ...
+    EXPECT_LT(*hi / *lo, 1.03 / 0.97 + 0.002);  // ... within +-3 %
+  }
+  EXPECT_GT(widest, 0.05);  // some camera sees a clear gradient
+}
+
+TEST(SimCamera, LedsFoundUnderBloomLightAndDistortion) {
+  for (const char* profile : {"realistic", "harsh"}) {
+    const CameraConfig cfg = profile_camera(profile);
+    double worst = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      const CameraModel m = CameraModel::random(cfg, 700 + seed);
+      SimCamera cam(m, cfg, seed);
+      CameraScene s = test::camera_scene("", kStartTips);
+      // The links, straight out behind each tip toward its base (hand silhouette on).
+      const HandGeometry g = default_hand_geometry();
+      s.link_radius_mm = 4.5;
+      for (std::size_t f = 0; f < 4; ++f) {
+        const Vec2 out = (g.fingers[f].base_mm - g.fingers[f].start_mm).normalized();
+        for (std::size_t k = 0; k < 4; ++k) {
+          const double back = 30.0 * static_cast<double>(3 - k);
+          s.finger_chains[f][k] = kStartTips[f] + Eigen::Vector3d(back * out.x(), back * out.y(), 12.0 * (3 - k));
+        }
+      }
+      const std::array<Vec2, 4> truth = projected_leds(m, s);
+      for (int frame = 0; frame < 3; ++frame) {
+        const std::vector<Vec2> blobs = detect_leds(*cam.render(s));
+        ASSERT_EQ(blobs.size(), 4u) << profile << " camera " << seed;
+        for (const Vec2& t : truth) {
+          double best = 1e9;
+          for (const Vec2& b : blobs) best = std::min(best, (b - t).norm());
+          worst = std::max(worst, best);
+        }
+      }
+    }
+    std::printf("%s: LED centroids within %.3f px of the projected LEDs (bloom, light, distortion)\n", profile, worst);
+    // Under the harsh profile's strong halo, an LED seen obliquely (off its fingertip's
+    // centre) blooms past the fingertip's rim onto the bright table on one side, and the
+    // saturated blob is lopsided: up to about 0.8 px (docs/camera.md).
+    EXPECT_LT(worst, std::string(profile) == "realistic" ? 0.3 : 1.0);
+  }
+}
+
+TEST(HandMask, ChainEndsAtTheTipAndMatchesThePlantsLinks) {
+  const HandGeometry g = default_hand_geometry();
+  const HandKinematics kin(g);
+  SceneObject obj;
+  obj.outline_mm = {Vec2(-10, -10), Vec2(10, -10), Vec2(10, 10), Vec2(-10, 10)};
+  Plant plant(g, obj, SimulationConfig{});
+  for (int f = 0; f < 4; ++f) {
+    const JointVec q = plant.joint_positions(f);
+    const std::array<Vec2, 4> chain = finger_chain_mm(g.fingers[static_cast<std::size_t>(f)], q);
+    const Eigen::Vector3d tip = kin.finger(f).forward(q);
+    EXPECT_NEAR((chain[3] - tip.head<2>()).norm(), 0.0, 1e-9);
+    // The plant's link capsules (truth, world = hand frame at the start) lie along the same chain.
+    const FingerChain truth = plant.finger_chain_world_mm(f);
+    EXPECT_GT(truth.radius_mm, 1.0);
+    for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR((chain[k] - truth.points[k].head<2>()).norm(), 0.0, 1e-3) << k;
+  }
+}
+
+TEST(HandMask, FingerTouchingTheObjectIsKeptOutOfItsRegion) {
+  // A 50 x 40 mm box at the origin; the index's fingertip brought against its right side
+  // (0.3 mm off it), its silhouette touching the box's in the image; fingers as dark as
+  // the realistic profile draws them (within the flood fill's tolerance of the object).
+  const HandGeometry g = default_hand_geometry();
+  const HandKinematics kin(g);
+  SceneObject obj;
+  obj.outline_mm = {Vec2(-25, -20), Vec2(25, -20), Vec2(25, 20), Vec2(-25, 20)};
+  Plant plant(g, obj, SimulationConfig{});
+  JointVec q = plant.joint_positions(1);
+  ASSERT_TRUE(kin.finger(1).inverse(Vec2(25 + g.tip_radius_mm + 0.3, -8), q));
+  plant.set_joint_targets(1, q);
+  for (int i = 0; i < 800; ++i) plant.step();
+  ASSERT_LT(plant.contact_normal_force()[1], 1e-6);  // not pressing on it
+  const CameraConfig cfg = profile_camera("realistic");
+  const VisionConfig vision;
+  double worst = 0, worst_truth = 0, merged_least = 1e9;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    SCOPED_TRACE("camera " + std::to_string(seed));
+    const CameraModel m = CameraModel::random(cfg, 40 + seed);
+    SimCamera cam(m, cfg, seed);
+    SimulatedHandIO io(plant, cam, 1);
+    const cv::Mat frame = *io.capture();
+    // The truth: the footprint's area in the image (its outline cut finely, as the lens bends it).
+    Polygon truth_px;
+    const std::vector<Eigen::Vector3d> bottom = plant.object_bottom_world();
+    for (std::size_t i = 0; i < bottom.size(); ++i)
+      for (int k = 0; k < 100; ++k)
+        truth_px.push_back(*m.project(bottom[i] + (bottom[(i + 1) % bottom.size()] - bottom[i]) * (k / 100.0)));
+    const double truth_area = std::abs(signed_area(truth_px));
+    // The controller's knowledge: its LEDs (seen), its image Jacobians (here the camera's
+    // own at each LED, which the calibration measures), its joints and kinematic model.
+    const std::vector<Vec2> blobs = detect_leds(frame);
+    ASSERT_EQ(blobs.size(), 4u);
+    std::array<std::array<Vec2, 4>, 4> chains{};
+    std::array<double, 4> radius{};
+    for (int f = 0; f < 4; ++f) {
+      const auto fi = static_cast<std::size_t>(f);
+      const Eigen::Vector3d led = led_point(plant.fingertip_world_mm(f), g.tip_radius_mm);
+      const Vec2 at = *m.project(led);
+      Vec2 seen = blobs[0];
+      for (const Vec2& b : blobs)
+        if ((b - at).norm() < (seen - at).norm()) seen = b;
+      const Eigen::Matrix2d J = *m.plane_jacobian(led);
+      chains[fi] = finger_chain_px(finger_chain_mm(g.fingers[fi], plant.joint_positions(f)), seen, J);
+      radius[fi] = (g.tip_radius_mm + 1.5) * std::sqrt(std::abs(J.determinant()));
+    }
+    const Vec2 seed_px = *m.project(Eigen::Vector3d(-5, 0, 0));
+    Segmenter seg(vision);
+    // The reference: the same scene without the hand.
+    CameraScene alone = io.scene();
+    for (std::size_t f = 0; f < 4; ++f) {
+      alone.fingertips[f] = Eigen::Vector3d(0, 0, -1e4);
+      for (auto& p : alone.finger_chains[f]) p = Eigen::Vector3d(0, 0, -1e4);
+    }
+    const double reference = static_cast<double>(seg.segment(*cam.render(alone), seed_px).area_px);
+    const double merged = static_cast<double>(seg.segment(frame, seed_px).area_px);
+    // As the executor does: under the fingers, keep what is as dark as the object at the seed.
+    const int seed_grey = frame.at<uchar>(static_cast<int>(std::lround(seed_px.y())), static_cast<int>(std::lround(seed_px.x())));
+    cv::Mat erased = frame.clone();
+    erase_fingers(erased, chains, radius, 255, seed_grey + vision.flood_tolerance / 2);
+    const double area = static_cast<double>(seg.segment(erased, seed_px).area_px);
+    worst = std::max(worst, std::abs(area / reference - 1));
+    worst_truth = std::max(worst_truth, std::abs(area / truth_area - 1));
+    merged_least = std::min(merged_least, merged / reference - 1);
+    // With the fingers masked: the region of the object alone within 3 % (where a dark
+    // finger meets the object, the blurred edge between them is darker than the table's,
+    // and the fill takes a little more of it), and the footprint's true area within 5 %
+    // (the fixed-range flood fill stops a little inside the blurred edge).
+    EXPECT_LT(std::abs(area / reference - 1), 0.03) << "area " << area << " px, alone " << reference << " px";
+    EXPECT_LT(std::abs(area / truth_area - 1), 0.05) << "area " << area << " px, truth " << truth_area << " px";
+    EXPECT_GT(merged / reference - 1, 0.05) << "without the mask the finger should join the region";
+  }
+  std::printf("finger touching the box, fingers masked: area within %.2f %% of the box's alone, %.2f %% of the "
+              "footprint's; without the mask at least %.1f %% too large\n",
+              100 * worst, 100 * worst_truth, 100 * merged_least);
+}
+
+TEST(HandMask, BadInputThrows) {
+  cv::Mat colour(10, 10, CV_8UC3);
+  const std::array<std::array<Vec2, 4>, 4> chains{};
+  VG_EXPECT_THROW_MSG(erase_fingers(colour, chains, {1, 1, 1, 1}), InputError, "grey");
+  cv::Mat grey(10, 10, CV_8UC1, cv::Scalar(0));
+  VG_EXPECT_THROW_MSG(erase_fingers(grey, chains, {1, -1, 1, 1}), InputError, "radius");
+  VG_EXPECT_THROW_MSG(erase_fingers(grey, chains, {1, 1, 1, 1}, 300), InputError, "level");
 }
