@@ -8,6 +8,8 @@
 #include "bindings/numpy_conv.h"
 #include "control/executor.h"
 #include "control/leds.h"
+#include "core/errors.h"
+#include "core/profiles.h"
 #include "hand/kinematics.h"
 #include "sim/trial.h"
 
@@ -184,6 +186,17 @@ void bind_control(py::module_& m) {
   m.def(
       "find_object_seed", [](const py::array& img) { return find_object_seed(grey_view(img)); }, py::arg("image"),
       "A point inside the largest dark object not touching the border, or None.");
+  m.def(
+      "camera_profile_toml",
+      [](const std::string& profile) {
+        bool known = false;
+        for (const char* p : kRealismProfiles) known = known || profile == p;
+        if (!known) throw ConfigError("camera profile: expected \"ideal\", \"realistic\" or \"harsh\", got \"" + profile + "\"");
+        Config c;
+        apply_camera_profile(c.camera, profile);
+        return c.to_toml();
+      },
+      py::arg("profile"), "A configuration (TOML) whose [camera] section is the named realism profile's camera.");
 }
 
 }  // namespace vgrasp::bind

@@ -19,6 +19,8 @@ constexpr double kGravity = 9.81;
 constexpr int kLostFramesMax = 25;
 /// The fingers painted out of the planning frame are this much wider than the fingertip.
 constexpr double kFingerMaskMargin_mm = 1.5;
+/// ... and wider by this per millimetre a link point lies above the tip (perspective).
+constexpr double kFingerMaskPerHeight = 0.12;
 
 /// Thrown inside a phase; run_vision/run_tactile turn it into the report's failure.
 struct ExecutionFailure {
@@ -192,7 +194,7 @@ void GraspExecutor::identify_and_calibrate(ExecutionReport& rep) {
     const int tries = step == 0 ? led_timeout : 5;
     bool any_frame = false;
     for (int t = 0; t < tries && rest.empty(); ++t) {
-      if (t > 0 || step > 0) wait(frame_s);
+      wait(frame_s);
       auto blobs = observe_blobs();
       any_frame = any_frame || blobs.has_value();
       if (blobs) seen = blobs->size();
@@ -306,20 +308,39 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
   if (keep_frames_) rep.frame_initial = *frame;  // shared: planning only reads it
   // The fingers, where the controller expects them (its model, joint readings and the
   // image Jacobians, anchored at the tracked LEDs), are painted out of the frames used to
-  // find and to segment the object (as bright as the table), so a finger whose silhouette
+  // find and to segment the object, so a finger whose silhouette
   // touches the object's does not grow into its region. The seed is looked for with the
   // fingers wholly painted out; the planner's frame keeps, under the fingers, what is as
   // dark as the object at the seed (a finger reaching over the object is hidden by it).
+  // A link h above the tip plane images off the tip plane's affine map by up to about
+  // h x (its distance from the optical axis) / (the camera's distance): the mask widens with h.
   std::array<std::array<Vec2, 4>, 4> chains{};
-  std::array<double, 4> finger_r{};
+  std::array<std::array<double, 4>, 4> finger_r{};
   for (int f = 0; f < 4; ++f) {
     const auto fi = static_cast<std::size_t>(f);
-    chains[fi] = finger_chain_px(finger_chain_mm(kin_.finger(f).geometry(), io_.joint_positions(f)),
+    std::array<double, 4> h{};
+    chains[fi] = finger_chain_px(finger_chain_mm(kin_.finger(f).geometry(), io_.joint_positions(f), &h),
                                  tracker_.last()[fi], J_[fi]);
-    finger_r[fi] = (kin_.geometry().tip_radius_mm + kFingerMaskMargin_mm) * std::sqrt(std::abs(J_[fi].determinant()));
+    for (std::size_t k = 0; k < 4; ++k)
+      finger_r[fi][k] = (kin_.geometry().tip_radius_mm + kFingerMaskMargin_mm + kFingerMaskPerHeight * std::abs(h[k])) *
+                        std::sqrt(std::abs(J_[fi].determinant()));
+  }
+  // Painted at the frame's median grey: the table, which fills most of the view (a
+  // white paint would shift the seed finder's Otsu threshold).
+  int table_grey = 255;
+  {
+    std::array<int, 256> hist{};
+    for (int y = 0; y < frame->rows; ++y) {
+      const uchar* g = frame->ptr<uchar>(y);
+      for (int x = 0; x < frame->cols; ++x) ++hist[g[x]];
+    }
+    const long long half = static_cast<long long>(frame->total()) / 2;
+    long long below = 0;
+    for (table_grey = 0; table_grey < 255 && below + hist[static_cast<std::size_t>(table_grey)] <= half; ++table_grey)
+      below += hist[static_cast<std::size_t>(table_grey)];
   }
   cv::Mat no_fingers = frame->clone();
-  erase_fingers(no_fingers, chains, finger_r);
+  erase_fingers(no_fingers, chains, finger_r, table_grey);
 
   // Where to seed the segmentation: the experiment's click, or found in the image.
   if (e.seed == "given" && seed_px) {
@@ -332,6 +353,9 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
       tip_px = std::max(tip_px, kin_.geometry().tip_radius_mm * std::sqrt(std::abs(J_[f].determinant())));
     const std::vector<Vec2> leds(tracker_.last().begin(), tracker_.last().end());
     rep.seed_px = find_object_seed(no_fingers, cfg_.vision.min_area_px, leds, tip_px + 4.0);
+    // Slivers of a finger the mask missed can join the object to a fingertip's
+    // surroundings: then look again without excluding the fingertips (painted out anyway).
+    if (!rep.seed_px) rep.seed_px = find_object_seed(no_fingers, cfg_.vision.min_area_px);
     rep.seed_source = "auto";
     if (!rep.seed_px) fail("no object found in the image");
   }
@@ -343,7 +367,7 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
     for (int k = 0; k < 25; ++k) patch[static_cast<std::size_t>(k)] = no_fingers.at<uchar>(sy - 2 + k / 5, sx - 2 + k % 5);
     std::nth_element(patch.begin(), patch.begin() + 12, patch.end());
     cv::Mat planning = frame->clone();
-    erase_fingers(planning, chains, finger_r, 255, patch[12] + cfg_.vision.flood_tolerance / 2);
+    erase_fingers(planning, chains, finger_r, table_grey, patch[12] + cfg_.vision.flood_tolerance / 2);
     frame = planning;
   }
 

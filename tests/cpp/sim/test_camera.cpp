@@ -725,7 +725,7 @@ TEST(HandMask, FingerTouchingTheObjectIsKeptOutOfItsRegion) {
     const std::vector<Vec2> blobs = detect_leds(frame);
     ASSERT_EQ(blobs.size(), 4u);
     std::array<std::array<Vec2, 4>, 4> chains{};
-    std::array<double, 4> radius{};
+    std::array<std::array<double, 4>, 4> radius{};
     for (int f = 0; f < 4; ++f) {
       const auto fi = static_cast<std::size_t>(f);
       const Eigen::Vector3d led = led_point(plant.fingertip_world_mm(f), g.tip_radius_mm);
@@ -734,8 +734,10 @@ TEST(HandMask, FingerTouchingTheObjectIsKeptOutOfItsRegion) {
       for (const Vec2& b : blobs)
         if ((b - at).norm() < (seen - at).norm()) seen = b;
       const Eigen::Matrix2d J = *m.plane_jacobian(led);
-      chains[fi] = finger_chain_px(finger_chain_mm(g.fingers[fi], plant.joint_positions(f)), seen, J);
-      radius[fi] = (g.tip_radius_mm + 1.5) * std::sqrt(std::abs(J.determinant()));
+      std::array<double, 4> h{};
+      chains[fi] = finger_chain_px(finger_chain_mm(g.fingers[fi], plant.joint_positions(f), &h), seen, J);
+      for (std::size_t k = 0; k < 4; ++k)
+        radius[fi][k] = (g.tip_radius_mm + 1.5 + 0.12 * std::abs(h[k])) * std::sqrt(std::abs(J.determinant()));
     }
     const Vec2 seed_px = *m.project(Eigen::Vector3d(-5, 0, 0));
     Segmenter seg(vision);
@@ -771,8 +773,10 @@ TEST(HandMask, FingerTouchingTheObjectIsKeptOutOfItsRegion) {
 TEST(HandMask, BadInputThrows) {
   cv::Mat colour(10, 10, CV_8UC3);
   const std::array<std::array<Vec2, 4>, 4> chains{};
-  VG_EXPECT_THROW_MSG(erase_fingers(colour, chains, {1, 1, 1, 1}), InputError, "grey");
+  std::array<std::array<double, 4>, 4> r{};
+  VG_EXPECT_THROW_MSG(erase_fingers(colour, chains, r), InputError, "grey");
   cv::Mat grey(10, 10, CV_8UC1, cv::Scalar(0));
-  VG_EXPECT_THROW_MSG(erase_fingers(grey, chains, {1, -1, 1, 1}), InputError, "radius");
-  VG_EXPECT_THROW_MSG(erase_fingers(grey, chains, {1, 1, 1, 1}, 300), InputError, "level");
+  VG_EXPECT_THROW_MSG(erase_fingers(grey, chains, r, 300), InputError, "level");
+  r[2][1] = -1;
+  VG_EXPECT_THROW_MSG(erase_fingers(grey, chains, r), InputError, "radius");
 }
