@@ -2,7 +2,8 @@
 """Camera benchmark: vision-strategy success over a sweep of camera seeds, per camera
 setting, with everything but the camera as configured by default.
 
-    python3 bench/bench_camera.py [--trials 10] [--objects hexagon,triangle] [--cameras ...] [--random-seed 1] [--jobs 1]
+    python3 bench/bench_camera.py [--trials 10] [--objects hexagon,triangle] [--cameras ...]
+                                  [--random-seed 1] [--jobs 1]
 
 Camera settings (--cameras, comma separated):
   today-yaw180  CameraConfig's defaults (the ideal profile's camera) with yaw_max_deg = 180
@@ -76,7 +77,8 @@ def main() -> int:
             print(f"  {obj:10s} picked {c['picked']:3d}/{c['trials']}  held {c['held']:3d}/{c['trials']}  "
                   f"LEDs brought into view {c['brought_into_view']}  LED failures {c['led_failures']}  "
                   f"({wall:.1f} s wall)")
-        print(f"  {'all':10s} picked {total['picked']:3d}/{total['trials']}  held {total['held']:3d}/{total['trials']}  "
+        print(f"  {'all':10s} picked {total['picked']:3d}/{total['trials']}  "
+              f"held {total['held']:3d}/{total['trials']}  "
               f"LEDs brought into view {total['brought_into_view']}  LED failures {total['led_failures']}")
         if rtf:
             print(f"  real-time factor per trial: median {statistics.median(rtf):.1f}, smallest {min(rtf):.1f}")
