@@ -352,9 +352,12 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
     for (std::size_t f = 0; f < 4; ++f)
       tip_px = std::max(tip_px, kin_.geometry().tip_radius_mm * std::sqrt(std::abs(J_[f].determinant())));
     const std::vector<Vec2> leds(tracker_.last().begin(), tracker_.last().end());
-    rep.seed_px = find_object_seed(no_fingers, cfg_.vision.min_area_px, leds, tip_px + 4.0);
-    // Slivers of a finger the mask missed can join the object to a fingertip's
-    // surroundings: then look again without excluding the fingertips (painted out anyway).
+    // First in the frame as it is (the seed is the point deepest inside the largest dark
+    // region, which a thin finger joined to it does not move); when the fingers join the
+    // object to a fingertip's surroundings, in the frame with the fingers painted out, and
+    // at last there without excluding the fingertips (slivers the mask missed).
+    rep.seed_px = find_object_seed(*frame, cfg_.vision.min_area_px, leds, tip_px + 4.0);
+    if (!rep.seed_px) rep.seed_px = find_object_seed(no_fingers, cfg_.vision.min_area_px, leds, tip_px + 4.0);
     if (!rep.seed_px) rep.seed_px = find_object_seed(no_fingers, cfg_.vision.min_area_px);
     rep.seed_source = "auto";
     if (!rep.seed_px) fail("no object found in the image");

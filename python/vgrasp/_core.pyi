@@ -988,6 +988,9 @@ class ExecutionReport:
     def grasp_tips_mm(self) -> typing.Annotated[list[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]], "FixedSize(4)"]:
         ...
     @property
+    def led_search_steps(self) -> int:
+        ...
+    @property
     def grasped(self) -> bool:
         ...
     @property
@@ -1095,6 +1098,10 @@ def bare_sleep_loop(period_ms: typing.SupportsFloat | typing.SupportsIndex = 1.0
 def default_hand_geometry() -> HandGeometry:
     """
     The default hand geometry.
+    """
+def camera_profile_toml(profile: str) -> str:
+    """
+    A configuration (TOML) whose [camera] section is the named realism profile's camera.
     """
 def detect_leds(image: numpy.ndarray) -> numpy.typing.NDArray[numpy.float64]:
     """
