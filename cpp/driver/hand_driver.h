@@ -25,6 +25,10 @@ struct HandState {
   std::array<JointVec, 4> q{};         ///< rad
   std::array<double, 4> touch_n{};     ///< N
   double lift_mm = 0;
+  /// The state's estimated age at the loop's `now_ns` of the receive() call that returned
+  /// it: how long ago the hand took these readings, on the loop's clock (UdpDriver: from
+  /// the link filter's clock model; SimDriver: 0, the plant steps in lockstep).
+  std::int64_t age_ns = 0;
 };
 
 struct HandCommand {
