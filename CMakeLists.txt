@@ -30,7 +30,9 @@ find_path(TOMLPP_INCLUDE_DIR toml++/toml.h REQUIRED)
 # Debian's MuJoCo (2.2, no renderer): its CMake config wants qhull and OpenGL, so find it directly.
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 find_library(MUJOCO_LIBRARY NAMES mujoco REQUIRED)
-find_package(ZLIB REQUIRED)      # crc32 of the wire protocol
+# libsodium (Debian's libsodium-dev): the wire protocol's MAC (keyed BLAKE2b) and nonces.
+find_path(SODIUM_INCLUDE_DIR sodium.h REQUIRED)
+find_library(SODIUM_LIBRARY NAMES sodium REQUIRED)
 find_package(Threads REQUIRED)
 
 set(VGRASP_WARNINGS -Wall -Wextra -Wpedantic)
@@ -44,8 +46,10 @@ file(GLOB VGRASP_CORE_SOURCES CONFIGURE_DEPENDS
 list(FILTER VGRASP_CORE_SOURCES EXCLUDE REGEX "/bind_[^/]*\\.cpp$")
 add_library(vgrasp_core STATIC ${VGRASP_CORE_SOURCES})
 target_include_directories(vgrasp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
-target_include_directories(vgrasp_core SYSTEM PUBLIC ${OPENCV_INCLUDE_DIR} ${TOMLPP_INCLUDE_DIR} ${MUJOCO_INCLUDE_DIR})
-target_link_libraries(vgrasp_core PUBLIC Eigen3::Eigen ${OPENCV_LIBS} ${MUJOCO_LIBRARY} ZLIB::ZLIB Threads::Threads)
+target_include_directories(vgrasp_core SYSTEM PUBLIC ${OPENCV_INCLUDE_DIR} ${TOMLPP_INCLUDE_DIR} ${MUJOCO_INCLUDE_DIR}
+  ${SODIUM_INCLUDE_DIR})
+target_link_libraries(vgrasp_core PUBLIC Eigen3::Eigen ${OPENCV_LIBS} ${MUJOCO_LIBRARY} ${SODIUM_LIBRARY}
+  Threads::Threads)
 target_compile_definitions(vgrasp_core PUBLIC VGRASP_VERSION="${PROJECT_VERSION}")
 target_compile_options(vgrasp_core PRIVATE ${VGRASP_WARNINGS})
 if(VGRASP_SANITIZE)

@@ -10,6 +10,7 @@ DEB_PACKAGES=(
   python3 python3-venv python3-dev
   zlib1g-dev libeigen3-dev libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libtomlplusplus-dev libgtest-dev libmujoco-dev
+  libsodium-dev
 )
 
 if command -v apt-get >/dev/null 2>&1; then

@@ -18,13 +18,16 @@ namespace {
 const char* kUsage =
     "usage: vgrasp-controller [--config FILE] [--driver sim|udp://HOST:PORT] [--log FILE|-]\n"
     "                         [--idle SECONDS] [--no-fifo] [--require-realtime] [--link-timeout-ms MS]\n"
+    "                         [--key FILE | --insecure]\n"
     "       vgrasp-controller --bare-loop SECONDS [--no-fifo] [--period-ms MS]\n"
     "\n"
     "Runs a grasp (the [execution] strategy) against the configured driver. --idle holds the\n"
     "hand for SECONDS instead (a loop benchmark); --bare-loop measures a bare clock_nanosleep\n"
     "loop. The result is printed as one JSON line; the exit code says how it went\n"
     "(0 ok, 1 internal, 2 input, 3 no feasible grasp, 4 execution failed, 5 safety stop,\n"
-    "6 refused without real-time guarantees).\n";
+    "6 refused without real-time guarantees). A udp:// driver needs the hand controller's\n"
+    "shared key: --key FILE (driver.key_file), or --insecure (driver.insecure; lab debugging\n"
+    "only: the all-zero key everyone knows).\n";
 
 [[noreturn]] void usage_error(const std::string& msg) {
   std::fprintf(stderr, "vgrasp-controller: %s\n%s", msg.c_str(), kUsage);
@@ -42,9 +45,9 @@ double number(const std::string& flag, const char* v) {
 
 int main(int argc, char** argv) {
   using namespace vgrasp;
-  std::string config_path, driver, log;
+  std::string config_path, driver, log, key_file;
   double idle = 0, bare = 0, period_ms = 1.0, link_timeout = -1;
-  bool no_fifo = false, require_rt = false;
+  bool no_fifo = false, require_rt = false, insecure = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> const char* {
@@ -68,6 +71,10 @@ int main(int argc, char** argv) {
       period_ms = number(a, value());
     } else if (a == "--link-timeout-ms") {
       link_timeout = number(a, value());
+    } else if (a == "--key") {
+      key_file = value();
+    } else if (a == "--insecure") {
+      insecure = true;
     } else if (a == "--no-fifo") {
       no_fifo = true;
     } else if (a == "--require-realtime") {
@@ -87,6 +94,11 @@ int main(int argc, char** argv) {
     if (no_fifo) cfg.driver.sched_fifo = false;
     if (require_rt) cfg.driver.require_realtime = true;
     if (link_timeout > 0) cfg.driver.link_timeout_ms = link_timeout;
+    if (!key_file.empty()) cfg.driver.key_file = key_file;
+    if (insecure) {
+      cfg.driver.insecure = true;
+      std::fprintf(stderr, "vgrasp-controller: WARNING: --insecure: the link is not authenticated (lab debugging only)\n");
+    }
     if (idle < 0 || idle > 86400) usage_error("--idle expects 0..86400 seconds");
     cfg.validate();
     ControllerOptions opt;

@@ -20,6 +20,7 @@
 #include "core/config.h"
 #include "core/errors.h"
 #include "driver/emulator.h"
+#include "driver/session.h"
 #include "sim/trial.h"
 
 namespace {
@@ -55,6 +56,9 @@ const char* const kUsage =
     "  --stall-at S --stall-ms D stop stepping and sending for D ms, S s after the first command\n"
     "  --die-at S                die (SIGKILL) S s after the first command\n"
     "  --log FILE                JSON-lines event log (\"-\": standard error)\n"
+    "  --key FILE                the shared key (64 hex digits, mode 0600) both ends must hold\n"
+    "  --insecure                no key file: the all-zero key everyone knows (lab debugging only)\n"
+    "  --keygen FILE             write a fresh random key to FILE (mode 0600, never overwritten) and exit\n"
     "  --help                    this text\n"
     "\n"
     "Exit codes: 0 stopped · 1 internal error (MuJoCo unstable) · 2 bad flags, configuration or scene.\n";
@@ -96,6 +100,7 @@ struct Args {
   double x_mm = 0, y_mm = 0, yaw_deg = 0;
   long long camera_seed = 0, noise_seed = 0;
   bool help = false;
+  std::string key_file, keygen;
 };
 
 Args parse_args(int argc, char** argv) {
@@ -196,6 +201,13 @@ Args parse_args(int argc, char** argv) {
       if (o.die_at_s < 0) throw vgrasp::InputError("--die-at: expected >= 0 s");
     } else if (flag == "--log") {
       o.log_path = next();
+    } else if (flag == "--key") {
+      a.key_file = next();
+    } else if (flag == "--keygen") {
+      a.keygen = next();
+    } else if (flag == "--insecure") {
+      no_value();
+      o.insecure = true;
     } else {
       throw vgrasp::InputError("unknown option \"" + flag + "\" (see --help)");
     }
@@ -211,6 +223,11 @@ int main(int argc, char** argv) {
     const Args a = parse_args(argc, argv);
     if (a.help) {
       std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (!a.keygen.empty()) {
+      vgrasp::write_key_file(a.keygen);
+      std::fprintf(stderr, "vgrasp-hand-emulator: wrote a new key to %s (mode 0600)\n", a.keygen.c_str());
       return 0;
     }
     vgrasp::Config cfg = a.config_path.empty() ? vgrasp::Config{} : vgrasp::Config::from_toml_file(a.config_path);
@@ -232,6 +249,10 @@ int main(int argc, char** argv) {
 
     vgrasp::EmulatorOptions opt = a.opt;
     opt.die_exits_process = true;
+    opt.key = vgrasp::resolve_link_key(a.key_file, opt.insecure, "vgrasp-hand-emulator");
+    if (opt.insecure)
+      std::fprintf(stderr, "vgrasp-hand-emulator: WARNING: --insecure: the link is not authenticated; any local "
+                           "process can drive this hand (lab debugging only)\n");
     vgrasp::HandEmulator emu(cfg, vgrasp::scene_trial(cfg.scene), opt);
 
     std::printf("{\"event\": \"listening\", \"host\": \"%s\", \"control_port\": %d, \"camera_port\": %d}\n",

@@ -213,7 +213,10 @@ std::vector<Field> fields_of(DriverConfig& d) {
           boolean_f("sched_fifo", d.sched_fifo),
           boolean_f("require_realtime", d.require_realtime),
           integer_f("rt_priority", d.rt_priority, 1, 99),
-          choice("log", d.log, "**")};
+          choice("log", d.log, "**"),
+          choice("key_file", d.key_file, "**"),
+          boolean_f("insecure", d.insecure),
+          real("handshake_timeout_ms", d.handshake_timeout_ms, 1, 600000)};
 }
 
 template <class Section>

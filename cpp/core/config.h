@@ -193,6 +193,9 @@ struct DriverConfig {
   bool require_realtime = false;        ///< refuse to run (exit 6) without SCHED_FIFO, mlockall and a prefaulted stack
   int rt_priority = 80;                 ///< SCHED_FIFO priority of the real-time thread
   std::string log = "";                 ///< JSON-lines event log ("" : none, "-" : standard error)
+  std::string key_file = "";            ///< udp: the shared key (docs/protocol.md); "" needs insecure
+  bool insecure = false;                ///< udp: the all-zero key everyone knows (lab debugging only)
+  double handshake_timeout_ms = 3000.0; ///< udp: the session handshake's answer must come within this
 };
 
 struct Config {

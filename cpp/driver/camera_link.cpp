@@ -37,12 +37,64 @@ std::int64_t monotonic_ns() noexcept {
   return static_cast<std::int64_t>(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
 }
 
+// --- reassembly --------------------------------------------------------------------------
+
+FrameAssembler::FrameAssembler(int max_width, int max_height) : max_w_(max_width), max_h_(max_height) {
+  if (max_width < 1 || max_height < 1 || max_width > 65535 || max_height > 65535)
+    throw InputError("camera link: the frame size limit must be 1..65535 px each way");
+  const std::size_t bytes = static_cast<std::size_t>(max_width) * static_cast<std::size_t>(max_height);
+  buf_.assign(bytes, 0);
+  got_.assign((bytes + wire::kChunkPayloadMax - 1) / wire::kChunkPayloadMax, 0);
+}
+
+void FrameAssembler::begin(std::uint32_t request_id) noexcept {
+  request_ = request_id;
+  started_ = false;
+  chunks_ = 0;
+  w_ = h_ = 0;
+}
+
+FrameAssembler::Offer FrameAssembler::offer(const wire::FrameChunkHeader& ch, const std::uint8_t* payload) noexcept {
+  if (ch.request_id != request_) return Offer::Stale;
+  if (ch.width > max_w_ || ch.height > max_h_) return Offer::Bad;  // larger than the configured camera
+  const std::uint64_t total = static_cast<std::uint64_t>(ch.width) * ch.height;
+  const std::uint64_t count = (total + wire::kChunkPayloadMax - 1) / wire::kChunkPayloadMax;
+  const std::uint64_t offset = static_cast<std::uint64_t>(ch.chunk_index) * wire::kChunkPayloadMax;
+  // The one tiling the protocol allows: no overlap, no gap.
+  if (count != ch.chunk_count || offset != ch.offset || offset >= total ||
+      ch.length != std::min<std::uint64_t>(wire::kChunkPayloadMax, total - offset))
+    return Offer::Bad;
+  if (!started_) {
+    started_ = true;
+    frame_id_ = ch.frame_id;
+    w_ = ch.width;
+    h_ = ch.height;
+    count_ = ch.chunk_count;
+    hand_time_ns_ = ch.hand_time_ns;
+    std::fill(got_.begin(), got_.begin() + count_, std::uint8_t{0});
+  } else if (ch.frame_id != frame_id_ || ch.width != w_ || ch.height != h_ || ch.hand_time_ns != hand_time_ns_) {
+    return Offer::Bad;  // disagrees with the frame's first chunk
+  }
+  if (got_[ch.chunk_index] != 0) return Offer::Duplicate;
+  got_[ch.chunk_index] = 1;
+  std::memcpy(buf_.data() + offset, payload, ch.length);
+  return ++chunks_ == count_ ? Offer::Complete : Offer::Taken;
+}
+
 // --- client ------------------------------------------------------------------------------
 
-CameraClient::CameraClient(const std::string& host, int port)
-    : rx_(wire::kChunkMaxBytes + 1), got_(65536) {
+CameraClient::CameraClient(const std::string& host, int port, const wire::MacKey& session, int max_width,
+                           int max_height)
+    : key_(session), rx_(wire::kChunkMaxBytes + 1), asm_(max_width, max_height) {
+  wire::crypto_init();
+  const int bytes = max_width * max_height;
+  for (cv::Mat& m : out_) m.create(1, bytes, CV_8UC1);
   sock_.connect(host, port);
   sock_.set_receive_buffer(kClientReceiveBuffer);
+}
+
+std::size_t CameraClient::buffer_bytes() const noexcept {
+  return asm_.capacity_bytes() + out_[0].total() + out_[1].total() + rx_.capacity();
 }
 
 std::optional<cv::Mat> CameraClient::capture(std::int64_t timeout_ns) {
@@ -52,66 +104,60 @@ std::optional<cv::Mat> CameraClient::capture(std::int64_t timeout_ns) {
   const std::uint32_t id = next_request_++;
 
   wire::FrameRequest req;
-  req.h.seq = seq_++;
+  req.h.seq = ++seq_;
   req.h.stamp_ns = monotonic_ns();
   req.request_id = id;
   std::uint8_t out[wire::kFrameRequestBytes];
-  const std::size_t n_out = wire::encode(req, out);
+  const std::size_t n_out = wire::encode(req, key_, out);
   // A refused send reports an earlier datagram's ICMP error and clears it: try once more.
   if (!sock_.send(out, n_out) && !sock_.send(out, n_out)) {
     ++c_.timeouts;
     return std::nullopt;
   }
 
-  cv::Mat frame;
-  std::uint32_t frame_id = 0;
-  std::uint16_t count = 0;
-  std::uint32_t chunks = 0;
-  std::uint64_t bytes = 0;
+  asm_.begin(id);
   wire::FrameChunkHeader ch;
   const std::uint8_t* payload = nullptr;
   for (;;) {
+    // The deadline is checked on every datagram: a flood cannot hold capture() past it.
+    const std::int64_t left = deadline - monotonic_ns();
+    if (left <= 0) break;
     const long n = sock_.receive(rx_.data(), rx_.size());
     if (n < 0) {
-      const std::int64_t left = deadline - monotonic_ns();
-      if (left <= 0) break;
       sock_.wait_readable(left);
       continue;
     }
     if (static_cast<std::size_t>(n) > rx_.size() - 1 ||
-        wire::decode(rx_.data(), static_cast<std::size_t>(n), ch, payload) != wire::DecodeError::Ok) {
+        wire::decode(rx_.data(), static_cast<std::size_t>(n), key_, ch, payload) != wire::DecodeError::Ok) {
       ++c_.bad_chunks;
       continue;
     }
-    if (ch.request_id != id) {
+    const FrameAssembler::Offer o = asm_.offer(ch, payload);
+    if (o == FrameAssembler::Offer::Stale || o == FrameAssembler::Offer::Duplicate) {
       ++c_.stale_chunks;
       continue;
     }
-    if (frame.empty()) {
-      frame_id = ch.frame_id;
-      count = ch.chunk_count;
-      frame.create(ch.height, ch.width, CV_8UC1);
-      std::fill(got_.begin(), got_.begin() + count, std::uint8_t{0});
-    } else if (ch.frame_id != frame_id || ch.chunk_count != count || ch.width != frame.cols ||
-               ch.height != frame.rows) {
-      ++c_.bad_chunks;  // disagrees with the frame's first chunk
+    if (o == FrameAssembler::Offer::Bad) {
+      ++c_.bad_chunks;
       continue;
     }
-    if (got_[ch.chunk_index] != 0) {
-      ++c_.stale_chunks;  // a copy of a chunk already in
-      continue;
+    if (o != FrameAssembler::Offer::Complete) continue;
+    ++c_.frames;
+    last_time_ns_ = asm_.hand_time_ns();
+    const int bytes = asm_.width() * asm_.height();
+    // A buffer the caller no longer holds (only ours refers to it), else a copy.
+    for (std::size_t k = 0; k < out_.size(); ++k) {
+      cv::Mat& b = out_[(next_out_ + k) % out_.size()];
+      if (b.u != nullptr && b.u->refcount == 1) {
+        next_out_ = (next_out_ + k + 1) % out_.size();
+        std::memcpy(b.data, asm_.pixels(), static_cast<std::size_t>(bytes));
+        return b.colRange(0, bytes).reshape(1, asm_.height());
+      }
     }
-    got_[ch.chunk_index] = 1;
-    std::memcpy(frame.data + ch.offset, payload, ch.length);
-    bytes += ch.length;
-    if (++chunks == count) {
-      if (bytes != frame.total()) break;  // the chunks do not cover the frame
-      ++c_.frames;
-      last_time_ns_ = ch.hand_time_ns;
-      return frame;
-    }
+    ++c_.copies;
+    return cv::Mat(asm_.height(), asm_.width(), CV_8UC1, const_cast<std::uint8_t*>(asm_.pixels())).clone();
   }
-  if (chunks > 0)
+  if (asm_.chunks_in() > 0)
     ++c_.incomplete;
   else
     ++c_.timeouts;
@@ -121,7 +167,27 @@ std::optional<cv::Mat> CameraClient::capture(std::int64_t timeout_ns) {
 // --- server ------------------------------------------------------------------------------
 
 CameraServer::CameraServer(const std::string& host, int port) : buf_(wire::kChunkMaxBytes + 1) {
+  wire::crypto_init();
   sock_.bind(host, port);
+}
+
+void CameraServer::set_session(const wire::MacKey& key, const sockaddr_in& controller) {
+  std::lock_guard<std::mutex> lock(m_);
+  have_session_ = true;
+  ++session_gen_;
+  key_ = key;
+  controller_ = controller.sin_addr;
+}
+
+void CameraServer::clear_session() {
+  std::lock_guard<std::mutex> lock(m_);
+  have_session_ = false;
+  ++session_gen_;
+}
+
+CameraServerCounters CameraServer::counters() const {
+  std::lock_guard<std::mutex> lock(m_);
+  return c_;
 }
 
 bool CameraServer::wait_request(std::int64_t timeout_ns, std::uint32_t& request_id, sockaddr_in& from) {
@@ -136,7 +202,26 @@ bool CameraServer::wait_request(std::int64_t timeout_ns, std::uint32_t& request_
       sock_.wait_readable(left);
       continue;
     }
-    if (wire::decode(buf_.data(), static_cast<std::size_t>(n), req) != wire::DecodeError::Ok) continue;
+    std::lock_guard<std::mutex> lock(m_);
+    if (seen_gen_ != session_gen_) {  // a new session: a new pin, a new sequence
+      seen_gen_ = session_gen_;
+      have_pin_ = false;
+      last_seq_ = 0;
+    }
+    const bool ok = have_session_ && sender.sin_addr.s_addr == controller_.s_addr &&
+                    (!have_pin_ || (sender.sin_port == pin_.sin_port && sender.sin_addr.s_addr == pin_.sin_addr.s_addr)) &&
+                    static_cast<std::size_t>(n) <= buf_.size() - 1 &&
+                    wire::decode(buf_.data(), static_cast<std::size_t>(n), key_, req) == wire::DecodeError::Ok &&
+                    (!have_pin_ ? req.h.seq != 0 : static_cast<std::int32_t>(req.h.seq - last_seq_) > 0);
+    if (!ok) {
+      ++c_.ignored;  // no answer, nothing changes
+      continue;
+    }
+    have_pin_ = true;
+    pin_ = sender;
+    last_seq_ = req.h.seq;
+    reply_key_ = key_;
+    ++c_.requests;
     request_id = req.request_id;
     from = sender;
     return true;
@@ -168,7 +253,7 @@ void CameraServer::send_frame(const cv::Mat& grey, std::uint32_t request_id, std
     ch.chunk_index = static_cast<std::uint16_t>(i);
     ch.offset = static_cast<std::uint32_t>(offset);
     ch.length = static_cast<std::uint32_t>(std::min<std::uint64_t>(wire::kChunkPayloadMax, total - offset));
-    const std::size_t n = wire::encode(ch, pixels.data + offset, buf_.data());
+    const std::size_t n = wire::encode(ch, pixels.data + offset, reply_key_, buf_.data());
     if (faults != nullptr) {
       faults->send_to(buf_.data(), n, to, now_ns);
     } else if (!sock_.send_to(buf_.data(), n, to) && (errno == EAGAIN || errno == EWOULDBLOCK)) {

@@ -16,6 +16,7 @@
 
 #include "core/errors.h"
 #include "driver/camera_link.h"
+#include "driver/session.h"
 #include "driver/clock.h"
 #include "driver/event_log.h"
 #include "driver/rt_hand_io.h"
@@ -274,8 +275,14 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
     clock = std::make_unique<ManualClock>();
   } else {
     const UdpEndpoint ep = parse_udp_url(d.driver);
-    udp_driver = std::make_unique<UdpDriver>(ep.host, ep.port, static_cast<std::int64_t>(d.max_packet_age_ms * 1e6));
-    camera = std::make_unique<CameraClient>(ep.host, ep.port + 1);
+    const wire::MacKey key = resolve_link_key(d.key_file, d.insecure, "driver");
+    if (d.insecure)
+      log.write(JsonLine("warning").add("message", "INSECURE: driver.insecure uses the all-zero key everyone knows; "
+                                                   "any local process can impersonate the hand. Lab debugging only."));
+    udp_driver = std::make_unique<UdpDriver>(ep.host, ep.port, static_cast<std::int64_t>(d.max_packet_age_ms * 1e6),
+                                             key, static_cast<std::int64_t>(d.handshake_timeout_ms * 1e6));
+    camera = std::make_unique<CameraClient>(ep.host, ep.port + 1, udp_driver->session_key(), cfg.camera.width,
+                                            cfg.camera.height);
     driver = udp_driver.get();
     const auto timeout_ns = static_cast<std::int64_t>(d.camera_timeout_ms * 1e6);
     frames = [&, timeout_ns]() { return camera->capture(timeout_ns); };

@@ -86,6 +86,10 @@ wire::LinkCounters operator+(const wire::LinkCounters& a, const wire::LinkCounte
   c.duplicate = a.duplicate + b.duplicate;
   c.reordered = a.reordered + b.reordered;
   c.late = a.late + b.late;
+  c.unauthenticated = a.unauthenticated + b.unauthenticated;
+  c.seq_jump = a.seq_jump + b.seq_jump;
+  c.off_clock = a.off_clock + b.off_clock;
+  c.clock_steps = a.clock_steps + b.clock_steps;
   return c;
 }
 
@@ -146,6 +150,10 @@ void stats_fields(J& j, const EmulatorStats& s) {
       .add("watchdog_holds", s.watchdog_holds)
       .add("mode_changes", s.mode_changes)
       .add("controller_changes", s.controller_changes)
+      .add("sessions", s.sessions)
+      .add("hellos_answered", s.hellos_answered)
+      .add("hellos_ignored", s.hellos_ignored)
+      .add("foreign", s.foreign)
       .raw("commands", link_counters_json(s.commands))
       .raw("state_faults", faults_json(s.state_faults))
       .raw("command_faults", faults_json(s.command_faults))
@@ -153,6 +161,7 @@ void stats_fields(J& j, const EmulatorStats& s) {
       .add("frame_requests", s.frame_requests)
       .add("frames_sent", s.frames_sent)
       .add("frames_dropped", s.frames_dropped)
+      .add("frame_requests_ignored", s.frame_requests_ignored)
       .add("died", s.died)
       .add("unstable", s.unstable)
       .add("hand_time_s", s.hand_time_s)
@@ -245,8 +254,16 @@ struct HandEmulator::Impl {
   std::int64_t awake_ns = 0;
   std::int64_t prev_wake_ns = 0;
   std::int64_t last_accept_awake_ns = 0;  ///< awake_ns at the last accepted command
-  bool have_peer = false;
-  sockaddr_in peer{};
+  bool have_peer = false;               ///< a session is pinned
+  sockaddr_in peer{};                   ///< the pinned controller
+  wire::MacKey session_key{};
+  bool have_pending = false;            ///< a HelloAck went out; its sender's first valid command pins it
+  sockaddr_in pending_peer{};
+  wire::MacKey pending_key{};
+  static constexpr std::size_t kNonceMemory = 256;  ///< nonces of authentic Hellos seen (replays are ignored)
+  std::array<wire::Nonce, kNonceMemory> nonces{};
+  std::size_t nonce_count = 0, nonce_next = 0;
+  std::uint64_t version_errors_logged = 0;
   std::uint32_t last_cmd_seq = 0;
   std::uint32_t state_seq = 0;
   bool stall_done = false;
@@ -384,6 +401,51 @@ struct HandEmulator::Impl {
     for (int f = 0; f < 4; ++f) q[static_cast<std::size_t>(f)] = world.plant->joint_positions(f);
   }
 
+  bool nonce_seen(const wire::Nonce& n) const {
+    for (std::size_t i = 0; i < nonce_count; ++i)
+      if (nonces[i] == n) return true;
+    return false;
+  }
+
+  void remember_nonce(const wire::Nonce& n) {
+    nonces[nonce_next] = n;
+    nonce_next = (nonce_next + 1) % kNonceMemory;
+    nonce_count = std::min(nonce_count + 1, kNonceMemory);
+  }
+
+  /// A session is alive while its controller's commands keep the watchdog quiet.
+  bool session_alive() const { return have_peer && !wd_hold; }
+
+  /// A Hello: answered when authentic, new, and from the pinned controller or while no
+  /// session is alive. Nothing else is ever sent to a sender without a session.
+  void on_hello(std::size_t len, const sockaddr_in& from) {
+    wire::Hello hello;
+    const wire::DecodeError e = wire::decode(rx.data(), len, opt.key, hello);
+    if (e != wire::DecodeError::Ok) {
+      filter.count_decode_error(e);
+      return;
+    }
+    if (nonce_seen(hello.client_nonce) || (session_alive() && !same_sender(from, peer))) {
+      ++st.hellos_ignored;
+      remember_nonce(hello.client_nonce);
+      return;
+    }
+    remember_nonce(hello.client_nonce);
+    wire::HelloAck ack;
+    ack.h.seq = 0;
+    ack.h.stamp_ns = clock->now_ns();
+    ack.client_nonce = hello.client_nonce;
+    wire::random_nonce(ack.server_nonce);
+    pending_key = wire::derive_session_key(opt.key, ack.client_nonce, ack.server_nonce);
+    pending_peer = from;
+    have_pending = true;
+    std::array<std::uint8_t, wire::kHelloAckBytes> out{};
+    const std::size_t n = wire::encode(ack, opt.key, out.data());
+    (void)ctl.send_to(out.data(), n, from);
+    ++st.hellos_answered;
+    log.write(event("hello").add("from", address_text(from)));
+  }
+
   /// Reads every pending datagram; returns true and the newest accepted command in `cmd`.
   bool drain(std::int64_t now, wire::Command& cmd) {
     bool got = false;
@@ -397,26 +459,52 @@ struct HandEmulator::Impl {
       }
       const auto len = static_cast<std::size_t>(n);
       if (command_link && !command_link->filter_received(rx.data(), len)) continue;  // lost on the way in
+      const std::uint8_t version = wire::peek_version(rx.data(), len);
+      if (version != 0 && version != wire::kVersion) {
+        filter.count_decode_error(wire::DecodeError::BadVersion);
+        if (version_errors_logged++ < 10)
+          log.write(event("bad_version").add("from", address_text(from)).add("version", static_cast<long long>(version))
+                        .add("message", "a peer speaks protocol version " + std::to_string(version) +
+                                            "; this hand controller speaks version " +
+                                            std::to_string(wire::kVersion) + " (docs/protocol.md)"));
+        continue;
+      }
+      if (wire::peek_type(rx.data(), len) == static_cast<std::uint8_t>(wire::Type::Hello)) {
+        on_hello(len, from);
+        continue;
+      }
+      const bool pinned = have_peer && same_sender(from, peer);
+      const bool pending = !pinned && have_pending && same_sender(from, pending_peer);
+      if (!pinned && !pending) {
+        ++st.foreign;  // no session with this sender: nothing changes, no answer
+        continue;
+      }
       wire::Command c;
-      const wire::DecodeError e = wire::decode(rx.data(), len, c);
+      const wire::DecodeError e = wire::decode(rx.data(), len, pinned ? session_key : pending_key, c);
       if (e != wire::DecodeError::Ok) {
         filter.count_decode_error(e);
         continue;
       }
-      if (have_peer && !same_sender(from, peer)) {
-        // Another controller (or the same one restarted on another port): its sequence
-        // numbers start afresh, so the filter does too (its counts are kept).
+      if (pending) {
+        // The pending session proved itself: pin its sender. Its sequence numbers start
+        // afresh, so the filter does too (its counts are kept).
+        if (have_peer) {
+          ++st.controller_changes;
+          log.write(event("controller_changed").add("from", address_text(peer)).add("to", address_text(from)));
+        }
         filter_base = filter_base + filter.counters();
         filter.reset();
-        ++st.controller_changes;
-        log.write(event("controller_changed").add("from", address_text(peer)).add("to", address_text(from)));
         peer = from;
+        session_key = pending_key;
+        have_peer = true;
+        have_pending = false;
+        ++st.sessions;
+        cam->set_session(session_key, peer);
+        log.write(event("session").add("controller", address_text(peer)));
       }
       if (filter.check(c.h.seq, c.h.stamp_ns, now) != wire::Verdict::Accepted) continue;
       cmd = c;
       got = true;
-      peer = from;
-      have_peer = true;
     }
     return got;
   }
@@ -511,7 +599,7 @@ struct HandEmulator::Impl {
       }
       s.touch_n = plant.touch();
       s.lift_mm = plant.lift_mm();
-      const std::size_t n = wire::encode(s, tx.data());
+      const std::size_t n = wire::encode(s, session_key, tx.data());
       state_link->send_to(tx.data(), n, peer, s.h.stamp_ns);
       ++st.states_sent;
     }
@@ -547,6 +635,7 @@ struct HandEmulator::Impl {
     s.frame_requests = frame_requests;
     s.frames_sent = frames_sent;
     s.frames_dropped = frames_dropped;
+    s.frame_requests_ignored = cam->counters().ignored;
     s.camera_faults = camera_fault_counters;
     return s;
   }
@@ -555,6 +644,7 @@ struct HandEmulator::Impl {
 };
 
 HandEmulator::HandEmulator(const Config& cfg, const TrialSpec& scene, const EmulatorOptions& opt, Clock* clock) {
+  wire::crypto_init();
   opt.validate();
   impl_ = std::make_unique<Impl>(cfg, scene, opt, clock);
   Impl& m = *impl_;
@@ -627,7 +717,13 @@ void HandEmulator::Impl::run(const std::atomic<bool>& stop) {
                   .add("stall_ms", opt.stall_s * 1e3)
                   .add("die_at_s", opt.die_at_s)
                   .add("duration_s", opt.duration_s)
-                  .add("max_catchup_steps", opt.max_catchup_steps));
+                  .add("max_catchup_steps", opt.max_catchup_steps)
+                  .add("protocol_version", static_cast<long long>(wire::kVersion))
+                  .add("insecure", opt.insecure));
+    if (opt.insecure)
+      log.write(event("warning").add("message",
+                                     "INSECURE: --insecure uses the all-zero key everyone knows; any local "
+                                     "process can drive this hand. For lab debugging only."));
   }
 
   // The camera thread runs while run() does, however it ends.

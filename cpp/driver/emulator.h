@@ -14,10 +14,15 @@
 //
 // Physics thread, each step due at T (absolute sleeps to T on the Clock):
 //   1. drain every pending datagram: through the command link's faults (loss and
-//      corruption, when faults_both_ways), decoded as a wire::Command, then judged by a
-//      wire::SequenceFilter; only accepted commands act, the newest one wins; the sender
-//      of the last accepted command is where states go (a command from a new sender --
-//      another controller, or one restarted -- starts the filter afresh);
+//      corruption, when faults_both_ways). A Hello under the long-term key, new (its
+//      nonce not seen before) and from the pinned controller or while no session is alive
+//      (none yet, or the watchdog holds), is answered with a HelloAck: a pending session.
+//      A Command is decoded under the key of the session of its sender (the pinned
+//      controller's, or the pending one's: its first valid command pins that sender and
+//      starts the filter afresh), then judged by a wire::SequenceFilter; only accepted
+//      commands act, the newest one wins. Anything else -- from any other source, forged,
+//      replayed, another version -- changes nothing and gets no answer. States go to the
+//      pinned controller only;
 //   2. apply it: Run -> joint set-points and lift from the command; Open -> likewise (the
 //      controller sends the open posture); Hold -> the joints' set-points become their
 //      measured positions at the moment the Hold began, the lift set-point stays;
@@ -43,6 +48,7 @@
 #include "driver/clock.h"
 #include "driver/fault.h"
 #include "driver/link.h"
+#include "driver/protocol.h"
 #include "sim/trial.h"
 
 namespace vgrasp {
@@ -70,6 +76,8 @@ struct EmulatorOptions {
   double duration_s = 0;            ///< 0: until `stop`
   int max_catchup_steps = 50;       ///< late steps run back to back at most; the rest are skipped
   std::string log_path;             ///< JSON-lines events; "" none, "-" standard error
+  wire::MacKey key{};               ///< the long-term key (session::resolve_link_key)
+  bool insecure = false;            ///< the key is the all-zero one (--insecure): logged loudly
 
   /// Throws InputError naming the first bad option.
   void validate() const;
@@ -87,10 +95,15 @@ struct EmulatorStats {
   std::uint64_t states_sent = 0;      ///< offered to the state link
   std::uint64_t watchdog_holds = 0;   ///< times the watchdog took over
   std::uint64_t mode_changes = 0;
-  std::uint64_t controller_changes = 0;  ///< commands from a new sender (its sequence starts afresh)
+  std::uint64_t controller_changes = 0;  ///< a new pinned controller (a session from a new sender)
+  std::uint64_t hellos_answered = 0;  ///< Hellos answered with a HelloAck
+  std::uint64_t hellos_ignored = 0;   ///< authentic Hellos not answered: replayed, or another sender while a session lives
+  std::uint64_t foreign = 0;          ///< datagrams from a sender with no session (not the pinned or pending one): ignored
+  std::uint64_t sessions = 0;         ///< sessions pinned
   wire::LinkCounters commands{};      ///< SequenceFilter verdicts, over all controllers
   FaultCounters state_faults{}, command_faults{}, camera_faults{};
   std::uint64_t frame_requests = 0, frames_sent = 0, frames_dropped = 0;  ///< dropped: the camera's fault
+  std::uint64_t frame_requests_ignored = 0;  ///< camera datagrams not answered (no session, forged, replayed, foreign)
   bool died = false;                  ///< the die_at fault ended run() (die_exits_process false)
   bool unstable = false;
   double hand_time_s = 0;

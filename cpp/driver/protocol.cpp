@@ -1,9 +1,11 @@
 #include "driver/protocol.h"
 
-#include <zlib.h>
+#include <sodium.h>
 
 #include <cmath>
 #include <cstring>
+
+#include "core/errors.h"
 
 namespace vgrasp::wire {
 
@@ -70,40 +72,62 @@ void put_header(std::uint8_t* out, Type type, const Header& h) noexcept {
   put_i64(out + 8, h.stamp_ns);
 }
 
-/// The CRC of the `n - 4` bytes before it, stored in the last four bytes.
-void put_crc(std::uint8_t* out, std::size_t n) noexcept { put_u32(out + n - 4, crc32(out, n - 4)); }
+/// The MAC of the `n - kMacBytes` bytes before it, stored in the last kMacBytes bytes.
+void put_mac(std::uint8_t* out, std::size_t n, const MacKey& key) noexcept {
+  mac(key, out, n - kMacBytes, out + n - kMacBytes);
+}
 
-/// Checks in the documented order: magic, version, type, CRC (the size was checked by the
-/// caller), and reads the header on success.
-DecodeError check_frame(const std::uint8_t* in, std::size_t n, Type type, Header& h) noexcept {
-  if (get_u16(in + 0) != kMagic) return DecodeError::BadMagic;
+/// Checks in the documented order: magic, version, type (the caller checks the size
+/// after this), then -- check_mac -- the MAC, and reads the header.
+DecodeError check_kind(const std::uint8_t* in, std::size_t n, Type type) noexcept {
+  if (n < 4 || get_u16(in + 0) != kMagic) return n < 4 ? DecodeError::WrongSize : DecodeError::BadMagic;
   if (in[2] != kVersion) return DecodeError::BadVersion;
   if (in[3] != static_cast<std::uint8_t>(type)) return DecodeError::WrongType;
-  if (get_u32(in + n - 4) != crc32(in, n - 4)) return DecodeError::BadCrc;
+  return DecodeError::Ok;
+}
+
+DecodeError check_mac(const std::uint8_t* in, std::size_t n, const MacKey& key, Type type, Header& h) noexcept {
+  std::uint8_t tag[kMacBytes];
+  mac(key, in, n - kMacBytes, tag);
+  if (sodium_memcmp(tag, in + n - kMacBytes, kMacBytes) != 0) return DecodeError::BadMac;
   h.type = type;
   h.seq = get_u32(in + 4);
   h.stamp_ns = get_i64(in + 8);
   return DecodeError::Ok;
 }
 
+/// Kind, exact size, MAC.
+DecodeError check_frame(const std::uint8_t* in, std::size_t n, std::size_t size, const MacKey& key, Type type,
+                        Header& h) noexcept {
+  if (const DecodeError e = check_kind(in, n, type); e != DecodeError::Ok) return e;
+  if (n != size) return DecodeError::WrongSize;
+  return check_mac(in, n, key, type, h);
+}
+
 // State layout.
 constexpr std::size_t kStHandTime = 16, kStStatus = 24, kStLateSteps = 28, kStCommandSeq = 32, kStReserved = 36,
-                      kStJoints = 40, kStTouch = 168, kStLift = 200, kStCrc = 208;
+                      kStJoints = 40, kStTouch = 168, kStLift = 200, kStMac = 208;
 // Command layout.
-constexpr std::size_t kCmMode = 16, kCmReserved = 17, kCmHeartbeat = 20, kCmJoints = 24, kCmLift = 152, kCmCrc = 160;
+constexpr std::size_t kCmMode = 16, kCmReserved = 17, kCmHeartbeat = 20, kCmJoints = 24, kCmLift = 152, kCmMac = 160;
 // FrameRequest layout.
-constexpr std::size_t kFrRequestId = 16, kFrReserved = 20, kFrCrc = 24;
+constexpr std::size_t kFrRequestId = 16, kFrReserved = 20, kFrMac = 24;
+// Hello / HelloAck layout.
+constexpr std::size_t kHeClientNonce = 16, kHeSecond = 32, kHeMac = 48;
 // FrameChunk layout.
 constexpr std::size_t kChRequestId = 16, kChFrameId = 20, kChWidth = 24, kChHeight = 26, kChIndex = 28, kChCount = 30,
                       kChOffset = 32, kChLength = 36, kChHandTime = 40;
 
-static_assert(kStCrc + 4 == kStateBytes, "state layout");
-static_assert(kStJoints + 16 * 8 == kStTouch && kStTouch + 4 * 8 == kStLift && kStLift + 8 == kStCrc, "state layout");
-static_assert(kCmCrc + 4 == kCommandBytes, "command layout");
-static_assert(kCmJoints + 16 * 8 == kCmLift && kCmLift + 8 == kCmCrc, "command layout");
-static_assert(kFrCrc + 4 == kFrameRequestBytes, "frame request layout");
+static_assert(kStMac + kMacBytes == kStateBytes, "state layout");
+static_assert(kStJoints + 16 * 8 == kStTouch && kStTouch + 4 * 8 == kStLift && kStLift + 8 == kStMac, "state layout");
+static_assert(kCmMac + kMacBytes == kCommandBytes, "command layout");
+static_assert(kCmJoints + 16 * 8 == kCmLift && kCmLift + 8 == kCmMac, "command layout");
+static_assert(kFrMac + kMacBytes == kFrameRequestBytes, "frame request layout");
+static_assert(kHeMac + kMacBytes == kHelloBytes && kHelloBytes == kHelloAckBytes, "hello layout");
+static_assert(kHeSecond == kHeClientNonce + kNonceBytes && kHeMac == kHeSecond + kNonceBytes, "hello layout");
 static_assert(kChHandTime + 8 == kChunkHeaderBytes, "frame chunk layout");
-static_assert(kChunkPayloadMax <= 65507 - kChunkHeaderBytes - 4, "a chunk must fit one IPv4 UDP datagram");
+static_assert(kChunkPayloadMax <= 65507 - kChunkHeaderBytes - kMacBytes, "a chunk must fit one IPv4 UDP datagram");
+static_assert(crypto_generichash_BYTES_MIN <= kMacBytes && kMacBytes <= crypto_generichash_BYTES_MAX, "MAC size");
+static_assert(crypto_generichash_KEYBYTES_MIN <= kKeyBytes && kKeyBytes <= crypto_generichash_KEYBYTES_MAX, "key size");
 
 bool valid_mode(std::uint8_t m) noexcept {
   return m == static_cast<std::uint8_t>(Mode::Run) || m == static_cast<std::uint8_t>(Mode::Hold) ||
@@ -119,29 +143,46 @@ const char* decode_error_name(DecodeError e) noexcept {
     case DecodeError::BadMagic: return "bad_magic";
     case DecodeError::BadVersion: return "bad_version";
     case DecodeError::WrongType: return "wrong_type";
-    case DecodeError::BadCrc: return "bad_crc";
+    case DecodeError::BadMac: return "bad_mac";
     case DecodeError::BadValue: return "bad_value";
   }
   return "unknown";
 }
 
-std::uint32_t crc32(const std::uint8_t* data, std::size_t n) noexcept {
-  // zlib takes the length as uInt: feed it in pieces (datagrams never need more than one).
-  uLong crc = ::crc32(0L, Z_NULL, 0);
-  while (n > 0) {
-    const uInt piece = n > 0x40000000u ? 0x40000000u : static_cast<uInt>(n);
-    crc = ::crc32(crc, data, piece);
-    data += piece;
-    n -= piece;
-  }
-  return static_cast<std::uint32_t>(crc);
+void crypto_init() {
+  if (sodium_init() < 0) throw Error("wire: libsodium failed to initialise");
 }
+
+MacKey insecure_key() noexcept { return MacKey{}; }
+
+void mac(const MacKey& key, const std::uint8_t* data, std::size_t n, std::uint8_t* out) noexcept {
+  // Keyed BLAKE2b with a 16-byte output: a MAC (libsodium documents keyed generichash as
+  // one). Its state lives on the stack: no allocation.
+  (void)crypto_generichash(out, kMacBytes, data, n, key.bytes.data(), key.bytes.size());
+}
+
+MacKey derive_session_key(const MacKey& key, const Nonce& client, const Nonce& server) noexcept {
+  static constexpr char kLabel[] = "vgrasp-session-v2";  // 17 bytes, no terminator on the wire
+  std::uint8_t msg[sizeof kLabel - 1 + 2 * kNonceBytes];
+  std::memcpy(msg, kLabel, sizeof kLabel - 1);
+  std::memcpy(msg + sizeof kLabel - 1, client.data(), kNonceBytes);
+  std::memcpy(msg + sizeof kLabel - 1 + kNonceBytes, server.data(), kNonceBytes);
+  MacKey out;
+  (void)crypto_generichash(out.bytes.data(), out.bytes.size(), msg, sizeof msg, key.bytes.data(), key.bytes.size());
+  return out;
+}
+
+void random_nonce(Nonce& out) noexcept { randombytes_buf(out.data(), out.size()); }
 
 std::uint8_t peek_type(const std::uint8_t* in, std::size_t n) noexcept { return n >= 4 ? in[3] : 0; }
 
+std::uint8_t peek_version(const std::uint8_t* in, std::size_t n) noexcept {
+  return n >= 4 && get_u16(in) == kMagic ? in[2] : 0;
+}
+
 // --- encode ------------------------------------------------------------------------------
 
-std::size_t encode(const State& s, std::uint8_t* out) noexcept {
+std::size_t encode(const State& s, const MacKey& key, std::uint8_t* out) noexcept {
   put_header(out, Type::State, s.h);
   put_i64(out + kStHandTime, s.hand_time_ns);
   put_u32(out + kStStatus, s.status);
@@ -151,30 +192,47 @@ std::size_t encode(const State& s, std::uint8_t* out) noexcept {
   for (std::size_t i = 0; i < 16; ++i) put_f64(out + kStJoints + 8 * i, s.joints[i]);
   for (std::size_t i = 0; i < 4; ++i) put_f64(out + kStTouch + 8 * i, s.touch_n[i]);
   put_f64(out + kStLift, s.lift_mm);
-  put_crc(out, kStateBytes);
+  put_mac(out, kStateBytes, key);
   return kStateBytes;
 }
 
-std::size_t encode(const Command& c, std::uint8_t* out) noexcept {
+std::size_t encode(const Command& c, const MacKey& key, std::uint8_t* out) noexcept {
   put_header(out, Type::Command, c.h);
   put_u8(out + kCmMode, static_cast<std::uint8_t>(c.mode));
   for (std::size_t i = 0; i < 3; ++i) put_u8(out + kCmReserved + i, 0);
   put_u32(out + kCmHeartbeat, c.heartbeat);
   for (std::size_t i = 0; i < 16; ++i) put_f64(out + kCmJoints + 8 * i, c.joints[i]);
   put_f64(out + kCmLift, c.lift_mm);
-  put_crc(out, kCommandBytes);
+  put_mac(out, kCommandBytes, key);
   return kCommandBytes;
 }
 
-std::size_t encode(const FrameRequest& r, std::uint8_t* out) noexcept {
+std::size_t encode(const FrameRequest& r, const MacKey& key, std::uint8_t* out) noexcept {
   put_header(out, Type::FrameRequest, r.h);
   put_u32(out + kFrRequestId, r.request_id);
   put_u32(out + kFrReserved, r.reserved);
-  put_crc(out, kFrameRequestBytes);
+  put_mac(out, kFrameRequestBytes, key);
   return kFrameRequestBytes;
 }
 
-std::size_t encode(const FrameChunkHeader& c, const std::uint8_t* payload, std::uint8_t* out) noexcept {
+std::size_t encode(const Hello& m, const MacKey& key, std::uint8_t* out) noexcept {
+  put_header(out, Type::Hello, m.h);
+  std::memcpy(out + kHeClientNonce, m.client_nonce.data(), kNonceBytes);
+  std::memset(out + kHeSecond, 0, kNonceBytes);  // reserved: a Hello is as long as its answer
+  put_mac(out, kHelloBytes, key);
+  return kHelloBytes;
+}
+
+std::size_t encode(const HelloAck& m, const MacKey& key, std::uint8_t* out) noexcept {
+  put_header(out, Type::HelloAck, m.h);
+  std::memcpy(out + kHeClientNonce, m.client_nonce.data(), kNonceBytes);
+  std::memcpy(out + kHeSecond, m.server_nonce.data(), kNonceBytes);
+  put_mac(out, kHelloAckBytes, key);
+  return kHelloAckBytes;
+}
+
+std::size_t encode(const FrameChunkHeader& c, const std::uint8_t* payload, const MacKey& key,
+                   std::uint8_t* out) noexcept {
   put_header(out, Type::FrameChunk, c.h);
   put_u32(out + kChRequestId, c.request_id);
   put_u32(out + kChFrameId, c.frame_id);
@@ -186,16 +244,15 @@ std::size_t encode(const FrameChunkHeader& c, const std::uint8_t* payload, std::
   put_u32(out + kChLength, c.length);
   put_i64(out + kChHandTime, c.hand_time_ns);
   if (c.length > 0) std::memmove(out + kChunkHeaderBytes, payload, c.length);
-  const std::size_t n = kChunkHeaderBytes + c.length + 4;
-  put_crc(out, n);
+  const std::size_t n = kChunkHeaderBytes + c.length + kMacBytes;
+  put_mac(out, n, key);
   return n;
 }
 
 // --- decode ------------------------------------------------------------------------------
 
-DecodeError decode(const std::uint8_t* in, std::size_t n, State& out) noexcept {
-  if (n != kStateBytes) return DecodeError::WrongSize;
-  if (const DecodeError e = check_frame(in, n, Type::State, out.h); e != DecodeError::Ok) return e;
+DecodeError decode(const std::uint8_t* in, std::size_t n, const MacKey& key, State& out) noexcept {
+  if (const DecodeError e = check_frame(in, n, kStateBytes, key, Type::State, out.h); e != DecodeError::Ok) return e;
   out.hand_time_ns = get_i64(in + kStHandTime);
   out.status = get_u32(in + kStStatus);
   out.late_steps = get_u32(in + kStLateSteps);
@@ -214,9 +271,9 @@ DecodeError decode(const std::uint8_t* in, std::size_t n, State& out) noexcept {
   return finite ? DecodeError::Ok : DecodeError::BadValue;
 }
 
-DecodeError decode(const std::uint8_t* in, std::size_t n, Command& out) noexcept {
-  if (n != kCommandBytes) return DecodeError::WrongSize;
-  if (const DecodeError e = check_frame(in, n, Type::Command, out.h); e != DecodeError::Ok) return e;
+DecodeError decode(const std::uint8_t* in, std::size_t n, const MacKey& key, Command& out) noexcept {
+  if (const DecodeError e = check_frame(in, n, kCommandBytes, key, Type::Command, out.h); e != DecodeError::Ok)
+    return e;
   const std::uint8_t mode = in[kCmMode];
   if (!valid_mode(mode)) return DecodeError::BadValue;
   out.mode = static_cast<Mode>(mode);
@@ -231,18 +288,34 @@ DecodeError decode(const std::uint8_t* in, std::size_t n, Command& out) noexcept
   return finite ? DecodeError::Ok : DecodeError::BadValue;
 }
 
-DecodeError decode(const std::uint8_t* in, std::size_t n, FrameRequest& out) noexcept {
-  if (n != kFrameRequestBytes) return DecodeError::WrongSize;
-  if (const DecodeError e = check_frame(in, n, Type::FrameRequest, out.h); e != DecodeError::Ok) return e;
+DecodeError decode(const std::uint8_t* in, std::size_t n, const MacKey& key, FrameRequest& out) noexcept {
+  if (const DecodeError e = check_frame(in, n, kFrameRequestBytes, key, Type::FrameRequest, out.h);
+      e != DecodeError::Ok)
+    return e;
   out.request_id = get_u32(in + kFrRequestId);
   out.reserved = get_u32(in + kFrReserved);
+  return out.request_id != 0 ? DecodeError::Ok : DecodeError::BadValue;
+}
+
+DecodeError decode(const std::uint8_t* in, std::size_t n, const MacKey& key, Hello& out) noexcept {
+  if (const DecodeError e = check_frame(in, n, kHelloBytes, key, Type::Hello, out.h); e != DecodeError::Ok) return e;
+  std::memcpy(out.client_nonce.data(), in + kHeClientNonce, kNonceBytes);
   return DecodeError::Ok;
 }
 
-DecodeError decode(const std::uint8_t* in, std::size_t n, FrameChunkHeader& out,
+DecodeError decode(const std::uint8_t* in, std::size_t n, const MacKey& key, HelloAck& out) noexcept {
+  if (const DecodeError e = check_frame(in, n, kHelloAckBytes, key, Type::HelloAck, out.h); e != DecodeError::Ok)
+    return e;
+  std::memcpy(out.client_nonce.data(), in + kHeClientNonce, kNonceBytes);
+  std::memcpy(out.server_nonce.data(), in + kHeSecond, kNonceBytes);
+  return DecodeError::Ok;
+}
+
+DecodeError decode(const std::uint8_t* in, std::size_t n, const MacKey& key, FrameChunkHeader& out,
                    const std::uint8_t*& payload) noexcept {
-  if (n < kChunkHeaderBytes + 4 || n > kChunkMaxBytes) return DecodeError::WrongSize;
-  if (const DecodeError e = check_frame(in, n, Type::FrameChunk, out.h); e != DecodeError::Ok) return e;
+  if (const DecodeError e = check_kind(in, n, Type::FrameChunk); e != DecodeError::Ok) return e;
+  if (n < kChunkHeaderBytes + kMacBytes || n > kChunkMaxBytes) return DecodeError::WrongSize;
+  if (const DecodeError e = check_mac(in, n, key, Type::FrameChunk, out.h); e != DecodeError::Ok) return e;
   out.request_id = get_u32(in + kChRequestId);
   out.frame_id = get_u32(in + kChFrameId);
   out.width = get_u16(in + kChWidth);
@@ -252,8 +325,8 @@ DecodeError decode(const std::uint8_t* in, std::size_t n, FrameChunkHeader& out,
   out.offset = get_u32(in + kChOffset);
   out.length = get_u32(in + kChLength);
   out.hand_time_ns = get_i64(in + kChHandTime);
-  // The CRC matched, so these are what the sender wrote: a mismatch is the sender's bug.
-  if (static_cast<std::uint64_t>(out.length) + kChunkHeaderBytes + 4 != n) return DecodeError::WrongSize;
+  // The MAC matched, so these are what the key's holder wrote: a mismatch is its bug.
+  if (static_cast<std::uint64_t>(out.length) + kChunkHeaderBytes + kMacBytes != n) return DecodeError::WrongSize;
   const std::uint64_t pixels = static_cast<std::uint64_t>(out.width) * out.height;
   if (out.width == 0 || out.height == 0 || out.chunk_count == 0 || out.chunk_index >= out.chunk_count ||
       out.length == 0 || static_cast<std::uint64_t>(out.offset) + out.length > pixels)

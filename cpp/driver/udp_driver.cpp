@@ -3,17 +3,75 @@
 #include <sys/socket.h>
 #include <sys/uio.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <ctime>
 
+#include "core/errors.h"
+#include "driver/camera_link.h"
+
 namespace vgrasp {
 
-UdpDriver::UdpDriver(const std::string& host, int port, std::int64_t max_age_ns) : filter_(max_age_ns) {
+UdpDriver::UdpDriver(const std::string& host, int port, std::int64_t max_age_ns, const wire::MacKey& key,
+                     std::int64_t handshake_timeout_ns)
+    : filter_(max_age_ns) {
+  wire::crypto_init();
   sock_.connect(host, port);
-  sock_.set_receive_buffer(1 << 20);
+  rcvbuf_ = sock_.set_receive_buffer(kReceiveBufferBytes);
+  handshake(host + ":" + std::to_string(port), key, handshake_timeout_ns);
   int on = 1;  // where the kernel cannot stamp arrivals, they count as "now" (receive_one reports none)
   setsockopt(sock_.fd(), SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on);
+}
+
+void UdpDriver::handshake(const std::string& where, const wire::MacKey& key, std::int64_t timeout_ns) {
+  wire::Hello hello;
+  wire::random_nonce(hello.client_nonce);
+  std::array<std::uint8_t, wire::kHelloBytes> out{};
+  const std::int64_t t0 = monotonic_ns();
+  std::int64_t next_hello = t0;
+  std::uint64_t other_version = 0, other_key = 0;
+  std::uint8_t version_seen = 0;
+  for (;;) {
+    const std::int64_t now = monotonic_ns();
+    if (now - t0 >= timeout_ns) break;
+    if (now >= next_hello) {
+      hello.h.seq = 0;
+      hello.h.stamp_ns = now;
+      const std::size_t n = wire::encode(hello, key, out.data());
+      if (!sock_.send(out.data(), n)) (void)sock_.send(out.data(), n);  // a reported refusal: once more
+      next_hello = now + kHelloRepeatNs;
+    }
+    sock_.wait_readable(std::min(next_hello, t0 + timeout_ns) - now);
+    for (;;) {
+      const long n = sock_.receive(rx_.data(), rx_.size());
+      if (n < 0) break;
+      const auto len = static_cast<std::size_t>(n);
+      wire::HelloAck ack;
+      const wire::DecodeError e = wire::decode(rx_.data(), len, key, ack);
+      if (e == wire::DecodeError::BadVersion) {
+        ++other_version;
+        version_seen = wire::peek_version(rx_.data(), len);
+      } else if (e == wire::DecodeError::BadMac) {
+        ++other_key;
+      }
+      if (e != wire::DecodeError::Ok || ack.client_nonce != hello.client_nonce) continue;  // not ours
+      session_ = wire::derive_session_key(key, ack.client_nonce, ack.server_nonce);
+      return;
+    }
+  }
+  const std::string ms = std::to_string(timeout_ns / 1'000'000);
+  if (other_version > 0)
+    throw InputError("driver: the hand controller at " + where + " speaks protocol version " +
+                     std::to_string(version_seen) + "; this driver speaks version " + std::to_string(wire::kVersion) +
+                     " (docs/protocol.md)");
+  if (other_key > 0)
+    throw InputError("driver: the hand controller at " + where +
+                     " answered the handshake under another key: both ends need the same key file");
+  throw InputError("driver: no answer to the session handshake from " + where + " within " + ms +
+                   " ms: is a protocol-" + std::to_string(wire::kVersion) +
+                   " hand controller listening there, with the same key (or both --insecure)? A hand "
+                   "controller ignores a new controller while another one's session is alive");
 }
 
 long UdpDriver::receive_one(std::int64_t& realtime_stamp_ns, bool& stamped) noexcept {
@@ -53,9 +111,13 @@ bool UdpDriver::receive(HandState& out, std::int64_t now_ns) noexcept {
     bool stamped = false;
     const long n = receive_one(stamp, stamped);
     if (n < 0) break;
+    if (static_cast<std::size_t>(n) > rx_.size()) {  // truncated: larger than any state
+      filter_.count_decode_error(wire::DecodeError::WrongSize);
+      continue;
+    }
     const std::int64_t ago = stamped ? real_now - stamp : 0;
     const std::int64_t arrival = now_ns - (ago > 0 ? ago : 0);
-    const wire::DecodeError e = wire::decode(rx_.data(), static_cast<std::size_t>(n), s);
+    const wire::DecodeError e = wire::decode(rx_.data(), static_cast<std::size_t>(n), session_, s);
     if (e != wire::DecodeError::Ok) {
       filter_.count_decode_error(e);
       continue;
@@ -69,6 +131,7 @@ bool UdpDriver::receive(HandState& out, std::int64_t now_ns) noexcept {
       for (std::size_t j = 0; j < 4; ++j) out.q[f][j] = s.joints[4 * f + j];
     out.touch_n = s.touch_n;
     out.lift_mm = s.lift_mm;
+    out.age_ns = filter_.age_ns(s.h.stamp_ns, now_ns);
     got = true;
   }
   return got;
@@ -83,7 +146,7 @@ void UdpDriver::send(const HandCommand& c, std::int64_t now_ns) noexcept {
   for (std::size_t f = 0; f < 4; ++f)
     for (std::size_t j = 0; j < 4; ++j) w.joints[4 * f + j] = c.q[f][j];
   w.lift_mm = c.lift_mm;
-  const std::size_t n = wire::encode(w, tx_.data());
+  const std::size_t n = wire::encode(w, session_, tx_.data());
   if (!sock_.send(tx_.data(), n)) ++send_failures_;
 }
 

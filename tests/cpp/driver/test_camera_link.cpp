@@ -1,6 +1,9 @@
 // The camera channel over loopback: a 640 x 480 frame arrives bit for bit (and so do
 // twenty in a row); a frame with a lost or corrupt chunk is dropped whole within the
-// timeout and the next request succeeds; chunks of an earlier request are ignored.
+// timeout and the next request succeeds; chunks of an earlier request are ignored. The
+// server answers only authenticated, new requests of the session's host (nothing else
+// gets a byte back); oversized, overlapping and duplicate chunks are rejected with the
+// client's memory fixed; a flood of stale chunks cannot hold capture() past its timeout.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -8,16 +11,28 @@
 #include <functional>
 #include <random>
 #include <thread>
+#include <atomic>
+#include <arpa/inet.h>
 
 #include "core/errors.h"
 #include "driver/camera_link.h"
 #include "driver/fault.h"
+#include "wire_support.h"
 
 using namespace vgrasp;
 
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
+const wire::MacKey kSession = wiretest::test_key();
+
+sockaddr_in loopback(int port = 0) {
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(0x7F000001u);
+  return a;
+}
 
 cv::Mat random_frame(int w, int h, std::uint64_t seed) {
   cv::Mat m(h, w, CV_8UC1);
@@ -36,6 +51,7 @@ class ServerThread {
  public:
   using Serve = std::function<void(CameraServer&, int index, std::uint32_t id, const sockaddr_in& from)>;
   ServerThread(int requests, Serve serve) : server_("127.0.0.1", 0) {
+    server_.set_session(kSession, loopback());
     thread_ = std::thread([this, requests, serve] {
       for (int i = 0; i < requests; ++i) {
         std::uint32_t id = 0;
@@ -60,7 +76,7 @@ TEST(CameraLink, A640x480FrameArrivesBitExact) {
   ServerThread server(1, [&](CameraServer& s, int, std::uint32_t id, const sockaddr_in& from) {
     s.send_frame(frame, id, 123456789, from);
   });
-  CameraClient client("127.0.0.1", server.port());
+  CameraClient client("127.0.0.1", server.port(), kSession, 8192, 480);
   const auto t0 = std::chrono::steady_clock::now();
   const std::optional<cv::Mat> got = client.capture(1000 * kMs);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -78,7 +94,7 @@ TEST(CameraLink, TwentyFramesInARowArriveWhole) {
   ServerThread server(20, [&](CameraServer& s, int i, std::uint32_t id, const sockaddr_in& from) {
     s.send_frame(frames[i], id, i, from);
   });
-  CameraClient client("localhost", server.port());
+  CameraClient client("localhost", server.port(), kSession, 8192, 480);
   double worst = 0, total = 0;
   for (int i = 0; i < 20; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -105,7 +121,7 @@ TEST(CameraLink, OddSizesAndNonContinuousImages) {
   ServerThread server(3, [&](CameraServer& s, int i, std::uint32_t id, const sockaddr_in& from) {
     s.send_frame(*frames[i], id, 0, from);
   });
-  CameraClient client("127.0.0.1", server.port());
+  CameraClient client("127.0.0.1", server.port(), kSession, 8192, 480);
   for (const cv::Mat* f : frames) {
     const std::optional<cv::Mat> got = client.capture(1000 * kMs);
     ASSERT_TRUE(got.has_value());
@@ -127,7 +143,7 @@ TEST(CameraLink, AFrameWithALostChunkIsDroppedAndTheNextComes) {
       s.send_frame(frame, id, 0, from);
     }
   });
-  CameraClient client("127.0.0.1", server.port());
+  CameraClient client("127.0.0.1", server.port(), kSession, 8192, 480);
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_FALSE(client.capture(100 * kMs).has_value());
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -153,7 +169,7 @@ TEST(CameraLink, AFrameWithACorruptChunkIsDropped) {
       s.send_frame(frame, id, 0, from);
     }
   });
-  CameraClient client("127.0.0.1", server.port());
+  CameraClient client("127.0.0.1", server.port(), kSession, 8192, 480);
   EXPECT_FALSE(client.capture(60 * kMs).has_value());
   EXPECT_GT(client.counters().bad_chunks, 0u);
   EXPECT_EQ(client.counters().incomplete, 1u);
@@ -178,7 +194,7 @@ TEST(CameraLink, ChunksOfAnEarlierRequestAreIgnored) {
     s.send_frame(old_frame, first_id, 1, first_from);
     s.send_frame(new_frame, id, 2, from);
   });
-  CameraClient client("127.0.0.1", server.port());
+  CameraClient client("127.0.0.1", server.port(), kSession, 8192, 480);
   EXPECT_FALSE(client.capture(30 * kMs).has_value());
   EXPECT_EQ(client.counters().timeouts, 1u);
   const std::optional<cv::Mat> got = client.capture(1000 * kMs);
@@ -196,7 +212,7 @@ TEST(CameraLink, NoServerIsATimeoutNotAnError) {
     gone.bind("127.0.0.1", 0);
     dead_port = gone.local_port();
   }
-  CameraClient client("127.0.0.1", dead_port);
+  CameraClient client("127.0.0.1", dead_port, kSession, 8192, 480);
   for (int i = 0; i < 3; ++i) EXPECT_FALSE(client.capture(10 * kMs).has_value());
   EXPECT_EQ(client.counters().timeouts, 3u);
   EXPECT_EQ(client.counters().frames, 0u);
@@ -211,6 +227,173 @@ TEST(CameraLink, ServerRefusesImagesItCannotSend) {
   std::uint32_t id = 0;
   sockaddr_in from{};
   EXPECT_FALSE(server.wait_request(1 * kMs, id, from));
+}
+
+TEST(CameraLink, TheServerAnswersOnlyAuthenticNewRequestsOfTheSession) {
+  CameraServer server("127.0.0.1", 0);
+  std::uint32_t id = 0;
+  sockaddr_in from{};
+  UdpSocket client;
+  client.connect("127.0.0.1", server.port());
+  std::uint8_t buf[wire::kFrameRequestBytes];
+  wire::FrameRequest r;
+  r.h.seq = 1;
+  r.request_id = 1;
+  // No session yet: even an authentic request gets nothing.
+  client.send(buf, wire::encode(r, kSession, buf));
+  EXPECT_FALSE(server.wait_request(20 * kMs, id, from));
+  server.set_session(kSession, loopback());
+  // Another key: nothing.
+  wire::MacKey other = kSession;
+  other.bytes[5] ^= 1;
+  client.send(buf, wire::encode(r, other, buf));
+  EXPECT_FALSE(server.wait_request(20 * kMs, id, from));
+  // The session's key: answered (the camera's pin is this socket now).
+  const std::size_t n = wire::encode(r, kSession, buf);
+  client.send(buf, n);
+  ASSERT_TRUE(server.wait_request(200 * kMs, id, from));
+  EXPECT_EQ(id, 1u);
+  // The same datagram again (a replay), from the same socket or another: nothing.
+  client.send(buf, n);
+  UdpSocket attacker;
+  attacker.connect("127.0.0.1", server.port());
+  attacker.send(buf, n);
+  EXPECT_FALSE(server.wait_request(20 * kMs, id, from));
+  // A new authentic request from another port (not the pinned camera client): nothing.
+  r.h.seq = 2;
+  r.request_id = 2;
+  attacker.send(buf, wire::encode(r, kSession, buf));
+  EXPECT_FALSE(server.wait_request(20 * kMs, id, from));
+  // From the pinned socket: answered.
+  client.send(buf, wire::encode(r, kSession, buf));
+  ASSERT_TRUE(server.wait_request(200 * kMs, id, from));
+  EXPECT_EQ(id, 2u);
+  EXPECT_EQ(server.counters().requests, 2u);
+  EXPECT_EQ(server.counters().ignored, 5u);
+  // Nothing ever went back to the attacker (nor to the client: the test never sent a frame).
+  EXPECT_FALSE(attacker.wait_readable(20 * kMs));
+  std::uint8_t sink[64];
+  EXPECT_LT(attacker.receive(sink, sizeof sink), 0);
+}
+
+/// A hostile camera server that holds the session key: answers the request with `bad`
+/// chunks first, then the true frame.
+void hostile_answer(UdpSocket& srv, const cv::Mat& frame,
+                    const std::function<void(std::uint32_t id, const sockaddr_in& to, std::uint8_t* buf)>& bad) {
+  ASSERT_TRUE(srv.wait_readable(2000 * kMs));
+  std::uint8_t req[256];
+  sockaddr_in from{};
+  const long n = srv.receive(req, sizeof req, &from);
+  wire::FrameRequest r;
+  ASSERT_EQ(wire::decode(req, static_cast<std::size_t>(n), kSession, r), wire::DecodeError::Ok);
+  std::vector<std::uint8_t> buf(wire::kChunkMaxBytes);
+  bad(r.request_id, from, buf.data());
+  const std::size_t total = frame.total();
+  wire::FrameChunkHeader ch;
+  ch.request_id = r.request_id;
+  ch.frame_id = 1;
+  ch.width = static_cast<std::uint16_t>(frame.cols);
+  ch.height = static_cast<std::uint16_t>(frame.rows);
+  ch.chunk_count = static_cast<std::uint16_t>((total + wire::kChunkPayloadMax - 1) / wire::kChunkPayloadMax);
+  for (std::uint16_t i = 0; i < ch.chunk_count; ++i) {
+    ch.h.seq = 100 + i;
+    ch.chunk_index = i;
+    ch.offset = static_cast<std::uint32_t>(i * wire::kChunkPayloadMax);
+    ch.length = static_cast<std::uint32_t>(std::min<std::size_t>(wire::kChunkPayloadMax, total - ch.offset));
+    srv.send_to(buf.data(), wire::encode(ch, frame.data + ch.offset, kSession, buf.data()), from);
+  }
+}
+
+TEST(CameraLink, OversizedOverlappingAndDuplicateChunksAreRejectedAndMemoryStaysFixed) {
+  const cv::Mat frame = random_frame(640, 480, 9);
+  UdpSocket srv;
+  srv.bind("127.0.0.1", 0);
+  std::uint64_t sent_bad = 0;
+  std::thread t([&] {
+    hostile_answer(srv, frame, [&](std::uint32_t id, const sockaddr_in& to, std::uint8_t* buf) {
+      std::vector<std::uint8_t> junk(wire::kChunkPayloadMax, 0xEE);
+      wire::FrameChunkHeader ch;
+      ch.request_id = id;
+      ch.frame_id = 1;
+      auto send = [&](const wire::FrameChunkHeader& c) {
+        srv.send_to(buf, wire::encode(c, junk.data(), kSession, buf), to);
+        ++sent_bad;
+      };
+      // A frame of 65535 x 65535 (4 GiB): larger than the configured camera.
+      ch.width = 65535;
+      ch.height = 65535;
+      ch.chunk_count = 65535;
+      ch.chunk_index = 0;
+      ch.offset = 0;
+      ch.length = 8192;
+      send(ch);
+      // The true frame's geometry, but overlapping chunks: offset 100 into chunk 0, a
+      // short chunk, and a chunk whose offset is not its index's.
+      ch.width = 640;
+      ch.height = 480;
+      ch.chunk_count = 38;
+      ch.offset = 100;
+      send(ch);
+      ch.offset = 0;
+      ch.length = 4000;
+      send(ch);
+      ch.chunk_index = 2;
+      ch.offset = 8192;
+      ch.length = 8192;
+      send(ch);
+      // A chunk count that does not match the size.
+      ch.chunk_index = 0;
+      ch.offset = 0;
+      ch.chunk_count = 39;
+      send(ch);
+    });
+  });
+  CameraClient client("127.0.0.1", srv.local_port(), kSession, 640, 480);
+  const std::size_t bytes_before = client.buffer_bytes();
+  const std::optional<cv::Mat> got = client.capture(2000 * kMs);
+  t.join();
+  ASSERT_TRUE(got.has_value());
+  EXPECT_TRUE(identical(*got, frame));
+  EXPECT_EQ(sent_bad, 5u);
+  EXPECT_EQ(client.counters().bad_chunks, 5u);
+  EXPECT_EQ(client.buffer_bytes(), bytes_before);
+  EXPECT_LE(client.buffer_bytes(), 4u * 640u * 480u);  // three frame buffers and a datagram
+}
+
+TEST(CameraLink, AFloodOfStaleChunksCannotHoldCapturePastItsTimeout) {
+  UdpSocket srv;
+  srv.bind("127.0.0.1", 0);
+  std::atomic<bool> stop{false};
+  std::atomic<std::uint64_t> flood{0};
+  std::thread t([&] {
+    ASSERT_TRUE(srv.wait_readable(2000 * kMs));
+    std::uint8_t req[256];
+    sockaddr_in from{};
+    (void)srv.receive(req, sizeof req, &from);
+    std::vector<std::uint8_t> buf(wire::kChunkMaxBytes), px(100, 1);
+    wire::FrameChunkHeader ch;
+    ch.request_id = 999;  // never asked for
+    ch.width = 10;
+    ch.height = 10;
+    ch.chunk_count = 1;
+    ch.length = 100;
+    const std::size_t n = wire::encode(ch, px.data(), kSession, buf.data());
+    while (!stop.load()) {
+      srv.send_to(buf.data(), n, from);
+      ++flood;
+    }
+  });
+  CameraClient client("127.0.0.1", srv.local_port(), kSession, 640, 480);
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_FALSE(client.capture(50 * kMs).has_value());
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  stop = true;
+  t.join();
+  EXPECT_GT(flood.load(), 100u);
+  EXPECT_GT(client.counters().stale_chunks, 0u);
+  EXPECT_LT(ms, 300.0);  // the deadline is checked on every chunk (generous: this machine stalls)
+  std::printf("[          ] capture(50 ms) under a flood of %llu stale chunks returned after %.1f ms\n",
+              static_cast<unsigned long long>(flood.load()), ms);
 }
 
 TEST(CameraLink, MonotonicClockAdvances) {

@@ -7,7 +7,11 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <functional>
+#include <memory>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -23,11 +27,20 @@
 #include "hand/kinematics.h"
 #include "sim/trial.h"
 #include "../test_support.h"
+#include "wire_support.h"
 
 namespace vgrasp {
 namespace {
 
 using Joints16 = std::array<double, 16>;
+const wire::MacKey kKey = wiretest::test_key();
+
+std::string read_text(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
 
 /// The fingers' start postures, finger-major (what the plant starts at).
 Joints16 start_posture() {
@@ -64,11 +77,12 @@ struct Running {
   std::thread thread;
 };
 
-/// The controller's side of the control channel.
+/// The controller's side of the control channel (after the session handshake, unless told not to).
 struct Client {
-  explicit Client(int port) {
+  explicit Client(int port, bool handshake = true) {
     sock.connect("127.0.0.1", port);
     sock.set_receive_buffer(1 << 20);
+    if (handshake) session = wiretest::client_handshake(sock, kKey);
   }
   void send(wire::Mode mode, const Joints16& q, double lift_mm = 0) {
     wire::Command c;
@@ -78,9 +92,8 @@ struct Client {
     c.heartbeat = seq;
     c.joints = q;
     c.lift_mm = lift_mm;
-    std::uint8_t buf[wire::kCommandBytes];
-    const std::size_t n = wire::encode(c, buf);
-    sock.send(buf, n);
+    const std::size_t n = wire::encode(c, session, last_command.data());
+    sock.send(last_command.data(), n);
   }
   /// Reads every pending datagram through the filter; calls `on` for each accepted state.
   void receive(const std::function<void(const wire::State&)>& on = {}) {
@@ -90,7 +103,7 @@ struct Client {
       if (n < 0) return;
       ++datagrams;
       wire::State s;
-      const wire::DecodeError e = wire::decode(buf, static_cast<std::size_t>(n), s);
+      const wire::DecodeError e = wire::decode(buf, static_cast<std::size_t>(n), session, s);
       if (e != wire::DecodeError::Ok) {
         filter.count_decode_error(e);
         continue;
@@ -122,6 +135,8 @@ struct Client {
   }
 
   UdpSocket sock;
+  wire::MacKey session{};
+  std::array<std::uint8_t, wire::kCommandBytes> last_command{};
   std::uint32_t seq = 0;
   wire::SequenceFilter filter;
   wire::State last;
@@ -132,7 +147,16 @@ struct Client {
 EmulatorOptions quiet_options() {
   EmulatorOptions o;
   o.die_exits_process = false;
+  o.key = kKey;
   return o;
+}
+
+/// A controller whose session is pinned (it has had a state back), for the camera.
+std::unique_ptr<Client> pinned_client(int port) {
+  auto c = std::make_unique<Client>(port);
+  const Joints16 q = start_posture();
+  EXPECT_TRUE(c->drive(2.0, true, wire::Mode::Hold, q, [](const wire::State&) { return true; }));
+  return c;
 }
 
 TEST(Emulator, RunCommandsAreTrackedAndStatesDecode) {
@@ -271,7 +295,9 @@ TEST(Emulator, LossBothWaysDropsCommandsToo) {
   const double in_share = static_cast<double>(st.commands.received) / static_cast<double>(c.seq);
   EXPECT_GT(in_share, 0.3);
   EXPECT_LT(in_share, 0.7);
-  EXPECT_EQ(st.command_faults.dropped + st.commands.received, st.command_faults.offered);
+  // (The handshake's Hellos pass the same faults; they are counted apart from commands.)
+  EXPECT_EQ(st.command_faults.dropped + st.commands.received + st.hellos_answered + st.hellos_ignored,
+            st.command_faults.offered);
 }
 
 TEST(Emulator, CorruptAndDuplicatedStatesAreCountedNotAccepted) {
@@ -288,12 +314,14 @@ TEST(Emulator, CorruptAndDuplicatedStatesAreCountedNotAccepted) {
   const wire::LinkCounters& k = c.filter.counters();
   ASSERT_GT(k.received, 200u);
   const double n = static_cast<double>(k.received);
-  // A flipped bit in the version or type byte reads as another version or type.
-  const double bad = static_cast<double>(k.corrupt + k.bad_version + k.wrong_type);
+  // A flipped bit in the version or type byte reads as another version or type; past
+  // them, the MAC fails.
+  const double bad = static_cast<double>(k.corrupt + k.bad_version + k.wrong_type + k.unauthenticated);
   EXPECT_GT(bad / n, 0.1);
   EXPECT_LT(bad / n, 0.5);
   EXPECT_GT(static_cast<double>(k.duplicate) / n, 0.05);
-  EXPECT_EQ(k.received, k.accepted + k.corrupt + k.bad_version + k.wrong_type + k.duplicate + k.reordered + k.late);
+  EXPECT_EQ(k.received, k.accepted + k.corrupt + k.bad_version + k.wrong_type + k.duplicate + k.reordered + k.late +
+                            k.unauthenticated + k.seq_jump + k.off_clock);
   const EmulatorStats st = r.emu.stats();
   EXPECT_GT(st.state_faults.corrupted, 0u);
   EXPECT_GT(st.state_faults.duplicated, 0u);
@@ -302,7 +330,8 @@ TEST(Emulator, CorruptAndDuplicatedStatesAreCountedNotAccepted) {
 
 TEST(Emulator, CameraAnswersWithAWholeFrameShowingTheLeds) {
   Running r(quiet_options());
-  CameraClient cam("127.0.0.1", r.emu.camera_port());
+  const auto ctl = pinned_client(r.emu.control_port());
+  CameraClient cam("127.0.0.1", r.emu.camera_port(), ctl->session, 640, 480);
   std::optional<cv::Mat> frame;
   for (int attempt = 0; attempt < 5 && !frame; ++attempt) frame = cam.capture(1'000'000'000);
   ASSERT_TRUE(frame.has_value());
@@ -326,7 +355,8 @@ TEST(Emulator, CameraFaultsLoseChunksAndSoWholeFrames) {
   o.faults.loss = 0.05;  // per chunk: a 38-chunk frame comes whole about one time in seven
   o.camera_faults = true;
   Running r(o);
-  CameraClient cam("127.0.0.1", r.emu.camera_port());
+  const auto ctl = pinned_client(r.emu.control_port());
+  CameraClient cam("127.0.0.1", r.emu.camera_port(), ctl->session, 640, 480);
   int whole = 0;
   for (int i = 0; i < 12; ++i)
     if (cam.capture(100'000'000)) ++whole;
@@ -337,18 +367,75 @@ TEST(Emulator, CameraFaultsLoseChunksAndSoWholeFrames) {
   EXPECT_GE(cam.counters().incomplete + cam.counters().timeouts, 1u);
 }
 
-TEST(Emulator, TheLatestControllerGetsTheStates) {
-  Running r(quiet_options());
+TEST(Emulator, ThePeerIsPinnedAndANewControllerMustHandshakeOnceTheSessionLapses) {
+  EmulatorOptions o = quiet_options();
+  o.command_timeout_s = 0.05;
+  Running r(o);
   Client a(r.emu.control_port());
   const Joints16 q = start_posture();
   ASSERT_TRUE(a.drive(2.0, true, wire::Mode::Run, q, [](const wire::State& s) { return s.hand_time_ns > 20'000'000; }));
-  // A second controller (its sequence starting afresh) takes over: its commands are accepted.
-  Client b(r.emu.control_port());
-  ASSERT_TRUE(b.drive(2.0, true, wire::Mode::Hold, q,
+  // Another local port replays a's command, sends one under the long-term key, and asks
+  // for a session while a's is alive: nothing changes, nothing comes back.
+  Client b(r.emu.control_port(), false);
+  std::uint8_t buf[wire::kHelloBytes];
+  for (int i = 0; i < 20; ++i) {
+    a.send(wire::Mode::Run, q);
+    b.sock.send(a.last_command.data(), a.last_command.size());
+    wire::Command forged;
+    forged.h.seq = 1'000'000 + static_cast<std::uint32_t>(i);
+    forged.mode = wire::Mode::Open;
+    std::uint8_t fb[wire::kCommandBytes];
+    b.sock.send(fb, wire::encode(forged, kKey, fb));
+    wire::Hello hello;
+    wire::random_nonce(hello.client_nonce);
+    b.sock.send(buf, wire::encode(hello, kKey, buf));
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    a.receive();
+  }
+  EXPECT_FALSE(b.sock.wait_readable(50'000'000));  // not one byte for b
+  ASSERT_TRUE(a.drive(1.0, true, wire::Mode::Run, q, [](const wire::State& s) { return (s.status & wire::kStatusRunning) != 0; }));
+  EmulatorStats st = r.emu.stats();
+  EXPECT_EQ(st.controller_changes, 0u);
+  EXPECT_GE(st.foreign, 40u);
+  EXPECT_GE(st.hellos_ignored, 20u);
+  EXPECT_EQ(st.hellos_answered, 1u);
+  // a falls silent; once its session lapsed (the watchdog holds), b may handshake.
+  ASSERT_TRUE(a.drive(2.0, false, wire::Mode::Run, q,
+                      [](const wire::State& s) { return (s.status & wire::kStatusWatchdogHold) != 0; }));
+  Client c(r.emu.control_port());
+  ASSERT_TRUE(c.drive(2.0, true, wire::Mode::Hold, q,
                       [](const wire::State& s) { return (s.status & wire::kStatusSafeHold) != 0; }));
-  EXPECT_LE(b.last.command_seq, b.seq);
+  EXPECT_LE(c.last.command_seq, c.seq);
+  // a's commands no longer count (it must handshake again), and its states stopped.
+  a.receive();
+  const std::uint64_t a_before = a.datagrams;
+  for (int i = 0; i < 10; ++i) a.send(wire::Mode::Run, q);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  a.receive();
+  EXPECT_EQ(a.datagrams, a_before);
   r.finish();
-  EXPECT_EQ(r.emu.stats().controller_changes, 1u);
+  st = r.emu.stats();
+  EXPECT_EQ(st.controller_changes, 1u);
+  EXPECT_EQ(st.sessions, 2u);
+}
+
+TEST(Emulator, AVersionOnePeerIsCountedAndLoggedAndGetsNoAnswer) {
+  EmulatorOptions o = quiet_options();
+  o.log_path = ::testing::TempDir() + "/emu_v1.jsonl";
+  std::remove(o.log_path.c_str());
+  Running r(o);
+  Client v1(r.emu.control_port(), false);
+  std::vector<std::uint8_t> cmd(164, 0);  // a version-1 Command
+  cmd[0] = 'V';
+  cmd[1] = 'G';
+  cmd[2] = 1;
+  cmd[3] = 2;
+  for (int i = 0; i < 5; ++i) v1.sock.send(cmd.data(), cmd.size());
+  EXPECT_FALSE(v1.sock.wait_readable(100'000'000));
+  r.finish();
+  EXPECT_EQ(r.emu.stats().commands.bad_version, 5u);
+  const std::string log = read_text(o.log_path);
+  EXPECT_NE(log.find("speaks protocol version 1; this hand controller speaks version 2"), std::string::npos) << log;
 }
 
 TEST(Emulator, UnstablePlantEndsRunWithAnError) {

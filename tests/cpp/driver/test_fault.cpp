@@ -25,6 +25,12 @@ using namespace vgrasp::wire;
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
+const MacKey kKey = [] {
+  crypto_init();
+  MacKey k;
+  k.bytes[0] = 9;
+  return k;
+}();
 
 /// A sender and a receiver on loopback; the receiver decodes states and filters them.
 struct Rig {
@@ -50,7 +56,7 @@ struct Rig {
     s.h.seq = next_seq++;
     s.h.stamp_ns = now_ns;
     s.joints[0] = 0.5;
-    return encode(s, out);
+    return encode(s, kKey, out);
   }
 
   /// Reads what is pending; with `wait_ns`, waits that long for stragglers first.
@@ -64,7 +70,7 @@ struct Rig {
       }
       ++n;
       State s;
-      const DecodeError e = decode(buf.data(), static_cast<std::size_t>(got), s);
+      const DecodeError e = decode(buf.data(), static_cast<std::size_t>(got), kKey, s);
       if (e != DecodeError::Ok) {
         filter.count_decode_error(e);
         continue;
@@ -88,7 +94,8 @@ struct Rig {
 };
 
 std::uint64_t verdict_sum(const LinkCounters& c) {
-  return c.accepted + c.corrupt + c.bad_version + c.wrong_type + c.duplicate + c.reordered + c.late;
+  return c.accepted + c.corrupt + c.bad_version + c.wrong_type + c.duplicate + c.reordered + c.late +
+         c.unauthenticated + c.seq_jump + c.off_clock;
 }
 
 }  // namespace
@@ -188,8 +195,8 @@ TEST(FaultyLink, CorruptionIsCaughtAndCounted) {
   EXPECT_GT(c.corrupted, 60u);
   EXPECT_EQ(static_cast<std::uint64_t>(got), c.offered);
   // A flipped bit in the version or type byte shows as such (those are checked before the CRC).
-  EXPECT_EQ(f.corrupt + f.bad_version + f.wrong_type, c.corrupted);
-  EXPECT_GE(f.corrupt, c.corrupted * 9 / 10);
+  EXPECT_EQ(f.corrupt + f.unauthenticated + f.bad_version + f.wrong_type, c.corrupted);
+  EXPECT_GE(f.unauthenticated, c.corrupted * 9 / 10);  // a flipped bit past the type byte fails the MAC
   EXPECT_EQ(f.accepted, c.offered - c.corrupted);
   EXPECT_EQ(verdict_sum(f), f.received);
 }
@@ -284,7 +291,7 @@ TEST(FaultyLink, FilterReceivedAppliesLossAndCorruption) {
   UdpSocket unused;
   std::array<std::uint8_t, kStateBytes> good{};
   State s;
-  encode(s, good.data());
+  encode(s, kKey, good.data());
 
   FaultRates lose_all;
   lose_all.loss = 1.0;
@@ -303,7 +310,7 @@ TEST(FaultyLink, FilterReceivedAppliesLossAndCorruption) {
     for (std::size_t k = 0; k < b.size(); ++k) bits += static_cast<int>(std::bitset<8>(b[k] ^ good[k]).count());
     EXPECT_EQ(bits, 1);
     State back;
-    EXPECT_NE(decode(b.data(), b.size(), back), DecodeError::Ok);
+    EXPECT_NE(decode(b.data(), b.size(), kKey, back), DecodeError::Ok);
   }
   EXPECT_EQ(flipper.counters().corrupted, 50u);
 

@@ -1,6 +1,10 @@
 // The sequence and age filter: new packets accepted, duplicates (immediate and within the
-// window), overtaken and far-old packets, wrap-around at 2^32, late packets by the
-// minimum-offset estimate under a clock offset, and counters that always add up.
+// window), overtaken and far-old packets, wrap-around at 2^32, late packets by the clock
+// model under an offset, +-200 ppm of drift over a simulated hour with no spurious
+// rejection while a delayed datagram is still caught, clock steps re-learned after
+// kStepConfirm datagrams, sequence jumps that need confirming, one bad stamp or sequence
+// number that cannot lock the link out, duplicates that change nothing, and counters that
+// always add up.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -18,7 +22,8 @@ constexpr std::int64_t kMs = 1'000'000;
 
 /// Sum of every verdict counter: must equal `received`.
 std::uint64_t verdict_sum(const LinkCounters& c) {
-  return c.accepted + c.corrupt + c.bad_version + c.wrong_type + c.duplicate + c.reordered + c.late;
+  return c.accepted + c.corrupt + c.bad_version + c.wrong_type + c.duplicate + c.reordered + c.late +
+         c.unauthenticated + c.seq_jump + c.off_clock;
 }
 
 /// Checks a packet sent at `t` ms and received 0.1 ms later (no age limit concerns).
@@ -43,7 +48,7 @@ TEST(LinkFilter, GapsAreAcceptedAsNew) {
   SequenceFilter f;
   EXPECT_EQ(at(f, 1), Verdict::Accepted);
   EXPECT_EQ(at(f, 5), Verdict::Accepted);        // 2..4 lost: nothing to hold against 5
-  EXPECT_EQ(at(f, 5 + 1000), Verdict::Accepted);  // a jump past the window
+  EXPECT_EQ(at(f, 5 + 1000), Verdict::Accepted);  // a jump of the whole jump window: still new
   EXPECT_EQ(f.newest_seq(), 1005u);
 }
 
@@ -75,12 +80,143 @@ TEST(LinkFilter, OvertakenPacketIsReorderedAndNotActedUpon) {
 TEST(LinkFilter, FarOldPacketIsReordered) {
   SequenceFilter f;
   EXPECT_EQ(at(f, 1), Verdict::Accepted);
-  EXPECT_EQ(at(f, 100000), Verdict::Accepted);
+  EXPECT_EQ(at(f, 100000), Verdict::SeqJump);   // far ahead: held as a candidate
+  EXPECT_EQ(at(f, 100001), Verdict::Accepted);  // continued: the jump is confirmed
   EXPECT_EQ(at(f, 1), Verdict::Reordered);  // accepted once, but far outside the window
   EXPECT_EQ(at(f, 99999), Verdict::Reordered);
   // Half the sequence space away is "older" (serial arithmetic cannot tell; old is the safe side).
-  EXPECT_EQ(at(f, 100000u + 0x80000000u), Verdict::Reordered);
-  EXPECT_EQ(at(f, 100000u + 0x7FFFFFFFu), Verdict::Accepted);
+  EXPECT_EQ(at(f, 100001u + 0x80000000u), Verdict::Reordered);
+  EXPECT_EQ(at(f, 100001u + 0x7FFFFFFFu), Verdict::SeqJump);
+}
+
+TEST(LinkFilter, ASequenceJumpBeyondTheWindowNeedsTheNextDatagramToConfirmIt) {
+  SequenceFilter f;
+  for (std::uint32_t s = 1; s <= 10; ++s) ASSERT_EQ(at(f, s, s), Verdict::Accepted);
+  // One datagram far ahead (a bug, a forged number): not acted upon ...
+  EXPECT_EQ(at(f, 10 + SequenceFilter::kJumpWindow + 1, 11), Verdict::SeqJump);
+  // ... and the sender's sequence goes on as if it had not come: nobody is locked out.
+  for (std::uint32_t s = 11; s <= 20; ++s) ASSERT_EQ(at(f, s, s + 1), Verdict::Accepted) << s;
+  EXPECT_EQ(f.newest_seq(), 20u);
+  // A real jump (the sender lost or skipped numbers) is confirmed by the datagram after it.
+  EXPECT_EQ(at(f, 5000, 40), Verdict::SeqJump);
+  EXPECT_EQ(at(f, 5001, 41), Verdict::Accepted);
+  EXPECT_EQ(f.newest_seq(), 5001u);
+  EXPECT_EQ(at(f, 21, 42), Verdict::Reordered);  // the old sequence is now the past
+  // A confirmation must continue the candidate, within the window.
+  EXPECT_EQ(at(f, 9000, 43), Verdict::SeqJump);
+  EXPECT_EQ(at(f, 9000 + SequenceFilter::kJumpWindow + 1, 44), Verdict::SeqJump);
+  EXPECT_EQ(f.newest_seq(), 5001u);
+  EXPECT_EQ(f.counters().seq_jump, 4u);
+}
+
+TEST(LinkFilter, PlusMinus200PpmDriftOverOneSimulatedHourNoSpuriousRejectionAndDelaysCaught) {
+  // 1 kHz for an hour, the sender's clock (1 + e) times ours, e = +-200 ppm (and 0), an
+  // arbitrary offset, transit 40 us plus jitter up to 1.5 ms (a tail to 4 ms). Every 10 s
+  // one datagram is delayed by 30 ms (overtaken by 30 later ones): each must be late; no
+  // other datagram may be rejected, the model must never think the clock stepped.
+  for (const double ppm : {200.0, -200.0, 0.0}) {
+    SequenceFilter f(10 * kMs);
+    std::mt19937_64 rng(static_cast<std::uint64_t>(ppm + 1000));
+    std::uniform_int_distribution<std::int64_t> jitter(0, 1'500'000);
+    constexpr std::int64_t kN = 3'600'000;
+    constexpr std::int64_t kOffset = 123'456'789'000LL;
+    std::uint64_t delayed = 0, caught = 0, rejected_other = 0;
+    std::int64_t held_seq = -1, held_stamp = 0, held_due = 0;
+    for (std::int64_t i = 0; i < kN; ++i) {
+      const std::int64_t t = i * kMs;  // our clock when sent
+      const auto stamp = static_cast<std::int64_t>(static_cast<double>(t) * (1.0 + ppm * 1e-6)) + kOffset;
+      std::int64_t transit = 40'000 + jitter(rng);
+      if (rng() % 1000 == 0) transit += 2'500'000;
+      const auto seq = static_cast<std::uint32_t>(i + 1);
+      if (i % 10'000 == 5'000) {  // held back 30 ms
+        held_seq = seq;
+        held_stamp = stamp;
+        held_due = t + 30 * kMs;
+        ++delayed;
+        continue;
+      }
+      if (f.check(seq, stamp, t + transit) != Verdict::Accepted) ++rejected_other;
+      if (held_seq >= 0 && t >= held_due) {
+        const Verdict v = f.check(static_cast<std::uint32_t>(held_seq), held_stamp, held_due);
+        if (v == Verdict::Late) ++caught;
+        held_seq = -1;
+      }
+    }
+    EXPECT_EQ(rejected_other, 0u) << ppm << " ppm";
+    EXPECT_EQ(caught, delayed) << ppm << " ppm";
+    EXPECT_EQ(delayed, 360u);
+    EXPECT_EQ(f.counters().clock_steps, 0u);
+    EXPECT_EQ(f.counters().off_clock, 0u);
+    EXPECT_EQ(f.counters().late, delayed);
+  }
+}
+
+TEST(LinkFilter, ANewDatagramDelayedBeyondTheLimitIsStillLateUnderDrift) {
+  // 100 s at -200 ppm (the sender slow: the old minimum-offset filter called everything
+  // late after 50 s here), then a datagram that took 25 ms: late.
+  SequenceFilter f(10 * kMs);
+  std::int64_t t = 0;
+  std::uint32_t seq = 1;
+  for (; t < 100'000 * kMs; t += kMs, ++seq) {
+    const auto stamp = static_cast<std::int64_t>(static_cast<double>(t) * (1.0 - 200e-6));
+    ASSERT_EQ(f.check(seq, stamp, t + 100'000), Verdict::Accepted) << t / kMs << " ms";
+  }
+  const auto stamp = static_cast<std::int64_t>(static_cast<double>(t) * (1.0 - 200e-6));
+  EXPECT_EQ(f.check(seq, stamp, t + 25 * kMs), Verdict::Late);
+}
+
+TEST(LinkFilter, AClockStepIsRelearnedAfterStepConfirmDatagramsEitherWay) {
+  for (const std::int64_t step : {-1'000 * kMs, 2'000 * kMs}) {
+    SequenceFilter f(10 * kMs);
+    std::uint32_t seq = 1;
+    std::int64_t t = 0;
+    for (; t < 100 * kMs; t += kMs) ASSERT_EQ(f.check(seq++, t, t + 50'000), Verdict::Accepted);
+    // The sender's clock jumps by `step`: the first kStepConfirm - 1 disagree ...
+    const Verdict want = step < 0 ? Verdict::Late : Verdict::OffClock;
+    for (int k = 0; k < SequenceFilter::kStepConfirm - 1; ++k, t += kMs)
+      EXPECT_EQ(f.check(seq++, t + step, t + 50'000), want) << k;
+    // ... the kStepConfirm-th confirms the step and is accepted, and so is what follows.
+    for (int k = 0; k < 100; ++k, t += kMs) ASSERT_EQ(f.check(seq++, t + step, t + 50'000), Verdict::Accepted) << k;
+    EXPECT_EQ(f.counters().clock_steps, 1u);
+    EXPECT_EQ(f.age_ns(t + step, t + 50'000), 0);
+  }
+}
+
+TEST(LinkFilter, OneBadTimestampDoesNotLockTheLinkOut) {
+  for (const std::int64_t bad : {std::int64_t{9'000'000'000'000'000'000LL}, std::int64_t{-8'000'000'000'000'000'000LL}, std::int64_t{0}}) {
+    SequenceFilter f(10 * kMs);
+    std::uint32_t seq = 1;
+    std::int64_t t = 5'000 * kMs;
+    for (int k = 0; k < 50; ++k, t += kMs) ASSERT_EQ(f.check(seq++, t, t + 50'000), Verdict::Accepted);
+    EXPECT_NE(f.check(seq++, bad, t + 50'000), Verdict::Accepted);  // wildly off: not acted upon
+    t += kMs;
+    for (int k = 0; k < 50; ++k, t += kMs) ASSERT_EQ(f.check(seq++, t, t + 50'000), Verdict::Accepted) << k;
+    EXPECT_EQ(f.counters().clock_steps, 0u);
+  }
+}
+
+TEST(LinkFilter, DuplicatesAndRejectedDatagramsChangeNothing) {
+  SequenceFilter f(10 * kMs);
+  for (std::uint32_t s = 1; s <= 20; ++s) ASSERT_EQ(f.check(s, s * kMs, s * kMs + kMs), Verdict::Accepted);
+  const std::int64_t age = f.age_ns(20 * kMs, 21 * kMs);
+  // A duplicate, an overtaken datagram and a late one, each with a stamp that would lower
+  // (or raise) the model a lot if it were learned from:
+  EXPECT_EQ(f.check(20, 500 * kMs, 21 * kMs), Verdict::Duplicate);
+  EXPECT_EQ(f.check(3, 900 * kMs, 21 * kMs), Verdict::Duplicate);
+  EXPECT_EQ(f.check(21, -500 * kMs, 21 * kMs), Verdict::Late);
+  EXPECT_EQ(f.age_ns(20 * kMs, 21 * kMs), age);
+  EXPECT_EQ(f.newest_seq(), 20u);
+  EXPECT_EQ(f.check(21, 21 * kMs, 22 * kMs), Verdict::Accepted);
+}
+
+TEST(LinkFilter, AgeIsMeasuredAgainstNow) {
+  SequenceFilter f(10 * kMs);
+  ASSERT_EQ(f.check(1, 1000 * kMs, 1000 * kMs + 100'000), Verdict::Accepted);   // offset + 0.1 ms transit
+  EXPECT_EQ(f.age_ns(1000 * kMs, 1000 * kMs + 100'000), 0);  // read as it came
+  // Read 100 ms later (the reader stalled): 100 ms old, although it came on time.
+  const std::int64_t age = f.age_ns(1000 * kMs, 1100 * kMs + 100'000);
+  EXPECT_GE(age, 100 * kMs - 100'000);
+  EXPECT_LE(age, 100 * kMs);
 }
 
 TEST(LinkFilter, WrapAroundAtTwoToThe32) {
@@ -152,14 +288,15 @@ TEST(LinkFilter, DecodeErrorsAreCountedByKind) {
   SequenceFilter f;
   f.count_decode_error(DecodeError::WrongSize);
   f.count_decode_error(DecodeError::BadMagic);
-  f.count_decode_error(DecodeError::BadCrc);
+  f.count_decode_error(DecodeError::BadMac);
   f.count_decode_error(DecodeError::BadValue);
   f.count_decode_error(DecodeError::BadVersion);
   f.count_decode_error(DecodeError::WrongType);
   f.count_decode_error(DecodeError::WrongType);
   f.count_decode_error(DecodeError::Ok);  // not an error: nothing counted
   const LinkCounters& c = f.counters();
-  EXPECT_EQ(c.corrupt, 4u);
+  EXPECT_EQ(c.corrupt, 3u);
+  EXPECT_EQ(c.unauthenticated, 1u);
   EXPECT_EQ(c.bad_version, 1u);
   EXPECT_EQ(c.wrong_type, 2u);
   EXPECT_EQ(c.received, 7u);
@@ -171,7 +308,7 @@ TEST(LinkFilter, CountersAddUpToReceived) {
   std::mt19937_64 rng(7);
   SequenceFilter f(5 * kMs);
   std::uint32_t next = 0xFFFFFF00u;  // crosses the wrap
-  std::uint64_t by_verdict[7] = {};
+  std::uint64_t by_verdict[10] = {};
   std::uint64_t errors = 0;
   for (int i = 0; i < 20000; ++i) {
     const int what = static_cast<int>(rng() % 10);
@@ -192,7 +329,7 @@ TEST(LinkFilter, CountersAddUpToReceived) {
   EXPECT_EQ(c.duplicate, by_verdict[static_cast<int>(Verdict::Duplicate)]);
   EXPECT_EQ(c.reordered, by_verdict[static_cast<int>(Verdict::Reordered)]);
   EXPECT_EQ(c.late, by_verdict[static_cast<int>(Verdict::Late)]);
-  EXPECT_EQ(c.corrupt + c.bad_version + c.wrong_type, errors);
+  EXPECT_EQ(c.corrupt + c.bad_version + c.wrong_type + c.unauthenticated, errors);
   // Each kind actually occurred.
   EXPECT_GT(c.accepted, 0u);
   EXPECT_GT(c.duplicate, 0u);
@@ -203,11 +340,11 @@ TEST(LinkFilter, CountersAddUpToReceived) {
 TEST(LinkFilter, ResetForgetsEverything) {
   SequenceFilter f(kMs);
   EXPECT_EQ(f.check(100, 0, 0), Verdict::Accepted);
-  f.count_decode_error(DecodeError::BadCrc);
+  f.count_decode_error(DecodeError::BadMac);
   f.reset();
   EXPECT_FALSE(f.any_accepted());
   EXPECT_EQ(f.counters().received, 0u);
-  EXPECT_EQ(f.counters().corrupt, 0u);
+  EXPECT_EQ(f.counters().unauthenticated, 0u);
   // A restarted sender's low sequence numbers and new clock offset are accepted afresh.
   EXPECT_EQ(f.check(1, 0, 3'000 * kMs), Verdict::Accepted);
   EXPECT_EQ(f.check(2, kMs, 3'001 * kMs), Verdict::Accepted);
@@ -216,7 +353,7 @@ TEST(LinkFilter, ResetForgetsEverything) {
 TEST(LinkFilter, VerdictNamesAreDistinct) {
   std::set<std::string> names;
   for (Verdict v : {Verdict::Accepted, Verdict::Corrupt, Verdict::BadVersion, Verdict::WrongType, Verdict::Duplicate,
-                    Verdict::Reordered, Verdict::Late})
+                    Verdict::Reordered, Verdict::Late, Verdict::Unauthenticated, Verdict::SeqJump, Verdict::OffClock})
     names.insert(verdict_name(v));
-  EXPECT_EQ(names.size(), 7u);
+  EXPECT_EQ(names.size(), 10u);
 }

@@ -17,6 +17,7 @@
 #include "driver/udp_driver.h"
 #include "rt_guard.h"
 #include "sim/trial.h"
+#include "wire_support.h"
 
 namespace vgrasp {
 namespace {
@@ -514,7 +515,10 @@ TEST(RtHygiene, UdpDriverTenThousandCyclesOnlyIoAndSleepSystemCalls) {
   // A peer playing the hand controller: answers every command with a state.
   UdpSocket hand;
   hand.bind("127.0.0.1", 0);
-  UdpDriver d("127.0.0.1", hand.local_port(), 0);
+  const wire::MacKey key = wiretest::test_key();
+  wiretest::HandshakeAnswer answer(hand, key);
+  UdpDriver d("127.0.0.1", hand.local_port(), 0, key);
+  const wire::MacKey session = answer.session();
   std::atomic<bool> stop{false};
   std::thread peer([&]() {
     std::uint8_t buf[512], out[wire::kStateBytes];
@@ -528,7 +532,7 @@ TEST(RtHygiene, UdpDriverTenThousandCyclesOnlyIoAndSleepSystemCalls) {
         s.h.stamp_ns = s.h.seq;
         s.touch_n[1] = (s.h.seq / 500) % 2 == 1 ? 5.0 : 0.5;  // over the clamp now and then
         s.hand_time_ns = static_cast<std::int64_t>(s.h.seq) * kMs;
-        const std::size_t n = wire::encode(s, out);
+        const std::size_t n = wire::encode(s, session, out);  // the MAC is in the cycle's receive path
         hand.send_to(out, n, from);
       }
     }
