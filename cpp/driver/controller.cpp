@@ -281,6 +281,8 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
                                                    "any local process can impersonate the hand. Lab debugging only."));
     udp_driver = std::make_unique<UdpDriver>(ep.host, ep.port, static_cast<std::int64_t>(d.max_packet_age_ms * 1e6),
                                              key, static_cast<std::int64_t>(d.handshake_timeout_ms * 1e6));
+    if (!udp_driver->handshake_failure().empty())
+      log.write(JsonLine("handshake_failed").add("message", udp_driver->handshake_failure()));
     camera = std::make_unique<CameraClient>(ep.host, ep.port + 1, udp_driver->session_key(), cfg.camera.width,
                                             cfg.camera.height);
     driver = udp_driver.get();

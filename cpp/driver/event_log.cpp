@@ -62,6 +62,10 @@ std::string link_counters_json(const wire::LinkCounters& c) {
       .add("duplicate", c.duplicate)
       .add("reordered", c.reordered)
       .add("late", c.late)
+      .add("unauthenticated", c.unauthenticated)
+      .add("seq_jump", c.seq_jump)
+      .add("off_clock", c.off_clock)
+      .add("clock_steps", c.clock_steps)
       .str();
 }
 

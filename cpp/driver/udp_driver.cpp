@@ -68,10 +68,16 @@ void UdpDriver::handshake(const std::string& where, const wire::MacKey& key, std
   if (other_key > 0)
     throw InputError("driver: the hand controller at " + where +
                      " answered the handshake under another key: both ends need the same key file");
-  throw InputError("driver: no answer to the session handshake from " + where + " within " + ms +
-                   " ms: is a protocol-" + std::to_string(wire::kVersion) +
-                   " hand controller listening there, with the same key (or both --insecure)? A hand "
-                   "controller ignores a new controller while another one's session is alive");
+  // Nothing answered: like a silent hand (the loop's link timeout will say so). A random
+  // session key that nobody else knows: nothing can be accepted.
+  wire::Nonce a, b;
+  wire::random_nonce(a);
+  wire::random_nonce(b);
+  session_ = wire::derive_session_key(key, a, b);
+  handshake_failure_ = "no answer to the session handshake from " + where + " within " + ms +
+                       " ms: is a protocol-" + std::to_string(wire::kVersion) +
+                       " hand controller listening there, with the same key (or both --insecure)? A hand "
+                       "controller ignores a new controller while another one's session is alive";
 }
 
 long UdpDriver::receive_one(std::int64_t& realtime_stamp_ns, bool& stamped) noexcept {

@@ -31,7 +31,9 @@ class UdpDriver final : public HandDriver {
 
   /// Connects to host:port and runs the handshake, waiting up to `handshake_timeout_ns`
   /// for the answer. `max_age_ns`: the late-packet limit (0: off). Throws InputError (bad
-  /// address, no answer, another key, another protocol version) or Error.
+  /// address; an answer under another key or of another protocol version) or Error. When
+  /// nothing answers, the driver has no session: no state will ever be accepted (the loop
+  /// stops on its link timeout, as with a silent hand) and handshake_failure() says why.
   UdpDriver(const std::string& host, int port, std::int64_t max_age_ns, const wire::MacKey& key,
             std::int64_t handshake_timeout_ns = 3'000'000'000);
   bool receive(HandState& out, std::int64_t now_ns) noexcept override;
@@ -43,6 +45,8 @@ class UdpDriver final : public HandDriver {
   const wire::MacKey& session_key() const noexcept { return session_; }
   /// The receive buffer the kernel granted (bytes, as getsockopt reports it).
   int receive_buffer_bytes() const noexcept { return rcvbuf_; }
+  /// Empty after a handshake that succeeded; else what went wrong (nothing answered).
+  const std::string& handshake_failure() const noexcept { return handshake_failure_; }
 
  private:
   long receive_one(std::int64_t& realtime_stamp_ns, bool& stamped) noexcept;
@@ -56,6 +60,7 @@ class UdpDriver final : public HandDriver {
   std::uint32_t seq_ = 0;
   std::uint64_t send_failures_ = 0;
   int rcvbuf_ = 0;
+  std::string handshake_failure_;
 };
 
 }  // namespace vgrasp

@@ -35,12 +35,23 @@ def read_jsonl(path):
     return out
 
 
+def make_key(tmp_path):
+    """A fresh shared key (mode 0600) made by the emulator's --keygen, as a user would."""
+    path = tmp_path / "link.key"
+    if not path.exists():
+        p = subprocess.run([EMULATOR, "--keygen", str(path)], capture_output=True, text=True, timeout=30)
+        assert p.returncode == 0, p.stderr
+    assert (os.stat(path).st_mode & 0o077) == 0
+    return str(path)
+
+
 class Emulator:
-    """vgrasp-hand-emulator on a free port, killed at the end of the test."""
+    """vgrasp-hand-emulator on a free port (with the test's key), killed at the end of the test."""
 
     def __init__(self, tmp_path, *flags):
         self.log = str(tmp_path / "emulator.jsonl")
-        self.proc = subprocess.Popen([EMULATOR, "--port", "0", "--log", self.log, *flags],
+        self.key = make_key(tmp_path)
+        self.proc = subprocess.Popen([EMULATOR, "--port", "0", "--log", self.log, "--key", self.key, *flags],
                                      stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         line = self.proc.stdout.readline()
         assert line, f"the emulator did not start: {self.proc.stderr.read()}"
@@ -81,6 +92,8 @@ def emulator_factory(tmp_path):
 
 
 def config_file(tmp_path, **driver):
+    if str(driver.get("driver", "")).startswith("udp://") and "insecure" not in driver:
+        driver.setdefault("key_file", make_key(tmp_path))
     lines = ["[driver]"]
     for k, v in driver.items():
         lines.append(f"{k} = {json.dumps(v)}" if not isinstance(v, bool) else f"{k} = {'true' if v else 'false'}")
@@ -226,7 +239,7 @@ def test_python_run_sim_matches_the_binary():
 def test_vgrasp_run_cli_over_udp(emulator_factory, tmp_path):
     emu = emulator_factory()
     out = tmp_path / "result.json"
-    cfg = config_file(tmp_path, link_timeout_ms=300)
+    cfg = config_file(tmp_path, link_timeout_ms=300, key_file=emu.key)
     p = subprocess.run([vgrasp.executable("vgrasp"), "run", "--driver", emu.url, "--config", cfg, "--json", str(out)],
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 0, p.stdout + p.stderr
@@ -245,13 +258,58 @@ def test_refuses_without_required_realtime(tmp_path):
 
 
 def test_no_hand_at_the_address_is_a_link_timeout(tmp_path):
-    # Nobody listens on the port: no state ever comes (the start-up allowance is 2 s).
-    cfg = config_file(tmp_path, driver="udp://127.0.0.1:9", link_timeout_ms=50)
+    # Nobody listens on the port: the handshake gets no answer (logged), and no state ever
+    # comes (the start-up allowance is 2 s).
+    log = str(tmp_path / "nohand.jsonl")
+    cfg = config_file(tmp_path, driver="udp://127.0.0.1:9", link_timeout_ms=50, handshake_timeout_ms=200, log=log)
     p = subprocess.run([CONTROLLER, "--config", cfg], capture_output=True, text=True, timeout=30)
     assert p.returncode == 5, p.stderr
     r = json.loads(p.stdout.strip().splitlines()[-1])
     assert r["stop"] == "link timeout"
     assert "execution" not in r
+    failed = [e for e in read_jsonl(log) if e["event"] == "handshake_failed"]
+    assert failed and "no answer to the session handshake" in failed[0]["message"]
+
+
+def test_udp_without_a_key_or_with_an_open_key_file_is_refused(tmp_path):
+    p = subprocess.run([CONTROLLER, "--driver", "udp://127.0.0.1:9"], capture_output=True, text=True, timeout=30)
+    assert p.returncode == 2, p.stderr
+    assert "needs a shared key" in p.stderr and "--keygen" in p.stderr
+    key = make_key(tmp_path)
+    os.chmod(key, 0o644)
+    for cmd in ([CONTROLLER, "--driver", "udp://127.0.0.1:9", "--key", key],
+                [EMULATOR, "--port", "0", "--key", key, "--duration", "0.1"]):
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=30)
+        assert p.returncode == 2, p.stderr
+        assert "chmod 600" in p.stderr and len(p.stderr.strip().splitlines()) == 1
+    p = subprocess.run([EMULATOR, "--port", "0", "--duration", "0.1"], capture_output=True, text=True, timeout=30)
+    assert p.returncode == 2 and "needs a shared key" in p.stderr
+    # --keygen never overwrites.
+    p = subprocess.run([EMULATOR, "--keygen", key], capture_output=True, text=True, timeout=30)
+    assert p.returncode == 2 and "cannot create" in p.stderr
+
+
+def test_insecure_mode_works_and_is_loud(tmp_path):
+    log = str(tmp_path / "emu.jsonl")
+    emu = subprocess.Popen([EMULATOR, "--port", "0", "--insecure", "--log", log], stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE, text=True)
+    try:
+        port = json.loads(emu.stdout.readline())["control_port"]
+        clog = str(tmp_path / "ctl.jsonl")
+        # insecure=False in the file (so no key file is added); --insecure on the command line.
+        cfg = config_file(tmp_path, driver=f"udp://127.0.0.1:{port}", link_timeout_ms=300, degraded_min_share=0.3,
+                          log=clog, insecure=False)
+        p = subprocess.run([CONTROLLER, "--config", cfg, "--insecure", "--idle", "0.3"], capture_output=True,
+                           text=True, timeout=60)
+        assert p.returncode == 0, p.stderr
+        assert "WARNING: --insecure" in p.stderr
+        assert any(e["event"] == "warning" and "INSECURE" in e["message"] for e in read_jsonl(clog))
+        assert json.loads(p.stdout.strip().splitlines()[-1])["link"]["accepted"] > 100
+    finally:
+        emu.terminate()
+        _, err = emu.communicate(timeout=10)
+    assert "WARNING: --insecure" in err
+    assert any(e["event"] == "warning" and "INSECURE" in e["message"] for e in read_jsonl(log))
 
 
 @pytest.mark.parametrize("args,needle", [
@@ -292,10 +350,11 @@ def test_every_protocol_fault_is_counted_and_not_acted_upon(emulator_factory, tm
     code, r, err = idle_run(tmp_path, emu.url, 2, link_timeout_ms=300, degraded_min_share=0.5)
     assert code == 0, (r["outcome"], r["reason"], err)
     link = r["link"]
-    for kind in ("duplicate", "reordered", "corrupt", "late"):
+    for kind in ("duplicate", "reordered", "unauthenticated", "late"):  # a flipped bit fails the MAC
         assert link[kind] > 10, (kind, link)
     assert link["received"] == (link["accepted"] + link["corrupt"] + link["bad_version"] + link["wrong_type"]
-                                + link["duplicate"] + link["reordered"] + link["late"])
+                                + link["duplicate"] + link["reordered"] + link["late"] + link["unauthenticated"]
+                                + link["seq_jump"] + link["off_clock"])
 
 
 @pytest.mark.slow
