@@ -41,6 +41,7 @@ import argparse
 import json
 import os
 import platform
+import secrets
 import shutil
 import signal
 import statistics
@@ -197,8 +198,8 @@ class Emulator:
 
     def __enter__(self):
         with open(self.out_path, "w") as out, open(self.err_path, "w") as err:
-            self.proc = subprocess.Popen([self.path, "--port", "0"], stdin=subprocess.DEVNULL, stdout=out,
-                                         stderr=err)
+            self.proc = subprocess.Popen([self.path, "--port", "0", "--key", key_path(os.path.dirname(self.out_path))],
+                                         stdin=subprocess.DEVNULL, stdout=out, stderr=err)
         try:
             return self._wait_listening()
         except BaseException:
@@ -275,6 +276,16 @@ def figures(d: dict) -> dict:
     return out
 
 
+def key_path(workdir: str) -> str:
+    """The link's shared key (docs/protocol.md), made once per run: 64 hex digits, mode 0600."""
+    path = os.path.join(workdir, "bench_rt.key")
+    if not os.path.exists(path):
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+        with os.fdopen(fd, "w") as f:
+            f.write(secrets.token_hex(32) + "\n")
+    return path
+
+
 def write_config(workdir: str) -> str:
     path = os.path.join(workdir, "bench_rt.toml")
     with open(path, "w", encoding="utf-8") as f:
@@ -284,7 +295,8 @@ def write_config(workdir: str) -> str:
                 "degraded_min_share = 0.0\n"
                 "vision_timeout_ms = 600000.0\n"
                 f"stall_threshold_ms = {STALL_THRESHOLD_MS}\n"
-                f"rt_priority = {RT_PRIORITY}\n")
+                f"rt_priority = {RT_PRIORITY}\n"
+                f"key_file = \"{key_path(workdir)}\"\n")
     return path
 
 

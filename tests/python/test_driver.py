@@ -239,7 +239,7 @@ def test_python_run_sim_matches_the_binary():
 def test_vgrasp_run_cli_over_udp(emulator_factory, tmp_path):
     emu = emulator_factory()
     out = tmp_path / "result.json"
-    cfg = config_file(tmp_path, link_timeout_ms=300, key_file=emu.key)
+    cfg = config_file(tmp_path, link_timeout_ms=300, degraded_window_ms=1000, key_file=emu.key)
     p = subprocess.run([vgrasp.executable("vgrasp"), "run", "--driver", emu.url, "--config", cfg, "--json", str(out)],
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 0, p.stdout + p.stderr

@@ -25,7 +25,7 @@ import time
 from test_driver import Emulator, finish, read_jsonl, start_controller
 
 #: The controller's peak resident memory (VmHWM) must stay below this. Measured on this
-#: machine: about 90-110 MB for a whole grasp (mlockall'd), with or without the attack.
+X
 RSS_BOUND_MB = 400
 
 
