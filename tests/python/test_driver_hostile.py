@@ -24,9 +24,9 @@ import time
 
 from test_driver import Emulator, finish, read_jsonl, start_controller
 
-#: The controller's peak resident memory (VmHWM) must stay below this. Measured on this
-X
-RSS_BOUND_MB = 400
+#: The controller's peak resident memory (VmHWM) must stay below this. Measured: 63-64 MB
+#: for a whole grasp, attacked or flooded alike (the camera buffers are fixed at start).
+RSS_BOUND_MB = 200
 
 
 def mac(key, data):
