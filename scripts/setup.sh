@@ -11,6 +11,7 @@ DEB_PACKAGES=(
   zlib1g-dev libeigen3-dev libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libtomlplusplus-dev libgtest-dev libmujoco-dev
   chromium
+  libsodium-dev
 )
 
 if command -v apt-get >/dev/null 2>&1; then

@@ -18,7 +18,7 @@ namespace {
 const char* kUsage =
     "usage: vgrasp-controller [--config FILE] [--driver sim|udp://HOST:PORT] [--log FILE|-]\n"
     "                         [--idle SECONDS] [--no-fifo] [--require-realtime] [--link-timeout-ms MS]\n"
-    "                         [--tolerate-host-stalls] [--bench-without-safety-layer]\n"
+    "                         [--tolerate-host-stalls] [--bench-without-safety-layer] [--key FILE | --insecure]\n"
     "       vgrasp-controller --bare-loop SECONDS [--no-fifo] [--period-ms MS]\n"
     "\n"
     "Runs a grasp (the [execution] strategy) against the configured driver. --idle holds the\n"
@@ -28,7 +28,9 @@ const char* kUsage =
     "--idle only) leaves the command limits and monitors out, to measure their cost.\n"
     "The result is printed as one JSON line; the exit code says how it went\n"
     "(0 ok, 1 internal, 2 input, 3 no feasible grasp, 4 execution failed, 5 safety stop,\n"
-    "6 refused without real-time guarantees).\n";
+    "6 refused without real-time guarantees). A udp:// driver needs the hand controller's\n"
+    "shared key: --key FILE (driver.key_file), or --insecure (driver.insecure; lab debugging\n"
+    "only: the all-zero key everyone knows).\n";
 
 [[noreturn]] void usage_error(const std::string& msg) {
   std::fprintf(stderr, "vgrasp-controller: %s\n%s", msg.c_str(), kUsage);
@@ -46,9 +48,9 @@ double number(const std::string& flag, const char* v) {
 
 int main(int argc, char** argv) {
   using namespace vgrasp;
-  std::string config_path, driver, log;
+  std::string config_path, driver, log, key_file;
   double idle = 0, bare = 0, period_ms = 1.0, link_timeout = -1;
-  bool no_fifo = false, require_rt = false, tolerate_stalls = false, no_safety = false;
+  bool no_fifo = false, require_rt = false, tolerate_stalls = false, no_safety = false, insecure = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> const char* {
@@ -72,6 +74,10 @@ int main(int argc, char** argv) {
       period_ms = number(a, value());
     } else if (a == "--link-timeout-ms") {
       link_timeout = number(a, value());
+    } else if (a == "--key") {
+      key_file = value();
+    } else if (a == "--insecure") {
+      insecure = true;
     } else if (a == "--no-fifo") {
       no_fifo = true;
     } else if (a == "--require-realtime") {
@@ -103,6 +109,11 @@ int main(int argc, char** argv) {
       cfg.driver.overrun_window_ms = 1000;
     }
     if (no_safety && !(idle > 0)) usage_error("--bench-without-safety-layer needs --idle");
+    if (!key_file.empty()) cfg.driver.key_file = key_file;
+    if (insecure) {
+      cfg.driver.insecure = true;
+      std::fprintf(stderr, "vgrasp-controller: WARNING: --insecure: the link is not authenticated (lab debugging only)\n");
+    }
     if (idle < 0 || idle > 86400) usage_error("--idle expects 0..86400 seconds");
     cfg.validate();
     ControllerOptions opt;

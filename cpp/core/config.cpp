@@ -247,7 +247,10 @@ std::vector<Field> fields_of(DriverConfig& d) {
           boolean_f("open_releases_object", d.open_releases_object),
           choice("safe_lift", d.safe_lift, "hold|lower"),
           real("safe_lower_speed_mm_s", d.safe_lower_speed_mm_s, 0.01, 1000),
-          real("backoff_speed_rad_s", d.backoff_speed_rad_s, 0.001, 100)};
+          real("backoff_speed_rad_s", d.backoff_speed_rad_s, 0.001, 100),
+          choice("key_file", d.key_file, "**"),
+          boolean_f("insecure", d.insecure),
+          real("handshake_timeout_ms", d.handshake_timeout_ms, 1, 600000)};
 }
 
 template <class Section>

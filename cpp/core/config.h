@@ -262,6 +262,9 @@ struct DriverConfig {
   std::string safe_lift = "hold";       ///< the lift in the safe state: "hold" or "lower" (slowly)
   double safe_lower_speed_mm_s = 5.0;
   double backoff_speed_rad_s = 0.5;     ///< a force-limit stop backs the offending finger off this fast
+  std::string key_file = "";            ///< udp: the shared key (docs/protocol.md); "" needs insecure
+  bool insecure = false;                ///< udp: the all-zero key everyone knows (lab debugging only)
+  double handshake_timeout_ms = 3000.0; ///< udp: the session handshake's answer must come within this
 };
 
 struct Config {
