@@ -3,6 +3,7 @@
 strategy, and of the Table 1 objects (hexagon, triangle) with the tactile baseline.
 
     python3 bench/bench_execution.py [--trials 10] [--objects hexagon,star] [--random-seed 1] [--json OUT]
+                                     [--profile ideal|realistic|harsh]
 
 Per object, over N randomised trials (vgrasp.simulate: placement within +-8 mm at any
 yaw, camera pose and intrinsics drawn within the [camera] bounds):
@@ -19,6 +20,9 @@ yaw, camera pose and intrinsics drawn within the [camera] bounds):
 Then every failure with its phase and reason, and the tactile baseline's rates on the
 Table 1 objects (the same placements and cameras as the vision trials: trial i of an
 object uses the same seed for both strategies).
+
+The world is the realism profile's (default "realistic", docs/configuration.md [realism]);
+the RTF column is the real-time factor per trial under it.
 
 Trials run one at a time (jobs=1) so that the wall times are not distorted by threads
 sharing the cores. Figures are printed, never asserted; timings depend on the machine
@@ -49,7 +53,8 @@ def median(xs):
 
 def failure_key(t) -> str:
     r = t.report
-    return f"{t.result}: {r.failed_phase or 'judged from the truth'}: {r.failure or 'no controller error'}"
+    truth = f" (truth: {t.outcome.reason})" if t.outcome.reason else ""
+    return f"{t.result}: {r.failed_phase or 'judged from the truth'}: {r.failure or 'no controller error'}{truth}"
 
 
 def summarise(name, strategy, trials) -> dict:
@@ -127,6 +132,8 @@ def main(argv=None) -> int:
     ap.add_argument("--objects", default=None, help="comma-separated subset of vgrasp.object_names() (default all)")
     ap.add_argument("--random-seed", type=int, default=1, help="seed of the placements, cameras and noise")
     ap.add_argument("--json", default=None, help="write the figures and every trial's report (without its plan) here")
+    ap.add_argument("--profile", default="realistic", choices=["ideal", "realistic", "harsh"],
+                    help="realism profile of the simulated world (default realistic)")
     args = ap.parse_args(argv)
     if args.trials < 1:
         ap.error(f"--trials: expected at least 1, got {args.trials}")
@@ -150,13 +157,14 @@ def main(argv=None) -> int:
           f"{os.cpu_count()} CPUs | load average {load_average()}")
     print(f"source: {build_info(vgrasp)}")
     print(f"{args.trials} randomised trials per object and strategy, random seed {args.random_seed}, "
-          f"one trial at a time (jobs=1)")
+          f"one trial at a time (jobs=1), realism profile {args.profile}")
 
     t0 = time.perf_counter()
     vision_rows, tactile_rows, per_trial = [], [], []
 
     def run(name, strategy):
-        trials = vgrasp.simulate(name, strategy=strategy, trials=args.trials, random_seed=args.random_seed, jobs=1)
+        trials = vgrasp.simulate(name, strategy=strategy, trials=args.trials, random_seed=args.random_seed, jobs=1,
+                                 profile=args.profile)
         for t in trials:
             per_trial.append(t.to_dict() | {"plan": None})
         return summarise(name, strategy, trials)

@@ -16,7 +16,8 @@
 namespace {
 
 const char* kUsage =
-    "usage: vgrasp-controller [--config FILE] [--driver sim|udp://HOST:PORT] [--log FILE|-]\n"
+    "usage: vgrasp-controller [--config FILE] [--profile ideal|realistic|harsh] [--driver sim|udp://HOST:PORT]\n"
+    "                         [--log FILE|-]\n"
     "                         [--idle SECONDS] [--no-fifo] [--require-realtime] [--link-timeout-ms MS]\n"
     "       vgrasp-controller --bare-loop SECONDS [--no-fifo] [--period-ms MS]\n"
     "\n"
@@ -42,7 +43,7 @@ double number(const std::string& flag, const char* v) {
 
 int main(int argc, char** argv) {
   using namespace vgrasp;
-  std::string config_path, driver, log;
+  std::string config_path, driver, log, profile;
   double idle = 0, bare = 0, period_ms = 1.0, link_timeout = -1;
   bool no_fifo = false, require_rt = false;
   for (int i = 1; i < argc; ++i) {
@@ -56,6 +57,8 @@ int main(int argc, char** argv) {
       return 0;
     } else if (a == "--config") {
       config_path = value();
+    } else if (a == "--profile") {
+      profile = value();
     } else if (a == "--driver") {
       driver = value();
     } else if (a == "--log") {
@@ -81,7 +84,9 @@ int main(int argc, char** argv) {
       std::printf("%s\n", run_bare_loop(period_ms, bare, !no_fifo).c_str());
       return kExitOk;
     }
-    Config cfg = config_path.empty() ? Config{} : Config::from_toml_file(config_path);
+    // The realism profile of the sim driver's world (default: the configuration's, realistic).
+    Config cfg = config_path.empty() ? Config::from_toml_string("", "<defaults>", profile)
+                                     : Config::from_toml_file(config_path, profile);
     if (!driver.empty()) cfg.driver.driver = driver;
     if (!log.empty()) cfg.driver.log = log;
     if (no_fifo) cfg.driver.sched_fifo = false;

@@ -34,7 +34,8 @@ const char* const kUsage =
     "The emulated hand controller: the MuJoCo plant in wall-clock time behind the wire\n"
     "protocol (docs/protocol.md), control channel on --port, camera on --port + 1.\n"
     "\n"
-    "  --config FILE             TOML configuration ([simulation], [camera], [scene] are used)\n"
+    "  --config FILE             TOML configuration ([simulation], [camera], [scene], [realism] are used)\n"
+    "  --profile NAME            realism profile of the world: ideal, realistic (default) or harsh\n"
     "  --host ADDR               IPv4 address to bind (default 127.0.0.1)\n"
     "  --port P                  control port (default 0: any free port; the chosen ports are printed)\n"
     "  --object NAME             scene overrides: a paper object ...\n"
@@ -89,6 +90,7 @@ long long parse_int(const std::string& flag, const std::string& v, long long lo,
 
 struct Args {
   std::string config_path;
+  std::string profile;  ///< realism profile replacing the configuration's ("": keep it)
   vgrasp::EmulatorOptions opt;
   // scene overrides
   std::string object;
@@ -126,6 +128,8 @@ Args parse_args(int argc, char** argv) {
       a.help = true;
     } else if (flag == "--config") {
       a.config_path = next();
+    } else if (flag == "--profile") {
+      a.profile = next();
     } else if (flag == "--host") {
       o.host = next();
     } else if (flag == "--port") {
@@ -213,7 +217,8 @@ int main(int argc, char** argv) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-    vgrasp::Config cfg = a.config_path.empty() ? vgrasp::Config{} : vgrasp::Config::from_toml_file(a.config_path);
+    vgrasp::Config cfg = a.config_path.empty() ? vgrasp::Config::from_toml_string("", "<defaults>", a.profile)
+                                                : vgrasp::Config::from_toml_file(a.config_path, a.profile);
     if (!a.object.empty()) cfg.scene.object = a.object;
     if (a.has_x) cfg.scene.x_mm = a.x_mm;
     if (a.has_y) cfg.scene.y_mm = a.y_mm;

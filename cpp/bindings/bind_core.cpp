@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include "core/config.h"
+#include "core/profiles.h"
 #include "core/errors.h"
 
 namespace py = pybind11;
@@ -74,7 +75,9 @@ void bind_core(py::module_& m) {
       .def_static("load", &Config::from_toml_file, py::arg("path"), "Reads a TOML file; raises ConfigError.")
       .def("to_toml", &Config::to_toml, "The whole effective configuration as TOML.")
       .def("validate", &Config::validate, "Raises ConfigError naming the first bad key.")
-      .def("copy", [](const Config& c) { return Config(c); });
+      .def("copy", [](const Config& c) { return Config(c); })
+      .def("apply_profile", &apply_profile, py::arg("profile"),
+           "Sets every realism-profile value ([realism], the camera's share) to the named profile's.");
   m.attr("FINGER_NAMES") = py::make_tuple(kFingerNames[0], kFingerNames[1], kFingerNames[2], kFingerNames[3]);
 }
 

@@ -174,7 +174,65 @@ void bind_control(py::module_& m) {
       .def_readonly("camera", &TrialOutcome::camera)
       .def_readonly("object_mass_g", &TrialOutcome::object_mass_g)
       .def_readonly("wall_time_s", &TrialOutcome::wall_time_s)
-      .def_readonly("sim_time_s", &TrialOutcome::sim_time_s);
+      .def_readonly("sim_time_s", &TrialOutcome::sim_time_s)
+      .def_readonly("reason", &TrialOutcome::reason)
+      .def_readonly("preshape_led_error_px", &TrialOutcome::preshape_led_error_px,
+                    "Truth: each LED's true projection to the planned image goal at the end of the preshape, px")
+      .def_readonly("contact_error_mm", &TrialOutcome::contact_error_mm,
+                    "Truth: each fingertip's true contact to the planned contact point at the end of the approach, mm")
+      .def_property_readonly("judge", [](const TrialOutcome& o) {
+        py::dict d;
+        d["lift_lowest_mm"] = o.lift_lowest_mm;
+        d["lift_tilt_deg"] = o.lift_tilt_deg;
+        d["lift_tips"] = o.lift_tips;
+        d["final_lowest_mm"] = o.final_lowest_mm;
+        d["final_tilt_deg"] = o.final_tilt_deg;
+        d["final_tips"] = o.final_tips;
+        return d;
+      }, "What the truth judge saw at the end of the lift and at the end of the trial.")
+      .def_property_readonly("truth", [](const TrialOutcome& o) {
+        // The trial's drawn realism, in the units of the [realism] keys.
+        const WorldTruth& t = o.truth;
+        const PlantRealism& p = t.plant;
+        constexpr double deg = 180.0 / 3.14159265358979323846;
+        py::list links, bases, zeros, kp, gain, drift, tilt;
+        for (std::size_t f = 0; f < 4; ++f) {
+          links.append(py::make_tuple(t.link_scale[f][0], t.link_scale[f][1], t.link_scale[f][2]));
+          bases.append(py::make_tuple(t.base_offset_mm[f].x(), t.base_offset_mm[f].y()));
+          zeros.append(py::make_tuple(p.zero_offset_rad[f][0] * deg, p.zero_offset_rad[f][1] * deg,
+                                      p.zero_offset_rad[f][2] * deg, p.zero_offset_rad[f][3] * deg));
+          kp.append(p.servo_kp[f]);
+          gain.append(p.tactile_gain[f]);
+          drift.append(p.tactile_drift_n_per_s[f] * 10.0);
+          tilt.append(p.tactile_tilt_rad[f] * deg);
+        }
+        py::dict d;
+        d["profile"] = t.profile;
+        d["link_scale"] = links;
+        d["base_offset_mm"] = bases;
+        d["joint_zero_offset_deg"] = zeros;
+        d["tip_radius_mm"] = t.tip_radius_mm;
+        d["tip_compliance_mm_per_n"] = t.tip_compliance_mm_per_n;
+        d["servo_kp"] = kp;
+        d["servo_lag_s"] = p.servo_lag_s;
+        d["backlash_deg"] = p.backlash_rad * deg;
+        d["joint_noise_deg"] = p.joint_noise_rad * deg;
+        d["joint_quantum_deg"] = p.joint_quantum_rad * deg;
+        d["link_collisions"] = p.link_collisions;
+        d["tactile_gain"] = gain;
+        d["tactile_drift_n_10s"] = drift;
+        d["tactile_frame_error_deg"] = tilt;
+        d["tactile_hysteresis_n"] = p.tactile_hysteresis_n;
+        d["tactile_saturation_n"] = p.tactile_saturation_n;
+        d["tactile_dead_zone_n"] = p.tactile_dead_zone_n;
+        d["tactile_noise_n"] = p.tactile_noise_n;
+        d["object_height_mm"] = t.object_height_mm;
+        d["object_mass_g"] = t.object_mass_g;
+        d["fingertip_friction"] = t.fingertip_friction;
+        d["table_friction"] = t.table_friction;
+        d["com_offset_mm"] = py::make_tuple(p.com_offset_mm.x(), p.com_offset_mm.y());
+        return d;
+      }, "The values drawn for this trial within [realism] (never told to the controller).");
   m.def("run_trial", &run_trial, py::arg("spec"), py::arg("config") = Config{}, py::call_guard<py::gil_scoped_release>(),
         "Runs one simulated trial (releases the GIL: trials may run in threads).");
   m.def(

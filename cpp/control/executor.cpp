@@ -380,6 +380,7 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
     rep.fingers[f].target_force_n = target_force_[f];
   }
   rep.plan = std::move(plan);
+  if (plan_hook_) plan_hook_(*rep.plan);
 }
 
 void GraspExecutor::servo_to_preshape(ExecutionReport& rep) {

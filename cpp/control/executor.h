@@ -93,6 +93,8 @@ class GraspExecutor {
   void set_cycle_hook(std::function<void()> hook) { hook_ = std::move(hook); }
   /// Hook called when a phase begins (`begun` true) and when it ends, well or not.
   void set_phase_hook(std::function<void(const PhaseReport&, bool begun)> hook) { phase_hook_ = std::move(hook); }
+  /// Hook called with the plan the executor will carry out (tests compare it with the truth).
+  void set_plan_hook(std::function<void(const PlanResult&)> hook) { plan_hook_ = std::move(hook); }
   /// Keep copies of three frames for figures (costs a capture or two).
   void keep_frames(bool keep) { keep_frames_ = keep; }
 
@@ -128,6 +130,7 @@ class GraspExecutor {
   HandIO& io_;
   std::function<void()> hook_;
   std::function<void(const PhaseReport&, bool)> phase_hook_;
+  std::function<void(const PlanResult&)> plan_hook_;
   bool keep_frames_ = false;
   std::array<Vec2, 4> tip_cmd_{};         ///< commanded fingertip positions (hand frame, tip plane)
   std::array<JointVec, 4> q_cmd_{};

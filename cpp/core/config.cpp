@@ -13,6 +13,7 @@
 #include <toml++/toml.h>
 
 #include "core/errors.h"
+#include "core/profiles.h"
 
 namespace vgrasp {
 
@@ -216,6 +217,35 @@ std::vector<Field> fields_of(DriverConfig& d) {
           choice("log", d.log, "**")};
 }
 
+std::vector<Field> fields_of(RealismConfig& r) {
+  return {choice("profile", r.profile, "ideal|realistic|harsh"),
+          real("tip_compliance_mm_per_n", r.tip_compliance_mm_per_n, 0, 20),
+          real("servo_lag_s", r.servo_lag_s, 0, 1),
+          real("backlash_deg", r.backlash_deg, 0, 10),
+          real("joint_noise_deg", r.joint_noise_deg, 0, 5),
+          real("joint_quantum_deg", r.joint_quantum_deg, 0, 5),
+          real("model_link_error", r.model_link_error, 0, 0.2),
+          real("model_base_error_mm", r.model_base_error_mm, 0, 10),
+          real("model_zero_error_deg", r.model_zero_error_deg, 0, 10),
+          real("model_tip_radius_error_mm", r.model_tip_radius_error_mm, 0, 3),
+          real("tactile_gain_error", r.tactile_gain_error, 0, 0.9),
+          real("tactile_drift_n", r.tactile_drift_n, 0, 1),
+          real("tactile_hysteresis_n", r.tactile_hysteresis_n, 0, 1),
+          real("tactile_saturation_n", r.tactile_saturation_n, 0, 1000),
+          real("tactile_dead_zone_n", r.tactile_dead_zone_n, 0, 1),
+          real("tactile_noise_n", r.tactile_noise_n, 0, 1),
+          real("tactile_frame_error_deg", r.tactile_frame_error_deg, 0, 45),
+          real("object_mass_error", r.object_mass_error, 0, 0.9),
+          real("object_height_min_mm", r.object_height_min_mm, 0, 1000),
+          real("object_height_max_mm", r.object_height_max_mm, 0, 1000),
+          real("table_friction_min", r.table_friction_min, 0, 5),
+          real("table_friction_max", r.table_friction_max, 0, 5),
+          real("fingertip_friction_min", r.fingertip_friction_min, 0, 5),
+          real("fingertip_friction_max", r.fingertip_friction_max, 0, 5),
+          real("com_offset", r.com_offset, 0, 0.4),
+          boolean_f("link_collisions", r.link_collisions)};
+}
+
 template <class Section>
 std::vector<Field> const_fields(const Section& s) {
   return fields_of(const_cast<Section&>(s));  // the fields are only read through this
@@ -244,7 +274,7 @@ Handler section_reader(std::vector<Field> fields) {
   };
 }
 
-Config parse_table(const toml::table& root) {
+Config parse_table(const toml::table& root, const std::string& profile_override = "") {
   Config c;
   auto num = [](double& dst) { return [&dst](const toml::node& n, const std::string& k) { dst = as_number(n, k); }; };
   auto integer = [](int& dst) {
@@ -321,7 +351,16 @@ Config parse_table(const toml::table& root) {
   top["execution"] = section_reader(fields_of(c.execution));
   top["scene"] = section_reader(fields_of(c.scene));
   top["driver"] = section_reader(fields_of(c.driver));
+  top["realism"] = section_reader(fields_of(c.realism));
+  // The realism profile comes first: the file's own keys (in any section) override it.
+  std::string profile = c.realism.profile;
+  if (const toml::node* r = root.get("realism"))
+    if (const toml::table* rt = r->as_table())
+      if (const toml::node* p = rt->get("profile")) profile = as_string(*p, "realism.profile");
+  if (!profile_override.empty()) profile = profile_override;
+  apply_profile(c, profile);
   read_table(root, "", top);
+  if (!profile_override.empty()) c.realism.profile = profile_override;
   c.validate();
   return c;
 }
@@ -519,6 +558,25 @@ void Config::validate() const {
   validate_fields("execution", const_fields(execution));
   validate_fields("scene", const_fields(scene));
   validate_fields("driver", const_fields(driver));
+  validate_fields("realism", const_fields(realism));
+  {
+    const RealismConfig& r = realism;
+    require(r.object_height_min_mm <= r.object_height_max_mm, "realism.object_height_min_mm",
+            "expected at most realism.object_height_max_mm (" + num_str(r.object_height_max_mm) + "), got " +
+                num_str(r.object_height_min_mm));
+    require(r.object_height_max_mm == 0 || r.object_height_min_mm >= 1, "realism.object_height_min_mm",
+            "expected at least 1 mm when heights are drawn, got " + num_str(r.object_height_min_mm));
+    require(r.table_friction_min <= r.table_friction_max, "realism.table_friction_min",
+            "expected at most realism.table_friction_max (" + num_str(r.table_friction_max) + "), got " +
+                num_str(r.table_friction_min));
+    require(r.table_friction_max == 0 || r.table_friction_min > 0, "realism.table_friction_min",
+            "expected more than 0 when frictions are drawn, got " + num_str(r.table_friction_min));
+    require(r.fingertip_friction_min <= r.fingertip_friction_max, "realism.fingertip_friction_min",
+            "expected at most realism.fingertip_friction_max (" + num_str(r.fingertip_friction_max) + "), got " +
+                num_str(r.fingertip_friction_min));
+    require(r.fingertip_friction_max == 0 || r.fingertip_friction_min > 0, "realism.fingertip_friction_min",
+            "expected more than 0 when frictions are drawn, got " + num_str(r.fingertip_friction_min));
+  }
   {
     // "sim" or udp://HOST:PORT with a port 1..65535 (the camera channel takes PORT+1).
     const std::string& d = driver.driver;
@@ -551,6 +609,12 @@ void Config::validate() const {
 }
 
 Config Config::from_toml_string(const std::string& text, const std::string& source) {
+  return from_toml_string(text, source, "");
+}
+
+Config Config::from_toml_file(const std::string& path) { return from_toml_file(path, ""); }
+
+Config Config::from_toml_string(const std::string& text, const std::string& source, const std::string& profile) {
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -559,16 +623,16 @@ Config Config::from_toml_string(const std::string& text, const std::string& sour
     os << source << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
     throw ConfigError(os.str());
   }
-  return parse_table(root);
+  return parse_table(root, profile);
 }
 
-Config Config::from_toml_file(const std::string& path) {
+Config Config::from_toml_file(const std::string& path, const std::string& profile) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot open configuration file");
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw ConfigError(path + ": cannot read configuration file");
-  return from_toml_string(ss.str(), path);
+  return from_toml_string(ss.str(), path, profile);
 }
 
 std::string Config::to_toml() const {
@@ -626,6 +690,7 @@ std::string Config::to_toml() const {
   root.insert("execution", fields_to_toml(const_fields(execution)));
   root.insert("scene", fields_to_toml(const_fields(scene)));
   root.insert("driver", fields_to_toml(const_fields(driver)));
+  root.insert("realism", fields_to_toml(const_fields(realism)));
   std::ostringstream os;
   os << root;
   return os.str();

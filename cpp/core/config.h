@@ -195,6 +195,42 @@ struct DriverConfig {
   std::string log = "";                 ///< JSON-lines event log ("" : none, "-" : standard error)
 };
 
+/// Realism of the simulated world (docs/configuration.md, [realism]): bounds from which
+/// each trial draws the plant's hand, tactile sensors and object, and the error of the
+/// controller's hand model. `profile` names the set of values applied before the file's
+/// keys (core/profiles.h); a 0 bound means "exact" (the ideal world). The drawn values are
+/// the trial's truth, never told to the controller. The struct's defaults are "realistic".
+struct RealismConfig {
+  std::string profile = "realistic";    ///< "ideal", "realistic" or "harsh"
+  double tip_compliance_mm_per_n = 1.5; ///< fingertip deflection per N along its closing direction; 0: simulation.servo_kp
+  double servo_lag_s = 0.03;            ///< first-order time constant of each joint servo's set-point
+  double backlash_deg = 0.5;            ///< play of each joint's drive: a reversal takes this much before the joint follows
+  double joint_noise_deg = 0.05;        ///< Gaussian noise on each joint reading (sigma)
+  double joint_quantum_deg = 0.05;      ///< resolution of the joint readings
+  double model_link_error = 0.03;       ///< plant link length = model's x (1 +- this), uniform
+  double model_base_error_mm = 2.0;     ///< plant finger base = model's +- this in x and y
+  double model_zero_error_deg = 2.0;    ///< joint reading = true angle + offset, +- this
+  double model_tip_radius_error_mm = 0.5;  ///< plant fingertip radius = model's +- this
+  double tactile_gain_error = 0.15;     ///< reading gain 1 +- this, per sensor
+  double tactile_drift_n = 0.02;        ///< offset drift reached after 10 s, +- this, per sensor
+  double tactile_hysteresis_n = 0.02;   ///< width of the reading's play (backlash-like hysteresis)
+  double tactile_saturation_n = 5.0;    ///< readings clip here; 0: never
+  double tactile_dead_zone_n = 0.02;    ///< readings below this read 0
+  double tactile_noise_n = 0.01;        ///< Gaussian noise (sigma), added to simulation.touch_noise_n in quadrature
+  double tactile_frame_error_deg = 5.0; ///< the sensor's normal is off the true normal by up to this
+  double object_mass_error = 0.30;      ///< mass = documented x (height / documented height) x (1 +- this)
+  double object_height_min_mm = 15.0;   ///< drawn height; min = max = 0: the object's documented height
+  double object_height_max_mm = 40.0;
+  double table_friction_min = 0.3;      ///< object-table friction drawn in [min, max]; both 0: simulation.table_friction
+  double table_friction_max = 0.6;
+  double fingertip_friction_min = 0.4;  ///< fingertip-object friction drawn in [min, max]; both 0: the object's own
+  double fingertip_friction_max = 1.0;
+  double com_offset = 0.10;             ///< centre of mass off the area centroid, up to this x the object's diameter
+  /// Finger links, fingertips and palm collide with object, table and each other. Off in
+  /// "realistic" until the controller copes (docs/configuration.md says why), on in "harsh".
+  bool link_collisions = false;
+};
+
 struct Config {
   VisionConfig vision;
   HandConfig hand;
@@ -207,11 +243,16 @@ struct Config {
   ExecutionConfig execution;
   SceneConfig scene;
   DriverConfig driver;
+  RealismConfig realism;
 
   /// Parses TOML text; `source` names it in error messages. Throws ConfigError.
   static Config from_toml_string(const std::string& text, const std::string& source = "<string>");
   /// Reads a TOML file. Throws ConfigError (unreadable file, syntax, keys, values).
   static Config from_toml_file(const std::string& path);
+  /// The same with a realism profile replacing the one the text names (applied first, so
+  /// the text's keys still override it); an empty `profile` keeps the text's.
+  static Config from_toml_string(const std::string& text, const std::string& source, const std::string& profile);
+  static Config from_toml_file(const std::string& path, const std::string& profile);
   /// The whole effective configuration as TOML (round-trips through from_toml_string).
   std::string to_toml() const;
   /// Checks every value; throws ConfigError naming the first bad key.

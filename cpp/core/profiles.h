@@ -12,12 +12,17 @@ namespace vgrasp {
 
 struct Config;
 struct CameraConfig;
+struct RealismConfig;
 
 inline constexpr std::array<const char*, 3> kRealismProfiles = {"ideal", "realistic", "harsh"};
 
 /// Sets every profile-controlled value of `c` to the named profile's.
 /// Throws ConfigError for an unknown name.
 void apply_profile(Config& c, const std::string& profile);
+
+/// The [realism] section of a profile (`profile` one of kRealismProfiles; anything else
+/// gives "realistic"'s values under that name: apply_profile checks the name).
+RealismConfig realism_profile(const std::string& profile);
 
 /// The camera's share of a profile (cpp/core/camera_profile.cpp). `profile` is one of
 /// kRealismProfiles (checked by apply_profile).

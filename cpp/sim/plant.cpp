@@ -38,7 +38,7 @@ constexpr double kLiftMax_mm = 500.0;          // ctrlrange of the lift axis
 constexpr double kSettle_s = 0.25;             // the scene settles this long before time 0
 constexpr int kMaxFeet = 8;                    // support points per face of the object (see feet())
 constexpr double kFootRadius_mm = 0.2;         // the support spheres
-constexpr int kBitTable = 1, kBitObject = 2, kBitTip = 4, kBitFoot = 8;  // contype / conaffinity bits
+constexpr int kBitTable = 1, kBitObject = 2, kBitTip = 4, kBitFoot = 8, kBitLink = 16;  // contype / conaffinity bits
 
 // --- planar helpers ---------------------------------------------------------------------------
 
@@ -319,9 +319,18 @@ class Xml {
 // properties, both in the object's frame (the outline's centroid at the origin).
 std::string build_mjcf(const HandGeometry& hand, const SceneObject& obj, const Polygon& outline_local,
                        const std::vector<Polygon>& pieces, const PrismMassProperties& mp,
-                       const SimulationConfig& cfg) {
+                       const SimulationConfig& cfg, const PlantRealism& real) {
   const double tip_r = hand.tip_radius_mm * kMm;
-  const double link_r = std::min(5.0, 0.75 * hand.tip_radius_mm) * kMm;  // inertia only: links do not collide
+  // The links' thickness (capsule radius): their inertia, and under realism their collisions.
+  const double link_r = std::min(5.0, 0.75 * hand.tip_radius_mm) * kMm;
+  const bool collide = real.link_collisions;
+  // Collision bits: ideal, tips meet only the object; with link collisions, tips, links and
+  // the palm also meet the table, each other (other fingers; MuJoCo skips parent-child) and
+  // the object.
+  const int tip_aff = collide ? (kBitTable | kBitTip | kBitLink) : 0;
+  const int link_type = collide ? kBitLink : 0;
+  const int link_aff = collide ? (kBitTable | kBitObject | kBitTip | kBitLink) : 0;
+  const double table_mu = real.table_friction > 0 ? real.table_friction : cfg.table_friction;
   const double link_m = cfg.link_mass_g * kG;
   const double hand_mass = kPalmMass_kg + 4 * 3 * link_m;
   const double arm_damping = 2.0 * std::sqrt(cfg.arm_kp * hand_mass);  // critical, hand alone
@@ -357,7 +366,7 @@ std::string build_mjcf(const HandGeometry& hand, const SceneObject& obj, const P
 
   x << "  <worldbody>\n"
     << "    <geom name=\"table\" type=\"plane\" size=\"0.5 0.5 0.01\" priority=\"1\" condim=\"3\" friction=\""
-    << cfg.table_friction << " 0.005 0.0001\" contype=\"" << kBitTable << "\" conaffinity=\"0\" " << solver
+    << table_mu << " 0.005 0.0001\" contype=\"" << kBitTable << "\" conaffinity=\"0\" " << solver
     << "/>\n";
 
   // The hand: the palm on the arm's vertical slide; finger bases in the palm's plane.
@@ -365,7 +374,7 @@ std::string build_mjcf(const HandGeometry& hand, const SceneObject& obj, const P
   x << "    <body name=\"palm\" pos=\"0 0 " << palm_z << "\">\n"
     << "      <joint name=\"lift\" type=\"slide\" axis=\"0 0 1\" damping=\"" << arm_damping << "\"/>\n"
     << "      <geom name=\"palm\" type=\"box\" size=\"0.03 0.03 0.005\" pos=\"0 0 0.01\" mass=\"" << kPalmMass_kg
-    << "\" contype=\"0\" conaffinity=\"0\"/>\n";
+    << "\" contype=\"0\" conaffinity=\"" << (collide ? kBitObject | kBitTable : 0) << "\"/>\n";
   for (int f = 0; f < 4; ++f) {
     const FingerGeometry& g = hand.fingers[static_cast<std::size_t>(f)];
     auto joint = [&](int k, const char* axis) {
@@ -377,7 +386,7 @@ std::string build_mjcf(const HandGeometry& hand, const SceneObject& obj, const P
     auto link = [&](int k) {
       x << "<geom name=\"f" << f << "_link" << k << "\" type=\"capsule\" fromto=\"0 0 0 "
         << g.link_mm[static_cast<std::size_t>(k - 1)] * kMm << " 0 0\" size=\"" << link_r << "\" mass=\"" << link_m
-        << "\" contype=\"0\" conaffinity=\"0\"/>";
+        << "\" contype=\"" << link_type << "\" conaffinity=\"" << link_aff << "\" " << solver << "/>";
     };
     // Link 1's body turns the frame to the finger's heading (x along it, z up), so the
     // flexion axes are the local y axis: a positive angle turns x toward -z (down).
@@ -400,7 +409,7 @@ std::string build_mjcf(const HandGeometry& hand, const SceneObject& obj, const P
     const double l3 = g.link_mm[2] * kMm;
     x << "\n            <geom name=\"f" << f << "_tip\" type=\"sphere\" pos=\"" << l3 << " 0 0\" size=\"" << tip_r
       << "\" mass=\"0\" priority=\"2\" condim=\"4\" friction=\"" << obj.friction << ' ' << kTorsionalFriction_m
-      << " 0\" contype=\"" << kBitTip << "\" conaffinity=\"0\" " << solver << "/>\n"
+      << " 0\" contype=\"" << kBitTip << "\" conaffinity=\"" << tip_aff << "\" " << solver << "/>\n"
       << "            <site name=\"f" << f << "_touch\" type=\"sphere\" pos=\"" << l3 << " 0 0\" size=\""
       << kTouchSiteScale * tip_r << "\"/>\n"
       << "          </body>\n        </body>\n      </body>\n";
@@ -413,7 +422,8 @@ std::string build_mjcf(const HandGeometry& hand, const SceneObject& obj, const P
     << " 0\" quat=\"" << cy << " 0 0 " << sy << "\">\n"
     << "      <freejoint name=\"object\"/>\n";
   const Eigen::Matrix3d& I = mp.inertia_kg_m2;
-  x << "      <inertial pos=\"0 0 " << 0.5 * obj.height_mm * kMm << "\" mass=\"" << mp.mass_kg << "\" fullinertia=\"";
+  x << "      <inertial pos=\"" << real.com_offset_mm.x() * kMm << ' ' << real.com_offset_mm.y() * kMm << ' '
+    << 0.5 * obj.height_mm * kMm << "\" mass=\"" << mp.mass_kg << "\" fullinertia=\"";
   x.nums({I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)});
   x << "\"/>\n";
   // The pieces meet the fingertips; small spheres at the support points of the bottom and
@@ -446,7 +456,8 @@ std::string build_mjcf(const HandGeometry& hand, const SceneObject& obj, const P
     const FingerGeometry& g = hand.fingers[static_cast<std::size_t>(f)];
     for (int k = 0; k < 4; ++k)
       x << "    <position name=\"f" << f << "_q" << k << "\" joint=\"f" << f << "_q" << k << "\" kp=\""
-        << cfg.servo_kp << "\" ctrlrange=\"" << g.q_min[static_cast<std::size_t>(k)] << ' '
+        << (real.servo_kp[static_cast<std::size_t>(f)] > 0 ? real.servo_kp[static_cast<std::size_t>(f)] : cfg.servo_kp)
+        << "\" ctrlrange=\"" << g.q_min[static_cast<std::size_t>(k)] << ' '
         << g.q_max[static_cast<std::size_t>(k)] << "\"/>\n";
   }
   x << "  </actuator>\n  <sensor>\n";
@@ -504,18 +515,74 @@ struct Plant::Impl {
   std::array<JointVec, 4> q_min{}, q_max{};
   int lift_qadr = 0, lift_act = 0;
   std::array<int, 4> tip_site{}, tip_geom{}, touch_adr{};
-  int object_body = 0, object_geom0 = 0, object_ngeom = 0;
+  int object_body = 0, object_geom0 = 0, object_ngeom = 0, table_geom = 0;
   Polygon outline_local_mm;  // the outline about its centroid (object frame)
   double height_mm = 0;
   double noise_n = 0;
   Rng rng;
   std::array<double, 4> touch{};
+  // Realism (sim/realism.h); `exact` skips all of it, so the ideal plant is today's, bit for bit.
+  PlantRealism real;
+  bool exact = true;
+  Rng real_rng;
+  double lag_alpha = 1.0;                       // per step, 1 - exp(-dt / servo_lag_s)
+  std::array<JointVec, 4> cmd{}, played{}, lagged{}, q_read{};  // true-angle set-points and readings
+  std::array<double, 4> hyst{};                 // the tactile play's output
 
   void read_touch() noexcept {
-    for (std::size_t f = 0; f < 4; ++f) {
-      const double t = d->sensordata[touch_adr[f]] + (noise_n > 0 ? noise_n * rng.normal() : 0.0);
-      touch[f] = t > 0 ? t : 0.0;
+    if (!real.tactile_model) {
+      for (std::size_t f = 0; f < 4; ++f) {
+        const double t = d->sensordata[touch_adr[f]] + (noise_n > 0 ? noise_n * rng.normal() : 0.0);
+        touch[f] = t > 0 ? t : 0.0;
+      }
+      return;
     }
+    // The sensor: what the contacts on its fingertip push along its own normal, which is
+    // the true contact normal tilted by the sensor's frame error.
+    std::array<double, 4> raw{};
+    for (int i = 0; i < d->ncon; ++i) {
+      const mjContact& c = d->contact[i];
+      if (c.efc_address < 0) continue;
+      for (std::size_t f = 0; f < 4; ++f) {
+        if (c.geom1 != tip_geom[f] && c.geom2 != tip_geom[f]) continue;
+        mjtNum w[6];
+        mj_contactForce(m.get(), d.get(), i, w);
+        const double tilt = real.tactile_tilt_rad[f], az = real.tactile_azimuth_rad[f];
+        raw[f] += w[0] * std::cos(tilt) + (w[1] * std::cos(az) + w[2] * std::sin(az)) * std::sin(tilt);
+      }
+    }
+    const double sigma = std::sqrt(noise_n * noise_n + real.tactile_noise_n * real.tactile_noise_n);
+    for (std::size_t f = 0; f < 4; ++f) {
+      double x = raw[f] < real.tactile_dead_zone_n ? 0.0 : raw[f];  // the transducer's dead zone
+      x *= real.tactile_gain[f];
+      const double h = 0.5 * real.tactile_hysteresis_n;  // play: the output lags reversals by h
+      hyst[f] = std::clamp(hyst[f], x - h, x + h);
+      x = hyst[f];
+      if (real.tactile_saturation_n > 0) x = std::min(x, real.tactile_saturation_n);
+      x += real.tactile_drift_n_per_s[f] * d->time;
+      if (sigma > 0) x += sigma * real_rng.normal();
+      touch[f] = x > 0 ? x : 0.0;
+    }
+  }
+  void read_joints() noexcept {
+    for (std::size_t f = 0; f < 4; ++f)
+      for (std::size_t k = 0; k < 4; ++k) {
+        double q = d->qpos[qadr[f][k]] + real.zero_offset_rad[f][k];
+        if (real.joint_noise_rad > 0) q += real.joint_noise_rad * real_rng.normal();
+        if (real.joint_quantum_rad > 0) q = real.joint_quantum_rad * std::round(q / real.joint_quantum_rad);
+        q_read[f][k] = q;
+      }
+  }
+  // The servo set-points: the commanded true angle through the drive's play, then the
+  // servo's first-order lag.
+  void drive() noexcept {
+    const double b = 0.5 * real.backlash_rad;
+    for (std::size_t f = 0; f < 4; ++f)
+      for (std::size_t k = 0; k < 4; ++k) {
+        played[f][k] = std::clamp(played[f][k], cmd[f][k] - b, cmd[f][k] + b);
+        lagged[f][k] += lag_alpha * (played[f][k] - lagged[f][k]);
+        d->ctrl[act[f][k]] = lagged[f][k];
+      }
   }
   std::vector<Eigen::Vector3d> face(double z_mm) const {
     const ObjectPose pose = pose_now();
@@ -536,7 +603,8 @@ struct Plant::Impl {
   }
 };
 
-Plant::Plant(const HandGeometry& hand, const SceneObject& object, const SimulationConfig& cfg, std::uint64_t noise_seed)
+Plant::Plant(const HandGeometry& hand, const SceneObject& object, const SimulationConfig& cfg, std::uint64_t noise_seed,
+             const PlantRealism& realism)
     : impl_(std::make_unique<Impl>()), hand_(hand), object_(object) {
   // MuJoCo prints its warnings (e.g. an unstable simulation) on stderr; vgrasp reports
   // them itself (Plant::unstable), so they are silenced. Set once, before any stepping.
@@ -572,7 +640,9 @@ Plant::Plant(const HandGeometry& hand, const SceneObject& object, const Simulati
     s.q_max[f] = g.q_max;
   }
 
-  mjcf_ = build_mjcf(hand, object, s.outline_local_mm, pieces, mp_local, cfg);
+  s.real = realism;
+  s.exact = realism.ideal();
+  mjcf_ = build_mjcf(hand, object, s.outline_local_mm, pieces, mp_local, cfg, realism);
   s.m.reset(load_from_string(mjcf_));
   s.d.reset(mj_makeData(s.m.get()));
   if (!s.d) throw Error("plant: MuJoCo could not allocate the simulation data");
@@ -594,6 +664,7 @@ Plant::Plant(const HandGeometry& hand, const SceneObject& object, const Simulati
   s.lift_act = must_id(m, mjOBJ_ACTUATOR, "lift");
   s.object_body = must_id(m, mjOBJ_BODY, "object");
   s.object_geom0 = must_id(m, mjOBJ_GEOM, "object_piece0");
+  s.table_geom = must_id(m, mjOBJ_GEOM, "table");
   s.object_ngeom = static_cast<int>(pieces.size());
 
   // Start posture, servos holding it, then a short settle (object onto the table, fingers
@@ -611,6 +682,11 @@ Plant::Plant(const HandGeometry& hand, const SceneObject& object, const Simulati
   d->time = 0.0;
   s.noise_n = cfg.touch_noise_n;
   s.rng.reseed(noise_seed);
+  s.real_rng.reseed(noise_seed * 0x94D049BB133111EBULL + 0x7EA1ULL);
+  s.lag_alpha = realism.servo_lag_s > 0 ? 1.0 - std::exp(-m->opt.timestep / realism.servo_lag_s) : 1.0;
+  for (std::size_t f = 0; f < 4; ++f)
+    for (std::size_t k = 0; k < 4; ++k) s.cmd[f][k] = s.played[f][k] = s.lagged[f][k] = q_start[f][k];
+  s.read_joints();
   s.read_touch();
 }
 
@@ -618,10 +694,12 @@ Plant::~Plant() = default;
 
 void Plant::step() noexcept {
   Impl& s = *impl_;
+  if (!s.exact) s.drive();
   mj_step(s.m.get(), s.d.get());
   // mj_step leaves positions one step ahead of the kinematics it computed; bring the
   // world positions (truth) up to date with the joint readings.
   mj_kinematics(s.m.get(), s.d.get());
+  if (!s.exact) s.read_joints();
   s.read_touch();
 }
 
@@ -640,7 +718,12 @@ void Plant::set_joint_targets(int finger, const JointVec& q) noexcept {
   const std::size_t f = static_cast<std::size_t>(finger);
   for (std::size_t k = 0; k < 4; ++k) {
     if (!std::isfinite(q[k])) continue;  // a non-finite set-point is ignored, the old one kept
-    s.d->ctrl[s.act[f][k]] = std::clamp(q[k], s.q_min[f][k], s.q_max[f][k]);
+    if (s.exact) {
+      s.d->ctrl[s.act[f][k]] = std::clamp(q[k], s.q_min[f][k], s.q_max[f][k]);
+    } else {
+      // The controller's angle is its reading's: the true set-point is off by the zero error.
+      s.cmd[f][k] = std::clamp(q[k] - s.real.zero_offset_rad[f][k], s.q_min[f][k], s.q_max[f][k]);
+    }
   }
 }
 
@@ -654,8 +737,92 @@ JointVec Plant::joint_positions(int finger) const noexcept {
   q.fill(std::numeric_limits<double>::quiet_NaN());
   if (finger < 0 || finger > 3) return q;
   const Impl& s = *impl_;
+  if (!s.exact) return s.q_read[static_cast<std::size_t>(finger)];
   for (std::size_t k = 0; k < 4; ++k) q[k] = s.d->qpos[s.qadr[static_cast<std::size_t>(finger)][k]];
   return q;
+}
+
+JointVec Plant::true_joint_positions(int finger) const noexcept {
+  JointVec q;
+  q.fill(std::numeric_limits<double>::quiet_NaN());
+  if (finger < 0 || finger > 3) return q;
+  const Impl& s = *impl_;
+  for (std::size_t k = 0; k < 4; ++k) q[k] = s.d->qpos[s.qadr[static_cast<std::size_t>(finger)][k]];
+  return q;
+}
+
+const PlantRealism& Plant::realism() const noexcept { return impl_->real; }
+
+double Plant::object_lowest_mm() const noexcept {
+  const Impl& s = *impl_;
+  const ObjectPose pose = s.pose_now();
+  double lo = std::numeric_limits<double>::infinity();
+  for (const Vec2& v : s.outline_local_mm)
+    for (double z : {0.0, s.height_mm}) lo = std::min(lo, (pose.position_mm + pose.rotation * Eigen::Vector3d(v.x(), v.y(), z)).z());
+  return lo;
+}
+
+double Plant::object_tilt_deg() const noexcept {
+  const double c = std::clamp(impl_->pose_now().rotation(2, 2), -1.0, 1.0);
+  return std::acos(c) * 180.0 / 3.14159265358979323846;
+}
+
+std::array<bool, 4> Plant::tips_touching_object() const noexcept {
+  const Impl& s = *impl_;
+  std::array<bool, 4> out{};
+  auto is_object = [&](int g) { return g >= s.object_geom0 && g < s.object_geom0 + s.object_ngeom; };
+  for (int i = 0; i < s.d->ncon; ++i) {
+    const mjContact& c = s.d->contact[i];
+    if (c.efc_address < 0) continue;
+    for (std::size_t f = 0; f < 4; ++f) {
+      const int tip = s.tip_geom[f];
+      if ((c.geom1 == tip && is_object(c.geom2)) || (c.geom2 == tip && is_object(c.geom1))) out[f] = true;
+    }
+  }
+  return out;
+}
+
+Eigen::Vector3d Plant::tip_object_contact_mm(int finger) const noexcept {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int n = 0;
+  if (finger >= 0 && finger <= 3) {
+    const Impl& s = *impl_;
+    const int tip = s.tip_geom[static_cast<std::size_t>(finger)];
+    auto is_object = [&](int g) { return g >= s.object_geom0 && g < s.object_geom0 + s.object_ngeom; };
+    for (int i = 0; i < s.d->ncon; ++i) {
+      const mjContact& c = s.d->contact[i];
+      if (c.efc_address < 0) continue;
+      if ((c.geom1 == tip && is_object(c.geom2)) || (c.geom2 == tip && is_object(c.geom1))) {
+        sum += Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]) / kMm;
+        ++n;
+      }
+    }
+  }
+  if (n == 0) return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  return sum / n;
+}
+
+void Plant::apply_tip_force(int finger, const Eigen::Vector3d& force_n) noexcept {
+  if (finger < 0 || finger > 3 || !force_n.allFinite()) return;
+  Impl& s = *impl_;
+  const int site = s.tip_site[static_cast<std::size_t>(finger)];
+  mjtNum f[3] = {force_n.x(), force_n.y(), force_n.z()}, t[3] = {0, 0, 0};
+  mjtNum point[3] = {s.d->site_xpos[3 * site], s.d->site_xpos[3 * site + 1], s.d->site_xpos[3 * site + 2]};
+  mju_zero(s.d->qfrc_applied, s.m->nv);
+  mj_applyFT(s.m.get(), s.d.get(), f, t, point, s.m->site_bodyid[site], s.d->qfrc_applied);
+}
+
+bool Plant::object_on_table() const noexcept {
+  const Impl& s = *impl_;
+  for (int i = 0; i < s.d->ncon; ++i) {
+    const mjContact& c = s.d->contact[i];
+    if (c.efc_address < 0) continue;
+    if (c.geom1 == s.table_geom || c.geom2 == s.table_geom) {
+      const int other = c.geom1 == s.table_geom ? c.geom2 : c.geom1;
+      if (s.m->geom_bodyid[other] == s.object_body) return true;
+    }
+  }
+  return false;
 }
 
 double Plant::lift_mm() const noexcept { return impl_->d->qpos[impl_->lift_qadr] / kMm; }

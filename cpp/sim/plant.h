@@ -22,6 +22,7 @@
 #include "core/config.h"
 #include "core/geometry.h"
 #include "hand/kinematics.h"
+#include "sim/realism.h"
 
 namespace vgrasp {
 
@@ -68,7 +69,9 @@ class Plant {
   /// Builds and loads the scene; the fingers start at their start postures (IK of start_mm),
   /// the object rests on the table. Throws InputError (bad object) or Error (MuJoCo refused
   /// the generated model, with MuJoCo's message).
-  Plant(const HandGeometry& hand, const SceneObject& object, const SimulationConfig& cfg, std::uint64_t noise_seed = 1);
+  /// `realism`: the trial's drawn plant errors (sim/realism.h); the default is the exact plant.
+  Plant(const HandGeometry& hand, const SceneObject& object, const SimulationConfig& cfg, std::uint64_t noise_seed = 1,
+        const PlantRealism& realism = PlantRealism{});
   ~Plant();
   Plant(const Plant&) = delete;
   Plant& operator=(const Plant&) = delete;
@@ -90,7 +93,9 @@ class Plant {
   // --- readings (what a real controller gets) ---
   JointVec joint_positions(int finger) const noexcept;
   double lift_mm() const noexcept;                    ///< the lift axis reading
-  /// Tactile readings, N (MuJoCo touch sensors plus Gaussian noise, never negative).
+  /// Tactile readings, N, never negative: MuJoCo's touch sensors plus Gaussian noise, or
+  /// under realism the sensor model (normal component through the sensor's own frame, dead
+  /// zone, gain, hysteresis, saturation, drift, noise; docs/simulation.md).
   std::array<double, 4> touch() const noexcept;
 
   // --- truth (camera, tests, experiments) ---
@@ -102,6 +107,21 @@ class Plant {
   std::vector<Eigen::Vector3d> object_top_world() const;
   /// Total normal force between each fingertip and the object, N (for tests).
   std::array<double, 4> contact_normal_force() const noexcept;
+  /// The true joint angles (the readings under realism carry offsets, noise and quantisation).
+  JointVec true_joint_positions(int finger) const noexcept;
+  /// The object's lowest point above the table, mm (its 2 n corners), and the tilt of its
+  /// plane out of the horizontal, degrees (a turn about the vertical does not count).
+  double object_lowest_mm() const noexcept;
+  double object_tilt_deg() const noexcept;
+  /// Which fingertips touch the object (a MuJoCo contact between tip and object), and
+  /// whether the object touches the table.
+  std::array<bool, 4> tips_touching_object() const noexcept;
+  bool object_on_table() const noexcept;
+  /// Mean position of the contacts between fingertip `finger` and the object, world mm (NaN: none).
+  Eigen::Vector3d tip_object_contact_mm(int finger) const noexcept;
+  /// An external force (N, world axes) on the fingertip's centre from now on (tests: compliance).
+  void apply_tip_force(int finger, const Eigen::Vector3d& force_n) noexcept;
+  const PlantRealism& realism() const noexcept;
   const std::string& mjcf() const noexcept { return mjcf_; }
   const HandGeometry& hand() const noexcept { return hand_; }
   const SceneObject& object() const noexcept { return object_; }

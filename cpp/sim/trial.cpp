@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "core/errors.h"
 #include "grasp/rng.h"
@@ -76,9 +77,24 @@ SimWorld make_world(const TrialSpec& spec, const Config& cfg) {
     os = object_spec(spec.object);
   }
   SimWorld w;
+  const HandGeometry geometry = default_hand_geometry();  // the controller's model
+  {
+    ObjectPhysics phys;
+    phys.outline_mm = os.outline_mm;
+    phys.height_mm = os.height_mm;
+    phys.mass_g = os.mass_g;
+    phys.friction = os.friction;
+    w.truth = draw_world_truth(cfg.realism, cfg.simulation, geometry, phys, spec.noise_seed);
+    os.height_mm = w.truth.object_height_mm;
+    os.mass_g = w.truth.object_mass_g;
+    os.friction = w.truth.fingertip_friction;
+  }
   w.object = scene_object(os, cfg.simulation, spec.position_mm, spec.yaw_rad);
+  // Explicit [simulation] object overrides win over the drawn values; the record says what was used.
+  w.truth.object_height_mm = w.object.height_mm;
+  w.truth.object_mass_g = w.object.mass_g;
+  w.truth.fingertip_friction = w.object.friction;
   const SceneObject& obj = w.object;
-  const HandGeometry geometry = default_hand_geometry();
   {
     // The object must lie clear of the fingertips at their start: an object the open hand
     // cannot surround is bad input, not a trial.
@@ -91,7 +107,7 @@ SimWorld make_world(const TrialSpec& spec, const Config& cfg) {
         throw InputError("trial: the object reaches the " + f.name +
                          "'s start position; it must fit between the open hand's fingertips");
   }
-  w.plant = std::make_unique<Plant>(geometry, obj, cfg.simulation, spec.noise_seed);
+  w.plant = std::make_unique<Plant>(w.truth.hand, obj, cfg.simulation, spec.noise_seed, w.truth.plant);
   w.camera_model = CameraModel::random(cfg.camera, spec.camera_seed);
   w.camera = std::make_unique<SimCamera>(w.camera_model, cfg.camera, spec.noise_seed ^ 0xC0FFEEULL, spec.faults);
   return w;
@@ -107,6 +123,73 @@ TrialSpec scene_trial(const SceneConfig& scene) {
   return t;
 }
 
+TruthVerdict judge_truth(const std::vector<TruthSample>& log, double lift_end_s, double protocol_end_s,
+                         double lift_mm, const Vec2& placed_xy, const std::string& stopped_in) {
+  TruthVerdict v;
+  const double threshold = 0.5 * lift_mm;
+  constexpr double kMaxTilt_deg = 15.0;
+  constexpr int kMinTips = 3;
+  const std::string phase = stopped_in.empty() ? std::string("?") : stopped_in;
+  auto up = [&](const TruthSample& x) { return x.lowest > threshold && x.tilt < kMaxTilt_deg && x.tips >= kMinTips; };
+  // Why a sample is not up, from what the truth shows.
+  auto why = [&](const TruthSample& x) -> std::string {
+    if (x.tilt >= kMaxTilt_deg && x.on_table && x.tips >= 1 && x.tips < kMinTips)
+      return "held by " + std::string(x.tips == 1 ? "one finger" : "two fingers") + " and the table";
+    if (x.tilt >= kMaxTilt_deg && x.tips == 0) return "knocked over";
+    if (x.tilt >= kMaxTilt_deg) return "tilted in the grasp";
+    if (x.lowest > threshold) return "held by fewer than three fingertips";
+    if (x.tips == 0 && (x.xy - placed_xy).norm() > 10.0) return "squeezed out";
+    if (x.tips == 0) return "dropped";
+    return "not lifted (slipped down in the grasp)";
+  };
+  if (log.empty()) {
+    v.reason = "no simulation";
+    return v;
+  }
+  auto index_at = [&](double t) {
+    std::size_t i = 0;
+    while (i + 1 < log.size() && log[i + 1].t <= t) ++i;
+    return i;
+  };
+  if (!std::isfinite(lift_end_s)) {
+    const TruthSample& fin = log.back();
+    v.reason = fin.tilt >= kMaxTilt_deg ? "knocked over" : "not lifted: the controller stopped in " + phase;
+    return v;
+  }
+  const std::size_t i0 = index_at(lift_end_s);
+  v.picked_up = up(log[i0]);
+  if (!v.picked_up) {
+    v.reason = why(log[i0]);
+    return v;
+  }
+  // A failure counts when it lasts kPersist_s (one camera frame): a contact that MuJoCo
+  // breaks for a physics step or two while the object stays in the hand is not a drop.
+  constexpr double kPersist_s = 0.02;
+  const double until = (std::isfinite(protocol_end_s) ? protocol_end_s : log.back().t) + 0.5;
+  double down_since = -1;
+  for (std::size_t i = i0; i < log.size() && log[i].t <= until + 1e-9; ++i) {
+    if (up(log[i])) {
+      down_since = -1;
+      continue;
+    }
+    if (down_since < 0) down_since = log[i].t;
+    if (log[i].t - down_since >= kPersist_s - 1e-9 || i + 1 == log.size()) {
+      v.reason = why(log[i]);
+      return v;
+    }
+  }
+  if (!std::isfinite(protocol_end_s)) {
+    v.reason = "manipulation not completed: the controller stopped in " + phase;
+    return v;
+  }
+  if (log.back().t < protocol_end_s + 0.5 - 1e-9) {
+    v.reason = "the trial ended before 0.5 s after the manipulation";
+    return v;
+  }
+  v.held = true;
+  return v;
+}
+
 TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg_in) {
   const auto wall0 = std::chrono::steady_clock::now();
   const Config cfg = cfg_in;
@@ -118,48 +201,99 @@ TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg_in) {
   Plant& plant = *world.plant;
   out.object_mass_g = obj.mass_g;
   out.camera = world.camera_model;
-  const HandKinematics kin(plant.hand());
+  out.truth = world.truth;
+  // The controller's hand model: the nominal one, not the plant's (sim/realism.h).
+  const HandKinematics kin(default_hand_geometry());
   SimulatedHandIO io(plant, *world.camera, 1);
 
-  // The truth, sampled every cycle: the object's height and the true contact forces.
-  std::vector<double> t_log, z_log;
+  // The truth, sampled every cycle: the object's height, lowest point, tilt, the fingertips
+  // touching it, and the true contact forces.
+  std::vector<TruthSample> log;
   std::vector<std::array<double, 4>> f_log;
-  t_log.reserve(20000);
-  z_log.reserve(20000);
+  log.reserve(20000);
   f_log.reserve(20000);
+  auto sample = [&]() {
+    int tips = 0;
+    for (bool b : plant.tips_touching_object()) tips += b ? 1 : 0;
+    const Eigen::Vector3d pos = plant.object_pose().position_mm;
+    log.push_back({plant.time_s(), pos.z(), plant.object_lowest_mm(), plant.object_tilt_deg(), tips,
+                   plant.object_on_table(), Vec2(pos.x(), pos.y())});
+    f_log.push_back(plant.contact_normal_force());
+  };
   GraspExecutor exec(cfg, kin, io);
   exec.keep_frames(spec.keep_frames);
-  exec.set_cycle_hook([&]() {
-    t_log.push_back(plant.time_s());
-    z_log.push_back(plant.object_pose().position_mm.z());
-    f_log.push_back(plant.contact_normal_force());
+  exec.set_cycle_hook(sample);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  out.preshape_led_error_px.fill(nan);
+  out.contact_error_mm.fill(nan);
+  std::optional<PlanResult> plan_seen;
+  exec.set_phase_hook([&](const PhaseReport& p, bool begun) {
+    if (begun || !p.ok) return;
+    if (!plan_seen) return;
+    if (p.name == "preshape") {
+      for (std::size_t f = 0; f < 4; ++f) {
+        const Trajectory& t = plan_seen->trajectories[f];
+        const auto led = out.camera.project(led_point(plant.fingertip_world_mm(static_cast<int>(f)), plant.hand().tip_radius_mm));
+        if (led && t.precontact_index >= 0 && static_cast<std::size_t>(t.precontact_index) < t.points.size())
+          out.preshape_led_error_px[f] = (*led - t.points[static_cast<std::size_t>(t.precontact_index)]).norm();
+      }
+    }
+    if (p.name == "approach") {
+      for (std::size_t f = 0; f < 4; ++f) {
+        const Eigen::Vector3d c = plant.tip_object_contact_mm(static_cast<int>(f));
+        if (!c.allFinite()) continue;
+        const auto cp = out.camera.project(Eigen::Vector3d(c.x(), c.y(), 0.0));
+        const auto cx = out.camera.project(Eigen::Vector3d(c.x() + 1.0, c.y(), 0.0));
+        if (!cp || !cx) continue;
+        const double px_per_mm = (*cx - *cp).norm();
+        out.contact_error_mm[f] = (*cp - plan_seen->grasp.contacts[f]).norm() / px_per_mm;
+      }
+    }
   });
+  exec.set_plan_hook([&](const PlanResult& plan) { plan_seen = plan; });
   // A user's click inside the object: its centroid as the camera images it.
   const auto click = out.camera.project(Eigen::Vector3d(obj.position_mm.x(), obj.position_mm.y(), 0.0));
   out.report = spec.strategy == Strategy::Vision ? exec.run_vision(click) : exec.run_tactile();
 
-  auto at_time = [&](double t, const auto& log) {
+  auto index_at = [&](double t) {
     std::size_t i = 0;
-    while (i + 1 < t_log.size() && t_log[i + 1] <= t) ++i;
-    return log.empty() ? typename std::decay_t<decltype(log)>::value_type{} : log[i];
+    while (i + 1 < log.size() && log[i + 1].t <= t) ++i;
+    return i;
   };
   // However the executor ended, the scene runs on for half a second with the set-points
   // held, so that an object on its way down is judged where it lands.
   const int settle = static_cast<int>(std::lround(0.5 / io.period_s()));
-  for (int i = 0; i < settle; ++i) io.cycle();
+  for (int i = 0; i < settle; ++i) {
+    io.cycle();
+    sample();
+  }
   out.final_height_mm = plant.object_pose().position_mm.z();
 
-  // The paper's classes: picked up = the lift ended with the object up; held = it was
-  // still up after the whole manipulation protocol.
-  const double lift_threshold = 0.5 * cfg.execution.lift_mm;
+  const PhaseReport* lift = nullptr;
+  const PhaseReport* manip = nullptr;
   for (const PhaseReport& p : out.report.phases) {
-    if (p.name == "lift") {
-      out.lift_height_mm = at_time(p.end_s, z_log);
-      out.picked_up = p.ok && out.lift_height_mm > lift_threshold;
-    }
-    if (p.name == "force" && p.ok) out.contact_force_n = at_time(p.end_s, f_log);
+    if (p.name == "lift") lift = &p;
+    if (p.name == "manipulate") manip = &p;
+    if (p.name == "force" && p.ok && !f_log.empty()) out.contact_force_n = f_log[index_at(p.end_s)];
   }
-  out.held = out.picked_up && out.report.manipulated && out.final_height_mm > lift_threshold;
+  const double lift_end = lift ? lift->end_s : nan;
+  const double protocol_end = manip && manip->ok ? manip->end_s : nan;
+  const TruthVerdict v =
+      judge_truth(log, lift_end, protocol_end, cfg.execution.lift_mm, obj.position_mm, out.report.failed_phase);
+  out.picked_up = v.picked_up;
+  out.held = v.held;
+  out.reason = v.reason;
+  const TruthSample& fin = log.back();
+  out.final_lowest_mm = fin.lowest;
+  out.final_tilt_deg = fin.tilt;
+  out.final_tips = fin.tips;
+  if (lift) {
+    const TruthSample& at = log[index_at(lift->end_s)];
+    out.lift_height_mm = at.z;
+    out.lift_lowest_mm = at.lowest;
+    out.lift_tilt_deg = at.tilt;
+    out.lift_tips = at.tips;
+  }
   out.sim_time_s = plant.time_s();
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return out;

@@ -15,6 +15,7 @@
 #include "sim/camera.h"
 #include "sim/objects.h"
 #include "sim/plant.h"
+#include "sim/realism.h"
 
 namespace vgrasp {
 
@@ -60,12 +61,29 @@ TrialSpec random_trial(const std::string& object, Strategy s, std::uint64_t seed
 struct TrialOutcome {
   TrialSpec spec;
   ExecutionReport report;
-  // judged from the truth
-  bool picked_up = false;           ///< the lift phase ended with the object's bottom above half the lift height
-  bool held = false;                ///< picked up, the whole manipulation protocol ran, and the object was still up
-                                    ///< 0.5 s after the trial ended
-  double lift_height_mm = 0;        ///< object's bottom at the end of the lift hold
+  // judged from the truth alone (docs/simulation.md, "The truth judge"): "up" means the
+  // object's lowest point above half the lift height, its plane tilted less than 15 degrees
+  // from the horizontal, and at least three fingertips touching it.
+  bool picked_up = false;           ///< up at the end of the lift phase
+  bool held = false;                ///< up from then on through the whole manipulation protocol and 0.5 s after
+  std::string reason;               ///< why not (empty on success): "not lifted", "knocked over", "dropped", ...
+  double lift_height_mm = 0;        ///< object's bottom (its frame origin) at the end of the lift hold
   double final_height_mm = 0;       ///< 0.5 s after the executor ended (set-points held)
+  double lift_lowest_mm = 0;        ///< lowest point at the end of the lift
+  double lift_tilt_deg = 0;         ///< tilt at the end of the lift
+  int lift_tips = 0;                ///< fingertips touching it then
+  double final_lowest_mm = 0, final_tilt_deg = 0;
+  int final_tips = 0;
+  // Servo accuracy from the truth (vision strategy; NaN where the phase did not end well).
+  /// At the end of the preshape: distance from each LED's true projection (what the camera
+  /// images) to the planned image goal (the trajectory's pre-contact point), px.
+  std::array<double, 4> preshape_led_error_px{};
+  /// At the end of the approach: distance in the table plane from each fingertip's true
+  /// contact with the object to the planned contact point, mm (image distance over the
+  /// camera's local scale there).
+  std::array<double, 4> contact_error_mm{};
+  /// The trial's drawn realism (the truth the controller never sees).
+  WorldTruth truth;
   std::array<double, 4> contact_force_n{};  ///< true normal forces at the end of grasping
   CameraModel camera;
   double object_mass_g = 0;
@@ -79,12 +97,14 @@ struct TrialOutcome {
 /// so a scene is the same whether it is run in lockstep or in wall-clock time.
 struct SimWorld {
   SceneObject object;                 ///< as placed (position, yaw, physical data)
+  WorldTruth truth;                   ///< drawn from spec.noise_seed within cfg.realism
   CameraModel camera_model;           ///< drawn from spec.camera_seed within cfg.camera
   std::unique_ptr<Plant> plant;       ///< noise from spec.noise_seed
   std::unique_ptr<SimCamera> camera;  ///< image noise from spec.noise_seed, spec.faults
 };
 
-/// Builds a trial's world: checks the object (a paper object's name, or outline_mm:
+/// Builds a trial's world: draws its realism (cfg.realism, from spec.noise_seed; the
+/// [simulation] object overrides win over the drawn object data), checks the object (a paper object's name, or outline_mm:
 /// finite, at least 3 distinct points, simple; centred on its area centroid, with the
 /// default prism's physical data), places it, checks that it fits between the open hand's
 /// fingertips, and builds the plant and the camera. `cfg` is validated first. Throws
@@ -95,6 +115,32 @@ SimWorld make_world(const TrialSpec& spec, const Config& cfg);
 /// The trial of a configuration's [scene] (object, x_mm, y_mm, yaw_deg, camera_seed,
 /// noise_seed); the strategy and the faults keep TrialSpec's defaults.
 TrialSpec scene_trial(const SceneConfig& scene);
+
+/// What the truth judge sees of the object at one instant.
+struct TruthSample {
+  double t = 0;            ///< s
+  double z = 0;            ///< the object frame's height (bottom face's centroid), mm
+  double lowest = 0;       ///< its lowest point above the table, mm
+  double tilt = 0;         ///< its plane's tilt out of the horizontal, degrees
+  int tips = 0;            ///< fingertips touching it
+  bool on_table = false;   ///< it touches the table
+  Vec2 xy = Vec2::Zero();  ///< where it is on the table (world x, y), mm
+};
+
+struct TruthVerdict {
+  bool picked_up = false, held = false;
+  std::string reason;      ///< empty on success
+};
+
+/// The truth judge (docs/simulation.md). Up: lowest point above half of `lift_mm`, tilt
+/// below 15 degrees, at least three fingertips on it. Picked up: up at `lift_end_s` (NaN:
+/// the controller never lifted). Held: up at every sample from then to 0.5 s after
+/// `protocol_end_s` (NaN: the manipulation protocol did not run through, which is not held);
+/// a lapse counts when it lasts 20 ms (a camera frame), not a physics step's contact flicker.
+/// `placed_xy`: where the object stood (to tell "squeezed out" from "dropped");
+/// `stopped_in`: the controller's failed phase, for the reason when it stopped early.
+TruthVerdict judge_truth(const std::vector<TruthSample>& samples, double lift_end_s, double protocol_end_s,
+                         double lift_mm, const Vec2& placed_xy, const std::string& stopped_in);
 
 /// Runs one trial. Throws InputError for an unknown object or a bad outline.
 TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg = {});

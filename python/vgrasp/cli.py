@@ -234,6 +234,8 @@ def _trial_line(t) -> str:
     margin = min(f.range_margin_min_mm for f in r.fingers)
     why = f"  [{r.failed_phase}: {r.failure}]" if r.failure else ""
     o = t.outcome
+    if o.reason:
+        why += f"  (truth: {o.reason})"
     return (f"trial {t.index:>2}  {t.result:<21} lift {o.lift_height_mm:5.1f} mm  forces N {forces}  "
             f"servo frames {iters}  min margin {margin:.1f} mm  "
             f"sim {o.sim_time_s:.1f} s / wall {o.wall_time_s:.2f} s{why}")
@@ -282,7 +284,7 @@ def cmd_simulate(args) -> int:
         if os.path.isdir(args.json):
             raise UsageError(f"cannot write '{args.json}': it is a folder")
     faults = _faults_from_args(args)
-    config = vgrasp.load_config(args.config)
+    config = vgrasp.load_config(args.config, profile=args.profile)
     bar = _progress(args.trials, f"{args.object} ({args.strategy})")
     trials = simulate(args.object, strategy=args.strategy, trials=args.trials, random_seed=args.random_seed,
                       config=config, faults=faults, keep_frames=bool(args.figures), jobs=args.jobs,
@@ -292,9 +294,11 @@ def cmd_simulate(args) -> int:
         print(_trial_line(t))
     ok = sum(t.result == SUCCESS for t in trials)
     picked = sum(t.outcome.picked_up for t in trials)
-    print(f"{args.object} ({args.strategy}): picked up {picked}/{len(trials)}, held through manipulation "
-          f"{ok}/{len(trials)}")
-    data = {"object": trials[0].object_name, "strategy": args.strategy, "trials": [t.to_dict() for t in trials]}
+    disagree = sum(t.controller_result != t.result for t in trials)
+    print(f"{args.object} ({args.strategy}, {trials[0].profile}): picked up {picked}/{len(trials)}, held through "
+          f"manipulation {ok}/{len(trials)}; the controller's belief disagreed with the truth in {disagree}")
+    data = {"object": trials[0].object_name, "strategy": args.strategy, "profile": trials[0].profile,
+            "trials": [t.to_dict() for t in trials]}
     if args.json:  # the report first: a figure that cannot be written must not lose it
         write_json_atomic(args.json, data)
     if args.figures:
@@ -400,6 +404,8 @@ def build_parser() -> argparse.ArgumentParser:
     ps.add_argument("--figures", help="draw each trial's camera views into this folder")
     ps.add_argument("--config", help="TOML configuration file")
     ps.add_argument("--jobs", type=int, default=1, help="trials run in parallel (threads)")
+    ps.add_argument("--profile", choices=["ideal", "realistic", "harsh"],
+                    help="realism profile of the simulated world (default: the configuration's, realistic)")
     ps.add_argument("--hide-led", metavar="FINGER:FROM:FRAMES", help="fault: hide a fingertip LED for some frames")
     ps.add_argument("--drop-frames", metavar="N,N,...", help="fault: the camera delivers no image at these frames")
     ps.add_argument("--extra-noise", metavar="SIGMA[:FROM]", help="fault: extra image noise from a frame on")

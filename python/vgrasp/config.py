@@ -17,8 +17,19 @@ from ._core import Config, ConfigError
 ConfigLike = Union[None, str, "os.PathLike[str]", Mapping[str, Any], Config]
 
 
-def load_config(config: ConfigLike = None) -> Config:
-    """Returns a validated ``Config`` from None, a TOML path, a dict or a Config."""
+PROFILES = ("ideal", "realistic", "harsh")
+
+
+def load_config(config: ConfigLike = None, profile: Union[None, str] = None) -> Config:
+    """Returns a validated ``Config`` from None, a TOML path, a dict or a Config.
+
+    profile: a realism profile ("ideal", "realistic", "harsh") that replaces the one the
+    configuration names (default "realistic"); it is applied first, so every key the file
+    or dict writes still overrides it. A ``Config`` given with a profile gets all of the
+    profile's values (a Config does not remember which keys were written).
+    """
+    if profile is not None:
+        return _with_profile(config, profile)
     if config is None:
         return Config()
     if isinstance(config, Config):
@@ -31,6 +42,41 @@ def load_config(config: ConfigLike = None) -> Config:
     raise ConfigError(
         f"config: expected None, a TOML path, a dict or a vgrasp.Config, got {type(config).__name__}"
     )
+
+
+def _with_profile(config: ConfigLike, profile: str) -> Config:
+    if not isinstance(profile, str) or profile not in PROFILES:
+        raise ConfigError(f"realism.profile: expected \"ideal\", \"realistic\" or \"harsh\", got {profile!r}")
+    if isinstance(config, Config):
+        c = config.copy()
+        c.apply_profile(profile)
+        return c
+    source = "<dict>"
+    if config is None:
+        d: dict = {}
+    elif isinstance(config, (str, os.PathLike)):
+        try:
+            import tomllib  # Python >= 3.11
+        except ModuleNotFoundError:  # pragma: no cover
+            import tomli as tomllib  # type: ignore[no-redef]
+        source = os.fspath(config)
+        try:
+            with open(source, "rb") as f:
+                d = tomllib.load(f)
+        except OSError as e:
+            raise ConfigError(f"{source}: cannot open configuration file ({e.strerror or e})") from None
+        except tomllib.TOMLDecodeError as e:
+            raise ConfigError(f"{source}: {e}") from None
+    elif isinstance(config, Mapping):
+        d = dict(config)
+    else:
+        raise ConfigError(
+            f"config: expected None, a TOML path, a dict or a vgrasp.Config, got {type(config).__name__}")
+    realism = d.get("realism", {})
+    if not isinstance(realism, Mapping):
+        return Config.from_toml(dict_to_toml(d), source)  # the core names the bad section
+    d["realism"] = {**realism, "profile": profile}
+    return Config.from_toml(dict_to_toml(d), source)
 
 
 def _key(k: Any, where: str) -> str:

@@ -65,6 +65,21 @@ class Trial:
         return SUCCESS
 
     @property
+    def controller_result(self) -> str:
+        """What the controller believed: "success", "grasping failure" or "manipulation failure"."""
+        r = self.report
+        if not r.grasped:
+            return GRASP_FAILURE
+        if not r.manipulated:
+            return MANIP_FAILURE
+        return SUCCESS
+
+    @property
+    def profile(self) -> str:
+        """The realism profile the trial's world was drawn from."""
+        return self.outcome.truth["profile"]
+
+    @property
     def plan(self) -> Optional[Plan]:
         r = self.report.plan
         return None if r is None else Plan(r, self.config, None, None, image=self.report.frame_initial)
@@ -100,10 +115,16 @@ class Trial:
             "camera_truth": {"fx": _finite(cam.fx, 3), "fy": _finite(cam.fy, 3), "cx": _finite(cam.cx, 3),
                              "cy": _finite(cam.cy, 3), "R": [[_finite(v, 6) for v in row] for row in np.asarray(cam.R)],
                              "t_mm": [_finite(v, 3) for v in np.asarray(cam.t).ravel()]},
+            "profile": self.profile,
+            "truth": _truth_dict(o),
             "outcome": {
                 "result": self.result,
                 "picked_up": bool(o.picked_up),
                 "held_through_manipulation": bool(o.held),
+                "reason": o.reason or None,
+                "judge": {k: (_finite(v, 3) if isinstance(v, float) else v) for k, v in o.judge.items()},
+                "controller_result": self.controller_result,
+                "controller_agrees": self.controller_result == self.result,
                 "controller_grasped": bool(r.grasped),
                 "controller_manipulated": bool(r.manipulated),
                 "failed_phase": r.failed_phase or None,
@@ -123,6 +144,22 @@ class Trial:
             "timing": {"sim_s": _finite(o.sim_time_s, 3), "wall_s": _finite(o.wall_time_s, 3),
                        "real_time_factor": _finite(o.sim_time_s / o.wall_time_s if o.wall_time_s > 0 else 0.0, 2)},
         }
+
+
+def _rounded(v, ndigits: int = 4):
+    if isinstance(v, bool) or v is None or isinstance(v, str):
+        return v
+    if isinstance(v, (int, float)):
+        return _finite(v, ndigits)
+    return [_rounded(x, ndigits) for x in v]
+
+
+def _truth_dict(o) -> dict:
+    """The trial's drawn realism and the truth oracles (never read by the controller)."""
+    d = {k: _rounded(v) for k, v in o.truth.items() if k != "profile"}
+    d["preshape_led_error_px"] = [_finite(v, 3) for v in o.preshape_led_error_px]
+    d["contact_error_mm"] = [_finite(v, 3) for v in o.contact_error_mm]
+    return d
 
 
 def _spec_for(obj: Union[str, np.ndarray, Sequence], strategy: str, seed: int, offset_mm: float):
@@ -165,8 +202,12 @@ def check_random_seed(random_seed, trials: int = 1) -> int:
 
 def simulate(obj, strategy: str = "vision", trials: int = 1, random_seed: int = 1, config: ConfigLike = None,
              faults: Optional[_core.CameraFaults] = None, keep_frames: bool = False, offset_mm: float = 8.0,
-             jobs: int = 1, progress: Optional[Callable[[Trial], None]] = None) -> List[Trial]:
+             jobs: int = 1, progress: Optional[Callable[[Trial], None]] = None,
+             profile: Optional[str] = None) -> List[Trial]:
     """Runs `trials` randomised trials of one strategy on one object.
+
+    profile: the realism profile ("ideal", "realistic", "harsh"; default: the
+    configuration's, "realistic" unless it says otherwise), applied before its keys.
 
     obj: a paper object's name, an outline file (JSON/CSV, millimetres) or an N x 2 array (mm).
     jobs: trials run in this many threads (the core releases the GIL).
@@ -177,7 +218,7 @@ def simulate(obj, strategy: str = "vision", trials: int = 1, random_seed: int = 
     if jobs < 1:
         raise _core.InputError(f"jobs: expected at least 1, got {jobs}")
     random_seed = check_random_seed(random_seed, trials)
-    cfg = load_config(config)
+    cfg = load_config(config, profile=profile)
     specs = []
     name = ""
     for i in range(trials):

@@ -15,6 +15,7 @@ import pytest
 import vgrasp
 from conftest import assert_clean_error, run_cli
 from vgrasp.cli import main
+from vgrasp.config import config_to_dict
 
 VISION_PHASES = ["calibrate", "plan", "preshape", "approach", "force", "lift", "manipulate"]
 TACTILE_PHASES = ["preshape", "approach", "force", "lift", "manipulate"]
@@ -35,6 +36,12 @@ def comparable(d: dict) -> dict:
     return d
 
 
+def simulate_ideal(*args, **kwargs):
+    """The exact world (realism profile "ideal"): these are regression tests of it; the
+    realistic world is tested at the end of this file and in tests/cpp/sim/test_realism.cpp."""
+    return vgrasp.simulate(*args, profile="ideal", **kwargs)
+
+
 def faults(**kw) -> vgrasp.CameraFaults:
     f = vgrasp.CameraFaults()
     for k, v in kw.items():
@@ -44,13 +51,13 @@ def faults(**kw) -> vgrasp.CameraFaults:
 
 @pytest.fixture(scope="module")
 def vision_trial():
-    (t,) = vgrasp.simulate("hexagon", strategy="vision", trials=1, random_seed=1)
+    (t,) = simulate_ideal("hexagon", strategy="vision", trials=1, random_seed=1)
     return t
 
 
 @pytest.fixture(scope="module")
 def tactile_trial():
-    (t,) = vgrasp.simulate("hexagon", strategy="tactile", trials=1, random_seed=1)
+    (t,) = simulate_ideal("hexagon", strategy="tactile", trials=1, random_seed=1)
     return t
 
 
@@ -109,20 +116,20 @@ def test_tactile_trial_succeeds_and_reports(tactile_trial):
 
 
 def test_same_random_seed_same_trial(vision_trial):
-    (again,) = vgrasp.simulate("hexagon", strategy="vision", trials=1, random_seed=1)
+    (again,) = simulate_ideal("hexagon", strategy="vision", trials=1, random_seed=1)
     assert comparable(again.to_dict()) == comparable(vision_trial.to_dict())
 
 
 def test_trials_of_a_run_differ():
-    a, b = vgrasp.simulate("triangle", trials=2, random_seed=5, jobs=2)
+    a, b = simulate_ideal("triangle", trials=2, random_seed=5, jobs=2)
     da, db = a.to_dict(), b.to_dict()
     assert (da["trial"], db["trial"]) == (0, 1)
     assert da["placement"] != db["placement"] and da["camera_truth"] != db["camera_truth"]
 
 
 def test_jobs_do_not_change_results():
-    serial = vgrasp.simulate("square", trials=2, random_seed=3, jobs=1)
-    threaded = vgrasp.simulate("square", trials=2, random_seed=3, jobs=2)
+    serial = simulate_ideal("square", trials=2, random_seed=3, jobs=1)
+    threaded = simulate_ideal("square", trials=2, random_seed=3, jobs=2)
     assert [t.index for t in threaded] == [0, 1]
     assert [comparable(t.to_dict()) for t in threaded] == [comparable(t.to_dict()) for t in serial]
 
@@ -131,8 +138,8 @@ def test_outline_array_and_file(tmp_path):
     pts = square_mm(44.0)
     f = tmp_path / "block.json"
     f.write_text(json.dumps(pts.tolist()))
-    (from_array,) = vgrasp.simulate(pts, trials=1, random_seed=2)
-    (from_file,) = vgrasp.simulate(str(f), trials=1, random_seed=2)
+    (from_array,) = simulate_ideal(pts, trials=1, random_seed=2)
+    (from_file,) = simulate_ideal(str(f), trials=1, random_seed=2)
     assert from_array.object_name == "outline" and from_file.object_name == "block"
     assert from_array.result == "success", from_array.report.failure
     a, b = comparable(from_array.to_dict()), comparable(from_file.to_dict())
@@ -159,12 +166,12 @@ def test_outline_array_and_file(tmp_path):
 )
 def test_bad_inputs_raise_input_error(obj, kwargs, fragment):
     with pytest.raises(vgrasp.InputError, match=fragment):
-        vgrasp.simulate(obj, **kwargs)
+        simulate_ideal(obj, **kwargs)
 
 
 def test_unknown_object_names_the_paper_objects():
     with pytest.raises(vgrasp.InputError) as e:
-        vgrasp.simulate("blob")
+        simulate_ideal("blob")
     assert all(name in str(e.value) for name in vgrasp.object_names())
 
 
@@ -172,18 +179,18 @@ def test_bad_outline_file(tmp_path):
     f = tmp_path / "bowtie.json"
     f.write_text("[[0, 0], [40, 20], [40, 0], [0, 30]]")
     with pytest.raises(vgrasp.InputError, match="crosses itself"):
-        vgrasp.simulate(str(f))
+        simulate_ideal(str(f))
     g = tmp_path / "broken.json"
     g.write_text("[[0, 0], [10, 0")
     with pytest.raises(vgrasp.InputError, match="malformed JSON"):
-        vgrasp.simulate(str(g))
+        simulate_ideal(str(g))
 
 
 # ---- faults of the simulated camera
 
 
 def test_long_hidden_led_is_a_reported_failure():
-    (t,) = vgrasp.simulate("hexagon", trials=1, random_seed=1,
+    (t,) = simulate_ideal("hexagon", trials=1, random_seed=1,
                            faults=faults(hide_led_finger=0, hide_led_from=30, hide_led_frames=100))
     d = t.to_dict()
     json.dumps(d, allow_nan=False)
@@ -196,7 +203,7 @@ def test_long_hidden_led_is_a_reported_failure():
 
 
 def test_led_hidden_from_the_start_fails_calibration():
-    (t,) = vgrasp.simulate("hexagon", trials=1, random_seed=1,
+    (t,) = simulate_ideal("hexagon", trials=1, random_seed=1,
                            faults=faults(hide_led_finger=2, hide_led_from=0, hide_led_frames=1000))
     assert t.result == "grasping failure"
     assert t.report.failed_phase == "calibrate" and "LED lost" in t.report.failure
@@ -205,7 +212,7 @@ def test_led_hidden_from_the_start_fails_calibration():
 
 def test_dropped_frames_and_a_short_hidden_led_are_waited_out(vision_trial):
     f = faults(drop_frames=[3, 4, 20], hide_led_finger=1, hide_led_from=30, hide_led_frames=10)
-    (t,) = vgrasp.simulate("hexagon", trials=1, random_seed=1, faults=f)
+    (t,) = simulate_ideal("hexagon", trials=1, random_seed=1, faults=f)
     d = t.to_dict()
     assert t.result == "success", t.report.failure
     assert d["frames"]["dropped"] == 3
@@ -215,7 +222,7 @@ def test_dropped_frames_and_a_short_hidden_led_are_waited_out(vision_trial):
 
 def test_bad_fault_is_an_input_error():
     with pytest.raises(vgrasp.InputError, match="hide_led_finger"):
-        vgrasp.simulate("hexagon", faults=faults(hide_led_finger=7, hide_led_frames=5))
+        simulate_ideal("hexagon", faults=faults(hide_led_finger=7, hide_led_frames=5))
 
 
 # ---- the hand's kinematics
@@ -333,7 +340,7 @@ def test_leds_and_seed_refuse_bad_images(fn, bad, fragment):
 
 
 def test_leds_and_seed_on_a_simulated_frame(vision_trial):
-    (t,) = vgrasp.simulate("hexagon", trials=1, random_seed=1, keep_frames=True)
+    (t,) = simulate_ideal("hexagon", trials=1, random_seed=1, keep_frames=True)
     # keeping the frames changes nothing else
     assert comparable(t.to_dict()) == comparable(vision_trial.to_dict())
     frame = t.report.frame_initial
@@ -360,7 +367,7 @@ def run_main(capsys, *args):
 
 def test_cli_simulate_json_and_figures(tmp_path):
     out, figs = tmp_path / "run.json", tmp_path / "figs"
-    code, stdout, err = run_cli("simulate", "hexagon", "--json", out, "--figures", figs)
+    code, stdout, err = run_cli("simulate", "--profile", "ideal", "hexagon", "--json", out, "--figures", figs)
     assert code == 0, err
     d = json.loads(out.read_text())
     assert d["object"] == "hexagon" and d["strategy"] == "vision"
@@ -373,7 +380,7 @@ def test_cli_simulate_json_and_figures(tmp_path):
 
 def test_cli_simulate_failure_exit_4_with_report(tmp_path):
     out = tmp_path / "run.json"
-    code, stdout, err = run_cli("simulate", "hexagon", "--hide-led", "thumb:30:100", "--json", out)
+    code, stdout, err = run_cli("simulate", "--profile", "ideal", "hexagon", "--hide-led", "thumb:30:100", "--json", out)
     assert code == 4, err
     assert "Traceback" not in err
     assert "LED lost" in stdout
@@ -381,7 +388,7 @@ def test_cli_simulate_failure_exit_4_with_report(tmp_path):
 
 
 def test_cli_bad_object_subprocess():
-    code, _, err = run_cli("simulate", "blob")
+    code, _, err = run_cli("simulate", "--profile", "ideal", "blob")
     assert_clean_error(code, err, 2, "blob", "neither a paper object")
 
 
@@ -466,7 +473,7 @@ def test_cli_experiment_table1(tmp_path):
                                   "trapezoid", "triangle"])
 def test_every_paper_object_is_picked_up(name):
     assert name in vgrasp.object_names()
-    trials = vgrasp.simulate(name, strategy="vision", trials=3, random_seed=11, jobs=2)
+    trials = simulate_ideal(name, strategy="vision", trials=3, random_seed=11, jobs=2)
     reasons = [f"trial {t.index}: {t.result}: {t.report.failed_phase}: {t.report.failure}"
                for t in trials if t.result != "success"]
     assert sum(t.outcome.picked_up for t in trials) == 3, reasons
@@ -496,3 +503,60 @@ def test_demo_refuses_an_unknown_grasp_object_before_writing(tmp_path, capsys):
     assert main(["demo", "--out", str(out), "--grasp-object", "nosuch"]) == 2
     assert "unknown object" in capsys.readouterr().err
     assert not out.exists()
+
+
+# ---- realism profiles: the default world is "realistic"; every trial records its truth
+
+
+@pytest.fixture(scope="module")
+def realistic_trial():
+    (t,) = vgrasp.simulate("hexagon", trials=1, random_seed=4)
+    return t
+
+
+def test_default_profile_is_realistic_and_the_trial_records_its_truth(realistic_trial):
+    d = json.loads(json.dumps(realistic_trial.to_dict(), allow_nan=False))
+    assert d["profile"] == "realistic"
+    truth = d["truth"]
+    # The drawn values lie within the realistic bounds (docs/configuration.md).
+    assert 15 <= truth["object_height_mm"] <= 40
+    assert 0.4 <= truth["fingertip_friction"] <= 1.0
+    assert 0.3 <= truth["table_friction"] <= 0.6
+    assert all(abs(s - 1) <= 0.03 + 1e-9 for f in truth["link_scale"] for s in f)
+    assert any(abs(z) > 0 for f in truth["joint_zero_offset_deg"] for z in f)
+    assert truth["tip_compliance_mm_per_n"] == 1.5
+    o = d["outcome"]
+    assert o["result"] in ("success", "grasping failure", "manipulation failure")
+    assert o["controller_result"] in ("success", "grasping failure", "manipulation failure")
+    assert o["controller_agrees"] == (o["controller_result"] == o["result"])
+    assert (o["reason"] is None) == (o["result"] == "success")
+    assert set(o["judge"]) >= {"lift_lowest_mm", "lift_tilt_deg", "lift_tips"}
+
+
+def test_profile_argument_config_keys_and_dicts():
+    (ideal,) = vgrasp.simulate("square", trials=1, random_seed=2, profile="ideal")
+    truth = ideal.to_dict()["truth"]
+    assert ideal.profile == "ideal"
+    assert truth["object_height_mm"] == vgrasp.object_spec("square").height_mm
+    assert truth["link_scale"] == [[1.0, 1.0, 1.0]] * 4
+    # A profile given as an argument replaces the configuration's; the file's keys override it.
+    cfg = vgrasp.load_config({"realism": {"profile": "ideal", "servo_lag_s": 0.05}}, profile="harsh")
+    d = config_to_dict(cfg)["realism"]
+    assert d["profile"] == "harsh" and d["servo_lag_s"] == 0.05 and d["backlash_deg"] == 1.0
+    back = vgrasp.load_config(config_to_dict(cfg))
+    assert back.to_toml() == cfg.to_toml()
+    with pytest.raises(vgrasp.ConfigError, match="realism.profile"):
+        vgrasp.load_config(None, profile="heroic")
+    with pytest.raises(vgrasp.ConfigError, match="realism.profile"):
+        vgrasp.load_config({"realism": {"profile": "heroic"}})
+
+
+def test_cli_simulate_profile_flag(tmp_path):
+    out = tmp_path / "run.json"
+    code, stdout, err = run_cli("simulate", "square", "--profile", "ideal", "--json", out)
+    assert code == 0, err
+    d = json.loads(out.read_text())
+    assert d["profile"] == "ideal" and d["trials"][0]["profile"] == "ideal"
+    assert "ideal" in stdout and "disagreed with the truth in 0" in stdout
+    code, _, err = run_cli("simulate", "square", "--profile", "heroic")
+    assert code == 2 and "Traceback" not in err

@@ -8,10 +8,19 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "core/profiles.h"
 #include "sim/trial.h"
 
 namespace vgrasp {
 namespace {
+
+/// The exact world (realism profile "ideal"): these regression tests check the executor
+/// against today's exact plant; tests/cpp/sim/test_realism.cpp runs it under "realistic".
+Config ideal() {
+  Config c;
+  apply_profile(c, "ideal");
+  return c;
+}
 
 /// The true image Jacobian of finger f's LED at its start: the derivative of the camera's
 /// projection of the LED (the tip sphere's lowest point) with respect to the fingertip's
@@ -27,7 +36,7 @@ Eigen::Matrix2d true_jacobian(const CameraModel& cam, const HandGeometry& g, con
 }
 
 const TrialOutcome& hexagon_trial() {
-  static const TrialOutcome out = run_trial(random_trial("hexagon", Strategy::Vision, 7));
+  static const TrialOutcome out = run_trial(random_trial("hexagon", Strategy::Vision, 7), ideal());
   return out;
 }
 
@@ -77,7 +86,7 @@ TEST(Execution, HexagonPickedUpAndHeld) {
 
 TEST(Execution, SameSpecSameResult) {
   const TrialSpec s = random_trial("triangle", Strategy::Vision, 3);
-  const TrialOutcome a = run_trial(s), b = run_trial(s);
+  const TrialOutcome a = run_trial(s, ideal()), b = run_trial(s, ideal());
   EXPECT_EQ(a.report.failure, b.report.failure);
   EXPECT_EQ(a.lift_height_mm, b.lift_height_mm);
   EXPECT_EQ(a.final_height_mm, b.final_height_mm);
@@ -88,7 +97,7 @@ TEST(Execution, SameSpecSameResult) {
 }
 
 TEST(Execution, TactileBaselineTouchesWithAllFingers) {
-  const TrialOutcome o = run_trial(random_trial("hexagon", Strategy::Tactile, 5));
+  const TrialOutcome o = run_trial(random_trial("hexagon", Strategy::Tactile, 5), ideal());
   for (std::size_t f = 0; f < 4; ++f) EXPECT_TRUE(o.report.fingers[f].contact) << "finger " << f << ": " << o.report.failure;
   EXPECT_TRUE(o.picked_up) << o.report.failure;
   EXPECT_FALSE(o.report.plan.has_value());
@@ -101,7 +110,7 @@ TEST(ExecutionFaults, ShortlyHiddenLedIsWaitedOut) {
   s.faults.hide_led_finger = 1;
   s.faults.hide_led_from = 30;  // during the visual servo
   s.faults.hide_led_frames = 6;
-  const TrialOutcome o = run_trial(s);
+  const TrialOutcome o = run_trial(s, ideal());
   EXPECT_GT(o.report.fingers[1].led_lost_frames, 0);
   EXPECT_TRUE(o.held) << o.report.failed_phase << ": " << o.report.failure;
 }
@@ -111,7 +120,7 @@ TEST(ExecutionFaults, LedHiddenForGoodFailsWithReason) {
   s.faults.hide_led_finger = 2;
   s.faults.hide_led_from = 0;  // never seen: calibration cannot find four LEDs
   s.faults.hide_led_frames = 100000;
-  const TrialOutcome o = run_trial(s);
+  const TrialOutcome o = run_trial(s, ideal());
   EXPECT_FALSE(o.picked_up);
   EXPECT_NE(o.report.failure.find("LED lost"), std::string::npos) << o.report.failure;
   EXPECT_FALSE(o.report.failed_phase.empty());
@@ -120,7 +129,7 @@ TEST(ExecutionFaults, LedHiddenForGoodFailsWithReason) {
 TEST(ExecutionFaults, DroppedFramesAreSkipped) {
   TrialSpec s = random_trial("square", Strategy::Vision, 11);
   s.faults.drop_frames = {2, 3, 25, 26, 27, 40};
-  const TrialOutcome o = run_trial(s);
+  const TrialOutcome o = run_trial(s, ideal());
   EXPECT_EQ(o.report.dropped_frames, 6);
   EXPECT_TRUE(o.held) << o.report.failed_phase << ": " << o.report.failure;
 }
@@ -128,14 +137,14 @@ TEST(ExecutionFaults, DroppedFramesAreSkipped) {
 TEST(ExecutionFaults, ExtraNoiseIsSurvived) {
   TrialSpec s = random_trial("square", Strategy::Vision, 11);
   s.faults.extra_noise_sigma = 12;
-  const TrialOutcome o = run_trial(s);
+  const TrialOutcome o = run_trial(s, ideal());
   EXPECT_TRUE(o.held) << o.report.failed_phase << ": " << o.report.failure;
 }
 
 TEST(ExecutionFaults, AnObjectOutOfReachIsNoContactNotACrash) {
   TrialSpec s = random_trial("circle", Strategy::Tactile, 2);
   s.outline_mm = Polygon{Vec2(-3, -3), Vec2(3, -3), Vec2(3, 3), Vec2(-3, 3)};  // too small to be touched by all four
-  const TrialOutcome o = run_trial(s);
+  const TrialOutcome o = run_trial(s, ideal());
   EXPECT_FALSE(o.picked_up);
   EXPECT_FALSE(o.report.failure.empty());
 }
@@ -145,7 +154,7 @@ TEST(ExecutionFaults, AnObjectOutOfReachIsNoContactNotACrash) {
 class ExecutionSlow : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ExecutionSlow, VisionGraspLiftAndManipulate) {
-  const TrialOutcome o = run_trial(random_trial(GetParam(), Strategy::Vision, 21));
+  const TrialOutcome o = run_trial(random_trial(GetParam(), Strategy::Vision, 21), ideal());
   EXPECT_TRUE(o.picked_up) << o.report.failed_phase << ": " << o.report.failure;
   EXPECT_TRUE(o.held) << o.report.failed_phase << ": " << o.report.failure;
 }
@@ -163,7 +172,7 @@ namespace {
 // ---- how outcomes are judged, and settings the hand cannot follow
 
 TEST(TrialJudging, AnAbortedManipulationIsAManipulationFailure) {
-  Config cfg;
+  Config cfg = ideal();
   cfg.execution.manip_rotation_deg = 90;  // far beyond the fingers' ranges: the grasp breaks
   cfg.execution.manip_translation_mm = 50;
   const TrialOutcome o = run_trial(random_trial("hexagon", Strategy::Vision, 1), cfg);
@@ -174,7 +183,7 @@ TEST(TrialJudging, AnAbortedManipulationIsAManipulationFailure) {
 }
 
 TEST(TrialJudging, ADropDuringTheLiftIsNotAPickUp) {
-  Config cfg;
+  Config cfg = ideal();
   cfg.execution.tactile_further_mm = 50;  // squeezes the object out from between the fingers
   const TrialOutcome o = run_trial(random_trial("hexagon", Strategy::Tactile, 1000003), cfg);
   EXPECT_EQ(o.report.failed_phase, "lift") << o.report.failure;
@@ -183,7 +192,7 @@ TEST(TrialJudging, ADropDuringTheLiftIsNotAPickUp) {
 }
 
 TEST(ExecutionLimits, ACalibrationMoveBeyondTheRangeStopsTheTrial) {
-  Config cfg;
+  Config cfg = ideal();
   cfg.execution.calibration_move_mm = 10;  // the index starts 8 mm inside its range
   const TrialOutcome o = run_trial(random_trial("hexagon", Strategy::Vision, 1), cfg);
   EXPECT_EQ(o.report.failed_phase, "calibrate");
@@ -191,7 +200,7 @@ TEST(ExecutionLimits, ACalibrationMoveBeyondTheRangeStopsTheTrial) {
 }
 
 TEST(ExecutionLimits, AnUnstableSimulationIsAConfigError) {
-  Config cfg;
+  Config cfg = ideal();
   cfg.simulation.servo_kp = 100;
   cfg.simulation.joint_damping = 0;
   EXPECT_THROW(run_trial(random_trial("hexagon", Strategy::Vision, 1), cfg), ConfigError);
@@ -200,7 +209,7 @@ TEST(ExecutionLimits, AnUnstableSimulationIsAConfigError) {
 TEST(ExecutionLimits, AFingertipIsNotTakenForTheObject) {
   TrialSpec s = random_trial("hexagon", Strategy::Vision, 1);
   s.outline_mm = Polygon{Vec2(0, 0), Vec2(3, 0), Vec2(3, 3), Vec2(0, 3)};  // smaller than the vision's smallest region
-  const TrialOutcome o = run_trial(s);
+  const TrialOutcome o = run_trial(s, ideal());
   EXPECT_EQ(o.report.failed_phase, "plan");
   EXPECT_NE(o.report.failure.find("no object found"), std::string::npos) << o.report.failure;
 }
@@ -208,11 +217,11 @@ TEST(ExecutionLimits, AFingertipIsNotTakenForTheObject) {
 TEST(ExecutionLimits, NoFramesAtAllIsSaidSo) {
   TrialSpec s = random_trial("hexagon", Strategy::Vision, 1);
   for (int k = 0; k < 3000; ++k) s.faults.drop_frames.push_back(k);
-  const TrialOutcome o = run_trial(s);
+  const TrialOutcome o = run_trial(s, ideal());
   EXPECT_NE(o.report.failure.find("no frame"), std::string::npos) << o.report.failure;
   TrialSpec later = random_trial("hexagon", Strategy::Vision, 1);
   for (int k = 22; k < 3000; ++k) later.faults.drop_frames.push_back(k);
-  const TrialOutcome o2 = run_trial(later);
+  const TrialOutcome o2 = run_trial(later, ideal());
   EXPECT_NE(o2.report.failure.find("no frame"), std::string::npos) << o2.report.failure;
 }
 
@@ -221,9 +230,9 @@ TEST(TrialSpecs, BadPlacementsAndOutlinesAreInputErrors) {
   EXPECT_THROW(random_trial("hexagon", Strategy::Vision, 1, 1e6), InputError);
   TrialSpec s = random_trial("hexagon", Strategy::Vision, 1);
   s.outline_mm = Polygon{Vec2(0, 0), Vec2(40, 20), Vec2(40, 0), Vec2(0, 30)};  // crosses itself
-  EXPECT_THROW(run_trial(s), InputError);
+  EXPECT_THROW(run_trial(s, ideal()), InputError);
   s.outline_mm = Polygon{Vec2(-60, -60), Vec2(60, -60), Vec2(60, 60), Vec2(-60, 60)};  // over the fingertips
-  EXPECT_THROW(run_trial(s), InputError);
+  EXPECT_THROW(run_trial(s, ideal()), InputError);
 }
 
 }  // namespace
@@ -235,7 +244,7 @@ namespace {
 // ---- the options: an online Jacobian, a mirrored camera, the experiment's click
 
 TEST(ExecutionOptions, BroydenMirrorAndGivenSeedEachGraspTheTriangle) {
-  Config broyden, mirror, given;
+  Config broyden = ideal(), mirror = ideal(), given = ideal();
   broyden.execution.broyden = true;
   mirror.camera.mirror = true;  // the image Jacobians then have negative determinants
   given.execution.seed = "given";
