@@ -12,6 +12,7 @@
 
 #include "core/errors.h"
 #include "core/profiles.h"
+#include "grasp/quality.h"
 #include "sim/realism.h"
 #include "sim/trial.h"
 #include "../test_support.h"
@@ -310,6 +311,32 @@ TEST(TruthJudge, ASqueezedOutOrToppledPrismIsAFailure) {
   EXPECT_FALSE(o.picked_up);
   EXPECT_FALSE(o.held);
   EXPECT_FALSE(o.reason.empty());
+}
+
+// A fingertip that does not fit: on an outline built for it (a 200 px square with a slot
+// 8 px wide and 30 px deep in its top side, and a 40 px wide one in its bottom), a 6 px
+// fingertip cannot reach the narrow slot's floor, and the planner's fit test says so; the
+// wide slot's floor and the flat sides it can.
+TEST(FingertipFit, ANotchNarrowerThanTheTipIsRejectedByThePlannersFitTest) {
+  const Polygon outline = {{100, 100}, {196, 100}, {196, 130}, {204, 130}, {204, 100}, {300, 100},
+                           {300, 300}, {220, 300}, {220, 270}, {180, 270}, {180, 300}, {100, 300}};
+  const Contour c = Contour::from_outline(outline, Vec2(200, 200), 1.0, 6.0);
+  HandConfig hc;
+  hc.tip_radius_px = 6.0;
+  const Hand hand = Hand::for_frame(0, 0, 400, 400, hc);
+  const GraspQuality q(c, hand, QualityConfig{});
+  auto nearest = [&](const Vec2& p) {
+    std::size_t best = 0;
+    for (std::size_t k = 0; k < c.size(); ++k)
+      if ((c.points()[k] - p).norm() < (c.points()[best] - p).norm()) best = k;
+    return best;
+  };
+  for (int f = 0; f < 4; ++f) {
+    EXPECT_FALSE(q.tip_fits(f, nearest(Vec2(200, 130)))) << "narrow slot's floor, finger " << f;
+    EXPECT_TRUE(q.tip_fits(f, nearest(Vec2(200, 270)))) << "wide slot's floor, finger " << f;
+    EXPECT_TRUE(q.tip_fits(f, nearest(Vec2(100, 200)))) << "flat side, finger " << f;
+    EXPECT_TRUE(q.tip_fits(f, nearest(Vec2(300, 200)))) << "flat side, finger " << f;
+  }
 }
 
 }  // namespace
