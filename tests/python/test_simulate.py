@@ -380,7 +380,8 @@ def test_cli_simulate_json_and_figures(tmp_path):
 
 def test_cli_simulate_failure_exit_4_with_report(tmp_path):
     out = tmp_path / "run.json"
-    code, stdout, err = run_cli("simulate", "--profile", "ideal", "hexagon", "--hide-led", "thumb:30:100", "--json", out)
+    code, stdout, err = run_cli("simulate", "--profile", "ideal", "hexagon", "--hide-led", "thumb:30:100",
+                                "--json", out)
     assert code == 4, err
     assert "Traceback" not in err
     assert "LED lost" in stdout
