@@ -397,6 +397,8 @@ void GraspExecutor::servo_to_preshape(ExecutionReport& rep) {
   std::array<double, 4> err{};
   std::array<int, 4> clamps_seen = clamp_count_;
   std::array<int, 4> held_at_edge{};  // frames at the last waypoint with the set-point clamped
+  std::array<int, 4> settled{};       // frames in a row within tolerance at the goal, command held
+  constexpr int kSettleFrames = 3;
   const int cycles_per_frame = std::max(1, static_cast<int>(std::lround(e.frame_period_s / io_.period_s())));
   const double step_per_frame = e.servo_speed_mm_s * e.frame_period_s;  // the servo's largest move per frame
   const double step_per_cycle = step_per_frame / cycles_per_frame;
@@ -475,11 +477,17 @@ void GraspExecutor::servo_to_preshape(ExecutionReport& rep) {
         continue;
       }
       if (wp[fi] == last && err[fi] < e.servo_tolerance_px) {
-        done[fi] = true;
-        rep.fingers[fi].final_image_error_px = err[fi];
+        // Within tolerance: hold still and look again; a lagging or compliant servo (or its
+        // play) may still be moving the fingertip. Done once it has stayed within tolerance
+        // for kSettleFrames frames with the command held.
         goal[fi] = tip_cmd_[fi];
+        if (++settled[fi] >= kSettleFrames) {
+          done[fi] = true;
+          rep.fingers[fi].final_image_error_px = err[fi];
+        }
         continue;
       }
+      settled[fi] = 0;
       const double gain = wp[fi] == last ? e.servo_gain : 1.0;  // follow the path, then settle on the goal
       goal[fi] = tip_cmd_[fi] + clamp_norm(gain * (J_[fi].inverse() * e_px), step_per_frame);
     }
