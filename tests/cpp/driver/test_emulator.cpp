@@ -14,6 +14,7 @@
 
 #include "control/leds.h"
 #include "core/errors.h"
+#include "core/profiles.h"
 #include "driver/camera_link.h"
 #include "driver/clock.h"
 #include "driver/emulator.h"
@@ -26,6 +27,14 @@
 
 namespace vgrasp {
 namespace {
+
+/// The exact world (realism profile "ideal"): a joint reading then is the true angle, with
+/// no zero offset, play or lag between command and reading.
+vgrasp::Config ideal_world() {
+  vgrasp::Config c;
+  vgrasp::apply_profile(c, "ideal");
+  return c;
+}
 
 using Joints16 = std::array<double, 16>;
 
@@ -136,7 +145,7 @@ EmulatorOptions quiet_options() {
 }
 
 TEST(Emulator, RunCommandsAreTrackedAndStatesDecode) {
-  Running r(quiet_options());
+  Running r(quiet_options(), ideal_world());  // exact joints: the readings track the commands
   ASSERT_GT(r.emu.control_port(), 0);
   EXPECT_EQ(r.emu.camera_port(), r.emu.control_port() + 1);
   Client c(r.emu.control_port());
@@ -176,7 +185,7 @@ TEST(Emulator, RunCommandsAreTrackedAndStatesDecode) {
 TEST(Emulator, WatchdogHoldsWithoutCommandsAndClearsOnTheNext) {
   EmulatorOptions o = quiet_options();
   o.command_timeout_s = 0.05;
-  Running r(o);
+  Running r(o, ideal_world());  // exact joints: the hold keeps the commanded angles
   Client c(r.emu.control_port());
   const Joints16 q = start_posture();
   ASSERT_TRUE(c.drive(2.0, true, wire::Mode::Run, q, [](const wire::State& s) { return s.hand_time_ns > 50'000'000; }));
