@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up everything vgrasp needs on a Debian 12 machine (as root, or with the packages
 # already there): Debian packages for the C++ core, a virtual environment in .venv with
-# vgrasp and its Python dependencies installed from this checkout. Idempotent.
+# vgrasp and its Python dependencies installed from this checkout (with the test tools and
+# Ray, the cluster engine of `vgrasp experiment`, which the tests use). Idempotent.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -34,5 +35,5 @@ if [ ! -x .venv/bin/python ]; then
   "$PYTHON" -m venv .venv
 fi
 echo "setup: installing vgrasp into .venv (builds the C++ core)"
-.venv/bin/python -m pip install --quiet --disable-pip-version-check ".[test]"
+.venv/bin/python -m pip install --quiet --disable-pip-version-check ".[test,cluster]"
 echo "setup: done ($(.venv/bin/vgrasp --version))"

@@ -7,8 +7,9 @@
     vgrasp demo [--out DIR]
     vgrasp simulate OBJECT [--strategy vision|tactile] [--trials N] [--random-seed N]
                     [--json OUT] [--figures DIR] [--config FILE] [fault options]
-    vgrasp experiment table1 [--trials 10] [--out DIR]
-    vgrasp experiment figures OUTDIR
+    vgrasp experiment table1 [--trials 10] [--out DIR] [--profile P] [--engine local|ray] [--resume]
+    vgrasp experiment robustness [--out DIR] [--trials N] [--axes a,b] [--engine local|ray] [--resume]
+    vgrasp experiment figures OUTDIR [--profile P]
 
 Exit codes (DESIGN.md): 0 success, 1 internal error, 2 bad input or usage, 3 no feasible
 grasp (the JSON is still written, with "feasible": false), 4 execution failed (the
@@ -303,9 +304,49 @@ def cmd_simulate(args) -> int:
     return EXIT_OK if ok == len(trials) else EXIT_EXECUTION
 
 
+def _engine_from_args(args):
+    from .sweep import make_engine
+
+    if args.jobs < 1:
+        raise UsageError(f"--jobs: expected at least 1, got {args.jobs}")
+    if args.address and args.engine != "ray":
+        raise UsageError("--address: goes with --engine ray")
+    return make_engine(args.engine, jobs=args.jobs, address=args.address)
+
+
+def _trials_file(out: str, name: str, resume: bool) -> str:
+    """The sweep's JSON-lines file in OUT. Without --resume an earlier one is kept as .bak."""
+    path = os.path.join(out, name)
+    if not resume and os.path.exists(path) and os.path.getsize(path) > 0:
+        os.replace(path, path + ".bak")
+        print(f"(the trials of an earlier run are kept in {path}.bak; --resume would have continued them)",
+              file=sys.stderr)
+    return path
+
+
+def _make_out(out: str) -> None:
+    try:
+        os.makedirs(out, exist_ok=True)
+    except OSError as e:
+        raise UsageError(f"cannot create '{out}': {e.strerror or e}") from None
+
+
+def _interrupted(path: str) -> int:
+    from .sweep import read_results
+
+    n = len(read_results(path))
+    print(f"vgrasp: interrupted; {n} trials are in {path} (rerun with --resume to complete the sweep)",
+          file=sys.stderr)
+    return 130
+
+
 def cmd_experiment(args) -> int:
     from .experiments import run_figures, run_table1, table1_text, write_table1
 
+    if args.trials is not None and args.trials < 1:
+        raise UsageError(f"--trials: expected at least 1, got {args.trials}")
+    if args.which != "robustness" and args.axes:
+        raise UsageError("--axes goes with 'experiment robustness'")
     if args.which == "table1":
         if args.outdir:
             raise UsageError(f"experiment table1: the output folder goes with --out, e.g. "
@@ -313,44 +354,74 @@ def cmd_experiment(args) -> int:
         if args.objects:
             raise UsageError("experiment table1: --objects goes with 'experiment figures' "
                              "(table 1 is the hexagon and the triangle)")
-        if args.trials < 1:
-            raise UsageError(f"--trials: expected at least 1, got {args.trials}")
-        out = args.out
+        engine = _engine_from_args(args)
+        out = args.out or "table1_out"
+        _make_out(out)
+        path = _trials_file(out, "table1_trials.jsonl", args.resume)
         try:
-            os.makedirs(out, exist_ok=True)
-        except OSError as e:
-            raise UsageError(f"cannot create '{out}': {e.strerror or e}") from None
-        bar = _progress(4 * args.trials, "table 1")
-        res = run_table1(trials=args.trials, random_seed=args.random_seed, config=args.config, jobs=args.jobs,
-                         progress=lambda t: bar.update(1))
-        bar.close()
+            res = run_table1(trials=args.trials or 10, random_seed=args.random_seed, config=args.config,
+                             profile=args.profile, engine=engine, out_jsonl=path, resume=args.resume, progress=True)
+        except KeyboardInterrupt:
+            return _interrupted(path)
         print(table1_text(res))
         paths = write_table1(res, out)
-        print(f"wrote {', '.join(paths)} ({res['wall_s']:.0f} s)")
+        print(f"wrote {', '.join(paths)} and {path} ({res['wall_s']:.0f} s)")
+        return EXIT_OK
+    if args.which == "robustness":
+        from .experiments import ROBUSTNESS_OBJECTS, ROBUSTNESS_TRIALS, robustness_text, run_robustness, \
+            write_robustness
+
+        if args.outdir:
+            raise UsageError(f"experiment robustness: the output folder goes with --out, e.g. "
+                             f"'vgrasp experiment robustness --out {args.outdir}'")
+        axes = _names(args.axes, "--axes") if args.axes is not None else None
+        objects = _objects(args.objects) if args.objects is not None else list(ROBUSTNESS_OBJECTS)
+        engine = _engine_from_args(args)
+        out = args.out or "robustness_out"
+        _make_out(out)
+        path = _trials_file(out, "robustness_trials.jsonl", args.resume)
+        try:
+            res = run_robustness(axes=axes, trials=args.trials or ROBUSTNESS_TRIALS, random_seed=args.random_seed,
+                                 config=args.config, profile=args.profile, engine=engine, out_jsonl=path,
+                                 resume=args.resume, progress=True, objects=objects)
+        except KeyboardInterrupt:
+            return _interrupted(path)
+        print(robustness_text(res))
+        paths = write_robustness(res, out)
+        print(f"wrote {', '.join(paths)} and {path} ({res['wall_s']:.0f} s)")
         return EXIT_OK
     if not args.outdir:
         raise UsageError("experiment figures: give the output folder, e.g. 'vgrasp experiment figures figs'")
-    objects = [o.strip() for o in args.objects.split(",") if o.strip()] if args.objects is not None else None
-    if objects is not None and not objects:
-        raise UsageError(f"--objects: expected comma-separated object names, got '{args.objects}'")
-    if objects:
-        import vgrasp
-
-        unknown = [o for o in objects if o not in vgrasp.object_names()]
-        if unknown:
-            raise UsageError(f"--objects: unknown object(s) {', '.join(unknown)} "
-                             f"(known: {', '.join(vgrasp.object_names())})")
+    objects = _objects(args.objects) if args.objects is not None else None
     try:
         os.makedirs(args.outdir, exist_ok=True)
     except OSError as e:
         raise UsageError(f"cannot create '{args.outdir}': {e.strerror or e}") from None
     bar = _progress(len(objects) if objects else 9, "figures")
     rows = run_figures(args.outdir, objects=objects, random_seed=args.random_seed, config=args.config,
-                       progress=lambda t: bar.update(1))
+                       progress=lambda t: bar.update(1), profile=args.profile)
     bar.close()
     for r in rows:
         print(f"{r['object']:<10} {r['result']:<21} {r['figure']}" + (f"  [{r['failure']}]" if r["failure"] else ""))
     return EXIT_OK
+
+
+def _names(text: str, flag: str) -> List[str]:
+    names = [o.strip() for o in text.split(",") if o.strip()]
+    if not names:
+        raise UsageError(f"{flag}: expected comma-separated names, got '{text}'")
+    return names
+
+
+def _objects(text: str) -> List[str]:
+    import vgrasp
+
+    objects = _names(text, "--objects")
+    unknown = [o for o in objects if o not in vgrasp.object_names()]
+    if unknown:
+        raise UsageError(f"--objects: unknown object(s) {', '.join(unknown)} "
+                         f"(known: {', '.join(vgrasp.object_names())})")
+    return objects
 
 
 class _Parser(argparse.ArgumentParser):
@@ -414,15 +485,27 @@ def build_parser() -> argparse.ArgumentParser:
     pr.add_argument("--idle", type=float, help="hold the hand for SECONDS instead of grasping (loop benchmark)")
     pr.set_defaults(func=cmd_run)
 
-    pe = sub.add_parser("experiment", help="the paper's experiments in simulation (table1, figures)")
-    pe.add_argument("which", choices=["table1", "figures"])
+    pe = sub.add_parser("experiment", help="the paper's experiments in simulation (table1, figures) and the "
+                                           "robustness sweep")
+    pe.add_argument("which", choices=["table1", "figures", "robustness"])
     pe.add_argument("outdir", nargs="?", help="figures: output folder")
-    pe.add_argument("--trials", type=int, default=10, help="table1: trials per object and strategy (default 10)")
-    pe.add_argument("--out", default="table1_out", help="table1: output folder (default table1_out)")
-    pe.add_argument("--objects", help="figures: comma-separated subset of the nine objects")
+    pe.add_argument("--trials", type=int, help="table1: trials per object and strategy (default 10); robustness: "
+                                               "per axis value, object and strategy (default 3)")
+    pe.add_argument("--out", help="table1, robustness: output folder (default table1_out, robustness_out)")
+    pe.add_argument("--objects", help="figures, robustness: comma-separated subset of the nine objects")
+    pe.add_argument("--axes", help="robustness: comma-separated axes (default all: camera_tilt, model_error, "
+                                   "compliance, tactile_noise, friction, com_offset)")
+    pe.add_argument("--profile", choices=["ideal", "realistic", "harsh"],
+                    help="realism profile of the simulated world (default realistic, or the config file's)")
     pe.add_argument("--random-seed", type=int, default=1)
     pe.add_argument("--config", help="TOML configuration file")
-    pe.add_argument("--jobs", type=int, default=2, help="trials run in parallel (threads, default 2)")
+    pe.add_argument("--engine", choices=["local", "ray"], default="local",
+                    help="table1, robustness: where trials run (local process pool, or Ray)")
+    pe.add_argument("--address", help="--engine ray: join this running Ray cluster (else a local one is started)")
+    pe.add_argument("--jobs", type=int, default=2, help="worker processes (local engine; a local Ray's CPUs), "
+                                                        "default 2")
+    pe.add_argument("--resume", action="store_true",
+                    help="table1, robustness: skip the trials already in OUT's *_trials.jsonl")
     pe.set_defaults(func=cmd_experiment)
     return p
 
