@@ -2,6 +2,7 @@
 intervals, the robustness sweep's JSON and plots (one axis, two values, one object)."""
 
 import json
+import pathlib
 
 import pytest
 
@@ -55,8 +56,8 @@ def test_robustness_tiny(tmp_path):
         assert a != b
     paths = experiments.write_robustness(res, str(tmp_path / "out"))
     assert [p.rsplit("/", 1)[1] for p in paths] == ["robustness.json", "robustness_camera_tilt.png"]
-    assert open(paths[1], "rb").read(8) == PNG_MAGIC
-    assert json.loads(open(paths[0]).read())["axes"]["camera_tilt"]["values"] == [0.0, 25.0]
+    assert pathlib.Path(paths[1]).read_bytes()[:8] == PNG_MAGIC
+    assert json.loads(pathlib.Path(paths[0]).read_text())["axes"]["camera_tilt"]["values"] == [0.0, 25.0]
     assert "camera_tilt" in experiments.robustness_text(res)
 
 

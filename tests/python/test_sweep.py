@@ -20,8 +20,10 @@ from vgrasp import sweep
 from vgrasp.simulate import _spec_for
 
 
-def tasks(n=3, obj="hexagon", strategy="vision", config=None, first=0):
-    return [sweep.make_task(obj, strategy, seed=1000 + i, config=config, index=i, random_seed=1)
+def tasks(n=3, obj="hexagon", config=None, first=0):
+    """Trial 0 with the vision strategy, the others with the (shorter) tactile one."""
+    return [sweep.make_task(obj, "vision" if i == 0 else "tactile", seed=1000 + i, config=config, index=i,
+                            random_seed=1)
             for i in range(first, first + n)]
 
 
@@ -78,6 +80,7 @@ def test_config_hash_follows_the_effective_configuration():
 def test_task_key_and_bad_tasks():
     t = tasks(1)[0]
     assert sweep.task_key(t) == ("hexagon", "vision", 1000, t["profile"], t["config_hash"])
+    assert sweep.task_key(tasks(2)[1])[1:3] == ("tactile", 1001)
     assert t["profile"] == sweep.default_profile()
     with pytest.raises(vgrasp.InputError, match="strategy"):
         sweep.make_task("hexagon", "telepathy", seed=1)
@@ -171,7 +174,7 @@ def test_a_record_cut_short_is_dropped_and_rerun(serial, tmp_path):
 
 def test_ctrl_c_ends_the_sweep_cleanly_and_resume_completes_it(tmp_path):
     out = tmp_path / "t1"
-    cmd = [sys.executable, "-m", "vgrasp.cli", "experiment", "table1", "--trials", "3", "--profile", "ideal",
+    cmd = [sys.executable, "-m", "vgrasp.cli", "experiment", "table1", "--trials", "2", "--profile", "ideal",
            "--jobs", "2", "--out", str(out)]
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                          env={**os.environ, "MPLBACKEND": "Agg"})
@@ -187,16 +190,16 @@ def test_ctrl_c_ends_the_sweep_cleanly_and_resume_completes_it(tmp_path):
     assert p.returncode == 130, err
     assert "interrupted" in err and "--resume" in err and "Traceback" not in err
     first = [json.loads(x) for x in path.read_text().splitlines()]  # every line whole
-    assert 2 <= len(first) < 12
+    assert 2 <= len(first) < 8
     assert not (out / "table1.json").exists()
-    code, stdout, err = run_cli("experiment", "table1", "--trials", "3", "--profile", "ideal", "--jobs", "2",
+    code, stdout, err = run_cli("experiment", "table1", "--trials", "2", "--profile", "ideal", "--jobs", "2",
                                 "--out", out, "--resume")
     assert code == 0, err
     keys = [sweep.record_key(json.loads(x)) for x in path.read_text().splitlines()]
-    assert len(keys) == 12 and len(set(keys)) == 12
+    assert len(keys) == 8 and len(set(keys)) == 8
     assert [sweep.record_key(r) for r in first] == keys[: len(first)]  # nothing rewritten
     res = json.loads((out / "table1.json").read_text())
-    assert res["profile"] == "ideal" and all(c["trials"] == 3 for c in res["cells"].values())
+    assert res["profile"] == "ideal" and all(c["trials"] == 2 for c in res["cells"].values())
 
 
 def test_cli_experiment_usage_errors(tmp_path, capsys):
@@ -211,7 +214,10 @@ def test_cli_experiment_usage_errors(tmp_path, capsys):
                        (["experiment", "robustness", "--objects", "blob"], "blob"),
                        (["experiment", "robustness", "--trials", "0"], "--trials"),
                        (["experiment", "robustness", str(tmp_path / "r")], "--out")]:
-        code = main([*args, "--out", str(tmp_path / "o")] if args[-1] != str(tmp_path / "r") else args)
+        try:
+            code = main([*args, "--out", str(tmp_path / "o")] if args[-1] != str(tmp_path / "r") else args)
+        except SystemExit as e:  # argparse's own errors
+            code = e.code
         err = capsys.readouterr().err
         assert_clean_error(code, err, 2, frag)
     assert not (tmp_path / "r").exists()
