@@ -71,6 +71,8 @@ def main() -> int:
     rates = {k: [] for k in engines}
     rtf = []
     ref = None
+    same = True
+    cpu = []
     speedups = []
     for r in range(args.rounds):
         speedups.append(cpu_speedup())
@@ -83,8 +85,10 @@ def main() -> int:
             if ref is None:
                 ref = canon
             elif canon != ref:
+                same = False
                 print(f"  MISMATCH: {name} gave other records than the first engine")
             rtf += [v["wall"]["real_time_factor"] for v in res.records.values()]
+            cpu += [v["wall"]["cpu_s"] for v in res.records.values()]
             print(f"  round {r + 1}: {name:<17} {dt:6.1f} s  {len(tasks) / dt:5.2f} trials/s")
     ray.shutdown()
     load1 = os.getloadavg()
@@ -97,7 +101,9 @@ def main() -> int:
         print(f"| {name} | {med[name]:.2f} | {med[name] / one:.2f}x |")
     ratio = med["ray, 2 workers"] / med["ray, 1 worker"]
     print(f"\nRay 2 workers / 1 worker: {ratio:.2f}x (goal >= 1.6: {'holds' if ratio >= 1.6 else 'does not hold'})")
-    print(f"records identical across all engines and worker counts: {'yes' if ref is not None else '-'}")
+    print(f"records identical across all engines and worker counts: {'yes' if same else 'NO'}")
+    print(f"CPU time per trial: median {statistics.median(cpu):.2f} s (a load-independent cost: two free cores "
+          f"run 2 / that trials per second)")
     print(f"real-time factor per trial: median {statistics.median(rtf):.1f}x, slowest {min(rtf):.1f}x "
           f"({len(rtf)} trials; with 2 workers the two share the machine)")
     print(f"machine: load average {load0[0]:.1f} before, {load1[0]:.1f} after; two processes on a CPU loop ran "

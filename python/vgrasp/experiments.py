@@ -418,7 +418,8 @@ def robustness_figure(axis: str, entry: Mapping, path: str) -> None:
     ax.set_xlabel(f"{axis} ({entry['unit']})")
     ax.set_ylabel("success rate (95 % Wilson interval)")
     n = entry["strategies"][next(iter(entry["strategies"]))]["trials"]
-    ax.set_title(f"{axis}: {min(n)}-{max(n)} trials per point", fontsize=10)
+    count = f"{min(n)}" if min(n) == max(n) else f"{min(n)}-{max(n)}"
+    ax.set_title(f"{axis}: {count} trials per point and strategy", fontsize=10)
     ax.legend(fontsize=7, loc="lower left")
     ax.grid(alpha=0.3)
     _save(fig, path, 110)

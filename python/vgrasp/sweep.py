@@ -160,11 +160,15 @@ def run_task(task: Mapping) -> dict:
 
     Returns {"version", "key", "trial": the trial's JSON (as `vgrasp simulate --json`, without
     the plan and the wall-clock timing), "wall": {"wall_s", "real_time_factor", "pid"}}, or
-    {"error": {"type", "message"}, "key"} when the trial raised.
+    {"error": {"type", "message"}, "key"} when the trial raised. ``wall`` holds what depends on
+    the machine: the trial's wall and CPU time, its real-time factor, the worker's process id.
     """
     from .simulate import Trial, _spec_for
 
+    import time
+
     key = dict(zip(("object", "strategy", "seed", "profile", "config_hash"), task_key(task)))
+    c0 = time.process_time()
     try:
         cfg = build_config(task["config"], task["profile"])
         obj = task["object"] if task["outline_mm"] is None else task["outline_mm"]
@@ -181,7 +185,8 @@ def run_task(task: Mapping) -> dict:
     d["timing"] = {"sim_s": timing["sim_s"]}
     d.setdefault("profile", task["profile"])
     return {"version": RECORD_VERSION, "key": key, "trial": d,
-            "wall": {"wall_s": timing["wall_s"], "real_time_factor": timing["real_time_factor"], "pid": os.getpid()}}
+            "wall": {"wall_s": timing["wall_s"], "real_time_factor": timing["real_time_factor"],
+                     "cpu_s": round(time.process_time() - c0, 3), "pid": os.getpid()}}
 
 
 def full_trial(rec: Mapping) -> dict:
