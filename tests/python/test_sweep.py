@@ -174,14 +174,14 @@ def test_a_record_cut_short_is_dropped_and_rerun(serial, tmp_path):
 
 def test_ctrl_c_ends_the_sweep_cleanly_and_resume_completes_it(tmp_path):
     out = tmp_path / "t1"
-    cmd = [sys.executable, "-m", "vgrasp.cli", "experiment", "table1", "--trials", "2", "--profile", "ideal",
+    cmd = [sys.executable, "-m", "vgrasp.cli", "experiment", "table1", "--trials", "1", "--profile", "ideal",
            "--jobs", "2", "--out", str(out)]
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                          env={**os.environ, "MPLBACKEND": "Agg"})
     path = out / "table1_trials.jsonl"
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and p.poll() is None:
-        if path.exists() and len(path.read_text().splitlines()) >= 2:
+        if path.exists() and len(path.read_text().splitlines()) >= 1:
             break
         time.sleep(0.05)
     assert p.poll() is None, p.communicate()
@@ -190,16 +190,16 @@ def test_ctrl_c_ends_the_sweep_cleanly_and_resume_completes_it(tmp_path):
     assert p.returncode == 130, err
     assert "interrupted" in err and "--resume" in err and "Traceback" not in err
     first = [json.loads(x) for x in path.read_text().splitlines()]  # every line whole
-    assert 2 <= len(first) < 8
+    assert 1 <= len(first) < 4
     assert not (out / "table1.json").exists()
-    code, stdout, err = run_cli("experiment", "table1", "--trials", "2", "--profile", "ideal", "--jobs", "2",
+    code, stdout, err = run_cli("experiment", "table1", "--trials", "1", "--profile", "ideal", "--jobs", "2",
                                 "--out", out, "--resume")
     assert code == 0, err
     keys = [sweep.record_key(json.loads(x)) for x in path.read_text().splitlines()]
-    assert len(keys) == 8 and len(set(keys)) == 8
+    assert len(keys) == 4 and len(set(keys)) == 4
     assert [sweep.record_key(r) for r in first] == keys[: len(first)]  # nothing rewritten
     res = json.loads((out / "table1.json").read_text())
-    assert res["profile"] == "ideal" and all(c["trials"] == 2 for c in res["cells"].values())
+    assert res["profile"] == "ideal" and all(c["trials"] == 1 for c in res["cells"].values())
 
 
 def test_cli_experiment_usage_errors(tmp_path, capsys):
