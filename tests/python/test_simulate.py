@@ -437,7 +437,7 @@ def test_cli_experiment_table1(tmp_path):
     out = tmp_path / "t1"
     code, stdout, err = run_cli("experiment", "table1", "--trials", 1, "--out", out)
     assert code == 0, err
-    assert sorted(p.name for p in out.iterdir()) == ["table1.json", "table1.md"]
+    assert sorted(p.name for p in out.iterdir()) == ["table1.json", "table1.md", "table1_trials.jsonl"]
     res = json.loads((out / "table1.json").read_text())
     assert res["trials"] == 1
     assert sorted(res["cells"]) == ["hexagon/tactile", "hexagon/vision", "triangle/tactile", "triangle/vision"]
