@@ -278,10 +278,17 @@ def _friction():
 
     def at(profile: Mapping, realistic: Mapping) -> float:  # the middle of the profile's range
         r = profile["realism"]
-        return 0.5 * (float(r["fingertip_friction_min"]) + float(r["fingertip_friction_max"]))
+        lo, hi = float(r["fingertip_friction_min"]), float(r["fingertip_friction_max"])
+        if lo == hi == 0:  # the object's own friction (docs/objects.md)
+            own = profile.get("simulation", {}).get("object_friction")
+            return float(own) if own is not None else PAPER_OBJECT_FRICTION
+        return 0.5 * (lo + hi)
 
     return over, at
 
+
+#: The paper objects' fingertip friction (docs/objects.md), the ideal world's.
+PAPER_OBJECT_FRICTION = 0.8
 
 #: The robustness axes, in ONE table: name -> (values swept, unit, what a value sets, (overrides, value of a profile)).
 #: Every axis starts at the ideal world's value and goes beyond `harsh`'s; all other values
