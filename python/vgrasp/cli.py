@@ -490,7 +490,7 @@ def build_parser() -> argparse.ArgumentParser:
     pe.add_argument("which", choices=["table1", "figures", "robustness"])
     pe.add_argument("outdir", nargs="?", help="figures: output folder")
     pe.add_argument("--trials", type=int, help="table1: trials per object and strategy (default 10); robustness: "
-                                               "per axis value, object and strategy (default 3)")
+                                               "per axis value, object and strategy (default 10)")
     pe.add_argument("--out", help="table1, robustness: output folder (default table1_out, robustness_out)")
     pe.add_argument("--objects", help="figures, robustness: comma-separated subset of the nine objects")
     pe.add_argument("--axes", help="robustness: comma-separated axes (default all: camera_tilt, model_error, "

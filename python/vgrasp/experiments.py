@@ -315,7 +315,7 @@ ROBUSTNESS_AXES: Dict[str, tuple] = {
 #: of the nine, concave, its fingertips close to re-entrant corners).
 ROBUSTNESS_OBJECTS = ("hexagon", "triangle", "circle", "cross")
 #: Trials per (axis value, object, strategy) by default: about 30 minutes here (README).
-ROBUSTNESS_TRIALS = 3
+ROBUSTNESS_TRIALS = 10
 
 
 def _profile_dict(profile: str) -> dict:
