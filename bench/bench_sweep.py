@@ -69,6 +69,7 @@ def main() -> int:
     # warm-up: Ray's workers import vgrasp once
     sweep.run_sweep(tasks[:2], engine=engines["ray, 2 workers"])
     rates = {k: [] for k in engines}
+    overlap = {k: [] for k in engines}
     rtf = []
     ref = None
     same = True
@@ -81,6 +82,8 @@ def main() -> int:
             res = sweep.run_sweep(tasks, engine=eng)
             dt = time.perf_counter() - t0
             rates[name].append(len(tasks) / dt)
+            # trials in flight on average: how parallel the engine really ran
+            overlap[name].append(sum(v["wall"]["wall_s"] for v in res.records.values()) / dt)
             canon = {k: sweep.canonical(v) for k, v in res.records.items()}
             if ref is None:
                 ref = canon
@@ -94,11 +97,11 @@ def main() -> int:
     load1 = os.getloadavg()
     med = {k: statistics.median(v) for k, v in rates.items()}
     print()
-    print("| engine | trials/s (median) | vs 1 worker |")
-    print("|---|---|---|")
+    print("| engine | trials/s (median) | vs 1 worker | trials in flight (mean) |")
+    print("|---|---|---|---|")
     for name in engines:
         one = med[name.split(",")[0] + ", 1 worker"]
-        print(f"| {name} | {med[name]:.2f} | {med[name] / one:.2f}x |")
+        print(f"| {name} | {med[name]:.2f} | {med[name] / one:.2f}x | {statistics.median(overlap[name]):.2f} |")
     ratio = med["ray, 2 workers"] / med["ray, 1 worker"]
     print(f"\nRay 2 workers / 1 worker: {ratio:.2f}x (goal >= 1.6: {'holds' if ratio >= 1.6 else 'does not hold'})")
     print(f"records identical across all engines and worker counts: {'yes' if same else 'NO'}")
