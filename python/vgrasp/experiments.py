@@ -77,17 +77,27 @@ def _config_dict(config) -> dict:
     raise _core.ConfigError("config: expected None, a TOML path or a dict of keys")
 
 
+def _disagrees(t: Mapping) -> bool:
+    """The controller's own belief differs from the truth judge's verdict."""
+    o = t["outcome"]
+    if "controller_agrees" in o:
+        return not o["controller_agrees"]
+    return bool(o["controller_manipulated"]) != sweep.is_success(t)
+
+
 def _table1_cell(obj: str, strategy: str, ts: List[dict]) -> dict:
     s = sweep.summarize(ts)
     reasons: Dict[str, int] = {}
     for t in ts:
         if not sweep.is_success(t):
             o = t["outcome"]
-            key = f"{o['failed_phase'] or 'judged'}: {o['failure'] or o['result']}"
+            key = f"{o['failed_phase'] or 'judged'}: {o['failure'] or o.get('reason') or o['result']}"
+            if o.get("reason") and o.get("failure"):
+                key += f" (judge: {o['reason']})"
             reasons[key] = reasons.get(key, 0) + 1
     margins = [min(f["range_margin_min_mm"] for f in t["fingers"]) for t in ts if t["outcome"]["picked_up"]]
     pg, pm = PAPER_TABLE1[obj][strategy]
-    disagree = sum(bool(t["outcome"]["controller_manipulated"]) != sweep.is_success(t) for t in ts)
+    disagree = sum(_disagrees(t) for t in ts)
     return {
         "object": obj, "strategy": strategy, "trials": len(ts),
         "grasping_failures": s["grasping_failures"], "manipulation_failures": s["manipulation_failures"],
@@ -385,15 +395,19 @@ def run_robustness(axes=None, trials: int = ROBUSTNESS_TRIALS, random_seed: int 
                                                      "success_interval_95", "grasping_failure_interval_95",
                                                      "manipulation_failure_interval_95")}
             per_object: Dict[str, list] = {o: [] for o in objects}
+            disagree: List[int] = []
             for _, ts in points:
                 mine = [t for t in ts if t["strategy"] == strategy]
-                s = sweep.summarize(res.trials(mine))
+                got = res.trials(mine)
+                s = sweep.summarize(got)
                 for k in cols:
                     cols[k].append(s[k])
+                disagree.append(sum(_disagrees(t) for t in got))
                 for o in objects:
                     so = sweep.summarize(res.trials(t for t in mine if t["object"] == o))
                     per_object[o].append(so["successes"])
-            entry["strategies"][strategy] = cols | {"successes_per_object": per_object}
+            entry["strategies"][strategy] = cols | {"successes_per_object": per_object,
+                                                    "controller_disagrees": disagree}
         result["axes"][axis] = entry
     result["wall_s"] = round(time.perf_counter() - t0, 2)
     return result
