@@ -70,7 +70,8 @@ void bind_core(py::module_& m) {
       .def_readwrite("ga", &Config::ga)
       .def_readwrite("exhaustive", &Config::exhaustive)
       .def_readwrite("trajectory", &Config::trajectory)
-      .def_static("from_toml", &Config::from_toml_string, py::arg("text"), py::arg("source") = "<string>",
+      .def_static("from_toml", static_cast<Config (*)(const std::string&, const std::string&)>(&Config::from_toml_string),
+                  py::arg("text"), py::arg("source") = "<string>",
                   "Parses TOML text; raises ConfigError naming the key.")
       .def_static("load", &Config::from_toml_file, py::arg("path"), "Reads a TOML file; raises ConfigError.")
       .def("to_toml", &Config::to_toml, "The whole effective configuration as TOML.")
