@@ -73,7 +73,8 @@ void bind_core(py::module_& m) {
       .def_static("from_toml", static_cast<Config (*)(const std::string&, const std::string&)>(&Config::from_toml_string),
                   py::arg("text"), py::arg("source") = "<string>",
                   "Parses TOML text; raises ConfigError naming the key.")
-      .def_static("load", &Config::from_toml_file, py::arg("path"), "Reads a TOML file; raises ConfigError.")
+      .def_static("load", static_cast<Config (*)(const std::string&)>(&Config::from_toml_file), py::arg("path"),
+                  "Reads a TOML file; raises ConfigError.")
       .def("to_toml", &Config::to_toml, "The whole effective configuration as TOML.")
       .def("validate", &Config::validate, "Raises ConfigError naming the first bad key.")
       .def("copy", [](const Config& c) { return Config(c); })
