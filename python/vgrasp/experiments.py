@@ -372,7 +372,7 @@ def run_robustness(axes=None, trials: int = ROBUSTNESS_TRIALS, random_seed: int 
     engine = engine or sweep.LocalEngine(2)
     every = [t for _, _, ts in plan for t in ts]
     res = sweep.run_sweep(every, out=out_jsonl, engine=engine, resume=resume, progress=progress is True,
-                          label="robustness", on_record=progress if callable(progress) else None)
+                          label="robustness", on_record=progress if callable(progress) else None, keep_errors=True)
     profiles = {p: _profile_dict(p) for p in sweep.PROFILES} if sweep.profiles_supported() else {}
     base = profiles.get(profile) or _profile_dict(profile)
     result = {"profile": profile, "trials_per_point": trials, "objects": list(objects),

@@ -190,7 +190,18 @@ def run_task(task: Mapping) -> dict:
 
 
 def full_trial(rec: Mapping) -> dict:
-    """A record's trial dict with its wall-clock timing back in ``timing``."""
+    """A record's trial dict with its wall-clock timing back in ``timing``. A trial that could
+    not run (an error record, kept by ``run_sweep(keep_errors=True)``) reads as a grasping
+    failure whose reason is the error."""
+    if "trial" not in rec:
+        err = rec["error"]
+        why = f"{err['type']}: {err['message']}"
+        return {"object": rec["key"]["object"], "strategy": rec["key"]["strategy"], "profile": rec["key"]["profile"],
+                "error": dict(err), "fingers": [],
+                "outcome": {"result": "grasping failure", "picked_up": False, "held_through_manipulation": False,
+                            "reason": f"could not run: {why}", "controller_agrees": True,
+                            "controller_grasped": False, "controller_manipulated": False,
+                            "failed_phase": "setup", "failure": why}}
     d = dict(rec["trial"])
     w = rec.get("wall") or {}
     d["timing"] = dict(d.get("timing") or {}) | {k: w[k] for k in ("wall_s", "real_time_factor") if k in w}
@@ -392,7 +403,7 @@ class SweepResult:
         for rec in self.records.values():
             c = out.setdefault(rec["key"]["strategy"], {"trials": 0, "successes": 0})
             c["trials"] += 1
-            c["successes"] += is_success(rec["trial"])
+            c["successes"] += is_success(full_trial(rec))
         return out
 
 
@@ -402,11 +413,13 @@ def _rates(counts: Mapping[str, Mapping[str, int]]) -> str:
 
 def run_sweep(tasks: Sequence[Mapping], out: Optional[str] = None, engine=None, resume: bool = False,
               progress: bool = False, label: str = "sweep",
-              on_record: Optional[Callable[[dict], None]] = None) -> SweepResult:
+              on_record: Optional[Callable[[dict], None]] = None, keep_errors: bool = False) -> SweepResult:
     """Runs every task not already done; streams each record to ``out`` (JSON lines) as it
     finishes. Without ``resume`` an existing non-empty ``out`` is refused (nothing already
     written is overwritten). A trial that raised stops the sweep with its error (the records
-    before it stay in the file). KeyboardInterrupt stops it between two records and is
+    before it stay in the file) -- or, with ``keep_errors``, is written and counted as a
+    grasping failure (a world drawn so far off that the controller cannot even start).
+    KeyboardInterrupt stops it between two records and is
     re-raised; the file is complete up to there."""
     import time
 
@@ -426,7 +439,7 @@ def run_sweep(tasks: Sequence[Mapping], out: Optional[str] = None, engine=None, 
             if not resume:
                 raise _core.InputError(f"'{out}' already holds results: resume it (--resume) or remove it")
             for rec in read_results(out, repair=True):
-                if "trial" in rec:  # errors are retried
+                if "trial" in rec or keep_errors:  # errors are retried unless kept
                     records[record_key(rec)] = rec
     resumed = sum(k in records for k in unique)
     todo = [t for k, t in unique.items() if k not in records]
@@ -447,7 +460,7 @@ def run_sweep(tasks: Sequence[Mapping], out: Optional[str] = None, engine=None, 
     gen = engine.run(todo) if todo else iter(())
     try:
         for rec in gen:
-            if "error" in rec:
+            if "error" in rec and not keep_errors:
                 _raise_error(rec)
             line = json.dumps(rec, sort_keys=True, allow_nan=False)
             if f is not None:
@@ -457,7 +470,7 @@ def run_sweep(tasks: Sequence[Mapping], out: Optional[str] = None, engine=None, 
             ran += 1
             c = counts.setdefault(rec["key"]["strategy"], {"trials": 0, "successes": 0})
             c["trials"] += 1
-            c["successes"] += is_success(rec["trial"])
+            c["successes"] += is_success(full_trial(rec))
             if bar is not None:
                 bar.update(1)
                 bar.set_postfix_str(_rates(counts), refresh=False)

@@ -221,3 +221,18 @@ def test_cli_experiment_usage_errors(tmp_path, capsys):
         err = capsys.readouterr().err
         assert_clean_error(code, err, 2, frag)
     assert not (tmp_path / "r").exists()
+
+
+def test_a_trial_that_cannot_run_stops_the_sweep_or_counts_as_a_failure(tmp_path):
+    bad = dict(tasks(1)[0], object="nosuch")  # as a task from elsewhere might arrive: no such object
+    rec = sweep.run_task(bad)
+    assert rec["error"]["type"] == "InputError" and "nosuch" in rec["error"]["message"]
+    with pytest.raises(vgrasp.InputError, match="nosuch"):
+        sweep.run_sweep([bad], out=str(tmp_path / "a.jsonl"))
+    assert (tmp_path / "a.jsonl").read_text() == ""
+    res = sweep.run_sweep([bad], out=str(tmp_path / "b.jsonl"), keep_errors=True)
+    (t,) = res.trials([bad])
+    assert t["outcome"]["picked_up"] is False and t["outcome"]["reason"].startswith("could not run: InputError")
+    assert sweep.summarize([t])["grasping_failures"] == 1
+    again = sweep.run_sweep([bad], out=str(tmp_path / "b.jsonl"), keep_errors=True, resume=True)
+    assert (again.ran, again.resumed) == (0, 1)
