@@ -214,7 +214,32 @@ std::vector<Field> fields_of(DriverConfig& d) {
           boolean_f("sched_fifo", d.sched_fifo),
           boolean_f("require_realtime", d.require_realtime),
           integer_f("rt_priority", d.rt_priority, 1, 99),
-          choice("log", d.log, "**")};
+          choice("log", d.log, "**"),
+          real("joint_speed_max_rad_s", d.joint_speed_max_rad_s, 0.01, 1000),
+          real("joint_accel_max_rad_s2", d.joint_accel_max_rad_s2, 0.1, 1e6),
+          real("joint_jerk_max_rad_s3", d.joint_jerk_max_rad_s3, 1, 1e9),
+          real("lift_min_mm", d.lift_min_mm, 0, 500),
+          real("lift_max_mm", d.lift_max_mm, 0, 500),
+          real("lift_speed_max_mm_s", d.lift_speed_max_mm_s, 0.1, 5000),
+          real("lift_accel_max_mm_s2", d.lift_accel_max_mm_s2, 1, 1e6),
+          real("joint_stop_tolerance_deg", d.joint_stop_tolerance_deg, 0, 90),
+          real("joint_speed_stop_rad_s", d.joint_speed_stop_rad_s, 0.01, 1e4),
+          real("max_state_age_ms", d.max_state_age_ms, 0.1, 60000),
+          real("overrun_max_stall_ms", d.overrun_max_stall_ms, 0.1, 60000),
+          real("overrun_window_ms", d.overrun_window_ms, 1, 600000),
+          integer_f("overrun_max_late", d.overrun_max_late, 0, 63),
+          integer_f("force_filter_n", d.force_filter_n, 1, 32),
+          integer_f("force_filter_m", d.force_filter_m, 1, 32),
+          real("tactile_negative_n", d.tactile_negative_n, -1000, 0),
+          real("tactile_stuck_n", d.tactile_stuck_n, 0, 1000),
+          real("press_error_deg", d.press_error_deg, 0.1, 180),
+          real("tactile_stuck_ms", d.tactile_stuck_ms, 1, 600000),
+          integer_f("send_fail_cycles", d.send_fail_cycles, 1, 1000000),
+          real("holding_n", d.holding_n, 0, 1000),
+          boolean_f("open_releases_object", d.open_releases_object),
+          choice("safe_lift", d.safe_lift, "hold|lower"),
+          real("safe_lower_speed_mm_s", d.safe_lower_speed_mm_s, 0.01, 1000),
+          real("backoff_speed_rad_s", d.backoff_speed_rad_s, 0.001, 100)};
 }
 
 std::vector<Field> fields_of(RealismConfig& r) {
@@ -295,7 +320,8 @@ Config parse_table(const toml::table& root, const std::string& profile_override 
                 {"connectivity", integer(v.connectivity)}, {"median_size", integer(v.median_size)},
                 {"min_area_px", integer(v.min_area_px)}, {"smoothing_sigma_px", num(v.smoothing_sigma_px)},
                 {"band_px", num(v.band_px)}, {"sample_spacing_px", num(v.sample_spacing_px)},
-                {"normal_width_px", num(v.normal_width_px)}});
+                {"normal_width_px", num(v.normal_width_px)}, {"fill_holes", boolean(v.fill_holes)},
+                {"seed_window_px", integer(v.seed_window_px)}, {"edge_reach_px", integer(v.edge_reach_px)}});
   };
   top["hand"] = [&](const toml::node& n, const std::string& k) {
     HandConfig& h = c.hand;
@@ -315,16 +341,30 @@ Config parse_table(const toml::table& root, const std::string& profile_override 
     }
     read_table(as_table(n, k), k, hh);
   };
+  // A section's `preset` is applied first, whatever its place in the file; the section's
+  // other keys then override it.
+  auto preset_of = [](const toml::node& n, const std::string& k, auto apply) {
+    if (const toml::table* t = n.as_table())
+      if (const toml::node* p = t->get("preset")) apply(as_string(*p, k + ".preset"), k + ".preset");
+  };
   top["quality"] = [&](const toml::node& n, const std::string& k) {
+    preset_of(n, k, [&](const std::string& name, const std::string& key) { apply_quality_preset(c.quality, name, key); });
     read_table(as_table(n, k), k,
                {{"eps", num(c.quality.eps)}, {"force_model", str(c.quality.force_model)},
                 {"fingertip_fit", boolean(c.quality.fingertip_fit)},
-                {"fingertip_fit_tolerance_px", num(c.quality.fingertip_fit_tolerance_px)}});
+                {"fingertip_fit_tolerance_px", num(c.quality.fingertip_fit_tolerance_px)},
+                {"friction", num(c.quality.friction)},
+                {"require_force_closure", boolean(c.quality.require_force_closure)},
+                {"preset", [](const toml::node&, const std::string&) {}}});
   };
   top["ga"] = [&](const toml::node& n, const std::string& k) {
     GAConfig& g = c.ga;
+    preset_of(n, k, [&](const std::string& name, const std::string& key) { apply_ga_preset(g, name, key); });
     read_table(as_table(n, k), k,
-               {{"population", integer(g.population)}, {"generations", integer(g.generations)},
+               {{"preset", [](const toml::node&, const std::string&) {}},
+                {"islands", integer(g.islands)}, {"migration_interval", integer(g.migration_interval)},
+                {"polish_elites", integer(g.polish_elites)}, {"elite_separation", num(g.elite_separation)},
+                {"population", integer(g.population)}, {"generations", integer(g.generations)},
                 {"random_seed", [&g](const toml::node& n2, const std::string& k2) {
                    const long long v = as_int(n2, k2);
                    if (v < 0) fail(k2, "expected a non-negative integer, got " + std::to_string(v));
@@ -443,6 +483,32 @@ toml::table fields_to_toml(const std::vector<Field>& fields) {
 
 }  // namespace
 
+void apply_quality_preset(QualityConfig& q, const std::string& name, const std::string& key) {
+  if (name == "default") {
+    q = QualityConfig{};
+  } else if (name == "paper") {
+    q = QualityConfig{};
+    q.require_force_closure = false;
+  } else {
+    fail(key, "expected \"default\" or \"paper\", got \"" + name + "\"");
+  }
+  q.preset = name;
+}
+
+void apply_ga_preset(GAConfig& g, const std::string& name, const std::string& key) {
+  if (name == "default") {
+    g = GAConfig{};
+  } else if (name == "paper") {
+    g = GAConfig{};
+    g.islands = 1;
+    g.polish_elites = 1;
+  } else {
+    fail(key, "expected \"default\" or \"paper\", got \"" + name + "\"");
+  }
+  g.preset = name;
+}
+
+
 void Config::validate() const {
   // Values set from C++ or Python bypass the TOML reader: every real number must be finite.
   const std::pair<const char*, double> reals[] = {
@@ -490,6 +556,10 @@ void Config::validate() const {
           "expected 0.1..1000 px, got " + num_str(v.sample_spacing_px));
   require(v.normal_width_px > 0 && v.normal_width_px <= 200, "vision.normal_width_px",
           "expected more than 0 and at most 200 px, got " + num_str(v.normal_width_px));
+  require(v.seed_window_px >= 1 && v.seed_window_px % 2 == 1 && v.seed_window_px <= 31, "vision.seed_window_px",
+          "expected an odd size from 1 to 31 px, got " + std::to_string(v.seed_window_px));
+  require(v.edge_reach_px >= 0 && v.edge_reach_px <= 20, "vision.edge_reach_px",
+          "expected 0..20 px, got " + std::to_string(v.edge_reach_px));
 
   require(hand.force_limit > 0, "hand.force_limit", "expected a positive ratio, got " + num_str(hand.force_limit));
   require(hand.range_scale > 0 && hand.range_scale <= 100, "hand.range_scale",
@@ -541,6 +611,16 @@ void Config::validate() const {
   require(ga.mutation_sigma_final > 0 && ga.mutation_sigma_final <= 1, "ga.mutation_sigma_final",
           "expected more than 0 and at most 1, got " + num_str(ga.mutation_sigma_final));
   require(ga.extrapolation_beta > 0, "ga.extrapolation_beta", "expected beta > 0, got " + num_str(ga.extrapolation_beta));
+  require(quality.friction >= 0 && quality.friction <= 10, "quality.friction",
+          "expected a friction coefficient in [0, 10], got " + num_str(quality.friction));
+  require(ga.islands >= 1 && ga.islands <= ga.population / 2, "ga.islands",
+          "expected 1 .. population / 2 islands (each of at least 2 individuals), got " + std::to_string(ga.islands));
+  require(ga.migration_interval >= 1, "ga.migration_interval",
+          "expected a positive number of generations, got " + std::to_string(ga.migration_interval));
+  require(ga.polish_elites >= 1 && ga.polish_elites <= 64, "ga.polish_elites",
+          "expected 1 .. 64 elites, got " + std::to_string(ga.polish_elites));
+  require(ga.elite_separation >= 0 && ga.elite_separation <= 0.5, "ga.elite_separation",
+          "expected a distance in s within [0, 0.5], got " + num_str(ga.elite_separation));
   require(ga.init == "range" || ga.init == "uniform", "ga.init", "expected \"range\" or \"uniform\", got \"" + ga.init + "\"");
 
   require(exhaustive.samples >= 4 && exhaustive.samples <= 512, "exhaustive.samples",
@@ -592,6 +672,15 @@ void Config::validate() const {
     require(driver.force_clamp_n <= driver.force_limit_n, "driver.force_clamp_n",
             "expected at most driver.force_limit_n (" + num_str(driver.force_limit_n) + "), got " +
                 num_str(driver.force_clamp_n));
+    require(driver.force_filter_n <= driver.force_filter_m, "driver.force_filter_n",
+            "expected at most driver.force_filter_m (" + std::to_string(driver.force_filter_m) + "), got " +
+                std::to_string(driver.force_filter_n));
+    require(driver.lift_min_mm <= driver.lift_max_mm, "driver.lift_min_mm",
+            "expected at most driver.lift_max_mm (" + num_str(driver.lift_max_mm) + "), got " +
+                num_str(driver.lift_min_mm));
+    require(execution.lift_mm <= driver.lift_max_mm, "driver.lift_max_mm",
+            "expected at least execution.lift_mm (" + num_str(execution.lift_mm) + "), got " +
+                num_str(driver.lift_max_mm));
     require(driver.link_timeout_ms >= driver.period_ms, "driver.link_timeout_ms",
             "expected at least one period (driver.period_ms = " + num_str(driver.period_ms) + "), got " +
                 num_str(driver.link_timeout_ms));
@@ -646,7 +735,10 @@ std::string Config::to_toml() const {
                                     {"smoothing_sigma_px", vision.smoothing_sigma_px},
                                     {"band_px", vision.band_px},
                                     {"sample_spacing_px", vision.sample_spacing_px},
-                                    {"normal_width_px", vision.normal_width_px}});
+                                    {"normal_width_px", vision.normal_width_px},
+                                    {"fill_holes", vision.fill_holes},
+                                    {"seed_window_px", vision.seed_window_px},
+                                    {"edge_reach_px", vision.edge_reach_px}});
   toml::table h{{"force_limit", hand.force_limit}, {"range_scale", hand.range_scale}};
   if (hand.tip_radius_px) h.insert("tip_radius_px", *hand.tip_radius_px);
   for (std::size_t i = 0; i < 4; ++i) {
@@ -666,7 +758,10 @@ std::string Config::to_toml() const {
   root.insert("quality", toml::table{{"eps", quality.eps},
                                      {"force_model", quality.force_model},
                                      {"fingertip_fit", quality.fingertip_fit},
-                                     {"fingertip_fit_tolerance_px", quality.fingertip_fit_tolerance_px}});
+                                     {"fingertip_fit_tolerance_px", quality.fingertip_fit_tolerance_px},
+                                     {"friction", quality.friction},
+                                     {"require_force_closure", quality.require_force_closure},
+                                     {"preset", quality.preset}});
   root.insert("ga", toml::table{{"population", ga.population},
                                 {"generations", ga.generations},
                                 {"random_seed", static_cast<int64_t>(ga.random_seed)},
@@ -680,7 +775,12 @@ std::string Config::to_toml() const {
                                 {"extrapolation_beta", ga.extrapolation_beta},
                                 {"elitism", ga.elitism},
                                 {"polish", ga.polish},
-                                {"init", ga.init}});
+                                {"init", ga.init},
+                                {"islands", ga.islands},
+                                {"migration_interval", ga.migration_interval},
+                                {"polish_elites", ga.polish_elites},
+                                {"elite_separation", ga.elite_separation},
+                                {"preset", ga.preset}});
   root.insert("exhaustive", toml::table{{"samples", exhaustive.samples}});
   root.insert("trajectory", toml::table{{"approach_distance_px", trajectory.approach_distance_px},
                                         {"clearance_px", trajectory.clearance_px},
