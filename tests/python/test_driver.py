@@ -202,7 +202,9 @@ def test_emulator_killed_mid_grasp_the_hand_is_safe_after_the_link_timeout(emula
     assert "safety stop (link timeout)" in r["execution"]["failure"]
     # In wall time the stop never came early (host stalls can only make it later, and are
     # logged as stalls when they are).
-    assert r["since_last_valid_ms"] >= timeout_ms - 1e-6
+    # (The timeout counts from when the last valid state was taken: its arrival less its
+    # estimated age, microseconds on loopback. since_last_valid_ms counts from its arrival.)
+    assert r["since_last_valid_ms"] >= timeout_ms - 0.01
 
 
 @pytest.mark.slow
