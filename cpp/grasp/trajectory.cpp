@@ -5,18 +5,43 @@
 #include <limits>
 #include <opencv2/imgproc.hpp>
 #include <queue>
+#include <vector>
 
 namespace vgrasp {
 
 namespace {
 
-/// Signed distance from the contour's outline: negative inside the object.
+/// Signed distance from the contour's outline: negative inside the object. The same
+/// answers as distance_to_polyline and point_in_polygon (the same arithmetic per segment),
+/// but the outline is cut into blocks of consecutive segments with a bounding box each, and
+/// a block is skipped when its box is already farther than the nearest segment found (the
+/// distance) or does not span the point's y (the crossing count): a route's points are
+/// mostly far from most of the outline.
 class Clearance {
  public:
-  explicit Clearance(const Contour& c) : poly_(c.points()), box_(bounding_box(c.points())) {}
+  explicit Clearance(const Contour& c) : poly_(c.points()), box_(bounding_box(c.points())) {
+    const std::size_t n = poly_.size();
+    for (std::size_t b = 0; b < n; b += kBlock) {
+      Block blk;
+      blk.begin = b;
+      blk.end = std::min(n, b + kBlock);
+      // Segment i joins poly[i] and poly[(i + 1) % n]; the crossing count's edge i joins poly[i] and poly[i - 1]:
+      // the block's box covers both, i.e. points b - 1 .. end.
+      blk.x0 = blk.y0 = std::numeric_limits<double>::infinity();
+      blk.x1 = blk.y1 = -std::numeric_limits<double>::infinity();
+      for (std::size_t k = blk.begin + n - 1; k <= blk.end + n; ++k) {
+        const Vec2& q = poly_[k % n];
+        blk.x0 = std::min(blk.x0, q.x());
+        blk.y0 = std::min(blk.y0, q.y());
+        blk.x1 = std::max(blk.x1, q.x());
+        blk.y1 = std::max(blk.y1, q.y());
+      }
+      blocks_.push_back(blk);
+    }
+  }
   double operator()(const Vec2& p) const {
-    const double d = distance_to_polyline(poly_, p);
-    return point_in_polygon(poly_, p) ? -d : d;
+    const double d = distance(p);
+    return inside(p) ? -d : d;
   }
   /// Whether the clearance at p is at least `need` (> 0): the same answer as
   /// (*this)(p) >= need, but a point whose distance to the outline's bounding box is
@@ -30,8 +55,53 @@ class Clearance {
   const Polygon& polygon() const { return poly_; }
 
  private:
+  static constexpr std::size_t kBlock = 16;
+  struct Block {
+    std::size_t begin, end;
+    double x0, y0, x1, y1;
+  };
+  // distance_to_polyline(poly_, p), segment by segment the same arithmetic.
+  double distance(const Vec2& p) const {
+    double best = std::numeric_limits<double>::infinity();
+    const std::size_t n = poly_.size();
+    for (const Block& blk : blocks_) {
+      const double dx = std::max({blk.x0 - p.x(), 0.0, p.x() - blk.x1});
+      const double dy = std::max({blk.y0 - p.y(), 0.0, p.y() - blk.y1});
+      // Every segment of the block is at least that far (the margin covers the rounding of
+      // the per-segment arithmetic, so the skipped ones could not have been the nearest).
+      if (dx * dx + dy * dy > best * (1.0 + 1e-9) + 1e-12) continue;
+      for (std::size_t i = blk.begin; i < blk.end; ++i) {
+        const Vec2& a = poly_[i];
+        const Vec2& b = poly_[i + 1 == n ? 0 : i + 1];
+        const Vec2 ab = b - a;
+        const double len2 = ab.squaredNorm();
+        double t = len2 > 0.0 ? (p - a).dot(ab) / len2 : 0.0;
+        t = std::clamp(t, 0.0, 1.0);
+        best = std::min(best, (a + t * ab - p).squaredNorm());
+      }
+    }
+    return std::sqrt(best);
+  }
+  // point_in_polygon(poly_, p): an edge can only be crossed when p.y lies within its y span.
+  bool inside(const Vec2& p) const {
+    bool in = false;
+    const std::size_t n = poly_.size();
+    for (const Block& blk : blocks_) {
+      if (p.y() < blk.y0 || p.y() > blk.y1) continue;
+      for (std::size_t i = blk.begin; i < blk.end; ++i) {
+        const Vec2& a = poly_[i];
+        const Vec2& b = poly_[i == 0 ? n - 1 : i - 1];
+        if ((a.y() > p.y()) != (b.y() > p.y())) {
+          const double x = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+          if (p.x() < x) in = !in;
+        }
+      }
+    }
+    return in;
+  }
   const Polygon& poly_;
   Box box_;
+  std::vector<Block> blocks_;
 };
 
 Vec2 hermite(const Vec2& p0, const Vec2& m0, const Vec2& p1, const Vec2& m1, double t) {
