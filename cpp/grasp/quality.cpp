@@ -128,6 +128,18 @@ GraspQuality::GraspQuality(Contour contour, Hand hand, const QualityConfig& cfg)
   else if (cfg.force_model == "relaxed") model_ = ForceModel::Relaxed;
   else throw ConfigError("quality.force_model: expected \"paper\" or \"relaxed\", got \"" + cfg.force_model + "\"");
   compute_fingertip_fit(contour_, hand_, cfg, fits_);
+  // The per-evaluation tests that depend on one finger and one segment alone, tabulated:
+  // the fingertip fits at both ends of segment k (samples k and k + 1), and the squared
+  // distance two fingertips need.
+  const std::size_t n = contour_.size();
+  for (std::size_t f = 0; f < 4; ++f) {
+    seg_fits_[f].resize(n);
+    for (std::size_t k = 0; k < n; ++k) seg_fits_[f][k] = fits_[f][k] && fits_[f][k + 1 == n ? 0 : k + 1];
+    for (std::size_t j = 0; j < 4; ++j) {
+      const double rr = hand_.fingers[f].tip_radius + hand_.fingers[j].tip_radius;
+      touch2_[f][j] = rr * rr;
+    }
+  }
   L_ = contour_.max_radius();
   l_ = contour_.min_radius();
   for (int f = 0; f < 4; ++f) {
@@ -148,21 +160,12 @@ double GraspQuality::q_fast(const GraspParams& s, Contacts* out) const {
     if (!std::isfinite(x)) return 0.0;
   const std::vector<Vec2>& P = contour_.points();
   const std::vector<Vec2>& Nrm = contour_.normals();
-  std::array<Vec2, 4> p;
   std::size_t k[4], k1[4];
   double t[4];
-  for (std::size_t i = 0; i < 4; ++i) {
-    contour_.locate(s[i], k[i], k1[i], t[i]);
-    p[i] = (1.0 - t[i]) * P[k[i]] + t[i] * P[k1[i]];
-  }
-  // g5: fingertips must not overlap, and each must fit where it touches.
-  for (std::size_t i = 0; i < 4; ++i) {
-    if (!fits_[i][k[i]] || !fits_[i][k1[i]]) return 0.0;
-    for (std::size_t j = i + 1; j < 4; ++j) {
-      const double rr = hand_.fingers[i].tip_radius + hand_.fingers[j].tip_radius;
-      if ((p[i] - p[j]).squaredNorm() < rr * rr) return 0.0;
-    }
-  }
+  for (std::size_t i = 0; i < 4; ++i) contour_.locate(s[i], k[i], k1[i], t[i]);
+  // g5 (tabulated part): each fingertip must fit where it touches, i.e. at both ends of its segment.
+  for (std::size_t i = 0; i < 4; ++i)
+    if (!seg_fits_[i][k[i]]) return 0.0;
   // g4: every contact inside its finger's range.
   double g4 = 0.0;
   for (std::size_t i = 0; i < 4; ++i) {
@@ -171,6 +174,12 @@ double GraspQuality::q_fast(const GraspParams& s, Contacts* out) const {
     g4 += 1.0 - rho;
   }
   g4 *= 0.25;
+  // g5: fingertips must not overlap.
+  std::array<Vec2, 4> p;
+  for (std::size_t i = 0; i < 4; ++i) p[i] = (1.0 - t[i]) * P[k[i]] + t[i] * P[k1[i]];
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t j = i + 1; j < 4; ++j)
+      if ((p[i] - p[j]).squaredNorm() < touch2_[i][j]) return 0.0;
   // g1: forces toward the centre of mass in equilibrium.
   std::array<Vec2, 4> u;
   double sum_v = 0.0;

@@ -86,6 +86,8 @@ class GraspQuality {
   std::array<std::vector<int>, 4> in_range_;
   std::array<std::vector<double>, 4> rho_;  // rho of each finger at each contour sample
   std::array<std::vector<unsigned char>, 4> fits_;  // fingertip fit of each finger at each sample (1 = fits)
+  std::array<std::vector<unsigned char>, 4> seg_fits_;  // ... at both ends of segment k (samples k, k + 1)
+  std::array<std::array<double, 4>, 4> touch2_{};  // (r_i + r_j)^2: closer contacts overlap
 };
 
 }  // namespace vgrasp
