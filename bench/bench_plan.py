@@ -238,14 +238,16 @@ def bench_user_calls(vgrasp, runs, tmpdir):
     out = {}
     calls = (("plan(decoded grey array)", grey), ("plan(decoded RGB array)", image), ("plan(PNG path)", path))
     for label, arg in calls:
-        dicts = []
+        plans = []
 
-        def call(i, arg=arg, dicts=dicts):
+        def call(i, arg=arg, plans=plans):
             p = vgrasp.plan(arg, seed=centroid, random_seed=i + 1)
-            dicts.append(p.to_dict()["timing_ms"])
+            plans.append(p)
             return p
 
+        # the call alone is timed; its JSON (to_dict, which also serialises the configuration) is not part of it
         wall, _, _ = timed(call, runs)
+        dicts = [p.to_dict()["timing_ms"] for p in plans]
         med = {k: statistics.median(d[k] for d in dicts) for k in parts}
         out[label] = (wall, med)
         print(f"{label:28s} {wall:7.2f} " + " ".join(f"{med[k]:8.2f}" for k in parts))
