@@ -16,15 +16,22 @@
 namespace {
 
 const char* kUsage =
-    "usage: vgrasp-controller [--config FILE] [--driver sim|udp://HOST:PORT] [--log FILE|-]\n"
+    "usage: vgrasp-controller [--config FILE] [--profile ideal|realistic|harsh] [--driver sim|udp://HOST:PORT]\n"
+    "                         [--log FILE|-]\n"
     "                         [--idle SECONDS] [--no-fifo] [--require-realtime] [--link-timeout-ms MS]\n"
+    "                         [--tolerate-host-stalls] [--bench-without-safety-layer] [--key FILE | --insecure]\n"
     "       vgrasp-controller --bare-loop SECONDS [--no-fifo] [--period-ms MS]\n"
     "\n"
     "Runs a grasp (the [execution] strategy) against the configured driver. --idle holds the\n"
     "hand for SECONDS instead (a loop benchmark); --bare-loop measures a bare clock_nanosleep\n"
-    "loop. The result is printed as one JSON line; the exit code says how it went\n"
+    "loop. --tolerate-host-stalls sets an overrun budget for a virtual machine whose host\n"
+    "stalls it for tens of milliseconds (docs/driver.md); --bench-without-safety-layer (with\n"
+    "--idle only) leaves the command limits and monitors out, to measure their cost.\n"
+    "The result is printed as one JSON line; the exit code says how it went\n"
     "(0 ok, 1 internal, 2 input, 3 no feasible grasp, 4 execution failed, 5 safety stop,\n"
-    "6 refused without real-time guarantees).\n";
+    "6 refused without real-time guarantees). A udp:// driver needs the hand controller's\n"
+    "shared key: --key FILE (driver.key_file), or --insecure (driver.insecure; lab debugging\n"
+    "only: the all-zero key everyone knows).\n";
 
 [[noreturn]] void usage_error(const std::string& msg) {
   std::fprintf(stderr, "vgrasp-controller: %s\n%s", msg.c_str(), kUsage);
@@ -42,9 +49,9 @@ double number(const std::string& flag, const char* v) {
 
 int main(int argc, char** argv) {
   using namespace vgrasp;
-  std::string config_path, driver, log;
+  std::string config_path, driver, log, key_file, profile;
   double idle = 0, bare = 0, period_ms = 1.0, link_timeout = -1;
-  bool no_fifo = false, require_rt = false;
+  bool no_fifo = false, require_rt = false, tolerate_stalls = false, no_safety = false, insecure = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> const char* {
@@ -56,6 +63,8 @@ int main(int argc, char** argv) {
       return 0;
     } else if (a == "--config") {
       config_path = value();
+    } else if (a == "--profile") {
+      profile = value();
     } else if (a == "--driver") {
       driver = value();
     } else if (a == "--log") {
@@ -68,10 +77,18 @@ int main(int argc, char** argv) {
       period_ms = number(a, value());
     } else if (a == "--link-timeout-ms") {
       link_timeout = number(a, value());
+    } else if (a == "--key") {
+      key_file = value();
+    } else if (a == "--insecure") {
+      insecure = true;
     } else if (a == "--no-fifo") {
       no_fifo = true;
     } else if (a == "--require-realtime") {
       require_rt = true;
+    } else if (a == "--tolerate-host-stalls") {
+      tolerate_stalls = true;
+    } else if (a == "--bench-without-safety-layer") {
+      no_safety = true;
     } else {
       usage_error("unknown argument \"" + a + "\"");
     }
@@ -81,16 +98,32 @@ int main(int argc, char** argv) {
       std::printf("%s\n", run_bare_loop(period_ms, bare, !no_fifo).c_str());
       return kExitOk;
     }
-    Config cfg = config_path.empty() ? Config{} : Config::from_toml_file(config_path);
+    // The realism profile of the sim driver's world (default: the configuration's, realistic).
+    Config cfg = config_path.empty() ? Config::from_toml_string("", "<defaults>", profile)
+                                     : Config::from_toml_file(config_path, profile);
     if (!driver.empty()) cfg.driver.driver = driver;
     if (!log.empty()) cfg.driver.log = log;
     if (no_fifo) cfg.driver.sched_fifo = false;
     if (require_rt) cfg.driver.require_realtime = true;
     if (link_timeout > 0) cfg.driver.link_timeout_ms = link_timeout;
+    if (tolerate_stalls) {
+      // This kind of virtual machine: the host takes the processors away for tens of
+      // milliseconds several times a minute (up to a few hundred now and then).
+      cfg.driver.overrun_max_stall_ms = 1000;
+      cfg.driver.overrun_max_late = 63;
+      cfg.driver.overrun_window_ms = 1000;
+    }
+    if (no_safety && !(idle > 0)) usage_error("--bench-without-safety-layer needs --idle");
+    if (!key_file.empty()) cfg.driver.key_file = key_file;
+    if (insecure) {
+      cfg.driver.insecure = true;
+      std::fprintf(stderr, "vgrasp-controller: WARNING: --insecure: the link is not authenticated (lab debugging only)\n");
+    }
     if (idle < 0 || idle > 86400) usage_error("--idle expects 0..86400 seconds");
     cfg.validate();
     ControllerOptions opt;
     opt.idle_s = idle;
+    opt.bench_without_safety_layer = no_safety;
     if (idle > 0) opt.timing_samples = static_cast<std::size_t>(idle * 1e3 / cfg.driver.period_ms) + 16;
     const ControllerResult r = run_controller(cfg, opt);
     std::printf("%s\n", result_json(r).c_str());

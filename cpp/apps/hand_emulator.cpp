@@ -20,6 +20,7 @@
 #include "core/config.h"
 #include "core/errors.h"
 #include "driver/emulator.h"
+#include "driver/session.h"
 #include "sim/trial.h"
 
 namespace {
@@ -34,7 +35,8 @@ const char* const kUsage =
     "The emulated hand controller: the MuJoCo plant in wall-clock time behind the wire\n"
     "protocol (docs/protocol.md), control channel on --port, camera on --port + 1.\n"
     "\n"
-    "  --config FILE             TOML configuration ([simulation], [camera], [scene] are used)\n"
+    "  --config FILE             TOML configuration ([simulation], [camera], [scene], [realism] are used)\n"
+    "  --profile NAME            realism profile of the world: ideal, realistic (default) or harsh\n"
     "  --host ADDR               IPv4 address to bind (default 127.0.0.1)\n"
     "  --port P                  control port (default 0: any free port; the chosen ports are printed)\n"
     "  --object NAME             scene overrides: a paper object ...\n"
@@ -55,6 +57,9 @@ const char* const kUsage =
     "  --stall-at S --stall-ms D stop stepping and sending for D ms, S s after the first command\n"
     "  --die-at S                die (SIGKILL) S s after the first command\n"
     "  --log FILE                JSON-lines event log (\"-\": standard error)\n"
+    "  --key FILE                the shared key (64 hex digits, mode 0600) both ends must hold\n"
+    "  --insecure                no key file: the all-zero key everyone knows (lab debugging only)\n"
+    "  --keygen FILE             write a fresh random key to FILE (mode 0600, never overwritten) and exit\n"
     "  --help                    this text\n"
     "\n"
     "Exit codes: 0 stopped · 1 internal error (MuJoCo unstable) · 2 bad flags, configuration or scene.\n";
@@ -89,6 +94,7 @@ long long parse_int(const std::string& flag, const std::string& v, long long lo,
 
 struct Args {
   std::string config_path;
+  std::string profile;  ///< realism profile replacing the configuration's ("": keep it)
   vgrasp::EmulatorOptions opt;
   // scene overrides
   std::string object;
@@ -96,6 +102,7 @@ struct Args {
   double x_mm = 0, y_mm = 0, yaw_deg = 0;
   long long camera_seed = 0, noise_seed = 0;
   bool help = false;
+  std::string key_file, keygen;
 };
 
 Args parse_args(int argc, char** argv) {
@@ -126,6 +133,8 @@ Args parse_args(int argc, char** argv) {
       a.help = true;
     } else if (flag == "--config") {
       a.config_path = next();
+    } else if (flag == "--profile") {
+      a.profile = next();
     } else if (flag == "--host") {
       o.host = next();
     } else if (flag == "--port") {
@@ -196,6 +205,13 @@ Args parse_args(int argc, char** argv) {
       if (o.die_at_s < 0) throw vgrasp::InputError("--die-at: expected >= 0 s");
     } else if (flag == "--log") {
       o.log_path = next();
+    } else if (flag == "--key") {
+      a.key_file = next();
+    } else if (flag == "--keygen") {
+      a.keygen = next();
+    } else if (flag == "--insecure") {
+      no_value();
+      o.insecure = true;
     } else {
       throw vgrasp::InputError("unknown option \"" + flag + "\" (see --help)");
     }
@@ -213,7 +229,13 @@ int main(int argc, char** argv) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-    vgrasp::Config cfg = a.config_path.empty() ? vgrasp::Config{} : vgrasp::Config::from_toml_file(a.config_path);
+    if (!a.keygen.empty()) {
+      vgrasp::write_key_file(a.keygen);
+      std::fprintf(stderr, "vgrasp-hand-emulator: wrote a new key to %s (mode 0600)\n", a.keygen.c_str());
+      return 0;
+    }
+    vgrasp::Config cfg = a.config_path.empty() ? vgrasp::Config::from_toml_string("", "<defaults>", a.profile)
+                                                : vgrasp::Config::from_toml_file(a.config_path, a.profile);
     if (!a.object.empty()) cfg.scene.object = a.object;
     if (a.has_x) cfg.scene.x_mm = a.x_mm;
     if (a.has_y) cfg.scene.y_mm = a.y_mm;
@@ -232,6 +254,10 @@ int main(int argc, char** argv) {
 
     vgrasp::EmulatorOptions opt = a.opt;
     opt.die_exits_process = true;
+    opt.key = vgrasp::resolve_link_key(a.key_file, opt.insecure, "vgrasp-hand-emulator");
+    if (opt.insecure)
+      std::fprintf(stderr, "vgrasp-hand-emulator: WARNING: --insecure: the link is not authenticated; any local "
+                           "process can drive this hand (lab debugging only)\n");
     vgrasp::HandEmulator emu(cfg, vgrasp::scene_trial(cfg.scene), opt);
 
     std::printf("{\"event\": \"listening\", \"host\": \"%s\", \"control_port\": %d, \"camera_port\": %d}\n",

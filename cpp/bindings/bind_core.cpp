@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include "core/config.h"
+#include "core/profiles.h"
 #include "core/errors.h"
 
 namespace py = pybind11;
@@ -25,7 +26,10 @@ void bind_core(py::module_& m) {
       .def_readwrite("smoothing_sigma_px", &VisionConfig::smoothing_sigma_px)
       .def_readwrite("band_px", &VisionConfig::band_px)
       .def_readwrite("sample_spacing_px", &VisionConfig::sample_spacing_px)
-      .def_readwrite("normal_width_px", &VisionConfig::normal_width_px);
+      .def_readwrite("normal_width_px", &VisionConfig::normal_width_px)
+      .def_readwrite("fill_holes", &VisionConfig::fill_holes)
+      .def_readwrite("seed_window_px", &VisionConfig::seed_window_px)
+      .def_readwrite("edge_reach_px", &VisionConfig::edge_reach_px);
   py::class_<HandConfig>(m, "HandConfig", "[hand] section (per-finger overrides only through TOML or a dict).")
       .def(py::init<>())
       .def_readwrite("force_limit", &HandConfig::force_limit)
@@ -81,12 +85,14 @@ void bind_core(py::module_& m) {
       .def_readwrite("ga", &Config::ga)
       .def_readwrite("exhaustive", &Config::exhaustive)
       .def_readwrite("trajectory", &Config::trajectory)
-      .def_static("from_toml", &Config::from_toml_string, py::arg("text"), py::arg("source") = "<string>",
+      .def_static("from_toml", py::overload_cast<const std::string&, const std::string&>(&Config::from_toml_string), py::arg("text"), py::arg("source") = "<string>",
                   "Parses TOML text; raises ConfigError naming the key.")
-      .def_static("load", &Config::from_toml_file, py::arg("path"), "Reads a TOML file; raises ConfigError.")
+      .def_static("load", py::overload_cast<const std::string&>(&Config::from_toml_file), py::arg("path"), "Reads a TOML file; raises ConfigError.")
       .def("to_toml", &Config::to_toml, "The whole effective configuration as TOML.")
       .def("validate", &Config::validate, "Raises ConfigError naming the first bad key.")
-      .def("copy", [](const Config& c) { return Config(c); });
+      .def("copy", [](const Config& c) { return Config(c); })
+      .def("apply_profile", &apply_profile, py::arg("profile"),
+           "Sets every realism-profile value ([realism], the camera's share) to the named profile's.");
   m.attr("FINGER_NAMES") = py::make_tuple(kFingerNames[0], kFingerNames[1], kFingerNames[2], kFingerNames[3]);
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "control/hand_mask.h"
 #include "core/errors.h"
 
 namespace vgrasp {
@@ -16,6 +17,10 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kGravity = 9.81;
 /// Frames an LED may stay unseen, or the camera deliver nothing, before a phase gives up.
 constexpr int kLostFramesMax = 25;
+/// The fingers painted out of the planning frame are this much wider than the fingertip.
+constexpr double kFingerMaskMargin_mm = 1.5;
+/// ... and wider by this per millimetre a link point lies above the tip (perspective).
+constexpr double kFingerMaskPerHeight = 0.12;
 
 /// Thrown inside a phase; run_vision/run_tactile turn it into the report's failure.
 struct ExecutionFailure {
@@ -160,18 +165,6 @@ void GraspExecutor::identify_and_calibrate(ExecutionReport& rep) {
   const int led_timeout = kLostFramesMax;
   const double frame_s = e.frame_period_s;
 
-  // Frames with all four LEDs, waiting out dropped frames and hidden LEDs.
-  auto four_blobs = [&](const char* when) {
-    bool any_frame = false;
-    for (int tries = 0; tries < led_timeout; ++tries) {
-      wait(frame_s);
-      auto blobs = observe_blobs();
-      any_frame = any_frame || blobs.has_value();
-      if (blobs && blobs->size() == 4) return *blobs;
-    }
-    if (!any_frame) fail("the camera delivered no frame for " + std::to_string(led_timeout) + " frames");
-    fail(std::string("LED lost: four fingertip LEDs not seen ") + when);
-  };
   // The blob nearest to `near` within `gate`, waiting out drops and hidden LEDs.
   auto blob_near = [&](int f, const Vec2& near, double gate) {
     for (int tries = 0; tries < led_timeout; ++tries) {
@@ -190,7 +183,43 @@ void GraspExecutor::identify_and_calibrate(ExecutionReport& rep) {
   };
 
   wait(0.2);  // let the hand settle at its start posture
-  std::vector<Vec2> rest = four_blobs("at the start");
+  // Fingertips out of view at the start (a camera that does not see the whole hand): the
+  // fingertips move toward the hand's centre in steps until all four LEDs are seen
+  // (docs/camera.md); a touch on the way, or no luck after the last step, fails the trial.
+  std::vector<Vec2> rest;
+  constexpr int kInwardSteps = 4;
+  constexpr double kInwardStep_mm = 3.0;
+  std::size_t seen = 0;
+  for (int step = 0; rest.empty(); ++step) {
+    const int tries = step == 0 ? led_timeout : 5;
+    bool any_frame = false;
+    for (int t = 0; t < tries && rest.empty(); ++t) {
+      wait(frame_s);
+      auto blobs = observe_blobs();
+      any_frame = any_frame || blobs.has_value();
+      if (blobs) seen = blobs->size();
+      if (blobs && blobs->size() == 4) rest = *blobs;
+    }
+    if (!rest.empty()) break;
+    if (!any_frame) fail("the camera delivered no frame for " + std::to_string(tries) + " frames");
+    if (seen > 4 || step == kInwardSteps)
+      fail("LED lost: " + std::to_string(seen) + " bright blobs where the four fingertip LEDs were expected at the " +
+           "start" + (step > 0 ? ", after moving the fingertips " + fmt(step * kInwardStep_mm, 0) +
+                                    " mm toward the hand's centre"
+                               : std::string()) +
+           " (the camera does not see the whole hand: check its mount and field of view)");
+    std::array<Vec2, 4> goal = tip_cmd_;
+    for (std::size_t f = 0; f < 4; ++f)
+      goal[f] = tip_cmd_[f] - kInwardStep_mm * (tip_cmd_[f].norm() > 1e-9 ? Vec2(tip_cmd_[f].normalized()) : Vec2::Zero());
+    move_tips(goal, 20.0, {true, true, true, true});
+    wait(0.1);
+    const auto touch = io_.touch();
+    for (std::size_t f = 0; f < 4; ++f)
+      if (touch[f] > 4 * e.contact_threshold_n)
+        fail("collision: the " + std::string(kFingerNames[f]) +
+             " touched something while the fingertips moved toward the hand's centre to bring their LEDs into view");
+    ++rep.led_search_steps;
+  }
   const double d = e.calibration_move_mm;
   const double gate = 10.0 + 12.0 * d;  // no camera images a millimetre as more than 12 px here
   std::array<Vec2, 4> p0{};
@@ -277,6 +306,41 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
   }
   if (!frame) fail("no camera frame for planning");
   if (keep_frames_) rep.frame_initial = *frame;  // shared: planning only reads it
+  // The fingers, where the controller expects them (its model, joint readings and the
+  // image Jacobians, anchored at the tracked LEDs), are painted out of the frames used to
+  // find and to segment the object, so a finger whose silhouette
+  // touches the object's does not grow into its region. The seed is looked for with the
+  // fingers wholly painted out; the planner's frame keeps, under the fingers, what is as
+  // dark as the object at the seed (a finger reaching over the object is hidden by it).
+  // A link h above the tip plane images off the tip plane's affine map by up to about
+  // h x (its distance from the optical axis) / (the camera's distance): the mask widens with h.
+  std::array<std::array<Vec2, 4>, 4> chains{};
+  std::array<std::array<double, 4>, 4> finger_r{};
+  for (int f = 0; f < 4; ++f) {
+    const auto fi = static_cast<std::size_t>(f);
+    std::array<double, 4> h{};
+    chains[fi] = finger_chain_px(finger_chain_mm(kin_.finger(f).geometry(), io_.joint_positions(f), &h),
+                                 tracker_.last()[fi], J_[fi]);
+    for (std::size_t k = 0; k < 4; ++k)
+      finger_r[fi][k] = (kin_.geometry().tip_radius_mm + kFingerMaskMargin_mm + kFingerMaskPerHeight * std::abs(h[k])) *
+                        std::sqrt(std::abs(J_[fi].determinant()));
+  }
+  // Painted at the frame's median grey: the table, which fills most of the view (a
+  // white paint would shift the seed finder's Otsu threshold).
+  int table_grey = 255;
+  {
+    std::array<int, 256> hist{};
+    for (int y = 0; y < frame->rows; ++y) {
+      const uchar* g = frame->ptr<uchar>(y);
+      for (int x = 0; x < frame->cols; ++x) ++hist[g[x]];
+    }
+    const long long half = static_cast<long long>(frame->total()) / 2;
+    long long below = 0;
+    for (table_grey = 0; table_grey < 255 && below + hist[static_cast<std::size_t>(table_grey)] <= half; ++table_grey)
+      below += hist[static_cast<std::size_t>(table_grey)];
+  }
+  cv::Mat no_fingers = frame->clone();
+  erase_fingers(no_fingers, chains, finger_r, table_grey);
 
   // Where to seed the segmentation: the experiment's click, or found in the image.
   if (e.seed == "given" && seed_px) {
@@ -288,9 +352,26 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
     for (std::size_t f = 0; f < 4; ++f)
       tip_px = std::max(tip_px, kin_.geometry().tip_radius_mm * std::sqrt(std::abs(J_[f].determinant())));
     const std::vector<Vec2> leds(tracker_.last().begin(), tracker_.last().end());
+    // First in the frame as it is (the seed is the point deepest inside the largest dark
+    // region, which a thin finger joined to it does not move); when the fingers join the
+    // object to a fingertip's surroundings, in the frame with the fingers painted out, and
+    // at last there without excluding the fingertips (slivers the mask missed).
     rep.seed_px = find_object_seed(*frame, cfg_.vision.min_area_px, leds, tip_px + 4.0);
+    if (!rep.seed_px) rep.seed_px = find_object_seed(no_fingers, cfg_.vision.min_area_px, leds, tip_px + 4.0);
+    if (!rep.seed_px) rep.seed_px = find_object_seed(no_fingers, cfg_.vision.min_area_px);
     rep.seed_source = "auto";
     if (!rep.seed_px) fail("no object found in the image");
+  }
+  {
+    const Vec2 s = *rep.seed_px;
+    const int sx = std::clamp(static_cast<int>(std::lround(s.x())), 2, no_fingers.cols - 3);
+    const int sy = std::clamp(static_cast<int>(std::lround(s.y())), 2, no_fingers.rows - 3);
+    std::array<uchar, 25> patch{};
+    for (int k = 0; k < 25; ++k) patch[static_cast<std::size_t>(k)] = no_fingers.at<uchar>(sy - 2 + k / 5, sx - 2 + k % 5);
+    std::nth_element(patch.begin(), patch.begin() + 12, patch.end());
+    cv::Mat planning = frame->clone();
+    erase_fingers(planning, chains, finger_r, table_grey, patch[12] + cfg_.vision.flood_tolerance / 2);
+    frame = planning;
   }
 
   // The hand in the image: each finger's range and tip mapped through its Jacobian,
@@ -380,6 +461,7 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
     rep.fingers[f].target_force_n = target_force_[f];
   }
   rep.plan = std::move(plan);
+  if (plan_hook_) plan_hook_(*rep.plan);
 }
 
 void GraspExecutor::servo_to_preshape(ExecutionReport& rep) {
@@ -396,6 +478,8 @@ void GraspExecutor::servo_to_preshape(ExecutionReport& rep) {
   std::array<double, 4> err{};
   std::array<int, 4> clamps_seen = clamp_count_;
   std::array<int, 4> held_at_edge{};  // frames at the last waypoint with the set-point clamped
+  std::array<int, 4> settled{};       // frames in a row within tolerance at the goal, command held
+  constexpr int kSettleFrames = 3;
   const int cycles_per_frame = std::max(1, static_cast<int>(std::lround(e.frame_period_s / io_.period_s())));
   const double step_per_frame = e.servo_speed_mm_s * e.frame_period_s;  // the servo's largest move per frame
   const double step_per_cycle = step_per_frame / cycles_per_frame;
@@ -474,11 +558,17 @@ void GraspExecutor::servo_to_preshape(ExecutionReport& rep) {
         continue;
       }
       if (wp[fi] == last && err[fi] < e.servo_tolerance_px) {
-        done[fi] = true;
-        rep.fingers[fi].final_image_error_px = err[fi];
+        // Within tolerance: hold still and look again; a lagging or compliant servo (or its
+        // play) may still be moving the fingertip. Done once it has stayed within tolerance
+        // for kSettleFrames frames with the command held.
         goal[fi] = tip_cmd_[fi];
+        if (++settled[fi] >= kSettleFrames) {
+          done[fi] = true;
+          rep.fingers[fi].final_image_error_px = err[fi];
+        }
         continue;
       }
+      settled[fi] = 0;
       const double gain = wp[fi] == last ? e.servo_gain : 1.0;  // follow the path, then settle on the goal
       goal[fi] = tip_cmd_[fi] + clamp_norm(gain * (J_[fi].inverse() * e_px), step_per_frame);
     }

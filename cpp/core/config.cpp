@@ -13,6 +13,7 @@
 #include <toml++/toml.h>
 
 #include "core/errors.h"
+#include "core/profiles.h"
 
 namespace vgrasp {
 
@@ -146,7 +147,16 @@ std::vector<Field> fields_of(CameraConfig& c) {
           real("background_level", c.background_level, 0, 255),
           real("fingertip_level", c.fingertip_level, 0, 255),
           real("led_level", c.led_level, 0, 255),
-          real("led_radius_mm", c.led_radius_mm, 0.1, 20)};
+          real("led_radius_mm", c.led_radius_mm, 0.1, 20),
+          real("mirror_probability", c.mirror_probability, 0, 1),
+          real("distortion_max", c.distortion_max, 0, 0.2),
+          real("vignette", c.vignette, 0, 0.9),
+          real("light_gradient_max", c.light_gradient_max, 0, 0.5),
+          real("flicker", c.flicker, 0, 0.5),
+          real("led_bloom_px", c.led_bloom_px, 0, 20),
+          real("led_bloom_gain", c.led_bloom_gain, 0, 4),
+          boolean_f("hand_silhouette", c.hand_silhouette),
+          real("link_level", c.link_level, 0, 255)};
 }
 
 std::vector<Field> fields_of(ExecutionConfig& e) {
@@ -213,7 +223,64 @@ std::vector<Field> fields_of(DriverConfig& d) {
           boolean_f("sched_fifo", d.sched_fifo),
           boolean_f("require_realtime", d.require_realtime),
           integer_f("rt_priority", d.rt_priority, 1, 99),
-          choice("log", d.log, "**")};
+          choice("log", d.log, "**"),
+          real("joint_speed_max_rad_s", d.joint_speed_max_rad_s, 0.01, 1000),
+          real("joint_accel_max_rad_s2", d.joint_accel_max_rad_s2, 0.1, 1e6),
+          real("joint_jerk_max_rad_s3", d.joint_jerk_max_rad_s3, 1, 1e9),
+          real("lift_min_mm", d.lift_min_mm, 0, 500),
+          real("lift_max_mm", d.lift_max_mm, 0, 500),
+          real("lift_speed_max_mm_s", d.lift_speed_max_mm_s, 0.1, 5000),
+          real("lift_accel_max_mm_s2", d.lift_accel_max_mm_s2, 1, 1e6),
+          real("joint_stop_tolerance_deg", d.joint_stop_tolerance_deg, 0, 90),
+          real("joint_speed_stop_rad_s", d.joint_speed_stop_rad_s, 0.01, 1e4),
+          real("max_state_age_ms", d.max_state_age_ms, 0.1, 60000),
+          real("overrun_max_stall_ms", d.overrun_max_stall_ms, 0.1, 60000),
+          real("overrun_window_ms", d.overrun_window_ms, 1, 600000),
+          integer_f("overrun_max_late", d.overrun_max_late, 0, 63),
+          integer_f("force_filter_n", d.force_filter_n, 1, 32),
+          integer_f("force_filter_m", d.force_filter_m, 1, 32),
+          real("tactile_negative_n", d.tactile_negative_n, -1000, 0),
+          real("tactile_stuck_n", d.tactile_stuck_n, 0, 1000),
+          real("press_error_deg", d.press_error_deg, 0.1, 180),
+          real("tactile_stuck_ms", d.tactile_stuck_ms, 1, 600000),
+          integer_f("send_fail_cycles", d.send_fail_cycles, 1, 1000000),
+          real("holding_n", d.holding_n, 0, 1000),
+          boolean_f("open_releases_object", d.open_releases_object),
+          choice("safe_lift", d.safe_lift, "hold|lower"),
+          real("safe_lower_speed_mm_s", d.safe_lower_speed_mm_s, 0.01, 1000),
+          real("backoff_speed_rad_s", d.backoff_speed_rad_s, 0.001, 100),
+          choice("key_file", d.key_file, "**"),
+          boolean_f("insecure", d.insecure),
+          real("handshake_timeout_ms", d.handshake_timeout_ms, 1, 600000)};
+}
+
+std::vector<Field> fields_of(RealismConfig& r) {
+  return {choice("profile", r.profile, "ideal|realistic|harsh"),
+          real("tip_compliance_mm_per_n", r.tip_compliance_mm_per_n, 0, 20),
+          real("servo_lag_s", r.servo_lag_s, 0, 1),
+          real("backlash_deg", r.backlash_deg, 0, 10),
+          real("joint_noise_deg", r.joint_noise_deg, 0, 5),
+          real("joint_quantum_deg", r.joint_quantum_deg, 0, 5),
+          real("model_link_error", r.model_link_error, 0, 0.2),
+          real("model_base_error_mm", r.model_base_error_mm, 0, 10),
+          real("model_zero_error_deg", r.model_zero_error_deg, 0, 10),
+          real("model_tip_radius_error_mm", r.model_tip_radius_error_mm, 0, 3),
+          real("tactile_gain_error", r.tactile_gain_error, 0, 0.9),
+          real("tactile_drift_n", r.tactile_drift_n, 0, 1),
+          real("tactile_hysteresis_n", r.tactile_hysteresis_n, 0, 1),
+          real("tactile_saturation_n", r.tactile_saturation_n, 0, 1000),
+          real("tactile_dead_zone_n", r.tactile_dead_zone_n, 0, 1),
+          real("tactile_noise_n", r.tactile_noise_n, 0, 1),
+          real("tactile_frame_error_deg", r.tactile_frame_error_deg, 0, 45),
+          real("object_mass_error", r.object_mass_error, 0, 0.9),
+          real("object_height_min_mm", r.object_height_min_mm, 0, 1000),
+          real("object_height_max_mm", r.object_height_max_mm, 0, 1000),
+          real("table_friction_min", r.table_friction_min, 0, 5),
+          real("table_friction_max", r.table_friction_max, 0, 5),
+          real("fingertip_friction_min", r.fingertip_friction_min, 0, 5),
+          real("fingertip_friction_max", r.fingertip_friction_max, 0, 5),
+          real("com_offset", r.com_offset, 0, 0.4),
+          boolean_f("link_collisions", r.link_collisions)};
 }
 
 template <class Section>
@@ -244,7 +311,7 @@ Handler section_reader(std::vector<Field> fields) {
   };
 }
 
-Config parse_table(const toml::table& root) {
+Config parse_table(const toml::table& root, const std::string& profile_override = "") {
   Config c;
   auto num = [](double& dst) { return [&dst](const toml::node& n, const std::string& k) { dst = as_number(n, k); }; };
   auto integer = [](int& dst) {
@@ -265,7 +332,8 @@ Config parse_table(const toml::table& root) {
                 {"connectivity", integer(v.connectivity)}, {"median_size", integer(v.median_size)},
                 {"min_area_px", integer(v.min_area_px)}, {"smoothing_sigma_px", num(v.smoothing_sigma_px)},
                 {"band_px", num(v.band_px)}, {"sample_spacing_px", num(v.sample_spacing_px)},
-                {"normal_width_px", num(v.normal_width_px)}});
+                {"normal_width_px", num(v.normal_width_px)}, {"fill_holes", boolean(v.fill_holes)},
+                {"seed_window_px", integer(v.seed_window_px)}, {"edge_reach_px", integer(v.edge_reach_px)}});
   };
   top["hand"] = [&](const toml::node& n, const std::string& k) {
     HandConfig& h = c.hand;
@@ -335,7 +403,16 @@ Config parse_table(const toml::table& root) {
   top["execution"] = section_reader(fields_of(c.execution));
   top["scene"] = section_reader(fields_of(c.scene));
   top["driver"] = section_reader(fields_of(c.driver));
+  top["realism"] = section_reader(fields_of(c.realism));
+  // The realism profile comes first: the file's own keys (in any section) override it.
+  std::string profile = c.realism.profile;
+  if (const toml::node* r = root.get("realism"))
+    if (const toml::table* rt = r->as_table())
+      if (const toml::node* p = rt->get("profile")) profile = as_string(*p, "realism.profile");
+  if (!profile_override.empty()) profile = profile_override;
+  apply_profile(c, profile);
   read_table(root, "", top);
+  if (!profile_override.empty()) c.realism.profile = profile_override;
   c.validate();
   return c;
 }
@@ -491,6 +568,10 @@ void Config::validate() const {
           "expected 0.1..1000 px, got " + num_str(v.sample_spacing_px));
   require(v.normal_width_px > 0 && v.normal_width_px <= 200, "vision.normal_width_px",
           "expected more than 0 and at most 200 px, got " + num_str(v.normal_width_px));
+  require(v.seed_window_px >= 1 && v.seed_window_px % 2 == 1 && v.seed_window_px <= 31, "vision.seed_window_px",
+          "expected an odd size from 1 to 31 px, got " + std::to_string(v.seed_window_px));
+  require(v.edge_reach_px >= 0 && v.edge_reach_px <= 20, "vision.edge_reach_px",
+          "expected 0..20 px, got " + std::to_string(v.edge_reach_px));
 
   require(hand.force_limit > 0, "hand.force_limit", "expected a positive ratio, got " + num_str(hand.force_limit));
   require(hand.range_scale > 0 && hand.range_scale <= 100, "hand.range_scale",
@@ -569,6 +650,25 @@ void Config::validate() const {
   validate_fields("execution", const_fields(execution));
   validate_fields("scene", const_fields(scene));
   validate_fields("driver", const_fields(driver));
+  validate_fields("realism", const_fields(realism));
+  {
+    const RealismConfig& r = realism;
+    require(r.object_height_min_mm <= r.object_height_max_mm, "realism.object_height_min_mm",
+            "expected at most realism.object_height_max_mm (" + num_str(r.object_height_max_mm) + "), got " +
+                num_str(r.object_height_min_mm));
+    require(r.object_height_max_mm == 0 || r.object_height_min_mm >= 1, "realism.object_height_min_mm",
+            "expected at least 1 mm when heights are drawn, got " + num_str(r.object_height_min_mm));
+    require(r.table_friction_min <= r.table_friction_max, "realism.table_friction_min",
+            "expected at most realism.table_friction_max (" + num_str(r.table_friction_max) + "), got " +
+                num_str(r.table_friction_min));
+    require(r.table_friction_max == 0 || r.table_friction_min > 0, "realism.table_friction_min",
+            "expected more than 0 when frictions are drawn, got " + num_str(r.table_friction_min));
+    require(r.fingertip_friction_min <= r.fingertip_friction_max, "realism.fingertip_friction_min",
+            "expected at most realism.fingertip_friction_max (" + num_str(r.fingertip_friction_max) + "), got " +
+                num_str(r.fingertip_friction_min));
+    require(r.fingertip_friction_max == 0 || r.fingertip_friction_min > 0, "realism.fingertip_friction_min",
+            "expected more than 0 when frictions are drawn, got " + num_str(r.fingertip_friction_min));
+  }
   {
     // "sim" or udp://HOST:PORT with a port 1..65535 (the camera channel takes PORT+1).
     const std::string& d = driver.driver;
@@ -584,6 +684,15 @@ void Config::validate() const {
     require(driver.force_clamp_n <= driver.force_limit_n, "driver.force_clamp_n",
             "expected at most driver.force_limit_n (" + num_str(driver.force_limit_n) + "), got " +
                 num_str(driver.force_clamp_n));
+    require(driver.force_filter_n <= driver.force_filter_m, "driver.force_filter_n",
+            "expected at most driver.force_filter_m (" + std::to_string(driver.force_filter_m) + "), got " +
+                std::to_string(driver.force_filter_n));
+    require(driver.lift_min_mm <= driver.lift_max_mm, "driver.lift_min_mm",
+            "expected at most driver.lift_max_mm (" + num_str(driver.lift_max_mm) + "), got " +
+                num_str(driver.lift_min_mm));
+    require(execution.lift_mm <= driver.lift_max_mm, "driver.lift_max_mm",
+            "expected at least execution.lift_mm (" + num_str(execution.lift_mm) + "), got " +
+                num_str(driver.lift_max_mm));
     require(driver.link_timeout_ms >= driver.period_ms, "driver.link_timeout_ms",
             "expected at least one period (driver.period_ms = " + num_str(driver.period_ms) + "), got " +
                 num_str(driver.link_timeout_ms));
@@ -601,6 +710,12 @@ void Config::validate() const {
 }
 
 Config Config::from_toml_string(const std::string& text, const std::string& source) {
+  return from_toml_string(text, source, "");
+}
+
+Config Config::from_toml_file(const std::string& path) { return from_toml_file(path, ""); }
+
+Config Config::from_toml_string(const std::string& text, const std::string& source, const std::string& profile) {
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -609,16 +724,16 @@ Config Config::from_toml_string(const std::string& text, const std::string& sour
     os << source << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
     throw ConfigError(os.str());
   }
-  return parse_table(root);
+  return parse_table(root, profile);
 }
 
-Config Config::from_toml_file(const std::string& path) {
+Config Config::from_toml_file(const std::string& path, const std::string& profile) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot open configuration file");
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw ConfigError(path + ": cannot read configuration file");
-  return from_toml_string(ss.str(), path);
+  return from_toml_string(ss.str(), path, profile);
 }
 
 std::string Config::to_toml() const {
@@ -632,7 +747,10 @@ std::string Config::to_toml() const {
                                     {"smoothing_sigma_px", vision.smoothing_sigma_px},
                                     {"band_px", vision.band_px},
                                     {"sample_spacing_px", vision.sample_spacing_px},
-                                    {"normal_width_px", vision.normal_width_px}});
+                                    {"normal_width_px", vision.normal_width_px},
+                                    {"fill_holes", vision.fill_holes},
+                                    {"seed_window_px", vision.seed_window_px},
+                                    {"edge_reach_px", vision.edge_reach_px}});
   toml::table h{{"force_limit", hand.force_limit}, {"range_scale", hand.range_scale}};
   if (hand.tip_radius_px) h.insert("tip_radius_px", *hand.tip_radius_px);
   for (std::size_t i = 0; i < 4; ++i) {
@@ -684,6 +802,7 @@ std::string Config::to_toml() const {
   root.insert("execution", fields_to_toml(const_fields(execution)));
   root.insert("scene", fields_to_toml(const_fields(scene)));
   root.insert("driver", fields_to_toml(const_fields(driver)));
+  root.insert("realism", fields_to_toml(const_fields(realism)));
   std::ostringstream os;
   os << root;
   return os.str();

@@ -24,6 +24,9 @@ struct VisionConfig {
   double band_px = 2.0;                 ///< the sub-pixel edge is searched within this distance of the mask's edge
   double sample_spacing_px = 1.0;       ///< arc-length spacing of the contour samples
   double normal_width_px = 6.0;         ///< the tangent is the chord over this arc length (smoothing width)
+  bool fill_holes = true;               ///< fill the region's holes: the centre of mass is that of the outline's area
+  int seed_window_px = 7;               ///< odd; the flood's reference grey is the median of this window at the seed
+  int edge_reach_px = 8;                ///< px the region may grow to where the object meets the background; 0 = off
 };
 
 /// Per-finger overrides of the default hand; anything left unset comes from the layout.
@@ -149,6 +152,17 @@ struct CameraConfig {
   double noise_sigma = 3.0;             ///< grey levels
   double object_level = 55, background_level = 200, fingertip_level = 120, led_level = 255;
   double led_radius_mm = 2.0;
+  // Realism of the mount, the lens and the light (docs/camera.md); the defaults are the
+  // ideal world's (off). The realism profiles set them (cpp/core/camera_profile.cpp).
+  double mirror_probability = 0.0;      ///< chance a trial's camera is mirrored (when mirror is false)
+  double distortion_max = 0.0;          ///< radial distortion at the image corner, +- this fraction of the radius
+  double vignette = 0.12;               ///< the table's light falls off by this fraction to the image corner
+  double light_gradient_max = 0.0;      ///< illumination varies linearly across the image by up to +- this fraction
+  double flicker = 0.0;                 ///< illumination changes by up to +- this fraction from frame to frame
+  double led_bloom_px = 0.0;            ///< width (sigma) of the halo an over-exposed LED blooms into; 0 = none
+  double led_bloom_gain = 0.0;          ///< the halo's peak, as a fraction of led_level
+  bool hand_silhouette = false;         ///< draw the finger links as the camera sees them from below
+  double link_level = 120;              ///< grey level of the finger links' silhouettes
 };
 
 /// Grasp execution (§6). Hand-frame millimetres and seconds unless a key says px.
@@ -212,7 +226,7 @@ struct DriverConfig {
   double vision_timeout_ms = 500.0;     ///< the vision/servo thread silent for this long: safety stop
   double force_limit_n = 8.0;           ///< any tactile reading above: safety stop
   double force_clamp_n = 4.0;           ///< a finger reading above stops squeezing (set-point held where it is)
-  double joint_margin_deg = 0.0;        ///< set-points clamped this far inside the joint limits
+  double joint_margin_deg = 1.0;        ///< set-points clamped this far inside the joint limits
   std::string safe_state = "hold";      ///< "hold" (keep the joints where they are) or "open"
   double safe_linger_ms = 100.0;        ///< the safe command is repeated this long before the controller exits
   double stall_threshold_ms = 2.0;      ///< a cycle woken later than this is the controller's own stall
@@ -222,6 +236,71 @@ struct DriverConfig {
   bool require_realtime = false;        ///< refuse to run (exit 6) without SCHED_FIFO, mlockall and a prefaulted stack
   int rt_priority = 80;                 ///< SCHED_FIFO priority of the real-time thread
   std::string log = "";                 ///< JSON-lines event log ("" : none, "-" : standard error)
+  // ---- the safety layer (docs/driver.md, "Command limits" and "Fault table")
+  double joint_speed_max_rad_s = 8.0;   ///< commanded joint velocity limit
+  double joint_accel_max_rad_s2 = 400.0;
+  double joint_jerk_max_rad_s3 = 40000.0;
+  double lift_min_mm = 0.0;             ///< commanded lift range
+  double lift_max_mm = 150.0;
+  double lift_speed_max_mm_s = 100.0;
+  double lift_accel_max_mm_s2 = 2000.0;
+  double joint_stop_tolerance_deg = 5.0;  ///< a measured joint this far beyond its limit: safety stop
+  double joint_speed_stop_rad_s = 25.0;   ///< a measured joint velocity above (over 10 states): safety stop
+  double max_state_age_ms = 10.0;       ///< no command is computed from an older state
+  double overrun_max_stall_ms = 10.0;   ///< one wake-up later than this: safety stop (overrun)
+  double overrun_window_ms = 1000.0;
+  int overrun_max_late = 5;             ///< more own stalls than this within the window: safety stop
+  int force_filter_n = 3;               ///< force limit / negative tactile: N of the last M states
+  int force_filter_m = 5;
+  double tactile_negative_n = -0.2;     ///< a reading below is implausible
+  double tactile_stuck_n = 0.05;        ///< a reading at most this while pressing (see press_error_deg) ...
+  double press_error_deg = 17.0;        ///< ... a flexion joint this far behind its command ...
+  double tactile_stuck_ms = 150.0;      ///< ... for this long: sensor fault
+  int send_fail_cycles = 10;            ///< sends failing this many cycles in a row: safety stop
+  double holding_n = 0.3;               ///< two fingers reading this: an object is held
+  bool open_releases_object = false;    ///< safe_state "open" opens even while an object is held
+  std::string safe_lift = "hold";       ///< the lift in the safe state: "hold" or "lower" (slowly)
+  double safe_lower_speed_mm_s = 5.0;
+  double backoff_speed_rad_s = 0.5;     ///< a force-limit stop backs the offending finger off this fast
+  std::string key_file = "";            ///< udp: the shared key (docs/protocol.md); "" needs insecure
+  bool insecure = false;                ///< udp: the all-zero key everyone knows (lab debugging only)
+  double handshake_timeout_ms = 3000.0; ///< udp: the session handshake's answer must come within this
+};
+
+/// Realism of the simulated world (docs/configuration.md, [realism]): bounds from which
+/// each trial draws the plant's hand, tactile sensors and object, and the error of the
+/// controller's hand model. `profile` names the set of values applied before the file's
+/// keys (core/profiles.h); a 0 bound means "exact" (the ideal world). The drawn values are
+/// the trial's truth, never told to the controller. The struct's defaults are "realistic".
+struct RealismConfig {
+  std::string profile = "realistic";    ///< "ideal", "realistic" or "harsh"
+  double tip_compliance_mm_per_n = 1.5; ///< fingertip deflection per N along its closing direction; 0: simulation.servo_kp
+  double servo_lag_s = 0.03;            ///< first-order time constant of each joint servo's set-point
+  double backlash_deg = 0.5;            ///< play of each joint's drive: a reversal takes this much before the joint follows
+  double joint_noise_deg = 0.05;        ///< Gaussian noise on each joint reading (sigma)
+  double joint_quantum_deg = 0.05;      ///< resolution of the joint readings
+  double model_link_error = 0.03;       ///< plant link length = model's x (1 +- this), uniform
+  double model_base_error_mm = 2.0;     ///< plant finger base = model's +- this in x and y
+  double model_zero_error_deg = 2.0;    ///< joint reading = true angle + offset, +- this
+  double model_tip_radius_error_mm = 0.5;  ///< plant fingertip radius = model's +- this
+  double tactile_gain_error = 0.15;     ///< reading gain 1 +- this, per sensor
+  double tactile_drift_n = 0.02;        ///< offset drift reached after 10 s, +- this, per sensor
+  double tactile_hysteresis_n = 0.02;   ///< width of the reading's play (backlash-like hysteresis)
+  double tactile_saturation_n = 5.0;    ///< readings clip here; 0: never
+  double tactile_dead_zone_n = 0.02;    ///< readings below this read 0
+  double tactile_noise_n = 0.01;        ///< Gaussian noise (sigma), added to simulation.touch_noise_n in quadrature
+  double tactile_frame_error_deg = 5.0; ///< the sensor's normal is off the true normal by up to this
+  double object_mass_error = 0.30;      ///< mass = documented x (height / documented height) x (1 +- this)
+  double object_height_min_mm = 15.0;   ///< drawn height; min = max = 0: the object's documented height
+  double object_height_max_mm = 40.0;
+  double table_friction_min = 0.3;      ///< object-table friction drawn in [min, max]; both 0: simulation.table_friction
+  double table_friction_max = 0.6;
+  double fingertip_friction_min = 0.4;  ///< fingertip-object friction drawn in [min, max]; both 0: the object's own
+  double fingertip_friction_max = 1.0;
+  double com_offset = 0.10;             ///< centre of mass off the area centroid, up to this x the object's diameter
+  /// Finger links, fingertips and palm collide with object, table and each other. Off in
+  /// "realistic" until the controller copes (docs/configuration.md says why), on in "harsh".
+  bool link_collisions = false;
 };
 
 struct Config {
@@ -236,11 +315,16 @@ struct Config {
   ExecutionConfig execution;
   SceneConfig scene;
   DriverConfig driver;
+  RealismConfig realism;
 
   /// Parses TOML text; `source` names it in error messages. Throws ConfigError.
   static Config from_toml_string(const std::string& text, const std::string& source = "<string>");
   /// Reads a TOML file. Throws ConfigError (unreadable file, syntax, keys, values).
   static Config from_toml_file(const std::string& path);
+  /// The same with a realism profile replacing the one the text names (applied first, so
+  /// the text's keys still override it); an empty `profile` keeps the text's.
+  static Config from_toml_string(const std::string& text, const std::string& source, const std::string& profile);
+  static Config from_toml_file(const std::string& path, const std::string& profile);
   /// The whole effective configuration as TOML (round-trips through from_toml_string).
   std::string to_toml() const;
   /// Checks every value; throws ConfigError naming the first bad key.
