@@ -592,6 +592,20 @@ struct Plant::Impl {
       out.push_back(pose.position_mm + pose.rotation * Eigen::Vector3d(v.x(), v.y(), z_mm));
     return out;
   }
+  /// Calls f(finger, contact index) for every active contact between a fingertip and the
+  /// object (the truth the judge and the tests read; the controller never does).
+  template <class F>
+  void for_each_tip_object_contact(F&& f) const {
+    auto is_object = [&](int g) { return g >= object_geom0 && g < object_geom0 + object_ngeom; };
+    for (int i = 0; i < d->ncon; ++i) {
+      const mjContact& c = d->contact[i];
+      if (c.efc_address < 0) continue;
+      for (std::size_t k = 0; k < 4; ++k) {
+        const int tip = tip_geom[k];
+        if ((c.geom1 == tip && is_object(c.geom2)) || (c.geom2 == tip && is_object(c.geom1))) f(k, i);
+      }
+    }
+  }
   ObjectPose pose_now() const noexcept {
     ObjectPose p;
     const mjtNum* x = d->xpos + 3 * object_body;
@@ -768,17 +782,8 @@ double Plant::object_tilt_deg() const noexcept {
 }
 
 std::array<bool, 4> Plant::tips_touching_object() const noexcept {
-  const Impl& s = *impl_;
   std::array<bool, 4> out{};
-  auto is_object = [&](int g) { return g >= s.object_geom0 && g < s.object_geom0 + s.object_ngeom; };
-  for (int i = 0; i < s.d->ncon; ++i) {
-    const mjContact& c = s.d->contact[i];
-    if (c.efc_address < 0) continue;
-    for (std::size_t f = 0; f < 4; ++f) {
-      const int tip = s.tip_geom[f];
-      if ((c.geom1 == tip && is_object(c.geom2)) || (c.geom2 == tip && is_object(c.geom1))) out[f] = true;
-    }
-  }
+  impl_->for_each_tip_object_contact([&](std::size_t f, int) { out[f] = true; });
   return out;
 }
 
@@ -787,16 +792,12 @@ Eigen::Vector3d Plant::tip_object_contact_mm(int finger) const noexcept {
   int n = 0;
   if (finger >= 0 && finger <= 3) {
     const Impl& s = *impl_;
-    const int tip = s.tip_geom[static_cast<std::size_t>(finger)];
-    auto is_object = [&](int g) { return g >= s.object_geom0 && g < s.object_geom0 + s.object_ngeom; };
-    for (int i = 0; i < s.d->ncon; ++i) {
+    s.for_each_tip_object_contact([&](std::size_t f, int i) {
+      if (f != static_cast<std::size_t>(finger)) return;
       const mjContact& c = s.d->contact[i];
-      if (c.efc_address < 0) continue;
-      if ((c.geom1 == tip && is_object(c.geom2)) || (c.geom2 == tip && is_object(c.geom1))) {
-        sum += Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]) / kMm;
-        ++n;
-      }
-    }
+      sum += Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]) / kMm;
+      ++n;
+    });
   }
   if (n == 0) return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   return sum / n;
@@ -843,19 +844,11 @@ std::vector<Eigen::Vector3d> Plant::object_top_world() const { return impl_->fac
 std::array<double, 4> Plant::contact_normal_force() const noexcept {
   const Impl& s = *impl_;
   std::array<double, 4> out{};
-  auto is_object = [&](int g) { return g >= s.object_geom0 && g < s.object_geom0 + s.object_ngeom; };
-  for (int i = 0; i < s.d->ncon; ++i) {
-    const mjContact& c = s.d->contact[i];
-    if (c.efc_address < 0) continue;
-    for (std::size_t f = 0; f < 4; ++f) {
-      const int tip = s.tip_geom[f];
-      if ((c.geom1 == tip && is_object(c.geom2)) || (c.geom2 == tip && is_object(c.geom1))) {
-        mjtNum w[6];
-        mj_contactForce(s.m.get(), s.d.get(), i, w);
-        out[f] += w[0];
-      }
-    }
-  }
+  s.for_each_tip_object_contact([&](std::size_t f, int i) {
+    mjtNum w[6];
+    mj_contactForce(s.m.get(), s.d.get(), i, w);
+    out[f] += w[0];
+  });
   return out;
 }
 
