@@ -203,8 +203,11 @@ def test_emulator_killed_mid_grasp_the_hand_is_safe_after_the_link_timeout(emula
     # In wall time the stop never came early (host stalls can only make it later, and are
     # logged as stalls when they are).
     # (The timeout counts from when the last valid state was taken: its arrival less its
-    # estimated age, microseconds on loopback. since_last_valid_ms counts from its arrival.)
-    assert r["since_last_valid_ms"] >= timeout_ms - 0.01
+    # estimated age. since_last_valid_ms counts from its arrival, so it may fall short of
+    # the timeout by that age: tens of microseconds on a loaded loopback, never a cycle.)
+    age_ms = r["silence_at_stop_ms"] - r["since_last_valid_ms"]
+    assert 0.0 <= age_ms < 1.0, age_ms
+    assert r["since_last_valid_ms"] >= timeout_ms - age_ms - 1e-6
 
 
 @pytest.mark.slow
