@@ -15,17 +15,16 @@ struct W3 {
 inline W3 sub(const W3& a, const W3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 inline W3 cross(const W3& a, const W3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 inline double dot(const W3& a, const W3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-}  // namespace
-
-double ferrari_canny_epsilon(const Vec2* p, const Vec2* n, std::size_t k, const Vec2& c, double mu, double rho) {
+// The 2k cone-edge wrenches (k with mu = 0) of the contacts; 0 when a contact has no
+// usable normal or a coordinate is not finite.
+std::size_t contact_wrenches(const Vec2* p, const Vec2* n, std::size_t k, const Vec2& c, double mu, double rho, W3* w) {
   if (k > 4) throw InputError("epsilon: at most 4 contacts");
   if (!(mu >= 0.0) || !std::isfinite(mu)) throw InputError("epsilon: the friction coefficient must be finite and >= 0");
   if (!(rho > 0.0) || !std::isfinite(rho)) throw InputError("epsilon: the torque scale must be positive");
-  W3 w[8];
   std::size_t m = 0;
   for (std::size_t i = 0; i < k; ++i) {
     const double len = n[i].norm();
-    if (!(len > 0.0) || !std::isfinite(len) || !std::isfinite(p[i].x()) || !std::isfinite(p[i].y())) return 0.0;
+    if (!(len > 0.0) || !std::isfinite(len) || !std::isfinite(p[i].x()) || !std::isfinite(p[i].y())) return 0;
     const Vec2 nn = n[i] / len, t(-nn.y(), nn.x());
     const Vec2 r = p[i] - c;
     const int edges = mu > 0.0 ? 2 : 1;
@@ -34,12 +33,76 @@ double ferrari_canny_epsilon(const Vec2* p, const Vec2* n, std::size_t k, const 
       w[m++] = {f.x(), f.y(), (r.x() * f.y() - r.y() * f.x()) / rho};
     }
   }
+  return m;
+}
+
+double wrench_scale(const W3* w, std::size_t m) {
+  double scale = 0.0;
+  for (std::size_t i = 0; i < m; ++i) scale = std::max(scale, std::sqrt(dot(w[i], w[i])));
+  return scale;
+}
+}  // namespace
+
+bool is_force_closure(const Vec2* p, const Vec2* n, std::size_t k, const Vec2& c, double mu, double rho) {
+  W3 w[8];
+  const std::size_t m = contact_wrenches(p, n, k, c, mu, rho, w);
+  if (m < 4) return false;
+  // Sufficient and cheap (Nguyen's two-finger condition): two contacts whose connecting
+  // segment lies strictly inside both friction cones make a force-closure pair in the
+  // plane, and more contacts only add wrenches. The margin keeps every case near a cone's
+  // edge for the exact test below, so that both answers agree with epsilon's side test.
+  if (mu > 0.0) {
+    const double cos2 = 1.0 / (1.0 + mu * mu);  // cos^2 of the cone's half-angle
+    const double margin = 1e-9;
+    for (std::size_t a = 0; a < k; ++a)
+      for (std::size_t b = a + 1; b < k; ++b) {
+        const Vec2 d = p[b] - p[a];
+        const double d2 = d.squaredNorm();
+        if (!(d2 > 0.0)) continue;
+        const double ca = d.dot(n[a]), cb = -d.dot(n[b]);
+        if (ca <= 0.0 || cb <= 0.0) continue;
+        const double need_a = (cos2 + margin) * d2 * n[a].squaredNorm();
+        const double need_b = (cos2 + margin) * d2 * n[b].squaredNorm();
+        if (ca * ca > need_a && cb * cb > need_b) return true;
+      }
+  }
+  // The origin is strictly inside the hull of the wrenches exactly when they positively
+  // span the wrench space, i.e. when no plane through the origin has them all on one
+  // closed side. If such a plane exists, one exists through two linearly independent
+  // wrenches (an extreme ray of the cone of such planes' normals is orthogonal to two of
+  // them; when the wrenches span less than the space, any two independent ones give its
+  // normal), so the 28 planes through the origin and a pair decide it. Same tolerance as
+  // ferrari_canny_epsilon's side test (relative to a unit normal, without normalising it),
+  // so that the two agree away from 1e-12 of a boundary.
+  const double scale = wrench_scale(w, m);
+  const double tol = 1e-12 * scale;
+  bool any = false;
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = a + 1; b < m; ++b) {
+      const W3 nrm = cross(w[a], w[b]);
+      const double len = std::sqrt(dot(nrm, nrm));
+      if (len < 1e-12 * scale * scale) continue;  // parallel pair
+      any = true;
+      const double tol_len = tol * len;
+      bool pos = false, neg = false;
+      for (std::size_t j = 0; j < m && !(pos && neg); ++j) {
+        const double s = dot(nrm, w[j]);
+        pos = pos || s > tol_len;
+        neg = neg || s < -tol_len;
+      }
+      if (!(pos && neg)) return false;  // every wrench on one closed side: no force closure
+    }
+  return any;
+}
+
+double ferrari_canny_epsilon(const Vec2* p, const Vec2* n, std::size_t k, const Vec2& c, double mu, double rho) {
+  W3 w[8];
+  const std::size_t m = contact_wrenches(p, n, k, c, mu, rho, w);
   if (m < 4) return 0.0;  // fewer than 4 wrenches cannot surround the origin in 3 dimensions
   // Every plane through three wrenches with all others on one side supports the hull; the
   // origin is strictly inside when it lies strictly inside every supporting plane, and
   // epsilon is then its least distance to them. Tolerance relative to the wrenches' size.
-  double scale = 0.0;
-  for (std::size_t i = 0; i < m; ++i) scale = std::max(scale, std::sqrt(dot(w[i], w[i])));
+  const double scale = wrench_scale(w, m);
   const double tol = 1e-12 * scale;
   double eps = std::numeric_limits<double>::infinity();
   bool any = false;

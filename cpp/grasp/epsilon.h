@@ -21,6 +21,13 @@ namespace vgrasp {
 double ferrari_canny_epsilon(const Vec2* contacts, const Vec2* inward_normals, std::size_t n_contacts, const Vec2& centre,
                              double mu, double torque_scale);
 
+/// Whether those contacts are force closure, i.e. ferrari_canny_epsilon(...) > 0, decided
+/// without computing epsilon: the 28 planes through the origin and two wrenches instead
+/// of the 56 through three, each left at the first wrench on either side. A few hundred
+/// instructions; what the search's force-closure requirement calls.
+bool is_force_closure(const Vec2* contacts, const Vec2* inward_normals, std::size_t n_contacts, const Vec2& centre,
+                      double mu, double torque_scale);
+
 inline double ferrari_canny_epsilon(const std::array<Vec2, 4>& contacts, const std::array<Vec2, 4>& inward_normals,
                                     const Vec2& centre, double mu, double torque_scale) {
   return ferrari_canny_epsilon(contacts.data(), inward_normals.data(), 4, centre, mu, torque_scale);

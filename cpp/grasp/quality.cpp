@@ -223,7 +223,7 @@ bool GraspQuality::closure_of(const Contacts& c) const {
   if (interior) return true;
   std::array<Vec2, 4> inward;
   for (std::size_t i = 0; i < 4; ++i) inward[i] = -c.n[i];
-  return ferrari_canny_epsilon(c.p, inward, contour_.centroid(), mu_, L_) > 0.0;
+  return is_force_closure(c.p.data(), inward.data(), 4, contour_.centroid(), mu_, L_);
 }
 
 double GraspQuality::fitness(const GraspParams& s, bool* force_closure) const {
