@@ -3,12 +3,41 @@
 #include <pybind11/stl.h>
 
 #include "core/config.h"
+#include "core/config_table.h"
 #include "core/profiles.h"
 #include "core/errors.h"
 
 namespace py = pybind11;
 
 namespace vgrasp::bind {
+
+namespace {
+py::object toml_to_py(const toml::node& n);
+
+// A table as a dict in the order of the TOML text (tomllib's order): the keys with plain
+// values and arrays first, then the sub-tables, each group sorted as toml++ keeps them.
+py::dict table_to_dict(const toml::table& t) {
+  py::dict d;
+  for (const bool tables : {false, true})
+    for (const auto& [key, node] : t)
+      if (node.is_table() == tables) d[py::str(std::string(key.str()))] = toml_to_py(node);
+  return d;
+}
+
+py::object toml_to_py(const toml::node& n) {
+  if (const auto* t = n.as_table()) return table_to_dict(*t);
+  if (const auto* a = n.as_array()) {
+    py::list l;
+    for (const toml::node& e : *a) l.append(toml_to_py(e));
+    return l;
+  }
+  if (const auto* v = n.as_integer()) return py::int_(v->get());
+  if (const auto* v = n.as_floating_point()) return py::float_(v->get());
+  if (const auto* v = n.as_boolean()) return py::bool_(v->get());
+  if (const auto* v = n.as_string()) return py::str(v->get());
+  throw Error("configuration: a value of a type the dict form does not have");
+}
+}  // namespace
 
 void bind_core(py::module_& m) {
   // Translators registered later are tried first, so the subclasses follow the root.
@@ -89,6 +118,9 @@ void bind_core(py::module_& m) {
                   "Parses TOML text; raises ConfigError naming the key.")
       .def_static("load", py::overload_cast<const std::string&>(&Config::from_toml_file), py::arg("path"), "Reads a TOML file; raises ConfigError.")
       .def("to_toml", &Config::to_toml, "The whole effective configuration as TOML.")
+      .def("to_dict", [](const Config& c) { return table_to_dict(config_table(c)); },
+           "The whole effective configuration as a dict of the TOML file's shape (what "
+           "tomllib.loads(to_toml()) gives, without printing and parsing).")
       .def("validate", &Config::validate, "Raises ConfigError naming the first bad key.")
       .def("copy", [](const Config& c) { return Config(c); })
       .def("apply_profile", &apply_profile, py::arg("profile"),

@@ -1,6 +1,7 @@
 #define TOML_HEADER_ONLY 1
 #define TOML_EXCEPTIONS 1
 #include "core/config.h"
+#include "core/config_table.h"
 
 #include <cmath>
 #include <cstdint>
@@ -736,7 +737,13 @@ Config Config::from_toml_file(const std::string& path, const std::string& profil
   return from_toml_string(ss.str(), path, profile);
 }
 
-std::string Config::to_toml() const {
+toml::table config_table(const Config& c) {
+  const auto& vision = c.vision;
+  const auto& hand = c.hand;
+  const auto& quality = c.quality;
+  const auto& ga = c.ga;
+  const auto& exhaustive = c.exhaustive;
+  const auto& trajectory = c.trajectory;
   auto point = [](const Vec2& p) { return toml::array{p.x(), p.y()}; };
   toml::table root;
   root.insert("vision", toml::table{{"flood_tolerance", vision.flood_tolerance},
@@ -797,14 +804,18 @@ std::string Config::to_toml() const {
   root.insert("trajectory", toml::table{{"approach_distance_px", trajectory.approach_distance_px},
                                         {"clearance_px", trajectory.clearance_px},
                                         {"points", trajectory.points}});
-  root.insert("simulation", fields_to_toml(const_fields(simulation)));
-  root.insert("camera", fields_to_toml(const_fields(camera)));
-  root.insert("execution", fields_to_toml(const_fields(execution)));
-  root.insert("scene", fields_to_toml(const_fields(scene)));
-  root.insert("driver", fields_to_toml(const_fields(driver)));
-  root.insert("realism", fields_to_toml(const_fields(realism)));
+  root.insert("simulation", fields_to_toml(const_fields(c.simulation)));
+  root.insert("camera", fields_to_toml(const_fields(c.camera)));
+  root.insert("execution", fields_to_toml(const_fields(c.execution)));
+  root.insert("scene", fields_to_toml(const_fields(c.scene)));
+  root.insert("driver", fields_to_toml(const_fields(c.driver)));
+  root.insert("realism", fields_to_toml(const_fields(c.realism)));
+  return root;
+}
+
+std::string Config::to_toml() const {
   std::ostringstream os;
-  os << root;
+  os << config_table(*this);
   return os.str();
 }
 

@@ -127,8 +127,4 @@ def dict_to_toml(d: Mapping[str, Any]) -> str:
 
 def config_to_dict(config: Config) -> dict:
     """The effective configuration as a plain dict (the TOML file's shape)."""
-    try:
-        import tomllib  # Python >= 3.11
-    except ModuleNotFoundError:  # pragma: no cover
-        import tomli as tomllib  # type: ignore[no-redef]
-    return tomllib.loads(config.to_toml())
+    return config.to_dict()

@@ -63,3 +63,27 @@ def test_config_object_passes_through():
     cfg.ga.population = 1
     with pytest.raises(vgrasp.ConfigError, match="ga.population"):
         vgrasp.load_config(cfg)
+
+
+@pytest.mark.parametrize(
+    "d",
+    [
+        {},
+        {"hand": {"thumb": {"start_px": [100.5, 200.25], "tip_radius_px": 3.3}, "tip_radius_px": 4.0}},
+        {"quality": {"preset": "paper"}, "ga": {"preset": "paper", "population": 50}, "realism": {"profile": "harsh"}},
+        {"quality": {"friction": 0.1 + 0.2}, "simulation": {"timestep_s": 1.0 / 3000.0}},
+    ],
+)
+def test_to_dict_is_what_the_toml_text_parses_to(d):
+    import tomllib
+
+    cfg = vgrasp.load_config(d)
+    direct = cfg.to_dict()
+    parsed = tomllib.loads(cfg.to_toml())
+    assert direct == parsed
+    # The same order of sections and keys, so the JSON files that carry it keep their shape.
+    def keys(x):
+        return [(k, keys(v)) if isinstance(v, dict) else k for k, v in x.items()]
+
+    assert keys(direct) == keys(parsed)
+    assert config_to_dict(cfg) == direct
