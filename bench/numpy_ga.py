@@ -1,7 +1,7 @@
 """NumPy baseline of vgrasp's grasp planner: the same quality function Q and the same GA.
 
 This is the strongest fair NumPy version we could write of what cpp/grasp/quality.cpp
-and cpp/grasp/ga.cpp do (DESIGN.md, "Grasp quality" and "Genetic algorithm"):
+and cpp/grasp/ga.cpp do (docs/design-decisions.md, "Quality" and "Genetic algorithm"):
 
 * Q is evaluated for a whole population in one call, no Python loop over individuals;
   the C++ early exits become masks. Arrays are (finger, individual), so that the

@@ -1,6 +1,6 @@
 // vgrasp-controller: the embedded controller. Runs the whole system -- camera frames, the
 // plan, the execution -- against the driver its configuration names, logs events as
-// JSON lines, prints its result as one JSON line, and exits with DESIGN.md's codes:
+// JSON lines, prints its result as one JSON line, and exits with the README's codes:
 // 0 success, 1 internal error, 2 bad input, 3 no feasible grasp, 4 execution failed,
 // 5 safety stop, 6 refused to run without real-time guarantees it was told to require.
 #include <cstdio>

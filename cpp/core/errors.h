@@ -1,6 +1,6 @@
 // Typed errors of vgrasp. Every error the library raises derives from vgrasp::Error;
 // the Python module maps each class to an exception of the same name, and the command
-// line maps each to an exit code (DESIGN.md: 2 for InputError and ConfigError).
+// line maps each to an exit code (the README's table: 2 for InputError and ConfigError).
 #pragma once
 
 #include <stdexcept>

@@ -2,7 +2,7 @@
 // Frames from the camera, the plan, the execution (cpp/control/executor.h) on the
 // vision/servo thread; the real-time loop (rt_loop.h) on its own thread (udp driver) or
 // in lockstep on the same thread (sim driver); events as JSON lines; and an exit code
-// from DESIGN.md's table that says how it went.
+// from the README's exit-code table that says how it went.
 #pragma once
 
 #include <cstdint>

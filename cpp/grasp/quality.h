@@ -1,4 +1,4 @@
-// §5 grasp quality: Q = g1 g2 g3 g4 g5 over four contacts alpha(s_0..3), as DESIGN.md
+// §5 grasp quality: Q = g1 g2 g3 g4 g5 over four contacts alpha(s_0..3), as docs/design-decisions.md
 // reads the paper. Frame: image pixels. Parameters (contour, hand, config) are fixed at
 // construction; evaluation allocates nothing and is safe to call from several threads.
 #pragma once

@@ -1,7 +1,7 @@
 // §4 contour: an ordered, closed, sub-pixel boundary, parameterised by normalised arc
 // length s in [0, 1), with outward unit normals. Frame: image pixels.
 //
-// Conventions (DESIGN.md): s = 0 at the contour point with the smallest y (then the
+// Conventions: s = 0 at the contour point with the smallest y (then the
 // smallest x); s grows counter-clockwise as the image is displayed (the object on the
 // walker's left); alpha(s) interpolates linearly between the samples; normals come from
 // the chord tangent over `normal_width_px` rotated outward by 90 degrees.

@@ -12,7 +12,7 @@
     vgrasp experiment figures OUTDIR [--profile P]
     vgrasp serve [--host 127.0.0.1] [--port 8000] [--config FILE] [--open]
 
-Exit codes (DESIGN.md): 0 success, 1 internal error, 2 bad input or usage, 3 no feasible
+Exit codes (README, "Exit codes"): 0 success, 1 internal error, 2 bad input or usage, 3 no feasible
 grasp (the JSON is still written, with "feasible": false), 4 execution failed (the
 report says which phase and why).
 """

@@ -2,7 +2,7 @@
 
 ``plan(image, seed=(x, y), config=None)`` and ``plan_contour(points, config=None)`` return
 a :class:`Plan`, whose ``to_dict()`` is the JSON that ``vgrasp plan`` writes (keys fixed by
-DESIGN.md, "Output of a plan"). Image-frame pixels throughout.
+docs/plan-json.md). Image-frame pixels throughout.
 """
 
 from __future__ import annotations
@@ -66,7 +66,7 @@ class Plan:
         return list(self.result.grasp.forces)
 
     def to_dict(self, include_contour: bool = False) -> dict:
-        """The plan as the JSON-ready dict of DESIGN.md (contour and normals on request)."""
+        """The plan as the JSON-ready dict of docs/plan-json.md (contour and normals on request)."""
         r = self.result
         cfg = config_to_dict(self.config)
         if r.from_image:

@@ -4,7 +4,7 @@
 plan, the execution -- through the real-time loop against the driver (``"sim"``: the
 simulated hand in-process, in lockstep; ``"udp://HOST:PORT"``: a hand controller such as
 ``vgrasp-hand-emulator``) and returns the result as a dict (the JSON line the controller
-prints). ``result["exit_code"]`` follows DESIGN.md's table: 0 success, 3 no feasible
+prints). ``result["exit_code"]`` follows the README's table: 0 success, 3 no feasible
 grasp, 4 execution failed, 5 safety stop, 6 refused without real-time guarantees.
 """
 

@@ -1,4 +1,4 @@
-"""vgrasp.plan / plan_contour and the JSON they produce (DESIGN.md, "Output of a plan")."""
+"""vgrasp.plan / plan_contour and the JSON they produce (docs/plan-json.md)."""
 
 import json
 

@@ -12,7 +12,7 @@ using vgrasp::test::TempDir;
 
 namespace {
 
-/// Expects a ConfigError whose message starts with "<key>:" (DESIGN.md: errors name the key).
+/// Expects a ConfigError whose message starts with "<key>:" (errors name the key).
 void expect_key_error(const std::string& toml, const std::string& key) {
   try {
     Config::from_toml_string(toml);
@@ -98,7 +98,7 @@ void expect_configs_equal(const Config& a, const Config& b) {
 TEST(Config, DefaultsValidate) {
   const Config c;
   EXPECT_NO_THROW(c.validate());
-  // A few documented defaults (DESIGN.md §GA: population 200, generations 100; the paper's force model).
+  // A few documented defaults (population 200, generations 100; the paper's force model).
   EXPECT_EQ(c.ga.population, 200);
   EXPECT_EQ(c.ga.generations, 100);
   EXPECT_TRUE(c.ga.elitism);

@@ -341,7 +341,7 @@ TEST(GARun, RejectsBadConfiguration) {
 }
 
 // ---------------------------------------------------------------------------------
-// GA against the exhaustive reference (DESIGN.md §5.1), N = 96 samples per finger.
+// GA against the exhaustive reference (§5.1), N = 96 samples per finger.
 
 TEST(GAvsExhaustive, NineObjectsN96TenSeeds) {
   constexpr int kN = 96;  // exhaustive samples per finger, s = k / 96

@@ -1,5 +1,5 @@
 // §5 grasp quality, checked against analytic answers on a circle and a square
-// (DESIGN.md "Grasp quality": g1 forces, g2 normals, g3 distances, g4 ranges, g5 tips).
+// (g1 forces, g2 normals, g3 distances, g4 ranges, g5 tips).
 #include <gtest/gtest.h>
 
 #include <limits>
