@@ -17,10 +17,23 @@ inline W3 cross(const W3& a, const W3& b) { return {a.y * b.z - a.z * b.y, a.z *
 inline double dot(const W3& a, const W3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 // The 2k cone-edge wrenches (k with mu = 0) of the contacts; 0 when a contact has no
 // usable normal or a coordinate is not finite.
-std::size_t contact_wrenches(const Vec2* p, const Vec2* n, std::size_t k, const Vec2& c, double mu, double rho, W3* w) {
+void check_arguments(std::size_t k, double mu, double rho) {
   if (k > 4) throw InputError("epsilon: at most 4 contacts");
   if (!(mu >= 0.0) || !std::isfinite(mu)) throw InputError("epsilon: the friction coefficient must be finite and >= 0");
   if (!(rho > 0.0) || !std::isfinite(rho)) throw InputError("epsilon: the torque scale must be positive");
+}
+
+// Every contact has finite coordinates and a finite, non-zero normal.
+bool usable_contacts(const Vec2* p, const Vec2* n, std::size_t k) {
+  for (std::size_t i = 0; i < k; ++i) {
+    const double n2 = n[i].squaredNorm();
+    if (!(n2 > 0.0) || !std::isfinite(n2) || !std::isfinite(p[i].x()) || !std::isfinite(p[i].y())) return false;
+  }
+  return true;
+}
+
+std::size_t contact_wrenches(const Vec2* p, const Vec2* n, std::size_t k, const Vec2& c, double mu, double rho, W3* w) {
+  check_arguments(k, mu, rho);
   std::size_t m = 0;
   for (std::size_t i = 0; i < k; ++i) {
     const double len = n[i].norm();
@@ -44,9 +57,8 @@ double wrench_scale(const W3* w, std::size_t m) {
 }  // namespace
 
 bool is_force_closure(const Vec2* p, const Vec2* n, std::size_t k, const Vec2& c, double mu, double rho) {
-  W3 w[8];
-  const std::size_t m = contact_wrenches(p, n, k, c, mu, rho, w);
-  if (m < 4) return false;
+  check_arguments(k, mu, rho);
+  if (k < 2 || !usable_contacts(p, n, k)) return false;
   // Sufficient and cheap (Nguyen's two-finger condition): two contacts whose connecting
   // segment lies strictly inside both friction cones make a force-closure pair in the
   // plane, and more contacts only add wrenches. The margin keeps every case near a cone's
@@ -66,6 +78,9 @@ bool is_force_closure(const Vec2* p, const Vec2* n, std::size_t k, const Vec2& c
         if (ca * ca > need_a && cb * cb > need_b) return true;
       }
   }
+  W3 w[8];
+  const std::size_t m = contact_wrenches(p, n, k, c, mu, rho, w);
+  if (m < 4) return false;
   // The origin is strictly inside the hull of the wrenches exactly when they positively
   // span the wrench space, i.e. when no plane through the origin has them all on one
   // closed side. If such a plane exists, one exists through two linearly independent
