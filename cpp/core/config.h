@@ -84,7 +84,7 @@ struct GAConfig {
   /// each gene (steps from 4 contour samples down to 1/4), accepting only improvements.
   /// Not in the paper; false returns the GA's individual untouched.
   bool polish = true;
-  std::string init = "range";        ///< "range": genes drawn inside each finger's range; "uniform": on all [0,1)
+  std::string init = "range";        ///< "range": genes drawn where each finger reaches and its tip fits; "uniform": on all [0,1)
   /// Islands: the population is split into this many sub-populations that evolve apart
   /// (restarts in one run, the same evaluation budget), the best of each migrating to the
   /// next every `migration_interval` generations. 1: one population (the paper).
@@ -102,8 +102,7 @@ struct GAConfig {
 /// Presets (docs/configuration.md): "default" is the struct's defaults; "paper" is the
 /// paper's search (one population, fitness-proportional selection, its five operators at
 /// vgrasp's documented rates; the polish of the best individual alone, as vgrasp did
-/// before the presets) and Q alone (no force-closure requirement): vgrasp's results of
-/// before the presets, bit for bit.
+/// before the presets) and Q alone (no force-closure requirement).
 /// Throws ConfigError naming `key` for another name.
 void apply_quality_preset(QualityConfig& q, const std::string& name, const std::string& key = "quality.preset");
 void apply_ga_preset(GAConfig& g, const std::string& name, const std::string& key = "ga.preset");

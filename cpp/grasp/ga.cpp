@@ -110,7 +110,7 @@ GraspParams GeneticAlgorithm::random_individual(const GraspQuality& q, Rng& rng)
   GraspParams s;
   const double n = static_cast<double>(q.contour().size());
   for (int i = 0; i < 4; ++i) {
-    const std::vector<int>& allowed = q.samples_in_range(i);
+    const std::vector<int>& allowed = q.samples_to_start(i);
     if (cfg_.init == "range" && !allowed.empty()) {
       const int k = allowed[static_cast<std::size_t>(rng.below(static_cast<int>(allowed.size())))];
       s[static_cast<std::size_t>(i)] = wrap01((k + rng.uniform() - 0.5) / n);

@@ -150,6 +150,10 @@ GraspQuality::GraspQuality(Contour contour, Hand hand, const QualityConfig& cfg)
       rho[k] = r.ratio(contour_.points()[k]);
       if (rho[k] < 1.0) in_range_[static_cast<std::size_t>(f)].push_back(static_cast<int>(k));
     }
+    std::vector<int>& start = start_[static_cast<std::size_t>(f)];
+    for (int k : in_range_[static_cast<std::size_t>(f)])
+      if (fits_[static_cast<std::size_t>(f)][static_cast<std::size_t>(k)]) start.push_back(k);
+    if (start.empty()) start = in_range_[static_cast<std::size_t>(f)];
   }
 }
 

@@ -67,6 +67,9 @@ class GraspQuality {
   bool tip_fits(int finger, std::size_t k) const { return fits_[static_cast<std::size_t>(finger)][k] != 0; }
   /// Contour sample indices whose point lies inside finger i's range.
   const std::vector<int>& samples_in_range(int finger) const { return in_range_[static_cast<std::size_t>(finger)]; }
+  /// The samples inside finger i's range where its fingertip fits: where a grasp can put
+  /// that finger (the GA draws its first genes here). All in-range samples when none fits.
+  const std::vector<int>& samples_to_start(int finger) const { return start_[static_cast<std::size_t>(finger)]; }
 
  private:
   struct Contacts {  // what the fast path keeps for the force-closure test
@@ -84,6 +87,7 @@ class GraspQuality {
   bool require_fc_ = false;
   double L_, l_;
   std::array<std::vector<int>, 4> in_range_;
+  std::array<std::vector<int>, 4> start_;  // in range and the fingertip fits (or in range, if none fits)
   std::array<std::vector<double>, 4> rho_;  // rho of each finger at each contour sample
   std::array<std::vector<unsigned char>, 4> fits_;  // fingertip fit of each finger at each sample (1 = fits)
   std::array<std::vector<unsigned char>, 4> seg_fits_;  // ... at both ends of segment k (samples k, k + 1)
