@@ -10,8 +10,9 @@ Per object (rendered by vgrasp.render_paper_object, 640 x 480, seed = true centr
   Qset ms     median of building q = GraspQuality(contour, Hand.for_image(640, 480))
               (rho and fingertip-fit tables); not part of "GA ms", part of "plan ms"
   GA ms       median of GeneticAlgorithm().run(q, seed=k), k = 1..runs (default settings,
-              with the final polish); GA-only: the same without the polish, as the NumPy
-              GA does it (the like-for-like time of the NumPy/C++ ratio)
+              with the final polish); GA-only: the algorithm the NumPy GA runs (the paper
+              preset: one population, Q alone without the force-closure test, no polish),
+              the like-for-like time of the NumPy/C++ ratio
   evals/s     GA evaluations of Q / GA time (medians)
   plan ms     median of plan_image(image, seed).timing: vision_ms + plan_ms, the
               "image to grasp" figure; total ms adds the trajectories; wall ms is
@@ -122,13 +123,14 @@ def bench_object(vgrasp, name, args):
     row["ga_ms"], _, _ = timed(lambda i: results.append(ga.run(q, seed=i + 1)), args.runs)
     row["evals"] = statistics.median(r.evaluations for r in results)
     row["evals_per_s"] = row["evals"] / (row["ga_ms"] * 1e-3)
-    # the same GA without the final polish (which the NumPy GA does not do): the like-for-like time
-    cfg_np = vgrasp.GAConfig()
-    cfg_np.polish = False
-    ga_np = vgrasp.GeneticAlgorithm(cfg_np)
-    ga_np.run(q, seed=1000)
+    # the algorithm the NumPy GA runs, in C++: the paper preset (one population, Q alone, no
+    # force-closure test) without the final polish; the like-for-like time of the ratio
+    paper = vgrasp.load_config({"quality": {"preset": "paper"}, "ga": {"preset": "paper", "polish": False}})
+    q_paper = vgrasp.GraspQuality(contour, hand, paper.quality)
+    ga_np = vgrasp.GeneticAlgorithm(paper.ga)
+    ga_np.run(q_paper, seed=1000)
     ga_only = []
-    row["ga_only_ms"], _, _ = timed(lambda i: ga_only.append(ga_np.run(q, seed=i + 1)), args.runs)
+    row["ga_only_ms"], _, _ = timed(lambda i: ga_only.append(ga_np.run(q_paper, seed=i + 1)), args.runs)
 
     # whole plan, image to grasp
     planner.plan_image(image, seed)  # warm-up
@@ -344,8 +346,9 @@ def main(argv=None):
         (f"image to grasp (vision + plan) <= {TARGET_PLAN_MS:g} ms", med["plan_ms"] <= TARGET_PLAN_MS,
          f"{med['plan_ms']:.2f} ms (with trajectories: {med['total_ms']:.2f} ms)"),
         (f"C++ GA >= {TARGET_SPEEDUP:g}x faster than the NumPy GA", med["np_over_cpp"] >= TARGET_SPEEDUP,
-         f"{med['np_over_cpp']:.1f}x (C++ GA without the polish {med['ga_only_ms']:.2f} ms, with it "
-         f"{med['ga_ms']:.2f} ms; NumPy {med['np_ms']:.1f} ms)"),
+         f"{med['np_over_cpp']:.1f}x (the same algorithm in C++, paper preset without the polish, "
+         f"{med['ga_only_ms']:.2f} ms; NumPy {med['np_ms']:.1f} ms; the default GA with force closure "
+         f"and its polish {med['ga_ms']:.2f} ms, {med['np_ms'] / med['ga_ms']:.1f}x)"),
         (f"Q_GA / Q_exhaustive(N={EXHAUSTIVE_N}) >= {TARGET_Q_RATIO:g}", med["q_ratio"] >= TARGET_Q_RATIO,
          f"{med['q_ratio']:.4f} (worst object {min(r['q_ratio'] for r in rows):.4f}, "
          f"worst single run {min(r['q_ratio_min'] for r in rows):.4f})"),
