@@ -224,6 +224,34 @@ void GraspExecutor::identify_and_calibrate(ExecutionReport& rep) {
   const double gate = 10.0 + 12.0 * d;  // no camera images a millimetre as more than 12 px here
   std::array<Vec2, 4> p0{};
   const double speed = 40.0;
+  // Waits until the LEDs stand still after a move (a compliant, lagging finger is still
+  // creeping toward its set-point when the command stops): at least `kSettleMin_s`, then
+  // until every blob lies within `kStill_px` of one of the blobs seen `kStillSpan` frames
+  // earlier, two frames in a row, or `kSettleMax_s` at most (a slow creep moves little per
+  // frame, so the comparison spans several). Returns the last blob set seen (empty if none).
+  constexpr double kSettleMin_s = 0.12, kSettleMax_s = 1.0, kStill_px = 0.25;
+  constexpr std::size_t kStillSpan = 4;
+  auto settle = [&]() {
+    wait(kSettleMin_s);
+    std::vector<std::vector<Vec2>> seen;
+    int still = 0;
+    const int max_frames = std::max(1, static_cast<int>(std::lround((kSettleMax_s - kSettleMin_s) / frame_s)));
+    for (int k = 0; k < max_frames && still < 2; ++k) {
+      wait(frame_s);
+      auto b = observe_blobs();
+      if (!b) continue;
+      const std::vector<Vec2>* then = seen.size() >= kStillSpan ? &seen[seen.size() - kStillSpan] : nullptr;
+      bool same = then != nullptr && b->size() == then->size();
+      for (std::size_t i = 0; same && i < b->size(); ++i) {
+        double best = 1e300;
+        for (const Vec2& q : *then) best = std::min(best, ((*b)[i] - q).norm());
+        same = best < kStill_px;
+      }
+      still = same ? still + 1 : 0;
+      seen.push_back(*b);
+    }
+    return seen.empty() ? std::vector<Vec2>{} : seen.back();
+  };
   for (int f = 0; f < 4; ++f) {
     const auto fi = static_cast<std::size_t>(f);
     const Vec2 home = tip_cmd_[fi];
@@ -238,11 +266,23 @@ void GraspExecutor::identify_and_calibrate(ExecutionReport& rep) {
       if (clamp_count_[fi] > clamps)
         fail("finger out of range: the " + std::string(kFingerNames[fi]) + " cannot move " + fmt(d, 1) +
              " mm from its start (execution.calibration_move_mm)");
-      wait(0.12);
+      return settle();
     };
-    // Identification: the one LED that moved when this finger moved.
-    move_to(home + Vec2(d, 0));
-    std::vector<Vec2> moved;
+    // The finger's LED after a move: the settled blob nearest to `near`, else waited for.
+    auto led_at = [&](const Vec2& p, const Vec2& near) {
+      const std::vector<Vec2> b = move_to(p);
+      double best = gate;
+      std::optional<Vec2> hit;
+      for (const Vec2& q : b)
+        if ((q - near).norm() < best) best = (q - near).norm(), hit = q;
+      return hit ? *hit : blob_near(f, near, gate);
+    };
+    // Identification: the one LED that moved when this finger moved. With both signs the
+    // finger first moves -x: every point measured after it is then reached moving +x (or
+    // +y), so a drive's play (backlash), which shortens the travel after each reversal,
+    // cancels out of the differences instead of shrinking the Jacobian.
+    const Vec2 ident_move = e.calibration_both_signs ? Vec2(-d, 0) : Vec2(d, 0);
+    std::vector<Vec2> moved = move_to(home + ident_move);
     for (int tries = 0; tries < led_timeout && moved.size() != 4; ++tries) {
       auto b = observe_blobs();
       if (b) moved = *b;
@@ -262,26 +302,27 @@ void GraspExecutor::identify_and_calibrate(ExecutionReport& rep) {
     if (nearest_dist(rest[k_rest], moved) < 1.0)
       fail("no LED moved when the " + std::string(kFingerNames[fi]) + " moved " + fmt(d, 1) + " mm");
     p0[fi] = rest[k_rest];
-    const Vec2 px_plus = moved[k_moved];
-    rest[k_rest] = px_plus;  // this LED now sits there
-    Vec2 px_minus = p0[fi], py_plus, py_minus = p0[fi];
-    if (e.calibration_both_signs) {
-      move_to(home - Vec2(d, 0));
-      px_minus = blob_near(f, p0[fi] - (px_plus - p0[fi]), gate);
-    }
-    move_to(home + Vec2(0, d));
-    py_plus = blob_near(f, p0[fi], gate);
-    if (e.calibration_both_signs) {
-      move_to(home - Vec2(0, d));
-      py_minus = blob_near(f, p0[fi] - (py_plus - p0[fi]), gate);
-    }
-    move_to(home);
-    const Vec2 back = blob_near(f, p0[fi], gate);
-    rest[k_rest] = back;
-    const double span = e.calibration_both_signs ? 2 * d : d;
+    const Vec2 px_ident = moved[k_moved];
+    rest[k_rest] = px_ident;  // this LED now sits there
     Eigen::Matrix2d J;
-    J.col(0) = (px_plus - px_minus) / span;
-    J.col(1) = (py_plus - py_minus) / span;
+    if (e.calibration_both_signs) {
+      // x: from -d to 0 to +d; y: from -d to 0 to +d; the columns are the differences over
+      // the last step of each (both ends reached moving the same way).
+      const Vec2 step_px = p0[fi] - px_ident;  // about J d e_x
+      const Vec2 x0 = led_at(home, p0[fi]);
+      const Vec2 x1 = led_at(home + Vec2(d, 0), x0 + step_px);
+      const Vec2 ym = led_at(home - Vec2(0, d), p0[fi]);
+      const Vec2 y0 = led_at(home, p0[fi]);
+      const Vec2 y1 = led_at(home + Vec2(0, d), y0 + (y0 - ym));
+      J.col(0) = (x1 - x0) / d;
+      J.col(1) = (y1 - y0) / d;
+    } else {
+      const Vec2 py_plus = led_at(home + Vec2(0, d), p0[fi]);
+      J.col(0) = (px_ident - p0[fi]) / d;
+      J.col(1) = (py_plus - p0[fi]) / d;
+    }
+    const Vec2 back = led_at(home, p0[fi]);
+    rest[k_rest] = back;
     // The Jacobian must be invertible and not absurdly anisotropic.
     Eigen::JacobiSVD<Eigen::Matrix2d> svd(J);
     const double smin = svd.singularValues()(1), smax = svd.singularValues()(0);
@@ -479,7 +520,10 @@ void GraspExecutor::servo_to_preshape(ExecutionReport& rep) {
   std::array<int, 4> clamps_seen = clamp_count_;
   std::array<int, 4> held_at_edge{};  // frames at the last waypoint with the set-point clamped
   std::array<int, 4> settled{};       // frames in a row within tolerance at the goal, command held
+  std::array<bool, 4> looking{};      // a correction sent at the goal: wait for the LED to stand still
+  std::array<std::optional<Vec2>, 4> last_p{};
   constexpr int kSettleFrames = 3;
+  constexpr double kStill_px = 0.25;  // an LED that moved less than this in a frame stands still
   const int cycles_per_frame = std::max(1, static_cast<int>(std::lround(e.frame_period_s / io_.period_s())));
   const double step_per_frame = e.servo_speed_mm_s * e.frame_period_s;  // the servo's largest move per frame
   const double step_per_cycle = step_per_frame / cycles_per_frame;
@@ -535,6 +579,8 @@ void GraspExecutor::servo_to_preshape(ExecutionReport& rep) {
       }
       prev_obs[fi] = p;
       prev_cmd[fi] = tip_cmd_[fi];
+      const bool still = last_p[fi] && (p - *last_p[fi]).norm() < kStill_px;
+      last_p[fi] = p;
       const Trajectory& t = plan.trajectories[fi];
       const std::size_t last = static_cast<std::size_t>(t.precontact_index);
       while (wp[fi] < last && (t.points[wp[fi]] - p).norm() < lookahead_px) ++wp[fi];
@@ -557,6 +603,15 @@ void GraspExecutor::servo_to_preshape(ExecutionReport& rep) {
         goal[fi] = tip_cmd_[fi];
         continue;
       }
+      // At the goal the servo looks, then moves: a correction is sent whole (servo_gain of
+      // the error), and the next look waits until the command has arrived and the LED stands
+      // still. A lagging or compliant finger (or one whose drive has play) is still moving
+      // for some frames after its command stops; correcting it every frame from where it
+      // momentarily is would overshoot and circle the goal.
+      if (wp[fi] == last && looking[fi]) {
+        if ((goal[fi] - tip_cmd_[fi]).norm() > 1e-9 || !still) continue;
+        looking[fi] = false;
+      }
       if (wp[fi] == last && err[fi] < e.servo_tolerance_px) {
         // Within tolerance: hold still and look again; a lagging or compliant servo (or its
         // play) may still be moving the fingertip. Done once it has stayed within tolerance
@@ -571,6 +626,7 @@ void GraspExecutor::servo_to_preshape(ExecutionReport& rep) {
       settled[fi] = 0;
       const double gain = wp[fi] == last ? e.servo_gain : 1.0;  // follow the path, then settle on the goal
       goal[fi] = tip_cmd_[fi] + clamp_norm(gain * (J_[fi].inverse() * e_px), step_per_frame);
+      looking[fi] = wp[fi] == last;
     }
     if (std::all_of(done.begin(), done.end(), [](bool b) { return b; })) return;
   }
@@ -626,14 +682,28 @@ void GraspExecutor::force_control(ExecutionReport& rep) {
   // The readings are low-pass filtered (10 ms) against the sensors' noise.
   const double alpha = std::min(1.0, dt / 0.01);
   F = io_.touch();
+  // The grip is one number. On a free object the four normal forces are not independent:
+  // once the contacts are made, the object's equilibrium (with what the table's friction
+  // can add) fixes their ratios, and with the planned contacts those are the planned ones.
+  // So the servo drives the grip's scale s = sum F / sum target to 1, every finger moving
+  // along its approach line in proportion to its target; it does not chase four readings
+  // one by one. Four independent targets cannot all be met when the sensors' gains differ
+  // (each is good to the class's +-15 %): the fingers would push the object across the
+  // table, the light ones first, until one lost contact.
+  double sum_target = 0;
+  for (double t : target_force_) sum_target += t;
   for (int c = 0; c < max_cycles; ++c) {
     const auto raw = io_.touch();
-    for (std::size_t f = 0; f < 4; ++f) F[f] += alpha * (raw[f] - F[f]);
-    bool ok = true;
+    double sum_f = 0;
+    for (std::size_t f = 0; f < 4; ++f) {
+      F[f] += alpha * (raw[f] - F[f]);
+      sum_f += F[f];
+    }
+    const double scale = sum_f / std::max(sum_target, 1e-9);
+    const bool ok = std::abs(1.0 - scale) <= e.force_tolerance + 0.01 / std::max(sum_target, 1e-9);
     for (int f = 0; f < 4; ++f) {
       const auto fi = static_cast<std::size_t>(f);
-      const double err = target_force_[fi] - F[fi];
-      if (std::abs(err) > e.force_tolerance * target_force_[fi] + 0.01) ok = false;
+      const double err = (1.0 - scale) * target_force_[fi];
       lost[fi] = raw[fi] < 0.5 * e.contact_threshold_n ? lost[fi] + 1 : 0;
       if (lost[fi] * dt > 0.05)
         fail("slip: the " + std::string(kFingerNames[fi]) + " lost contact during force control");
@@ -652,7 +722,7 @@ void GraspExecutor::force_control(ExecutionReport& rep) {
     rep.fingers[f].measured_force_n = F[f];
     worst += std::string(worst.empty() ? "" : ", ") + kFingerNames[f] + " " + fmt(F[f]) + "/" + fmt(target_force_[f]) + " N";
   }
-  fail("forces not within tolerance after " + fmt(e.force_timeout_s, 1) + " s: " + worst);
+  fail("grip not within tolerance after " + fmt(e.force_timeout_s, 1) + " s: " + worst);
 }
 
 void GraspExecutor::lift_and_manipulate(ExecutionReport& rep) {
@@ -668,13 +738,42 @@ void GraspExecutor::lift_and_manipulate(ExecutionReport& rep) {
   for (std::size_t f = 0; f < 4; ++f) rep.fingers[f].measured_force_n = io_.touch()[f];
 
   begin(rep, "lift");
+  // The grip servo of the force phase goes on through the lift and the hold (vision
+  // strategy): as the object's weight comes onto the compliant fingers they bend and the
+  // normal forces change; the servo keeps the grip's scale where force control left it.
+  const bool hold_grip = rep.strategy == Strategy::Vision;
+  double sum_target = 0;
+  for (double t : target_force_) sum_target += t;
+  std::array<double, 4> F = io_.touch();
+  const double alpha = std::min(1.0, dt / 0.01);
+  auto grip_step = [&]() {
+    if (!hold_grip || !(sum_target > 0)) return;
+    const auto raw = io_.touch();
+    double sum_f = 0;
+    for (std::size_t f = 0; f < 4; ++f) {
+      F[f] += alpha * (raw[f] - F[f]);
+      sum_f += F[f];
+    }
+    const double scale = sum_f / sum_target;
+    for (int f = 0; f < 4; ++f) {
+      const auto fi = static_cast<std::size_t>(f);
+      const double v = std::clamp(e.force_gain_mm_s_per_n * (1.0 - scale) * target_force_[fi], -e.approach_speed_mm_s,
+                                  e.approach_speed_mm_s);
+      command_tip(f, tip_cmd_[fi] + v * dt * approach_dir_mm_[fi]);
+    }
+  };
   const int n_lift = static_cast<int>(std::ceil(e.lift_mm / (e.lift_speed_mm_s * dt)));
   for (int i = 1; i <= n_lift; ++i) {
     lift_cmd_ = std::min(e.lift_mm, i * e.lift_speed_mm_s * dt);
     io_.set_lift_mm(lift_cmd_);
+    grip_step();
     cycle();
   }
-  wait(e.hold_s);
+  const int n_hold = std::max(0, static_cast<int>(std::lround(e.hold_s / dt)));
+  for (int i = 0; i < n_hold; ++i) {
+    grip_step();
+    cycle();
+  }
   const int held = touching();
   if (held < 3) fail("object dropped during the lift (" + std::to_string(held) + " fingers still touch)");
   rep.grasped = true;
@@ -790,7 +889,7 @@ ExecutionReport GraspExecutor::run_vision(std::optional<Vec2> seed_px) {
 
     begin(rep, "force");
     force_control(rep);
-    end(rep, "normal forces within " + fmt(100 * cfg_.execution.force_tolerance, 0) + " % of their targets");
+    end(rep, "grip within " + fmt(100 * cfg_.execution.force_tolerance, 0) + " % of its target");
     keep_frame(rep.frame_grasped);
 
     lift_and_manipulate(rep);

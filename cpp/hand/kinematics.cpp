@@ -306,16 +306,34 @@ FingerKinematics::FingerKinematics(const FingerGeometry& g, double base_height_m
   if (!(range_margin(g_.start_mm) > 0)) throw InputError(who + ": the start lies outside the range");
 }
 
-Eigen::Vector3d FingerKinematics::forward(const JointVec& q) const noexcept {
-  double a = 0, r = 0, z = base_h_;
+Eigen::Vector3d finger_forward(const FingerGeometry& g, double base_height_mm, const JointVec& q) noexcept {
+  double a = 0, r = 0, z = base_height_mm;
   for (std::size_t k = 0; k < 3; ++k) {
     a += q[k + 1];
-    r += g_.link_mm[k] * std::cos(a);
-    z -= g_.link_mm[k] * std::sin(a);
+    r += g.link_mm[k] * std::cos(a);
+    z -= g.link_mm[k] * std::sin(a);
   }
-  const double dir = g_.heading_rad + q[0];
-  return Eigen::Vector3d(g_.base_mm.x() + r * std::cos(dir), g_.base_mm.y() + r * std::sin(dir), z);
+  const double dir = g.heading_rad + q[0];
+  return Eigen::Vector3d(g.base_mm.x() + r * std::cos(dir), g.base_mm.y() + r * std::sin(dir), z);
 }
+
+bool solve_finger_posture(const FingerGeometry& g, double base_height_mm, const Vec2& p, JointVec& q) noexcept {
+  if (!p.allFinite()) return false;
+  const Vec2 v = p - g.base_mm;
+  const double r = v.norm();
+  if (!(r > 0)) return false;  // the point below the base has no abduction angle
+  const double q0_mid = 0.5 * (g.q_min[0] + g.q_max[0]);
+  const double q0 = q0_mid + wrap_pi(std::atan2(v.y(), v.x()) - g.heading_rad - q0_mid);
+  if (q0 < g.q_min[0] - kJointTol || q0 > g.q_max[0] + kJointTol) return false;
+  const Chain chain(g, base_height_mm);
+  const double ref[3] = {g.q_comfort[1], g.q_comfort[2], g.q_comfort[3]};
+  double f[3];
+  if (!chain.solve(r, ref, f)) return false;
+  q = {clampd(q0, g.q_min[0], g.q_max[0]), f[0], f[1], f[2]};
+  return true;
+}
+
+Eigen::Vector3d FingerKinematics::forward(const JointVec& q) const noexcept { return finger_forward(g_, base_h_, q); }
 
 bool FingerKinematics::inverse(const Vec2& p, JointVec& q) const noexcept {
   if (!p.allFinite() || !(r_max_ > 0)) return false;

@@ -49,6 +49,16 @@ struct HandGeometry {
 /// The default hand (docs/hand.md gives its numbers and where they come from).
 HandGeometry default_hand_geometry();
 
+/// The tip-plane posture solver alone, without the range FingerKinematics derives and
+/// validates: joints (within the limits, the redundancy resolved toward q_comfort) that put
+/// the fingertip centre at p, or false. For a simulated plant, whose true geometry (the
+/// model's plus its error) need not make a valid planning range -- a finger whose links
+/// are a few per cent long may reach the point below its base -- but must still be posed.
+bool solve_finger_posture(const FingerGeometry& g, double base_height_mm, const Vec2& p, JointVec& q) noexcept;
+
+/// Forward kinematics of one finger (FingerKinematics::forward without the range).
+Eigen::Vector3d finger_forward(const FingerGeometry& g, double base_height_mm, const JointVec& q) noexcept;
+
 /// One finger's kinematics. Every method is bounded, allocation-free and noexcept after
 /// construction, so it may run in the real-time cycle.
 class FingerKinematics {

@@ -643,11 +643,12 @@ Plant::Plant(const HandGeometry& hand, const SceneObject& object, const Simulati
   mp_local.centre_of_mass_mm.head<2>().setZero();
 
   // Start postures before building anything: an unreachable start is the caller's error.
-  const HandKinematics kin(hand);
+  // The plant's true geometry is posed by the solver alone: it need not make a valid
+  // planning range (the controller plans with its own model's ranges, hand/kinematics.h).
   std::array<JointVec, 4> q_start{};
   for (std::size_t f = 0; f < 4; ++f) {
     const FingerGeometry& g = hand.fingers[f];
-    if (!kin.finger(static_cast<int>(f)).inverse(g.start_mm, q_start[f]))
+    if (!solve_finger_posture(g, hand.base_height_mm, g.start_mm, q_start[f]))
       throw Error("plant: the " + g.name + "'s start point (" + std::to_string(g.start_mm.x()) + ", " +
                   std::to_string(g.start_mm.y()) + ") mm is out of its reach");
     s.q_min[f] = g.q_min;

@@ -16,10 +16,13 @@ constexpr double kDriftRef_s = 10.0;  // realism.tactile_drift_n is the offset r
 // Sum over the joints of (d tip / d q_k . u)^2 at the start posture, mm^2 / rad^2: the tip's
 // compliance along u is this / kp (joint stiffness kp on every joint, the links rigid).
 double closing_leverage_mm2(const FingerGeometry& g, double base_height_mm) {
-  const FingerKinematics fk(g, base_height_mm);
+  // The plant's true geometry: posed by the solver alone (its range need not be a valid
+  // planning range, hand/kinematics.h).
   JointVec q{};
-  if (!fk.inverse(g.start_mm, q)) throw Error("realism: the " + g.name + "'s start is out of its reach");
-  const Eigen::Vector3d p0 = fk.forward(q);
+  if (!solve_finger_posture(g, base_height_mm, g.start_mm, q))
+    throw Error("realism: the " + g.name + "'s start is out of its reach");
+  const auto fwd = [&](const JointVec& j) { return finger_forward(g, base_height_mm, j); };
+  const Eigen::Vector3d p0 = fwd(q);
   Eigen::Vector3d u(-p0.x(), -p0.y(), 0.0);
   if (u.norm() < 1e-9) u = Eigen::Vector3d(std::cos(g.heading_rad), std::sin(g.heading_rad), 0.0);
   u.normalize();
@@ -29,7 +32,7 @@ double closing_leverage_mm2(const FingerGeometry& g, double base_height_mm) {
     JointVec qp = q, qm = q;
     qp[k] += h;
     qm[k] -= h;
-    const double d = (fk.forward(qp) - fk.forward(qm)).dot(u) / (2 * h);
+    const double d = (fwd(qp) - fwd(qm)).dot(u) / (2 * h);
     s += d * d;
   }
   return s;

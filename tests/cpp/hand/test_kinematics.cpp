@@ -475,3 +475,35 @@ TEST(HandKinematics, ConstructsTheFourFingers) {
   JointVec q{};
   EXPECT_FALSE(empty.inverse(Vec2(1, 1), q));
 }
+
+TEST(FingerPosture, SolvesAGeometryWhoseRangeIsNotAPlanningRange) {
+  // A plant's true finger (links a few per cent off the model's) may reach the point below
+  // its base: no planning range, but it must still be posed, and agree with the range-checked
+  // inverse where there is one.
+  const double h = default_hand_geometry().base_height_mm;
+  FingerGeometry g = default_finger(1);
+  const FingerKinematics k(g, h);
+  JointVec q{}, q_ref{};
+  ASSERT_TRUE(k.inverse(g.start_mm, q_ref));
+  ASSERT_TRUE(solve_finger_posture(g, h, g.start_mm, q));
+  for (std::size_t j = 0; j < 4; ++j) EXPECT_NEAR(q[j], q_ref[j], 1e-12);
+  EXPECT_LT((finger_forward(g, h, q) - k.forward(q)).norm(), 1e-12);
+
+  g.q_max[1] = 100 * kPi / 180, g.q_max[2] = 100 * kPi / 180;  // the tip can reach below the base
+  EXPECT_THROW(FingerKinematics(g, h), InputError);
+  const std::vector<Vec2> points = {g.start_mm, Vec2(g.base_mm + 0.5 * (g.start_mm - g.base_mm)),
+                                    Vec2(g.base_mm + 0.05 * (g.start_mm - g.base_mm))};
+  for (const Vec2& p : points) {
+    ASSERT_TRUE(solve_finger_posture(g, h, p, q));
+    const Eigen::Vector3d t = finger_forward(g, h, q);
+    EXPECT_LT((t.head<2>() - p).norm(), 1e-6);
+    EXPECT_NEAR(t.z(), 0.0, 1e-6);
+    for (std::size_t j = 0; j < 4; ++j) {
+      EXPECT_GE(q[j], g.q_min[j] - 1e-9);
+      EXPECT_LE(q[j], g.q_max[j] + 1e-9);
+    }
+  }
+  EXPECT_FALSE(solve_finger_posture(g, h, g.base_mm, q));                                 // no abduction angle
+  const double reach = g.link_mm[0] + g.link_mm[1] + g.link_mm[2];
+  EXPECT_FALSE(solve_finger_posture(g, h, g.base_mm + (reach + 5) * (g.start_mm - g.base_mm).normalized(), q));  // out of reach
+}

@@ -184,6 +184,27 @@ const TrialOutcome& realistic_hexagon() {
   return out;
 }
 
+// Calibration through a drive's play and a lagging, compliant servo: each Jacobian column is
+// the difference between two points reached moving the same way, each looked at once the
+// LEDs stand still, so the Jacobians match a stiff, exact drive's (same camera, hand and
+// object). Before that, the reversal's lost travel and the unfinished moves shrank them by
+// about a fifth, the fingers' ranges with them, and the planner found no grasp.
+TEST(RealismTrial, CalibrationIsUnbiasedByBacklashAndLag) {
+  Config stiff = profile("realistic"), slack = profile("realistic");
+  stiff.realism.backlash_deg = 0, stiff.realism.servo_lag_s = 0, stiff.realism.tip_compliance_mm_per_n = 0;
+  slack.realism.backlash_deg = 1.0, slack.realism.servo_lag_s = 0.06, slack.realism.tip_compliance_mm_per_n = 3.0;
+  stiff.execution.servo_max_iterations = slack.execution.servo_max_iterations = 1;  // calibration is what counts
+  const TrialSpec spec = random_trial("hexagon", Strategy::Vision, 1);
+  const TrialOutcome a = run_trial(spec, stiff), b = run_trial(spec, slack);
+  for (std::size_t f = 0; f < 4; ++f) {
+    const Eigen::Matrix2d& ja = a.report.fingers[f].jacobian;
+    const Eigen::Matrix2d& jb = b.report.fingers[f].jacobian;
+    ASSERT_GT(ja.norm(), 0.1) << a.report.failure;
+    ASSERT_GT(jb.norm(), 0.1) << b.report.failure;
+    EXPECT_LT((jb - ja).norm(), 0.05 * ja.norm()) << "finger " << f << "\n" << ja << "\n" << jb;
+  }
+}
+
 TEST(RealismTrial, LedsReachThePlannedImageGoals) {
   const TrialOutcome& o = realistic_hexagon();
   ASSERT_TRUE(o.report.plan.has_value()) << o.report.failed_phase << ": " << o.report.failure;
