@@ -262,6 +262,8 @@ def main(argv=None):
     ap.add_argument("--python-ga-object", default="cross")
     ap.add_argument("--corpus", action="store_true",
                     help="only the shape corpus table (both presets) and the user calls")
+    ap.add_argument("--user-calls", action="store_true",
+                    help="only the user calls (plan(array) and plan(path) with timing_ms's parts)")
     args = ap.parse_args(argv)
     args.runs = 7 if args.quick else 51
     args.np_runs = 3 if args.quick else 11
@@ -293,12 +295,13 @@ def main(argv=None):
           f"exhaustive reference N = {EXHAUSTIVE_N} samples per finger (in-range only)")
 
     t0 = time.perf_counter()
-    if args.corpus:
+    if args.corpus or args.user_calls:
         import tempfile
 
         with tempfile.TemporaryDirectory() as d:
             bench_user_calls(vgrasp, max(21, args.runs // 2), d)
-        bench_corpus(vgrasp)
+        if args.corpus:
+            bench_corpus(vgrasp)
         print(f"\nwall time {time.perf_counter() - t0:.1f} s, load average at the end {load_average()}")
         return 0
     print(f"\nSelf-check: NumPy Q == C++ GraspQuality(contour, hand)(s), {args.check_samples} random in-range s "

@@ -13,6 +13,7 @@ DEB_PACKAGES=(
   libtomlplusplus-dev libgtest-dev libmujoco-dev
   chromium
   libsodium-dev
+  libdeflate-dev
 )
 
 if command -v apt-get >/dev/null 2>&1; then

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "vision/png_grey.h"
 
 namespace vgrasp {
 
@@ -32,9 +33,10 @@ void check_not_truncated(const std::vector<unsigned char>& b, const std::string&
     if (end < 4 || !(b[end - 2] == 0xFF && b[end - 1] == 0xD9))
       throw InputError("image '" + path + "' is truncated (JPEG without its end marker)");
   } else if (starts_with(b, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'})) {  // PNG: an IEND chunk
+    // Searched from the end, where a whole file has it, so a whole file costs a few comparisons.
     static const unsigned char iend[] = {'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
-    const auto it = std::search(b.begin(), b.end(), std::begin(iend), std::end(iend));
-    if (it == b.end()) throw InputError("image '" + path + "' is truncated (PNG without its IEND chunk)");
+    const auto it = std::search(b.rbegin(), b.rend(), std::rbegin(iend), std::rend(iend));
+    if (it == b.rend()) throw InputError("image '" + path + "' is truncated (PNG without its IEND chunk)");
   } else if (starts_with(b, {'B', 'M'}) && b.size() >= 6) {  // BMP: the header states the file's size
     const std::size_t stated = static_cast<std::size_t>(b[2]) | (static_cast<std::size_t>(b[3]) << 8) |
                                (static_cast<std::size_t>(b[4]) << 16) | (static_cast<std::size_t>(b[5]) << 24);
@@ -49,9 +51,17 @@ cv::Mat read_grey_image(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) throw InputError("'" + path + "' is a folder, not an image file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot open image '" + path + "'");
+  // One read of the whole file (its size from the file system; a file that changes size
+  // while it is read is read to its end all the same).
   std::vector<unsigned char> bytes;
   try {
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    const auto n = std::filesystem::file_size(path, ec);
+    if (!ec && n > 0) {
+      bytes.resize(static_cast<std::size_t>(n));
+      in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(n));
+      bytes.resize(static_cast<std::size_t>(in.gcount()));
+    }
+    if (in.good()) bytes.insert(bytes.end(), std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   } catch (const std::exception& e) {
     throw InputError("cannot read image '" + path + "': " + e.what());
   }
@@ -59,10 +69,20 @@ cv::Mat read_grey_image(const std::string& path) {
   if (bytes.empty()) throw InputError("image '" + path + "' is empty (0 bytes)");
   check_not_truncated(bytes, path);
   cv::Mat img;
-  try {
-    img = cv::imdecode(bytes, cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception&) {
-    img.release();
+  // The direct PNG-to-grey path first (the same pixels as OpenCV's); anything it does not cover goes to OpenCV.
+  // Its header checks come first for every PNG, so that a hostile header allocates nothing.
+  int png_w = 0, png_h = 0;
+  const PngGrey png = decode_png_grey(bytes.data(), bytes.size(), img, kMaxImagePixels, &png_w, &png_h);
+  if (png == PngGrey::kTooLarge) check_image_size(png_w, png_h, path);
+  if (png == PngGrey::kCorrupt)
+    throw InputError("image '" + path + "' is corrupt (PNG whose data cannot fill its stated " + std::to_string(png_w) +
+                     "x" + std::to_string(png_h) + " pixels)");
+  if (png != PngGrey::kDecoded) {
+    try {
+      img = cv::imdecode(bytes, cv::IMREAD_GRAYSCALE);
+    } catch (const cv::Exception&) {
+      img.release();
+    }
   }
   if (img.empty()) throw InputError("'" + path + "' is not an image file that can be decoded (or it is corrupt)");
   check_image_size(img.cols, img.rows, path);
