@@ -132,15 +132,15 @@ Contour ContourExtractor::extract(const cv::Mat& grey, const Segmentation& seg) 
     field_.copyTo(smooth_);
   }
   const cv::Mat mask = seg.mask(roi);
-  const cv::Mat kb = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * band + 1, 2 * band + 1));
-  const cv::Mat kr = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * band + 7, 2 * band + 7));
-  cv::erode(mask, inner_, kb);
-  cv::dilate(mask, outer_, kb);
-  cv::dilate(mask, ring_, kr);
+  // Elliptic kernels of 2 band + 1 and 2 band + 7 px (the same pixels as cv::erode / cv::dilate).
+  const int kb = 2 * band + 1, kr = 2 * band + 7;
+  morph_.apply(seg.mask, roi, kb, true, inner_);
+  morph_.apply(seg.mask, roi, kb, false, outer_);
+  morph_.apply(seg.mask, roi, kr, false, ring_);
   cv::bitwise_and(ring_, ~outer_, ring_);
   // The object's grey next to its edge (a ring just inside, as the background's just
   // outside): filled holes, print and texture deeper inside do not move the level.
-  cv::erode(mask, tmp_, kr);
+  morph_.apply(seg.mask, roi, kr, true, tmp_);
   cv::bitwise_and(inner_, ~tmp_, tmp_);
   const bool has_ring = cv::countNonZero(tmp_) > 0;
   const bool has_inner = has_ring || cv::countNonZero(inner_) > 0;

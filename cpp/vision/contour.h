@@ -12,6 +12,7 @@
 
 #include "core/config.h"
 #include "core/geometry.h"
+#include "vision/morphology.h"
 #include "vision/segmentation.h"
 
 namespace vgrasp {
@@ -75,6 +76,7 @@ class ContourExtractor {
  private:
   VisionConfig cfg_;
   cv::Mat field_, smooth_, inner_, outer_, ring_, tmp_;
+  EllipseMorphology morph_;
   std::vector<int> next_;
   std::vector<float> edge_t_;  // where the isoline crosses each cell edge, as a fraction along it
   Polygon raw_, loop_;

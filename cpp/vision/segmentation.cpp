@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "core/errors.h"
+#include "vision/morphology.h"
 
 namespace vgrasp {
 
@@ -71,19 +73,18 @@ void Segmenter::keep_component(cv::Mat& m, cv::Point seed) {
 // the level halfway between the two (connected to it), then is cleaned as the flood
 // fill's region is. One distance transform gives both the ring and the reach.
 void Segmenter::reach_edge(const cv::Mat& grey_roi, cv::Mat& m, cv::Point seed) {
-  cv::bitwise_not(m, grow_);
-  cv::distanceTransform(grow_, dist_, cv::DIST_L2, cv::DIST_MASK_3, CV_32F);
+  chamfer_distance(m, dist_, chamfer_scratch_);  // cv::distanceTransform's DIST_L2 3 x 3 values, in 1/65536 px
   std::array<long, 256> hf{}, hb{};
   long nf = 0, nb = 0;
   for (int y = 0; y < m.rows; ++y) {
     const uchar* g = grey_roi.ptr<uchar>(y);
     const uchar* in = m.ptr<uchar>(y);
-    const float* d = dist_.ptr<float>(y);
+    const std::int32_t* d = dist_.ptr<std::int32_t>(y);
     for (int x = 0; x < m.cols; ++x) {
       if (in[x]) {
         ++hf[g[x]];
         ++nf;
-      } else if (d[x] > 3.f && d[x] <= 6.f) {
+      } else if (d[x] > 3 * kChamferOne && d[x] <= 6 * kChamferOne) {
         ++hb[g[x]];
         ++nb;
       }
@@ -99,11 +100,11 @@ void Segmenter::reach_edge(const cv::Mat& grey_roi, cv::Mat& m, cv::Point seed) 
   const int fg = median(hf, nf), bg = median(hb, nb);
   if (std::abs(fg - bg) < 4) return;  // no measurable contrast: keep the flood's edge
   const float level = 0.5f * static_cast<float>(fg + bg), sgn = fg > bg ? 1.f : -1.f;
-  const float reach = static_cast<float>(cfg_.edge_reach_px);
+  const std::int64_t reach = std::int64_t{cfg_.edge_reach_px} * kChamferOne;
   for (int y = 0; y < m.rows; ++y) {
     const uchar* g = smooth_.ptr<uchar>(y);
     uchar* in = m.ptr<uchar>(y);
-    const float* d = dist_.ptr<float>(y);
+    const std::int32_t* d = dist_.ptr<std::int32_t>(y);
     for (int x = 0; x < m.cols; ++x)
       if (!in[x] && d[x] <= reach && sgn * (static_cast<float>(g[x]) - level) > 0.f) in[x] = 255;
   }
@@ -197,17 +198,41 @@ const Segmentation& Segmenter::segment(const cv::Mat& grey, const Vec2& seed) {
     }
     reach_edge(grey_roi, work_, seed_roi);
   }
-  const cv::Moments mo = cv::moments(work_, true);
-  r.area_px = static_cast<long long>(std::llround(mo.m00));
-  if (r.area_px < cfg_.min_area_px) {
+  // Area, first moments and bounding box in one pass (the sums cv::moments and
+  // cv::boundingRect give, exactly: integers).
+  long long area = 0, sum_x = 0, sum_y = 0;
+  int x_lo = work_.cols, x_hi = -1, y_lo = work_.rows, y_hi = -1;
+  for (int y = 0; y < work_.rows; ++y) {
+    const uchar* row = work_.ptr<uchar>(y);
+    long long n = 0, sx_row = 0;
+    int first = -1, last = -1;
+    for (int x = 0; x < work_.cols; ++x)
+      if (row[x]) {
+        ++n;
+        sx_row += x;
+        if (first < 0) first = x;
+        last = x;
+      }
+    if (n == 0) continue;
+    area += n;
+    sum_x += sx_row;
+    sum_y += n * y;
+    x_lo = std::min(x_lo, first);
+    x_hi = std::max(x_hi, last);
+    y_lo = std::min(y_lo, y);
+    y_hi = y;
+  }
+  r.area_px = area;
+  if (r.area_px < cfg_.min_area_px || area == 0) {
     std::ostringstream os;
     os << "the region grown from seed (" << sx << ", " << sy << ") has " << r.area_px
        << " px, fewer than vision.min_area_px = " << cfg_.min_area_px << ": too small to grasp";
     throw InputError(os.str());
   }
-  r.bbox = cv::boundingRect(work_) + roi.tl();
+  r.bbox = cv::Rect(x_lo, y_lo, x_hi - x_lo + 1, y_hi - y_lo + 1) + roi.tl();
   if (reaches_border(r.bbox)) throw border_error();
-  r.centroid = Vec2(roi.x + mo.m10 / mo.m00, roi.y + mo.m01 / mo.m00);
+  r.centroid = Vec2(roi.x + static_cast<double>(sum_x) / static_cast<double>(area),
+                    roi.y + static_cast<double>(sum_y) / static_cast<double>(area));
   r.mask.create(H, W, CV_8UC1);
   r.mask.setTo(0);
   work_.copyTo(r.mask(roi));

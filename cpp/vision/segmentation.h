@@ -11,7 +11,9 @@
 // where the object ends rather than where its texture changes.
 #pragma once
 
+#include <cstdint>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "core/config.h"
 #include "core/geometry.h"
@@ -45,6 +47,7 @@ class Segmenter {
   cv::Mat filtered_;
   cv::Mat keep_mask_;  // (roi + 2) for the second fill that keeps the seed's part
   cv::Mat work_, smooth_, grow_, dist_, tmp_;  // the region's neighbourhood (roi)
+  std::vector<std::int32_t> chamfer_scratch_;
   Segmentation result_;
   void fill_holes(cv::Mat& m);
   void reach_edge(const cv::Mat& grey_roi, cv::Mat& m, cv::Point seed);
