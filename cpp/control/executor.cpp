@@ -167,10 +167,12 @@ void GraspExecutor::identify_and_calibrate(ExecutionReport& rep) {
 
   // The blob nearest to `near` within `gate`, waiting out drops and hidden LEDs.
   auto blob_near = [&](int f, const Vec2& near, double gate) {
+    bool any_frame = false;
     for (int tries = 0; tries < led_timeout; ++tries) {
       wait(frame_s);
       auto blobs = observe_blobs();
       if (!blobs) continue;
+      any_frame = true;
       double best = gate;
       std::optional<Vec2> hit;
       for (const Vec2& b : *blobs)
@@ -178,6 +180,7 @@ void GraspExecutor::identify_and_calibrate(ExecutionReport& rep) {
       if (hit) return *hit;
       ++rep.fingers[static_cast<std::size_t>(f)].led_lost_frames;
     }
+    if (!any_frame) fail("the camera delivered no frame for " + std::to_string(led_timeout) + " frames");
     fail("LED lost: the " + std::string(kFingerNames[static_cast<std::size_t>(f)]) + "'s LED was not seen for " +
          std::to_string(led_timeout) + " frames during calibration");
   };

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -108,8 +109,14 @@ TEST(Execution, TactileBaselineTouchesWithAllFingers) {
 
 TEST(ExecutionFaults, ShortlyHiddenLedIsWaitedOut) {
   TrialSpec s = random_trial("square", Strategy::Vision, 11);
+  // The visual servo's frames are the trial's last ones (one per iteration); how many the
+  // calibration takes before them depends on how soon the LEDs stand still after each move.
+  const TrialOutcome clean = run_trial(s, ideal());
+  int servo_frames = 0;
+  for (const FingerReport& f : clean.report.fingers) servo_frames = std::max(servo_frames, f.servo_iterations);
+  ASSERT_GT(servo_frames, 12) << clean.report.failure;
   s.faults.hide_led_finger = 1;
-  s.faults.hide_led_from = 30;  // during the visual servo
+  s.faults.hide_led_from = clean.report.frames - servo_frames + 4;  // during the visual servo
   s.faults.hide_led_frames = 6;
   const TrialOutcome o = run_trial(s, ideal());
   EXPECT_GT(o.report.fingers[1].led_lost_frames, 0);
