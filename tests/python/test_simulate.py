@@ -55,6 +55,14 @@ def vision_trial():
     return t
 
 
+def servo_start_frame(trial) -> int:
+    """The first camera frame of the visual servo: its frames are the trial's last ones, one
+    per iteration (how many the calibration takes before them depends on how soon the LEDs
+    stand still after each of its moves)."""
+    d = trial.to_dict()
+    return d["frames"]["captured"] - max(f["servo_iterations"] for f in d["fingers"])
+
+
 @pytest.fixture(scope="module")
 def tactile_trial():
     (t,) = simulate_ideal("hexagon", strategy="tactile", trials=1, random_seed=1)
@@ -189,9 +197,10 @@ def test_bad_outline_file(tmp_path):
 # ---- faults of the simulated camera
 
 
-def test_long_hidden_led_is_a_reported_failure():
+def test_long_hidden_led_is_a_reported_failure(vision_trial):
+    start = servo_start_frame(vision_trial) + 4  # during the visual servo
     (t,) = simulate_ideal("hexagon", trials=1, random_seed=1,
-                           faults=faults(hide_led_finger=0, hide_led_from=30, hide_led_frames=100))
+                           faults=faults(hide_led_finger=0, hide_led_from=start, hide_led_frames=100))
     d = t.to_dict()
     json.dumps(d, allow_nan=False)
     assert t.result == "grasping failure"
@@ -211,7 +220,9 @@ def test_led_hidden_from_the_start_fails_calibration():
 
 
 def test_dropped_frames_and_a_short_hidden_led_are_waited_out(vision_trial):
-    f = faults(drop_frames=[3, 4, 20], hide_led_finger=1, hide_led_from=30, hide_led_frames=10)
+    # The drops during the calibration delay the servo by a frame each; the hide falls in it.
+    start = servo_start_frame(vision_trial) + 8
+    f = faults(drop_frames=[3, 4, 20], hide_led_finger=1, hide_led_from=start, hide_led_frames=10)
     (t,) = simulate_ideal("hexagon", trials=1, random_seed=1, faults=f)
     d = t.to_dict()
     assert t.result == "success", t.report.failure
@@ -378,9 +389,10 @@ def test_cli_simulate_json_and_figures(tmp_path):
     assert "picked up 1/1" in stdout
 
 
-def test_cli_simulate_failure_exit_4_with_report(tmp_path):
+def test_cli_simulate_failure_exit_4_with_report(tmp_path, vision_trial):
     out = tmp_path / "run.json"
-    code, stdout, err = run_cli("simulate", "--profile", "ideal", "hexagon", "--hide-led", "thumb:30:100",
+    start = servo_start_frame(vision_trial) + 4  # the CLI's trial is the fixture's (random seed 1)
+    code, stdout, err = run_cli("simulate", "--profile", "ideal", "hexagon", "--hide-led", f"thumb:{start}:100",
                                 "--json", out)
     assert code == 4, err
     assert "Traceback" not in err
