@@ -500,6 +500,11 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
   double sum = 0;
   for (std::size_t f = 0; f < 4; ++f) sum += plan.grasp.forces[f] * plan.grasp.cos_psi[f];
   rep.grip_n = std::max(e.grip_min_n, e.grip_safety * weight_n / (e.assumed_friction * std::max(sum, 1e-6)));
+  // No finger is asked for more than grip_max_n: a target beyond the tactile sensors' range
+  // (or the driver's force limit) could never be reached, only pressed toward.
+  double largest = 0;
+  for (std::size_t f = 0; f < 4; ++f) largest = std::max(largest, plan.grasp.forces[f] * plan.grasp.cos_psi[f]);
+  if (largest > 0) rep.grip_n = std::min(rep.grip_n, e.grip_max_n / largest);
   for (std::size_t f = 0; f < 4; ++f) {
     target_force_[f] = rep.grip_n * plan.grasp.forces[f] * plan.grasp.cos_psi[f];
     rep.fingers[f].target_force_n = target_force_[f];

@@ -180,6 +180,7 @@ std::vector<Field> fields_of(ExecutionConfig& e) {
           real("assumed_friction", e.assumed_friction, 0.01, 5),
           real("grip_safety", e.grip_safety, 1, 100),
           real("grip_min_n", e.grip_min_n, 0, 100),
+          real("grip_max_n", e.grip_max_n, 0.01, 100),
           real("force_tolerance", e.force_tolerance, 0.01, 0.9),
           real("force_gain_mm_s_per_n", e.force_gain_mm_s_per_n, 1e-3, 1000),
           real("force_timeout_s", e.force_timeout_s, 0.01, 120),

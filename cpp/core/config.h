@@ -183,8 +183,9 @@ struct ExecutionConfig {
   double assumed_density_g_cm3 = 1.0;   ///< for the weight estimate (area x height x density)
   double assumed_height_mm = 25.0;
   double assumed_friction = 0.5;
-  double grip_safety = 3.0;             ///< friction capacity / weight
+  double grip_safety = 5.0;             ///< friction capacity / estimated weight (docs/execution.md: why 5)
   double grip_min_n = 0.3;              ///< smallest grip scale
+  double grip_max_n = 4.0;              ///< largest target normal force of any one finger
   double force_tolerance = 0.15;        ///< relative
   double force_gain_mm_s_per_n = 10.0;  ///< normal-force servo: fingertip speed per newton of error
   double force_timeout_s = 2.0;

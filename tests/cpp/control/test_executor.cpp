@@ -65,15 +65,23 @@ TEST(Execution, VisualServoConvergesWithinTwoPixels) {
 TEST(Execution, ContactDetectedAndForcesWithinTolerance) {
   const TrialOutcome& o = hexagon_trial();
   const ExecutionConfig e;
+  // The force phase servos the grip's scale (the sum of the readings over the sum of the
+  // targets) to 1 within force_tolerance; the ratios between the fingers are the object's
+  // equilibrium's, which the plan's are when the contacts lie where they were planned
+  // (docs/execution.md), so each finger is held to 30 %, as in the realistic trials.
+  double sum_measured = 0, sum_target = 0;
   for (std::size_t f = 0; f < 4; ++f) {
     const FingerReport& r = o.report.fingers[f];
     EXPECT_TRUE(r.contact) << "finger " << f;
     ASSERT_GT(r.target_force_n, 0.0);
+    sum_measured += r.measured_force_n;
+    sum_target += r.target_force_n;
+    EXPECT_NEAR(r.measured_force_n, r.target_force_n, 0.3 * r.target_force_n + 0.05) << "finger " << f;
     // The tactile reading is what the controller servoed; the true contact force agrees
     // with it (the touch sensor's noise and the 1/cos(psi) effect aside).
-    EXPECT_NEAR(r.measured_force_n, r.target_force_n, e.force_tolerance * r.target_force_n + 0.05) << "finger " << f;
     EXPECT_GT(o.contact_force_n[f], 0.5 * r.target_force_n) << "finger " << f;
   }
+  EXPECT_NEAR(sum_measured / sum_target, 1.0, e.force_tolerance + 0.01 / sum_target);
 }
 
 TEST(Execution, HexagonPickedUpAndHeld) {
