@@ -139,8 +139,8 @@ def main(argv=None) -> int:
     if contact:
         print(f"true to planned contact point: median {statistics.median(contact):.2f} mm, max {max(contact):.2f} mm")
     if rtf:
-        print(f"real-time factor (loaded machine): median {statistics.median(rtf):.1f}x, slowest {min(rtf):.1f}x "
-              f"over {len(rtf)} trials")
+        print(f"real-time factor: median {statistics.median(rtf):.1f}x, slowest {min(rtf):.1f}x over {len(rtf)} "
+              f"trials (load average now {os.getloadavg()[0]:.1f}; on a loaded machine it says little about speed)")
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"profile": args.profile, "trials": args.trials, "rows": rows}, f, indent=1)
