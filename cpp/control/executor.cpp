@@ -679,6 +679,17 @@ void GraspExecutor::guarded_approach(ExecutionReport& rep, const std::array<Vec2
   }
 }
 
+double GraspExecutor::filtered_grip_scale(const std::array<double, 4>& raw, std::array<double, 4>& F,
+                                          double alpha) const {
+  double sum_f = 0, sum_target = 0;
+  for (std::size_t f = 0; f < 4; ++f) {
+    F[f] += alpha * (raw[f] - F[f]);
+    sum_f += F[f];
+  }
+  for (double t : target_force_) sum_target += t;
+  return sum_f / std::max(sum_target, 1e-9);
+}
+
 void GraspExecutor::force_control(ExecutionReport& rep) {
   const ExecutionConfig& e = cfg_.execution;
   const double dt = io_.period_s();
@@ -702,12 +713,7 @@ void GraspExecutor::force_control(ExecutionReport& rep) {
   for (double t : target_force_) sum_target += t;
   for (int c = 0; c < max_cycles; ++c) {
     const auto raw = io_.touch();
-    double sum_f = 0;
-    for (std::size_t f = 0; f < 4; ++f) {
-      F[f] += alpha * (raw[f] - F[f]);
-      sum_f += F[f];
-    }
-    const double scale = sum_f / std::max(sum_target, 1e-9);
+    const double scale = filtered_grip_scale(raw, F, alpha);
     const bool ok = std::abs(1.0 - scale) <= e.force_tolerance + 0.01 / std::max(sum_target, 1e-9);
     for (int f = 0; f < 4; ++f) {
       const auto fi = static_cast<std::size_t>(f);
@@ -756,13 +762,7 @@ void GraspExecutor::lift_and_manipulate(ExecutionReport& rep) {
   const double alpha = std::min(1.0, dt / 0.01);
   auto grip_step = [&]() {
     if (!hold_grip || !(sum_target > 0)) return;
-    const auto raw = io_.touch();
-    double sum_f = 0;
-    for (std::size_t f = 0; f < 4; ++f) {
-      F[f] += alpha * (raw[f] - F[f]);
-      sum_f += F[f];
-    }
-    const double scale = sum_f / sum_target;
+    const double scale = filtered_grip_scale(io_.touch(), F, alpha);
     for (int f = 0; f < 4; ++f) {
       const auto fi = static_cast<std::size_t>(f);
       const double v = std::clamp(e.force_gain_mm_s_per_n * (1.0 - scale) * target_force_[fi], -e.approach_speed_mm_s,

@@ -143,6 +143,9 @@ class GraspExecutor {
   std::array<Vec2, 4> approach_dir_mm_{};  ///< unit, toward the object, hand frame
   std::array<double, 4> approach_len_mm_{}; ///< planned approach length (travel limit = this + overrun)
   std::array<double, 4> target_force_{};
+  /// The grip's scale (docs/execution.md, force control): `F` low-pass filtered toward the
+  /// readings `raw` by `alpha`, then the sum of `F` over the sum of the targets.
+  double filtered_grip_scale(const std::array<double, 4>& raw, std::array<double, 4>& F, double alpha) const;
   std::string phase_;
   int frames_ = 0, dropped_ = 0;
 };

@@ -177,6 +177,19 @@ inline double segment_distance(const Vec2& v, const Vec2& u, double a, double b)
   return (v - t * u).norm();
 }
 
+// The posture with abduction q0 and the fingertip centre at horizontal distance r from the
+// base in the tip plane (flexions resolved toward q_comfort), or false: the tail shared by
+// the planner's inverse and the plant's posture solver.
+bool pose_at(const FingerGeometry& g, double base_height_mm, double q0, double r, JointVec& q) noexcept {
+  if (q0 < g.q_min[0] - kJointTol || q0 > g.q_max[0] + kJointTol) return false;
+  const Chain chain(g, base_height_mm);
+  const double ref[3] = {g.q_comfort[1], g.q_comfort[2], g.q_comfort[3]};
+  double f[3];
+  if (!chain.solve(r, ref, f)) return false;
+  q = {clampd(q0, g.q_min[0], g.q_max[0]), f[0], f[1], f[2]};
+  return true;
+}
+
 }  // namespace
 
 HandGeometry default_hand_geometry() {
@@ -324,13 +337,7 @@ bool solve_finger_posture(const FingerGeometry& g, double base_height_mm, const 
   if (!(r > 0)) return false;  // the point below the base has no abduction angle
   const double q0_mid = 0.5 * (g.q_min[0] + g.q_max[0]);
   const double q0 = q0_mid + wrap_pi(std::atan2(v.y(), v.x()) - g.heading_rad - q0_mid);
-  if (q0 < g.q_min[0] - kJointTol || q0 > g.q_max[0] + kJointTol) return false;
-  const Chain chain(g, base_height_mm);
-  const double ref[3] = {g.q_comfort[1], g.q_comfort[2], g.q_comfort[3]};
-  double f[3];
-  if (!chain.solve(r, ref, f)) return false;
-  q = {clampd(q0, g.q_min[0], g.q_max[0]), f[0], f[1], f[2]};
-  return true;
+  return pose_at(g, base_height_mm, q0, r, q);
 }
 
 Eigen::Vector3d FingerKinematics::forward(const JointVec& q) const noexcept { return finger_forward(g_, base_h_, q); }
@@ -342,13 +349,7 @@ bool FingerKinematics::inverse(const Vec2& p, JointVec& q) const noexcept {
   if (r < r_min_ - 1e-9 || r > r_max_ + 1e-9) return false;
   r = clampd(r, r_min_, r_max_);
   const double q0 = q0_mid_ + wrap_pi(std::atan2(v.y(), v.x()) - phi_mid_);
-  if (q0 < g_.q_min[0] - kJointTol || q0 > g_.q_max[0] + kJointTol) return false;
-  const Chain chain(g_, base_h_);
-  const double ref[3] = {g_.q_comfort[1], g_.q_comfort[2], g_.q_comfort[3]};
-  double f[3];
-  if (!chain.solve(r, ref, f)) return false;
-  q = {clampd(q0, g_.q_min[0], g_.q_max[0]), f[0], f[1], f[2]};
-  return true;
+  return pose_at(g_, base_h_, q0, r, q);
 }
 
 Vec2 FingerKinematics::clamp_to_range(const Vec2& p) const noexcept {
