@@ -68,6 +68,10 @@ void bind_control(py::module_& m) {
       .def("clamp_to_range", &FingerKinematics::clamp_to_range, py::arg("p"))
       .def_property_readonly("range_centre", &FingerKinematics::range_centre)
       .def_property_readonly("range_polygon", [](const FingerKinematics& k) { return points_to_numpy(k.range_polygon()); })
+      .def(
+          "range_polygon_inset",
+          [](const FingerKinematics& k, double inset_mm) { return points_to_numpy(k.range_polygon_inset(inset_mm)); },
+          py::arg("inset_mm"), "The range shrunk by inset_mm on every side (mm), as the planner is given it.")
       .def_property_readonly("geometry", &FingerKinematics::geometry);
   py::class_<HandKinematics>(m, "HandKinematics")
       .def(py::init<const HandGeometry&>(), py::arg("geometry") = default_hand_geometry())

@@ -429,9 +429,15 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
     const Vec2 start_px = tracker_.last()[fi];
     const Vec2 start_mm = tip_cmd_[fi];
     auto to_px = [&](const Vec2& mm) -> Vec2 { return start_px + J_[fi] * (mm - start_mm); };
+    // Kept range_inset_mm inside the model's range: the real finger's reach differs from
+    // its model's by the model's error, and a plan at the model's boundary may lie beyond it.
     Polygon poly;
-    poly.reserve(k.range_polygon().size());
-    for (const Vec2& v : k.range_polygon()) poly.push_back(to_px(v));
+    try {
+      poly = k.range_polygon_inset(e.range_inset_mm);
+    } catch (const InputError& err) {
+      fail(std::string("execution.range_inset_mm: the ") + kFingerNames[fi] + "'s range: " + err.what());
+    }
+    for (Vec2& v : poly) v = to_px(v);
     Finger& fg = hand.fingers[fi];
     fg.name = kFingerNames[fi];
     fg.start = start_px;

@@ -172,6 +172,7 @@ std::vector<Field> fields_of(ExecutionConfig& e) {
           integer_f("plan_attempts", e.plan_attempts, 1, 100),
           real("approach_distance_mm", e.approach_distance_mm, 0.5, 100),
           real("path_clearance_mm", e.path_clearance_mm, 0, 50),
+          real("range_inset_mm", e.range_inset_mm, 0, 20),
           real("approach_speed_mm_s", e.approach_speed_mm_s, 0.1, 500),
           real("approach_overrun_mm", e.approach_overrun_mm, 0.5, 100),
           real("contact_threshold_n", e.contact_threshold_n, 1e-3, 10),

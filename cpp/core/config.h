@@ -177,6 +177,7 @@ struct ExecutionConfig {
   int plan_attempts = 4;                ///< GA runs (seeds random_seed, +1, ...) until every route is clear and reachable
   double approach_distance_mm = 10.0;   ///< pre-contact point this far out along the approach line
   double path_clearance_mm = 5.0;       ///< fingertip surface kept this far from the object on the way to the preshape
+  double range_inset_mm = 4.0;          ///< the planner keeps every finger this far inside its model's range (model error)
   double approach_speed_mm_s = 10.0;    ///< guarded approach
   double approach_overrun_mm = 12.0;    ///< beyond the planned contact without touch: no contact
   double contact_threshold_n = 0.05;

@@ -302,21 +302,47 @@ FingerKinematics::FingerKinematics(const FingerGeometry& g, double base_height_m
 
   // Polygon, counter-clockwise as displayed (y down: the angle falls along the outer arc),
   // like Hand::for_frame's ranges.
-  const int n_outer = 48, n_inner = 24;
-  polygon_.clear();
-  polygon_.reserve(n_outer + n_inner);
-  const double phi0 = phi_mid_ - half_span_, phi1 = phi_mid_ + half_span_;
-  for (int k = 0; k < n_outer; ++k) {
-    const double phi = phi1 - (phi1 - phi0) * k / (n_outer - 1);
-    polygon_.push_back(g_.base_mm + r_max_ * Vec2(std::cos(phi), std::sin(phi)));
-  }
-  for (int k = 0; k < n_inner; ++k) {
-    const double phi = phi0 + (phi1 - phi0) * k / (n_inner - 1);
-    polygon_.push_back(g_.base_mm + r_min_ * Vec2(std::cos(phi), std::sin(phi)));
-  }
+  polygon_ = sector_polygon(0.0);
 
   if (!(range_margin(centre_) > 0)) throw InputError(who + ": the range centre lies outside the range");
   if (!(range_margin(g_.start_mm) > 0)) throw InputError(who + ": the start lies outside the range");
+}
+
+Polygon FingerKinematics::sector_polygon(double inset) const {
+  // The sector's inward offset by `inset`: arcs of radius r_min + inset and r_max - inset,
+  // each ending where it meets the straight edges moved inward by `inset` (a point at
+  // radius r on such an edge lies asin(inset / r) inside the abduction limit).
+  // When the moved edges meet before the inner arc (at the apex, radius inset / sin(half
+  // span)), the inner boundary is that one point.
+  const double ro = r_max_ - inset;
+  const double apex = inset > 0 ? inset / std::sin(half_span_) : 0.0;
+  const double ri = std::max(r_min_ + inset, apex);
+  const double ho = half_span_ - std::asin(std::min(1.0, inset / ro));
+  const double hi = half_span_ - std::asin(std::min(1.0, inset / ri));
+  const int n_outer = 48, n_inner = ri > r_min_ + inset ? 1 : 24;
+  Polygon poly;
+  poly.reserve(n_outer + n_inner);
+  const double o0 = phi_mid_ - ho, o1 = phi_mid_ + ho, i0 = phi_mid_ - hi, i1 = phi_mid_ + hi;
+  for (int k = 0; k < n_outer; ++k) {
+    const double phi = o1 - (o1 - o0) * k / (n_outer - 1);
+    poly.push_back(g_.base_mm + ro * Vec2(std::cos(phi), std::sin(phi)));
+  }
+  for (int k = 0; k < n_inner; ++k) {
+    const double phi = n_inner == 1 ? phi_mid_ : i0 + (i1 - i0) * k / (n_inner - 1);
+    poly.push_back(g_.base_mm + ri * Vec2(std::cos(phi), std::sin(phi)));
+  }
+  return poly;
+}
+
+Polygon FingerKinematics::range_polygon_inset(double inset_mm) const {
+  if (!(inset_mm >= 0) || !std::isfinite(inset_mm))
+    throw InputError("the range inset must be a finite distance >= 0 mm, got " + fmt(inset_mm));
+  if (inset_mm == 0) return polygon_;
+  const double room = range_margin(centre_);
+  if (!(inset_mm < room))
+    throw InputError("an inset of " + fmt(inset_mm) + " mm leaves no range around the range centre (" + fmt(room) +
+                     " mm inside the boundary)");
+  return sector_polygon(inset_mm);
 }
 
 Eigen::Vector3d finger_forward(const FingerGeometry& g, double base_height_mm, const JointVec& q) noexcept {

@@ -89,12 +89,20 @@ class FingerKinematics {
   Vec2 range_centre() const noexcept { return centre_; }
   /// Range boundary in the tip plane (hand frame, mm), counter-clockwise as displayed.
   const Polygon& range_polygon() const noexcept { return polygon_; }
+  /// The range shrunk by inset_mm on every side (the annular sector's inward offset: radii
+  /// r_min + inset and r_max - inset, straight edges moved inward by inset), for a planner
+  /// that must stay clear of the boundary by what the model may be wrong by. Allocates; not
+  /// for the real-time cycle. Throws InputError when the inset range would not contain the
+  /// range centre with room to spare (inset >= the centre's own margin) or inset < 0.
+  Polygon range_polygon_inset(double inset_mm) const;
   const FingerGeometry& geometry() const noexcept { return g_; }
   /// The range's radii about the base: the horizontal reach in the tip plane (mm).
   double r_min() const noexcept { return r_min_; }
   double r_max() const noexcept { return r_max_; }
 
  private:
+  Polygon sector_polygon(double inset) const;  ///< the range's sector, offset inward by inset (mm)
+
   FingerGeometry g_;
   double base_h_ = 0;
   Vec2 centre_ = Vec2::Zero();

@@ -3,6 +3,7 @@
 // the inverse kinematics, clamping, and the default hand's layout.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "../test_support.h"
@@ -421,6 +422,41 @@ TEST(FingerKinematics, RangeMarginOfSimplePoints) {
   EXPECT_NEAR(k.range_margin(g.base_mm + (r1 + 3) * up), -3.0, 1e-9);
   EXPECT_NEAR(k.range_margin(g.base_mm + (r0 - 2) * up), -2.0, 1e-9);
   EXPECT_NEAR(k.range_margin(g.base_mm), -r0, 1e-9);
+}
+
+// The planner's range (execution.range_inset_mm): the sector's inward offset. Its vertices
+// lie exactly `inset` inside the range, and a point is in it when it lies more than `inset`
+// inside the range (up to the chords' sagitta along the arcs, under 0.3 mm).
+TEST(FingerKinematics, InsetRangeIsTheInwardOffset) {
+  std::mt19937 rng(11);
+  for (int f = 0; f < 4; ++f) {
+    const FingerKinematics& k = hand().finger(f);
+    const Polygon same = k.range_polygon_inset(0.0);
+    ASSERT_EQ(same.size(), k.range_polygon().size());
+    for (std::size_t i = 0; i < same.size(); ++i) EXPECT_EQ(same[i], k.range_polygon()[i]);
+    for (double inset : {1.0, 4.0, 10.0}) {
+      const Polygon poly = k.range_polygon_inset(inset);
+      for (const Vec2& v : poly) EXPECT_NEAR(k.range_margin(v), inset, 1e-9) << "finger " << f << " inset " << inset;
+      EXPECT_TRUE(point_in_polygon(poly, k.range_centre()));
+      int inside = 0, outside = 0;
+      for (int n = 0; n < 4000; ++n) {
+        const Vec2 p = sample_around(k, rng);
+        const double m = k.range_margin(p);
+        if (m > inset + 0.3) {
+          EXPECT_TRUE(point_in_polygon(poly, p)) << "margin " << m;
+          ++inside;
+        } else if (m < inset - 0.05) {
+          EXPECT_FALSE(point_in_polygon(poly, p)) << "margin " << m;
+          ++outside;
+        }
+      }
+      EXPECT_GT(inside, 100);
+      EXPECT_GT(outside, 100);
+    }
+    EXPECT_THROW(k.range_polygon_inset(-1.0), InputError);
+    EXPECT_THROW(k.range_polygon_inset(std::nan("")), InputError);
+    EXPECT_THROW(k.range_polygon_inset(k.range_margin(k.range_centre())), InputError);
+  }
 }
 
 TEST(FingerKinematics, BadGeometryThrows) {
