@@ -12,6 +12,11 @@ namespace vgrasp {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+// A user's outline has no documented mass: it gets the paper objects' density (their
+// documented masses over their prisms' volumes: 1.05-1.29 g/cm^3, mean 1.16), so that a
+// small outline is not made of lead nor a large one of foam.
+constexpr double kOutlineDensity_g_mm3 = 1.15e-3;
+constexpr double kOutlineHeight_mm = 25.0;
 }
 
 SimulatedHandIO::SimulatedHandIO(Plant& plant, SimCamera& camera, int steps_per_cycle)
@@ -76,8 +81,8 @@ SimWorld make_world(const TrialSpec& spec, const Config& cfg) {
     const Vec2 c = area_centroid(o);
     os.name = spec.object;
     for (const Vec2& p : o) os.outline_mm.push_back(p - c);
-    os.height_mm = 25.0;
-    os.mass_g = 40.0;
+    os.height_mm = kOutlineHeight_mm;
+    os.mass_g = std::abs(signed_area(os.outline_mm)) * kOutlineHeight_mm * kOutlineDensity_g_mm3;
     os.friction = 0.8;
   } else {
     os = object_spec(spec.object);

@@ -150,6 +150,8 @@ def test_outline_array_and_file(tmp_path):
     (from_file,) = simulate_ideal(str(f), trials=1, random_seed=2)
     assert from_array.object_name == "outline" and from_file.object_name == "block"
     assert from_array.result == "success", from_array.report.failure
+    # An outline has no documented mass: the paper objects' density, 1.15 g/cm^3, 25 mm tall.
+    assert from_array.to_dict()["placement"]["mass_g"] == pytest.approx(44.0 * 44.0 * 25.0 * 1.15e-3, abs=0.01)
     a, b = comparable(from_array.to_dict()), comparable(from_file.to_dict())
     assert a.pop("object") == "outline" and b.pop("object") == "block"
     assert a == b  # the same points give the same trial, from an array or a file
