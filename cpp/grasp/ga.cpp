@@ -31,6 +31,10 @@ GeneticAlgorithm::GeneticAlgorithm(const GAConfig& cfg) : cfg_(cfg) {
   alias_.reserve(P + 1);
   small_.reserve(P + 1);
   large_.reserve(P + 1);
+  pending_.reserve(P + 1);
+  batch_s_.reserve(P + 1);
+  batch_f_.reserve(P + 1);
+  batch_fc_.reserve(P + 1);
   result_.history_best.reserve(static_cast<std::size_t>(cfg_.generations) + 1);
   result_.history_mean.reserve(static_cast<std::size_t>(cfg_.generations) + 1);
 }
@@ -176,26 +180,45 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
     r.history_best.push_back(best);
     r.history_mean.push_back(sum / static_cast<double>(f.size()));
   };
-  auto evaluate = [&](const GraspParams& c, std::vector<double>& f, std::vector<unsigned char>& fc) {
-    bool cfc = false;
-    f.push_back(q.fitness(c, &cfc));
-    fc.push_back(cfc ? 1 : 0);
-    if (cfc && f.back() > best_fc_f) {
-      best_fc_f = f.back();
-      best_fc_s = c;
+  // A generation's children do not depend on each other's fitness (selection reads the
+  // previous population's), so they are made first, in the order of the random draws, and
+  // evaluated together afterwards in that same order (GraspQuality::fitness_batch, the same
+  // values as one fitness() call each): the run is the one of evaluating each child as it is made.
+  auto evaluate_pending = [&](std::vector<double>& f, std::vector<unsigned char>& fc) {
+    const std::size_t m = pending_.size();
+    batch_s_.resize(m);
+    batch_f_.resize(m);
+    batch_fc_.resize(m);
+    for (std::size_t j = 0; j < m; ++j) batch_s_[j] = next_[pending_[j]];
+    q.fitness_batch(batch_s_.data(), m, batch_f_.data(), batch_fc_.data());
+    for (std::size_t j = 0; j < m; ++j) {
+      f[pending_[j]] = batch_f_[j];
+      fc[pending_[j]] = batch_fc_[j];
+      if (batch_fc_[j] && batch_f_[j] > best_fc_f) {
+        best_fc_f = batch_f_[j];
+        best_fc_s = batch_s_[j];
+      }
     }
+    r.evaluations += static_cast<long long>(m);
   };
 
   pop_.resize(P);
-  fit_.clear();
-  fc_.clear();
+  fit_.resize(P);
+  fc_.resize(P);
+  next_.resize(P);
+  next_fit_.resize(P);
+  next_fc_.resize(P);
   alias_prob_.resize(P);
   alias_.resize(P);
+  pending_.clear();
   for (std::size_t i = 0; i < P; ++i) {
-    pop_[i] = random_individual(q, rng);
-    evaluate(pop_[i], fit_, fc_);
+    next_[i] = random_individual(q, rng);
+    pending_.push_back(i);
   }
-  r.evaluations += static_cast<long long>(P);
+  evaluate_pending(next_fit_, next_fc_);
+  pop_.swap(next_);
+  fit_.swap(next_fit_);
+  fc_.swap(next_fc_);
   record(fit_);
 
   const double sigma_ratio = cfg_.mutation_sigma_final / cfg_.mutation_sigma;
@@ -203,42 +226,39 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
     const double sigma = cfg_.generations > 1
                              ? cfg_.mutation_sigma * std::pow(sigma_ratio, static_cast<double>(gen) / (cfg_.generations - 1))
                              : cfg_.mutation_sigma;
-    next_.clear();
-    next_fit_.clear();
-    next_fc_.clear();
+    pending_.clear();
+    std::size_t w = 0;  // next_[0, w) made so far
     for (std::size_t k = 0; k < K; ++k) {
       const std::size_t b = bounds[k], e = bounds[k + 1], end = e;  // island k, in pop_ and (same places) in next_
       const bool all_zero = build_selection(b, e);
-      if (cfg_.elitism) {
-        const std::size_t bi = static_cast<std::size_t>(std::max_element(fit_.begin() + static_cast<long>(b),
-                                                                          fit_.begin() + static_cast<long>(e)) - fit_.begin());
-        next_.push_back(pop_[bi]);
-        next_fit_.push_back(fit_[bi]);
-        next_fc_.push_back(fc_[bi]);
-      }
-      auto add = [&](const GraspParams& c) {
-        next_.push_back(c);
-        evaluate(c, next_fit_, next_fc_);
-        ++r.evaluations;
+      auto keep = [&](std::size_t a) {  // a copy with its known fitness
+        next_[w] = pop_[a];
+        next_fit_[w] = fit_[a];
+        next_fc_[w] = fc_[a];
+        ++w;
+      };
+      if (cfg_.elitism)
+        keep(static_cast<std::size_t>(std::max_element(fit_.begin() + static_cast<long>(b), fit_.begin() + static_cast<long>(e)) -
+                                      fit_.begin()));
+      auto add = [&](const GraspParams& c) {  // a new child, evaluated with the generation's others
+        next_[w] = c;
+        pending_.push_back(w);
+        ++w;
       };
       auto sel = [&]() { return static_cast<std::size_t>(select(rng, b, e, all_zero)); };
-      while (next_.size() < end) {
+      while (w < end) {
         const GAOperator op = draw_operator(rng);
-        const std::size_t before = next_.size();
+        const std::size_t before = w;
         switch (op) {
-          case GAOperator::Replication: {
-            const std::size_t a = sel();
-            next_.push_back(pop_[a]);
-            next_fit_.push_back(fit_[a]);
-            next_fc_.push_back(fc_[a]);
+          case GAOperator::Replication:
+            keep(sel());
             break;
-          }
           case GAOperator::Crossover: {
             const std::size_t a = sel(), bb = sel();
             GraspParams c1, c2;
             crossover(pop_[a], pop_[bb], rng.below(3), c1, c2);
             add(c1);
-            if (next_.size() < end) add(c2);
+            if (w < end) add(c2);
             break;
           }
           case GAOperator::Mutation: {
@@ -262,9 +282,10 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
             break;
           }
         }
-        r.operator_counts[static_cast<std::size_t>(op)] += static_cast<long long>(next_.size() - before);
+        r.operator_counts[static_cast<std::size_t>(op)] += static_cast<long long>(w - before);
       }
     }
+    evaluate_pending(next_fit_, next_fc_);
     pop_.swap(next_);
     fit_.swap(next_fit_);
     fc_.swap(next_fc_);
@@ -281,11 +302,11 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
       for (std::size_t k = 0; k < KK; ++k) bs[k] = pop_[best_of[k]], bf[k] = fit_[best_of[k]], bc[k] = fc_[best_of[k]];
       for (std::size_t k = 0; k < KK; ++k) {
         const std::size_t to = (k + 1) % KK;
-        const std::size_t w = static_cast<std::size_t>(std::min_element(fit_.begin() + static_cast<long>(bounds[to]),
-                                                                        fit_.begin() + static_cast<long>(bounds[to + 1])) - fit_.begin());
-        pop_[w] = bs[k];
-        fit_[w] = bf[k];
-        fc_[w] = bc[k];
+        const std::size_t worst = static_cast<std::size_t>(std::min_element(fit_.begin() + static_cast<long>(bounds[to]),
+                                                                            fit_.begin() + static_cast<long>(bounds[to + 1])) - fit_.begin());
+        pop_[worst] = bs[k];
+        fit_[worst] = bf[k];
+        fc_[worst] = bc[k];
       }
     }
     record(fit_);

@@ -73,6 +73,11 @@ class GeneticAlgorithm {
   std::vector<GraspParams> pop_, next_;
   std::vector<double> fit_, next_fit_;
   std::vector<unsigned char> fc_, next_fc_;  // force closure of each individual (under the requirement)
+  // A generation's new children (places in next_) and their batched evaluation.
+  std::vector<std::size_t> pending_;
+  std::vector<GraspParams> batch_s_;
+  std::vector<double> batch_f_;
+  std::vector<unsigned char> batch_fc_;
   // Fitness-proportional selection in O(1) per draw: Walker's alias table, rebuilt per generation
   // (per island; alias_ holds population indices).
   std::vector<double> alias_prob_;

@@ -7,6 +7,13 @@
 #include "core/errors.h"
 #include "grasp/epsilon.h"
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define VGRASP_Q_AVX2 1
+#include <immintrin.h>
+#else
+#define VGRASP_Q_AVX2 0
+#endif
+
 namespace vgrasp {
 
 namespace {
@@ -155,6 +162,21 @@ GraspQuality::GraspQuality(Contour contour, Hand hand, const QualityConfig& cfg)
       if (fits_[static_cast<std::size_t>(f)][static_cast<std::size_t>(k)]) start.push_back(k);
     if (start.empty()) start = in_range_[static_cast<std::size_t>(f)];
   }
+  // The batched path's padded tables (sample n is sample 0, n + 1 is sample 1).
+  auto padded = [n](auto& out, auto at) {
+    out.resize(n + 2);
+    for (std::size_t k = 0; k < n + 2; ++k) out[k] = at(k < n ? k : k - n);
+  };
+  padded(tx_, [&](std::size_t k) { return contour_.points()[k].x(); });
+  padded(ty_, [&](std::size_t k) { return contour_.points()[k].y(); });
+  padded(tnx_, [&](std::size_t k) { return contour_.normals()[k].x(); });
+  padded(tny_, [&](std::size_t k) { return contour_.normals()[k].y(); });
+  for (std::size_t f = 0; f < 4; ++f) {
+    padded(trho_[f], [&](std::size_t k) { return rho_[f][k]; });
+    padded(tfit_[f], [&](std::size_t k) { return static_cast<int>(seg_fits_[f][k]); });
+  }
+  g3_num0_ = 4.0 * L_;
+  g3_den_ = 4.0 * (L_ - l_) + eps_;
 }
 
 double GraspQuality::operator()(const GraspParams& s) const { return q_fast(s, nullptr); }
@@ -215,6 +237,180 @@ double GraspQuality::q_fast(const GraspParams& s, Contacts* out) const {
   // g3: contacts near the centre of mass.
   const double g3 = std::clamp((4.0 * L_ - sum_v + eps_) / (4.0 * (L_ - l_) + eps_), 0.0, 1.0);
   return g1 * g2 * g3 * g4;
+}
+
+#if VGRASP_Q_AVX2
+namespace {
+#define VGRASP_AVX2_INLINE __attribute__((target("avx2"), always_inline)) inline
+// (1 - t) tab[k] + t tab[k + 1] per lane, as q_fast interpolates.
+// A gather of tab[k] per lane (the masked form with every lane on: the plain intrinsic
+// leaves its pass-through operand undefined, which GCC 12 warns about).
+VGRASP_AVX2_INLINE __m256d gather4(const double* tab, __m128i k) {
+  return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), tab, k, _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), 8);
+}
+VGRASP_AVX2_INLINE __m128i gather4(const int* tab, __m128i k) {
+  return _mm_mask_i32gather_epi32(_mm_setzero_si128(), tab, k, _mm_set1_epi32(-1), 4);
+}
+VGRASP_AVX2_INLINE __m256d lerp4(const std::vector<double>& tab, __m128i k, __m128i k1, __m256d t, __m256d omt) {
+  const __m256d a = gather4(tab.data(), k), b = gather4(tab.data(), k1);
+  return _mm256_add_pd(_mm256_mul_pd(omt, a), _mm256_mul_pd(t, b));
+}
+VGRASP_AVX2_INLINE bool all_lanes(__m256d mask) { return _mm256_movemask_pd(mask) == 0xF; }
+#undef VGRASP_AVX2_INLINE
+}  // namespace
+
+// q_fast for four grasps, one per lane, operation for operation: the same products, sums,
+// quotients and square roots in the same order (IEEE results, no fused multiply-add), the
+// same comparisons (an early exit of q_fast is a lane marked bad), and the same libm exp
+// per lane. Every gene must lie in [0, 1) (the caller checks).
+__attribute__((target("avx2"))) void GraspQuality::q_avx2(const GraspParams* s, double* q, Contacts* out) const {
+  const __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
+  const __m256d nd = _mm256_set1_pd(static_cast<double>(contour_.size()));
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  __m128i k[4], k1[4];
+  __m256d t[4], omt[4];
+  for (std::size_t i = 0; i < 4; ++i) {
+    const __m256d x = _mm256_mul_pd(_mm256_set_pd(s[3][i], s[2][i], s[1][i], s[0][i]), nd);
+    k[i] = _mm256_cvttpd_epi32(x);  // locate(): truncation (x >= 0), t = x - k
+    k1[i] = _mm_add_epi32(k[i], _mm_set1_epi32(1));
+    t[i] = _mm256_sub_pd(x, _mm256_cvtepi32_pd(k[i]));
+    omt[i] = _mm256_sub_pd(one, t[i]);
+  }
+  auto give_zero = [q]() {
+    for (int j = 0; j < 4; ++j) q[j] = 0.0;
+  };
+  // g5 (tabulated part): the fingertip fits at both ends of its segment.
+  __m256d bad = zero;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const __m128i fit = gather4(tfit_[i].data(), k[i]);
+    bad = _mm256_or_pd(bad, _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm_cmpeq_epi32(fit, _mm_setzero_si128()))));
+  }
+  if (all_lanes(bad)) return give_zero();
+  // g4: every contact inside its finger's range.
+  __m256d g4 = zero;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const __m256d rho = lerp4(trho_[i], k[i], k1[i], t[i], omt[i]);
+    bad = _mm256_or_pd(bad, _mm256_cmp_pd(rho, one, _CMP_NLT_UQ));
+    g4 = _mm256_add_pd(g4, _mm256_sub_pd(one, rho));
+  }
+  if (all_lanes(bad)) return give_zero();
+  g4 = _mm256_mul_pd(g4, _mm256_set1_pd(0.25));
+  // g5: fingertips must not overlap.
+  __m256d px[4], py[4];
+  for (std::size_t i = 0; i < 4; ++i) {
+    px[i] = lerp4(tx_, k[i], k1[i], t[i], omt[i]);
+    py[i] = lerp4(ty_, k[i], k1[i], t[i], omt[i]);
+  }
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t j = i + 1; j < 4; ++j) {
+      const __m256d dx = _mm256_sub_pd(px[i], px[j]), dy = _mm256_sub_pd(py[i], py[j]);
+      const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+      bad = _mm256_or_pd(bad, _mm256_cmp_pd(d2, _mm256_set1_pd(touch2_[i][j]), _CMP_LT_OQ));
+    }
+  if (all_lanes(bad)) return give_zero();
+  // g1: unit directions toward the centre of mass, forces in equilibrium (the paper model).
+  const __m256d cx = _mm256_set1_pd(contour_.centroid().x()), cy = _mm256_set1_pd(contour_.centroid().y());
+  __m256d ux[4], uy[4], sum_v = zero;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const __m256d vx = _mm256_sub_pd(px[i], cx), vy = _mm256_sub_pd(py[i], cy);
+    const __m256d len = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy)));
+    bad = _mm256_or_pd(bad, _mm256_cmp_pd(len, _mm256_set1_pd(1e-12), _CMP_LT_OQ));
+    ux[i] = _mm256_div_pd(vx, len);
+    uy[i] = _mm256_div_pd(vy, len);
+    sum_v = _mm256_add_pd(sum_v, len);
+  }
+  const __m256d a = ux[1], b = _mm256_add_pd(ux[2], ux[3]);
+  const __m256d c = uy[1], d = _mm256_add_pd(uy[2], uy[3]);
+  const __m256d det = _mm256_sub_pd(_mm256_mul_pd(a, d), _mm256_mul_pd(b, c));
+  bad = _mm256_or_pd(bad, _mm256_cmp_pd(_mm256_andnot_pd(sign, det), _mm256_set1_pd(1e-12), _CMP_LT_OQ));
+  const __m256d rx = _mm256_xor_pd(ux[0], sign), ry = _mm256_xor_pd(uy[0], sign);
+  const __m256d m1 = _mm256_div_pd(_mm256_sub_pd(_mm256_mul_pd(rx, d), _mm256_mul_pd(b, ry)), det);
+  const __m256d m2 = _mm256_div_pd(_mm256_sub_pd(_mm256_mul_pd(a, ry), _mm256_mul_pd(c, rx)), det);
+  const __m256d limit = _mm256_set1_pd(hand_.force_limit);
+  const __m256d feasible = _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(m1, zero, _CMP_GE_OQ), _mm256_cmp_pd(m2, zero, _CMP_GE_OQ)),
+                                         _mm256_and_pd(_mm256_cmp_pd(m1, limit, _CMP_LE_OQ), _mm256_cmp_pd(m2, limit, _CMP_LE_OQ)));
+  bad = _mm256_or_pd(bad, _mm256_andnot_pd(feasible, _mm256_castsi256_pd(_mm256_set1_epi64x(-1))));
+  if (all_lanes(bad)) return give_zero();
+  // g2: worst ratio of normal to total force (normal interpolated between samples).
+  __m256d g2 = one;
+  alignas(32) double st[6][4];
+  for (std::size_t i = 0; i < 4; ++i) {
+    const __m256d nx = lerp4(tnx_, k[i], k1[i], t[i], omt[i]), ny = lerp4(tny_, k[i], k1[i], t[i], omt[i]);
+    const __m256d len = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(nx, nx), _mm256_mul_pd(ny, ny)));
+    const __m256d nkx = gather4(tnx_.data(), k[i]), nky = gather4(tny_.data(), k[i]);
+    const __m256d has = _mm256_cmp_pd(len, zero, _CMP_GT_OQ);
+    const __m256d cn = _mm256_div_pd(_mm256_add_pd(_mm256_mul_pd(ux[i], nx), _mm256_mul_pd(uy[i], ny)), len);
+    const __m256d ck = _mm256_add_pd(_mm256_mul_pd(ux[i], nkx), _mm256_mul_pd(uy[i], nky));
+    const __m256d cpsi = _mm256_blendv_pd(ck, cn, has);
+    g2 = _mm256_min_pd(cpsi, g2);  // std::min(g2, c): c where c < g2, else g2
+    if (out) {
+      _mm256_store_pd(st[0], px[i]);
+      _mm256_store_pd(st[1], py[i]);
+      _mm256_store_pd(st[2], _mm256_blendv_pd(nkx, nx, has));
+      _mm256_store_pd(st[3], _mm256_blendv_pd(nky, ny, has));
+      _mm256_store_pd(st[4], cpsi);
+      for (std::size_t j = 0; j < 4; ++j) {
+        out[j].p[i] = Vec2(st[0][j], st[1][j]);
+        out[j].n[i] = Vec2(st[2][j], st[3][j]);
+        out[j].cos_psi[i] = st[4][j];
+      }
+    }
+  }
+  bad = _mm256_or_pd(bad, _mm256_cmp_pd(g2, zero, _CMP_LE_OQ));
+  const int bad_mask = _mm256_movemask_pd(bad);
+  alignas(32) double vm1[4], vm2[4], vg2[4], vg4[4], vsum[4];
+  _mm256_store_pd(vm1, m1);
+  _mm256_store_pd(vm2, m2);
+  _mm256_store_pd(vg2, g2);
+  _mm256_store_pd(vg4, g4);
+  _mm256_store_pd(vsum, sum_v);
+  for (std::size_t j = 0; j < 4; ++j) {
+    if (bad_mask & (1 << j)) {
+      q[j] = 0.0;
+      continue;
+    }
+    const double a2 = std::abs(vm2[j] - 0.5);
+    const double g1 = std::exp(-(std::abs(vm1[j] - 0.5) + a2 + a2));
+    const double g3 = std::clamp((g3_num0_ - vsum[j] + eps_) / g3_den_, 0.0, 1.0);
+    q[j] = g1 * vg2[j] * g3 * vg4[j];
+    if (out) out[j].m = {1.0, vm1[j], vm2[j], vm2[j]};
+  }
+}
+#endif
+
+void GraspQuality::fitness_batch(const GraspParams* s, std::size_t n, double* f, unsigned char* force_closure) const {
+  std::size_t i = 0;
+#if VGRASP_Q_AVX2
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2 && model_ == ForceModel::Paper) {
+    auto in01 = [](const GraspParams& x) {
+      return x[0] >= 0.0 && x[0] < 1.0 && x[1] >= 0.0 && x[1] < 1.0 && x[2] >= 0.0 && x[2] < 1.0 && x[3] >= 0.0 && x[3] < 1.0;
+    };
+    std::array<Contacts, 4> c;
+    double qv[4];
+    for (; i + 4 <= n; i += 4) {
+      if (!(in01(s[i]) && in01(s[i + 1]) && in01(s[i + 2]) && in01(s[i + 3]))) {
+        for (std::size_t j = i; j < i + 4; ++j) {
+          bool fc = false;
+          f[j] = fitness(s[j], &fc);
+          if (force_closure) force_closure[j] = fc ? 1 : 0;
+        }
+        continue;
+      }
+      q_avx2(s + i, qv, require_fc_ ? c.data() : nullptr);
+      for (std::size_t j = 0; j < 4; ++j) {
+        const bool fc = require_fc_ && qv[j] > 0.0 && closure_of(c[j]);
+        f[i + j] = !require_fc_ || fc ? qv[j] : kNonClosurePenalty * qv[j];
+        if (force_closure) force_closure[i + j] = fc ? 1 : 0;
+      }
+    }
+  }
+#endif
+  for (; i < n; ++i) {
+    bool fc = false;
+    f[i] = fitness(s[i], &fc);
+    if (force_closure) force_closure[i] = fc ? 1 : 0;
+  }
 }
 
 bool GraspQuality::closure_of(const Contacts& c) const {

@@ -51,6 +51,12 @@ class GraspQuality {
   /// `force_closure` (when given) receives whether the grasp is force closure (Q > 0 and
   /// epsilon > 0; false when the requirement is off and Q alone was computed).
   double fitness(const GraspParams& s, bool* force_closure = nullptr) const;
+  /// fitness() of n grasps at once: f[i] = fitness(s[i], &fc) and force_closure[i] = fc,
+  /// the same values to the bit, in the same order. Where the processor has AVX2, Q is
+  /// evaluated four grasps at a time with the scalar path's arithmetic operation for
+  /// operation (no fused multiply-add; exp per grasp from the same libm), so the results
+  /// do not depend on the path taken. `force_closure` may be null.
+  void fitness_batch(const GraspParams* s, std::size_t n, double* f, unsigned char* force_closure) const;
   /// Whether the grasp has Q > 0 and epsilon > 0.
   bool force_closure(const GraspParams& s) const;
   /// Ferrari-Canny epsilon of the contacts of s (quality.friction; torques over max_radius).
@@ -77,6 +83,8 @@ class GraspQuality {
     std::array<double, 4> m, cos_psi;
   };
   double q_fast(const GraspParams& s, Contacts* out) const;
+  // Q of s[0..3] (every gene in [0, 1)) into q[0..3], contacts into out[0..3] when given.
+  void q_avx2(const GraspParams* s, double* q, Contacts* out) const;
   bool closure_of(const Contacts& c) const;
   Contour contour_;
   Hand hand_;
@@ -92,6 +100,12 @@ class GraspQuality {
   std::array<std::vector<unsigned char>, 4> fits_;  // fingertip fit of each finger at each sample (1 = fits)
   std::array<std::vector<unsigned char>, 4> seg_fits_;  // ... at both ends of segment k (samples k, k + 1)
   std::array<std::array<double, 4>, 4> touch2_{};  // (r_i + r_j)^2: closer contacts overlap
+  // The batched path's tables: samples 0..n-1 then samples 0 and 1 again, so that k + 1
+  // needs no wrap (and k = n, s * n rounding up to n, reads sample 0 as locate() makes it).
+  std::vector<double> tx_, ty_, tnx_, tny_;           // points and outward normals
+  std::array<std::vector<double>, 4> trho_;          // rho of each finger
+  std::array<std::vector<int>, 4> tfit_;             // seg_fits_ of each finger (1 = fits)
+  double g3_num0_ = 0, g3_den_ = 1;                  // 4 L and 4 (L - l) + eps, as q_fast computes them
 };
 
 }  // namespace vgrasp
