@@ -48,21 +48,56 @@ void GeneticAlgorithm::crossover(const GraspParams& a, const GraspParams& b, int
   }
 }
 
+namespace {
+
+// wrap01 and periodic_diff (core/geometry.h) to the bit, without their branches on the
+// sign of the argument, which the operators' random arguments make unpredictable: for
+// |x| < 2^31 the truncation t is exact and x - t is the exact fraction f; floor(x) is t or
+// t - 1, and x - (t - 1) rounds the same real number as f + 1. Adding 0.0 turns the -0 of
+// x = -0 into the +0 that x - floor(x) gives there. Anything else (huge, not finite) goes
+// through wrap01 itself.
+inline double wrap01_fast(double x) {
+  if (!(std::abs(x) < 2147483648.0)) return wrap01(x);
+  const double f = x - static_cast<double>(static_cast<int>(x));
+  const double w = f + (f < 0.0 ? 1.0 : 0.0);
+  return w < 1.0 ? w : 0.0;
+}
+
+inline double periodic_diff_fast(double a, double b) {
+  const double d = wrap01_fast(a - b);
+  return d - (d >= 0.5 ? 1.0 : 0.0);
+}
+
+// The operators write their child in place (the GA's into its evaluation buffer).
+inline void mutate_to(const GraspParams& a, double sigma, Rng& rng, GraspParams& c) {
+  for (std::size_t i = 0; i < 4; ++i) c[i] = wrap01_fast(a[i] + sigma * rng.normal());
+}
+
+inline void interpolate_to(const GraspParams& a, const GraspParams& b, GraspParams& c) {
+  for (std::size_t i = 0; i < 4; ++i) c[i] = wrap01_fast(b[i] + 0.5 * periodic_diff_fast(a[i], b[i]));
+}
+
+inline void extrapolate_to(const GraspParams& x, const GraspParams& y, double beta, GraspParams& c) {
+  for (std::size_t i = 0; i < 4; ++i) c[i] = wrap01_fast(x[i] + beta * periodic_diff_fast(x[i], y[i]));
+}
+
+}  // namespace
+
 GraspParams GeneticAlgorithm::mutate(const GraspParams& a, double sigma, Rng& rng) {
   GraspParams c;
-  for (std::size_t i = 0; i < 4; ++i) c[i] = wrap01(a[i] + sigma * rng.normal());
+  mutate_to(a, sigma, rng, c);
   return c;
 }
 
 GraspParams GeneticAlgorithm::interpolate(const GraspParams& a, const GraspParams& b) {
   GraspParams c;
-  for (std::size_t i = 0; i < 4; ++i) c[i] = wrap01(b[i] + 0.5 * periodic_diff(a[i], b[i]));
+  interpolate_to(a, b, c);
   return c;
 }
 
 GraspParams GeneticAlgorithm::extrapolate(const GraspParams& x, const GraspParams& y, double beta) {
   GraspParams c;
-  for (std::size_t i = 0; i < 4; ++i) c[i] = wrap01(x[i] + beta * periodic_diff(x[i], y[i]));
+  extrapolate_to(x, y, beta, c);
   return c;
 }
 
@@ -71,29 +106,39 @@ bool GeneticAlgorithm::build_selection(std::size_t b, std::size_t e) {
   double total = 0.0;
   for (std::size_t i = b; i < e; ++i) total += fit_[i];
   if (!(total > 0.0)) return true;
-  small_.clear();
-  large_.clear();
+  // Vose's method with the two work lists as stacks; each index is written to both and
+  // counted in one (no branch on the random fitnesses), so the lists, and the table, are
+  // those of pushing each index onto its own list.
+  small_.resize(n + 1);
+  large_.resize(n + 1);
+  int* const sm = small_.data();
+  int* const lg = large_.data();
+  std::size_t ns = 0, nl = 0;
   for (std::size_t i = b; i < e; ++i) {
-    alias_prob_[i] = fit_[i] * static_cast<double>(n) / total;
+    const double p = fit_[i] * static_cast<double>(n) / total;
+    alias_prob_[i] = p;
     alias_[i] = static_cast<int>(i);
-    (alias_prob_[i] < 1.0 ? small_ : large_).push_back(static_cast<int>(i));
+    const std::size_t is_small = p < 1.0 ? 1 : 0;
+    sm[ns] = lg[nl] = static_cast<int>(i);
+    ns += is_small;
+    nl += 1 - is_small;
   }
-  while (!small_.empty() && !large_.empty()) {
-    const int s = small_.back(), l = large_.back();
-    small_.pop_back();
-    alias_[static_cast<std::size_t>(s)] = l;
-    alias_prob_[static_cast<std::size_t>(l)] -= 1.0 - alias_prob_[static_cast<std::size_t>(s)];
-    if (alias_prob_[static_cast<std::size_t>(l)] < 1.0) {
-      large_.pop_back();
-      small_.push_back(l);
-    }
+  while (ns > 0 && nl > 0) {
+    const int sj = sm[--ns], l = lg[nl - 1];
+    alias_[static_cast<std::size_t>(sj)] = l;
+    double& pl = alias_prob_[static_cast<std::size_t>(l)];
+    pl -= 1.0 - alias_prob_[static_cast<std::size_t>(sj)];
+    const std::size_t moves = pl < 1.0 ? 1 : 0;  // l becomes small
+    nl -= moves;
+    sm[ns] = l;
+    ns += moves;
   }
-  for (int i : large_) alias_prob_[static_cast<std::size_t>(i)] = 1.0;  // rounding leftovers
-  for (int i : small_) alias_prob_[static_cast<std::size_t>(i)] = 1.0;
+  for (std::size_t j = 0; j < nl; ++j) alias_prob_[static_cast<std::size_t>(lg[j])] = 1.0;  // rounding leftovers
+  for (std::size_t j = 0; j < ns; ++j) alias_prob_[static_cast<std::size_t>(sm[j])] = 1.0;
   return false;
 }
 
-int GeneticAlgorithm::select(Rng& rng, std::size_t b, std::size_t e, bool all_zero) const {
+inline int GeneticAlgorithm::select(Rng& rng, std::size_t b, std::size_t e, bool all_zero) const {
   const int n = static_cast<int>(e - b);
   const double u = rng.uniform() * n;
   int i = static_cast<int>(u);
@@ -103,7 +148,7 @@ int GeneticAlgorithm::select(Rng& rng, std::size_t b, std::size_t e, bool all_ze
   return (u - i) < alias_prob_[g] ? static_cast<int>(g) : alias_[g];
 }
 
-GAOperator GeneticAlgorithm::draw_operator(Rng& rng) const {
+inline GAOperator GeneticAlgorithm::draw_operator(Rng& rng) const {
   const double u = rng.uniform();
   int k = 0;
   while (k < 4 && u >= op_cum_[static_cast<std::size_t>(k)]) ++k;
@@ -184,16 +229,14 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
   // previous population's), so they are made first, in the order of the random draws, and
   // evaluated together afterwards in that same order (GraspQuality::fitness_batch, the same
   // values as one fitness() call each): the run is the one of evaluating each child as it is made.
-  auto evaluate_pending = [&](std::vector<double>& f, std::vector<unsigned char>& fc) {
-    const std::size_t m = pending_.size();
-    batch_s_.resize(m);
-    batch_f_.resize(m);
-    batch_fc_.resize(m);
-    for (std::size_t j = 0; j < m; ++j) batch_s_[j] = next_[pending_[j]];
+  auto evaluate_pending = [&](std::size_t m, std::vector<GraspParams>& pop, std::vector<double>& f,
+                              std::vector<unsigned char>& fc) {
     q.fitness_batch(batch_s_.data(), m, batch_f_.data(), batch_fc_.data());
     for (std::size_t j = 0; j < m; ++j) {
-      f[pending_[j]] = batch_f_[j];
-      fc[pending_[j]] = batch_fc_[j];
+      const std::size_t at = pending_[j];
+      pop[at] = batch_s_[j];
+      f[at] = batch_f_[j];
+      fc[at] = batch_fc_[j];
       if (batch_fc_[j] && batch_f_[j] > best_fc_f) {
         best_fc_f = batch_f_[j];
         best_fc_s = batch_s_[j];
@@ -210,15 +253,15 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
   next_fc_.resize(P);
   alias_prob_.resize(P);
   alias_.resize(P);
-  pending_.clear();
+  pending_.resize(P);
+  batch_s_.resize(P);
+  batch_f_.resize(P);
+  batch_fc_.resize(P);
   for (std::size_t i = 0; i < P; ++i) {
-    next_[i] = random_individual(q, rng);
-    pending_.push_back(i);
+    batch_s_[i] = random_individual(q, rng);
+    pending_[i] = i;
   }
-  evaluate_pending(next_fit_, next_fc_);
-  pop_.swap(next_);
-  fit_.swap(next_fit_);
-  fc_.swap(next_fc_);
+  evaluate_pending(P, pop_, fit_, fc_);
   record(fit_);
 
   const double sigma_ratio = cfg_.mutation_sigma_final / cfg_.mutation_sigma;
@@ -226,8 +269,8 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
     const double sigma = cfg_.generations > 1
                              ? cfg_.mutation_sigma * std::pow(sigma_ratio, static_cast<double>(gen) / (cfg_.generations - 1))
                              : cfg_.mutation_sigma;
-    pending_.clear();
     std::size_t w = 0;  // next_[0, w) made so far
+    std::size_t m = 0;  // new children so far: batch_s_[0, m), bound for next_[pending_[0, m)]
     for (std::size_t k = 0; k < K; ++k) {
       const std::size_t b = bounds[k], e = bounds[k + 1], end = e;  // island k, in pop_ and (same places) in next_
       const bool all_zero = build_selection(b, e);
@@ -240,10 +283,9 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
       if (cfg_.elitism)
         keep(static_cast<std::size_t>(std::max_element(fit_.begin() + static_cast<long>(b), fit_.begin() + static_cast<long>(e)) -
                                       fit_.begin()));
-      auto add = [&](const GraspParams& c) {  // a new child, evaluated with the generation's others
-        next_[w] = c;
-        pending_.push_back(w);
-        ++w;
+      auto add = [&]() -> GraspParams& {  // a new child's place, evaluated with the generation's others
+        pending_[m] = w++;
+        return batch_s_[m++];
       };
       auto sel = [&]() { return static_cast<std::size_t>(select(rng, b, e, all_zero)); };
       while (w < end) {
@@ -255,29 +297,33 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
             break;
           case GAOperator::Crossover: {
             const std::size_t a = sel(), bb = sel();
-            GraspParams c1, c2;
-            crossover(pop_[a], pop_[bb], rng.below(3), c1, c2);
-            add(c1);
-            if (w < end) add(c2);
+            const int point = rng.below(3);
+            GraspParams& c1 = add();
+            if (w < end) {
+              crossover(pop_[a], pop_[bb], point, c1, add());
+            } else {
+              GraspParams c2;
+              crossover(pop_[a], pop_[bb], point, c1, c2);
+            }
             break;
           }
           case GAOperator::Mutation: {
             const std::size_t a = sel();
-            add(mutate(pop_[a], sigma, rng));
+            mutate_to(pop_[a], sigma, rng, add());
             break;
           }
           case GAOperator::Interpolation: {
             const std::size_t a = sel(), bb = sel();
-            add(interpolate(pop_[a], pop_[bb]));
+            interpolate_to(pop_[a], pop_[bb], add());
             break;
           }
           case GAOperator::Extrapolation: {
             std::size_t a = sel(), bb = sel();
             if (fit_[a] == fit_[bb]) {
-              add(mutate(pop_[a], sigma, rng));
+              mutate_to(pop_[a], sigma, rng, add());
             } else {
               if (fit_[a] < fit_[bb]) std::swap(a, bb);
-              add(extrapolate(pop_[a], pop_[bb], cfg_.extrapolation_beta));
+              extrapolate_to(pop_[a], pop_[bb], cfg_.extrapolation_beta, add());
             }
             break;
           }
@@ -285,7 +331,7 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
         r.operator_counts[static_cast<std::size_t>(op)] += static_cast<long long>(w - before);
       }
     }
-    evaluate_pending(next_fit_, next_fc_);
+    evaluate_pending(m, next_, next_fit_, next_fc_);
     pop_.swap(next_);
     fit_.swap(next_fit_);
     fc_.swap(next_fc_);

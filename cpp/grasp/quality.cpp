@@ -162,18 +162,23 @@ GraspQuality::GraspQuality(Contour contour, Hand hand, const QualityConfig& cfg)
       if (fits_[static_cast<std::size_t>(f)][static_cast<std::size_t>(k)]) start.push_back(k);
     if (start.empty()) start = in_range_[static_cast<std::size_t>(f)];
   }
-  // The batched path's padded tables (sample n is sample 0, n + 1 is sample 1).
+  // The batched path's tables, padded (sample n is sample 0, n + 1 is sample 1).
   auto padded = [n](auto& out, auto at) {
     out.resize(n + 2);
     for (std::size_t k = 0; k < n + 2; ++k) out[k] = at(k < n ? k : k - n);
   };
-  padded(tx_, [&](std::size_t k) { return contour_.points()[k].x(); });
-  padded(ty_, [&](std::size_t k) { return contour_.points()[k].y(); });
-  padded(tnx_, [&](std::size_t k) { return contour_.normals()[k].x(); });
-  padded(tny_, [&](std::size_t k) { return contour_.normals()[k].y(); });
+  tp_.resize(4 * (n + 2));
+  for (std::size_t k = 0; k < n + 2; ++k) {
+    const std::size_t j = k < n ? k : k - n;
+    tp_[4 * k] = contour_.points()[j].x();
+    tp_[4 * k + 1] = contour_.points()[j].y();
+    tp_[4 * k + 2] = contour_.normals()[j].x();
+    tp_[4 * k + 3] = contour_.normals()[j].y();
+  }
+  const double no_fit = std::numeric_limits<double>::infinity();
   for (std::size_t f = 0; f < 4; ++f) {
-    padded(trho_[f], [&](std::size_t k) { return rho_[f][k]; });
-    padded(tfit_[f], [&](std::size_t k) { return static_cast<int>(seg_fits_[f][k]); });
+    padded(trho0_[f], [&](std::size_t k) { return seg_fits_[f][k] ? rho_[f][k] : no_fit; });
+    padded(trho1_[f], [&](std::size_t k) { return seg_fits_[f][k] ? rho_[f][k + 1 == n ? 0 : k + 1] : no_fit; });
   }
   g3_num0_ = 4.0 * L_;
   g3_den_ = 4.0 * (L_ - l_) + eps_;
@@ -248,12 +253,14 @@ namespace {
 VGRASP_AVX2_INLINE __m256d gather4(const double* tab, __m128i k) {
   return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), tab, k, _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), 8);
 }
-VGRASP_AVX2_INLINE __m128i gather4(const int* tab, __m128i k) {
-  return _mm_mask_i32gather_epi32(_mm_setzero_si128(), tab, k, _mm_set1_epi32(-1), 4);
-}
-VGRASP_AVX2_INLINE __m256d lerp4(const std::vector<double>& tab, __m128i k, __m128i k1, __m256d t, __m256d omt) {
-  const __m256d a = gather4(tab.data(), k), b = gather4(tab.data(), k1);
-  return _mm256_add_pd(_mm256_mul_pd(omt, a), _mm256_mul_pd(t, b));
+// Rows r0..r3 of four quantities each -> out[c] = (r0[c], r1[c], r2[c], r3[c]).
+VGRASP_AVX2_INLINE void transpose4(__m256d r0, __m256d r1, __m256d r2, __m256d r3, __m256d* out) {
+  const __m256d a = _mm256_unpacklo_pd(r0, r1), b = _mm256_unpackhi_pd(r0, r1);
+  const __m256d c = _mm256_unpacklo_pd(r2, r3), d = _mm256_unpackhi_pd(r2, r3);
+  out[0] = _mm256_permute2f128_pd(a, c, 0x20);
+  out[1] = _mm256_permute2f128_pd(b, d, 0x20);
+  out[2] = _mm256_permute2f128_pd(a, c, 0x31);
+  out[3] = _mm256_permute2f128_pd(b, d, 0x31);
 }
 VGRASP_AVX2_INLINE bool all_lanes(__m256d mask) { return _mm256_movemask_pd(mask) == 0xF; }
 #undef VGRASP_AVX2_INLINE
@@ -267,40 +274,48 @@ __attribute__((target("avx2"))) void GraspQuality::q_avx2(const GraspParams* s, 
   const __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
   const __m256d nd = _mm256_set1_pd(static_cast<double>(contour_.size()));
   const __m256d sign = _mm256_set1_pd(-0.0);
-  __m128i k[4], k1[4];
+  __m128i k[4];
   __m256d t[4], omt[4];
   for (std::size_t i = 0; i < 4; ++i) {
     const __m256d x = _mm256_mul_pd(_mm256_set_pd(s[3][i], s[2][i], s[1][i], s[0][i]), nd);
     k[i] = _mm256_cvttpd_epi32(x);  // locate(): truncation (x >= 0), t = x - k
-    k1[i] = _mm_add_epi32(k[i], _mm_set1_epi32(1));
     t[i] = _mm256_sub_pd(x, _mm256_cvtepi32_pd(k[i]));
     omt[i] = _mm256_sub_pd(one, t[i]);
   }
   auto give_zero = [q]() {
     for (int j = 0; j < 4; ++j) q[j] = 0.0;
   };
-  // g5 (tabulated part): the fingertip fits at both ends of its segment.
-  __m256d bad = zero;
+  // g4 and the tabulated part of g5: every contact inside its finger's range, and the
+  // fingertip fits at both ends of its segment (the rho table holds +inf at the segments
+  // where it does not, and any interpolation of +inf is +inf or NaN: not below 1).
+  __m256d bad = zero, g4 = zero;
   for (std::size_t i = 0; i < 4; ++i) {
-    const __m128i fit = gather4(tfit_[i].data(), k[i]);
-    bad = _mm256_or_pd(bad, _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm_cmpeq_epi32(fit, _mm_setzero_si128()))));
-  }
-  if (all_lanes(bad)) return give_zero();
-  // g4: every contact inside its finger's range.
-  __m256d g4 = zero;
-  for (std::size_t i = 0; i < 4; ++i) {
-    const __m256d rho = lerp4(trho_[i], k[i], k1[i], t[i], omt[i]);
+    const __m256d rho = _mm256_add_pd(_mm256_mul_pd(omt[i], gather4(trho0_[i].data(), k[i])),
+                                      _mm256_mul_pd(t[i], gather4(trho1_[i].data(), k[i])));
     bad = _mm256_or_pd(bad, _mm256_cmp_pd(rho, one, _CMP_NLT_UQ));
     g4 = _mm256_add_pd(g4, _mm256_sub_pd(one, rho));
   }
   if (all_lanes(bad)) return give_zero();
   g4 = _mm256_mul_pd(g4, _mm256_set1_pd(0.25));
-  // g5: fingertips must not overlap.
-  __m256d px[4], py[4];
+  // Contacts and normals: each lane's rows k and k + 1 of (x, y, nx, ny), turned into one
+  // vector per quantity, then interpolated.
+  __m256d px[4], py[4], nx[4], ny[4], nkx[4], nky[4];
   for (std::size_t i = 0; i < 4; ++i) {
-    px[i] = lerp4(tx_, k[i], k1[i], t[i], omt[i]);
-    py[i] = lerp4(ty_, k[i], k1[i], t[i], omt[i]);
+    alignas(16) int kk[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(kk), k[i]);
+    const double* row[4] = {&tp_[4 * static_cast<std::size_t>(kk[0])], &tp_[4 * static_cast<std::size_t>(kk[1])],
+                            &tp_[4 * static_cast<std::size_t>(kk[2])], &tp_[4 * static_cast<std::size_t>(kk[3])]};
+    __m256d at_k[4], at_k1[4];
+    transpose4(_mm256_loadu_pd(row[0]), _mm256_loadu_pd(row[1]), _mm256_loadu_pd(row[2]), _mm256_loadu_pd(row[3]), at_k);
+    transpose4(_mm256_loadu_pd(row[0] + 4), _mm256_loadu_pd(row[1] + 4), _mm256_loadu_pd(row[2] + 4),
+               _mm256_loadu_pd(row[3] + 4), at_k1);
+    __m256d* dst[4] = {&px[i], &py[i], &nx[i], &ny[i]};
+    for (std::size_t c = 0; c < 4; ++c)
+      *dst[c] = _mm256_add_pd(_mm256_mul_pd(omt[i], at_k[c]), _mm256_mul_pd(t[i], at_k1[c]));
+    nkx[i] = at_k[2];
+    nky[i] = at_k[3];
   }
+  // g5: fingertips must not overlap.
   for (std::size_t i = 0; i < 4; ++i)
     for (std::size_t j = i + 1; j < 4; ++j) {
       const __m256d dx = _mm256_sub_pd(px[i], px[j]), dy = _mm256_sub_pd(py[i], py[j]);
@@ -335,19 +350,21 @@ __attribute__((target("avx2"))) void GraspQuality::q_avx2(const GraspParams* s, 
   __m256d g2 = one;
   alignas(32) double st[6][4];
   for (std::size_t i = 0; i < 4; ++i) {
-    const __m256d nx = lerp4(tnx_, k[i], k1[i], t[i], omt[i]), ny = lerp4(tny_, k[i], k1[i], t[i], omt[i]);
-    const __m256d len = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(nx, nx), _mm256_mul_pd(ny, ny)));
-    const __m256d nkx = gather4(tnx_.data(), k[i]), nky = gather4(tny_.data(), k[i]);
+    const __m256d len = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(nx[i], nx[i]), _mm256_mul_pd(ny[i], ny[i])));
     const __m256d has = _mm256_cmp_pd(len, zero, _CMP_GT_OQ);
-    const __m256d cn = _mm256_div_pd(_mm256_add_pd(_mm256_mul_pd(ux[i], nx), _mm256_mul_pd(uy[i], ny)), len);
-    const __m256d ck = _mm256_add_pd(_mm256_mul_pd(ux[i], nkx), _mm256_mul_pd(uy[i], nky));
-    const __m256d cpsi = _mm256_blendv_pd(ck, cn, has);
+    __m256d cpsi = _mm256_div_pd(_mm256_add_pd(_mm256_mul_pd(ux[i], nx[i]), _mm256_mul_pd(uy[i], ny[i])), len);
+    __m256d mx = nx[i], my = ny[i];  // the normal kept: the interpolated one, or sample k's where that is zero
+    if (!all_lanes(has)) {
+      cpsi = _mm256_blendv_pd(_mm256_add_pd(_mm256_mul_pd(ux[i], nkx[i]), _mm256_mul_pd(uy[i], nky[i])), cpsi, has);
+      mx = _mm256_blendv_pd(nkx[i], nx[i], has);
+      my = _mm256_blendv_pd(nky[i], ny[i], has);
+    }
     g2 = _mm256_min_pd(cpsi, g2);  // std::min(g2, c): c where c < g2, else g2
     if (out) {
       _mm256_store_pd(st[0], px[i]);
       _mm256_store_pd(st[1], py[i]);
-      _mm256_store_pd(st[2], _mm256_blendv_pd(nkx, nx, has));
-      _mm256_store_pd(st[3], _mm256_blendv_pd(nky, ny, has));
+      _mm256_store_pd(st[2], mx);
+      _mm256_store_pd(st[3], my);
       _mm256_store_pd(st[4], cpsi);
       for (std::size_t j = 0; j < 4; ++j) {
         out[j].p[i] = Vec2(st[0][j], st[1][j]);

@@ -102,9 +102,9 @@ class GraspQuality {
   std::array<std::array<double, 4>, 4> touch2_{};  // (r_i + r_j)^2: closer contacts overlap
   // The batched path's tables: samples 0..n-1 then samples 0 and 1 again, so that k + 1
   // needs no wrap (and k = n, s * n rounding up to n, reads sample 0 as locate() makes it).
-  std::vector<double> tx_, ty_, tnx_, tny_;           // points and outward normals
-  std::array<std::vector<double>, 4> trho_;          // rho of each finger
-  std::array<std::vector<int>, 4> tfit_;             // seg_fits_ of each finger (1 = fits)
+  std::vector<double> tp_;                      // row k: x, y, nx, ny of sample k (point, outward normal)
+  std::array<std::vector<double>, 4> trho0_;    // finger f, segment k: rho at sample k, +inf where the tip does not fit
+  std::array<std::vector<double>, 4> trho1_;    // ... rho at sample k + 1, +inf likewise
   double g3_num0_ = 0, g3_den_ = 1;                  // 4 L and 4 (L - l) + eps, as q_fast computes them
 };
 
