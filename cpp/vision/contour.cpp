@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -153,37 +155,55 @@ Contour ContourExtractor::extract(const cv::Mat& grey, const Segmentation& seg) 
   const float sgn = contrast > 0 ? 1.f : -1.f;
   const float clamp = static_cast<float>(0.5 * std::abs(contrast));
 
-  // Field: positive inside. Grey levels inside the band, clamped values elsewhere,
-  // negative on the ROI's outer ring so that every isoline closes.
+  // Field: positive inside. Grey levels inside the band (outer and not inner), clamped
+  // values elsewhere, negative on the ROI's outer ring so that every isoline closes.
+  // Only cells with a band pixel at a corner can hold a crossing (an inner pixel is never
+  // next to one outside the outer mask), so only those are visited: the cost follows the
+  // outline, not the region's area.
   const int w = roi.width, h = roi.height;
-  for (int y = 0; y < h; ++y) {
-    float* f = field_.ptr<float>(y);
-    const float* g = smooth_.ptr<float>(y);
-    const uchar* in = inner_.ptr<uchar>(y);
-    const uchar* out = outer_.ptr<uchar>(y);
-    const bool edge_row = y == 0 || y == h - 1;
-    for (int x = 0; x < w; ++x) {
-      float v;
-      if (edge_row || x == 0 || x == w - 1 || !out[x]) v = -clamp;
-      else if (in[x]) v = clamp;
-      else v = std::clamp(sgn * (g[x] - level), -clamp, clamp);
-      f[x] = v;
-    }
-  }
+  auto F = [&](int x, int y) -> float {
+    if (y == 0 || y == h - 1 || x == 0 || x == w - 1 || !outer_.ptr<uchar>(y)[x]) return -clamp;
+    if (inner_.ptr<uchar>(y)[x]) return clamp;
+    return std::clamp(sgn * (smooth_.ptr<float>(y)[x] - level), -clamp, clamp);
+  };
 
   const std::size_t n_edges = 2 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-  next_.assign(n_edges, -1);
-  edge_t_.resize(n_edges);
+  if (next_.size() < n_edges) {  // between calls every entry is -1 (tracing resets what it visits)
+    next_.assign(n_edges, -1);
+    edge_t_.resize(n_edges);
+  }
+  set_.clear();
   const double ox = roi.x, oy = roi.y;
   auto H = [w](int x, int y) { return 2 * (y * w + x); };
   auto V = [w](int x, int y) { return 2 * (y * w + x) + 1; };
   auto crossing = [](float f0, float f1) { return static_cast<double>(f0) / (static_cast<double>(f0) - f1); };
 
+  band_.resize(2 * static_cast<std::size_t>(w) + 8);
+  uchar* b0 = band_.data();
+  uchar* b1 = band_.data() + w + 4;
+  auto band_row = [&](int y, uchar* b) {
+    const uchar* in = inner_.ptr<uchar>(y);
+    const uchar* out = outer_.ptr<uchar>(y);
+    for (int x = 0; x < w; ++x) b[x] = static_cast<uchar>(out[x] & ~in[x]);
+  };
+  band_row(0, b0);
+  active_.resize(static_cast<std::size_t>(w) + 8);
   for (int y = 0; y + 1 < h; ++y) {
-    const float* r0 = field_.ptr<float>(y);
-    const float* r1 = field_.ptr<float>(y + 1);
+    band_row(y + 1, b1);
+    uchar* act = active_.data();
+    for (int x = 0; x + 1 < w; ++x) act[x] = static_cast<uchar>(b0[x] | b0[x + 1] | b1[x] | b1[x + 1]);
+    std::fill(act + (w - 1), act + w + 8, uchar{0});
     for (int x = 0; x + 1 < w; ++x) {
-      const float a = r0[x], b = r0[x + 1], c = r1[x + 1], d = r1[x];
+      if ((x & 7) == 0) {  // skip eight inactive cells at a time
+        std::uint64_t word;
+        std::memcpy(&word, act + x, 8);
+        if (word == 0) {
+          x += 7;
+          continue;
+        }
+      }
+      if (!act[x]) continue;
+      const float a = F(x, y), b = F(x + 1, y), c = F(x + 1, y + 1), d = F(x, y + 1);
       const int code = (a > 0) | ((b > 0) << 1) | ((c > 0) << 2) | ((d > 0) << 3);
       if (code == 0 || code == 15) continue;
       // Edges in clockwise order as displayed: top (a->b), right (b->c), bottom (c->d), left (d->a).
@@ -196,19 +216,19 @@ Contour ContourExtractor::extract(const cv::Mat& grey, const Segmentation& seg) 
         const bool i0 = from[e] > 0, i1 = to[e] > 0;
         order[e] = 0;
         if (i0 == i1) continue;
-        const int id = ids[e];
         // Crossing point on the canonical edge (left/top end first), identical from both cells.
-        {
-          const int ex = (id / 2) % w, ey = (id / 2) / w;
-          const float f0 = field_.at<float>(ey, ex);
-          const float f1 = id % 2 == 0 ? field_.at<float>(ey, ex + 1) : field_.at<float>(ey + 1, ex);
-          edge_t_[static_cast<std::size_t>(id)] = static_cast<float>(crossing(f0, f1));
-        }
+        const float f0 = e == 0 || e == 3 ? a : e == 1 ? b : d;  // top a-b, right b-c, bottom d-c, left a-d
+        const float f1 = e == 0 ? b : e == 3 ? d : c;
+        edge_t_[static_cast<std::size_t>(ids[e])] = static_cast<float>(crossing(f0, f1));
         if (!i0 && i1) { order[e] = 1; entry[ne++] = e; }
         else { order[e] = -1; exit_[nx++] = e; }
       }
+      auto link = [&](int from_id, int to_id) {
+        next_[static_cast<std::size_t>(from_id)] = to_id;
+        set_.push_back(from_id);
+      };
       if (ne == 1) {
-        next_[static_cast<std::size_t>(ids[entry[0]])] = ids[exit_[0]];
+        link(ids[entry[0]], ids[exit_[0]]);
       } else {  // saddle: the mean decides whether the inside corners join through the centre
         const bool centre_inside = (a + b + c + d) > 0;
         for (int i = 0; i < 2; ++i) {
@@ -216,16 +236,20 @@ Contour ContourExtractor::extract(const cv::Mat& grey, const Segmentation& seg) 
           int f = e;
           do f = centre_inside ? (f + 3) % 4 : (f + 1) % 4;
           while (order[f] != -1);
-          next_[static_cast<std::size_t>(ids[e])] = ids[f];
+          link(ids[e], ids[f]);
         }
       }
     }
+    std::swap(b0, b1);
   }
 
-  // Trace every loop; keep the outer boundary: the largest counter-clockwise loop.
+  // Trace every loop (from its smallest edge id, as a scan of all edges would); keep the
+  // outer boundary: the largest counter-clockwise loop. Tracing resets what it visits.
+  std::sort(set_.begin(), set_.end());
   raw_.clear();
   double best_area = 0.0;
-  for (std::size_t id0 = 0; id0 < n_edges; ++id0) {
+  for (const int id_start : set_) {
+    const std::size_t id0 = static_cast<std::size_t>(id_start);
     if (next_[id0] < 0) continue;
     loop_.clear();
     std::size_t id = id0;

@@ -77,7 +77,9 @@ class ContourExtractor {
   VisionConfig cfg_;
   cv::Mat field_, smooth_, inner_, outer_, ring_, tmp_;
   EllipseMorphology morph_;
-  std::vector<int> next_;
+  std::vector<int> next_;  // the isoline's next edge from each cell edge; -1 between calls
+  std::vector<int> set_;   // the edges given a successor in this call
+  std::vector<uchar> band_, active_;
   std::vector<float> edge_t_;  // where the isoline crosses each cell edge, as a fraction along it
   Polygon raw_, loop_;
   double fg_ = 0, bg_ = 0;

@@ -20,14 +20,21 @@ template <bool Erode>
 void pick_rows(const unsigned char* a, const unsigned char* b, const unsigned char* c, unsigned char* out, int n) {
   int x = 0;
 #if CV_SIMD128
-  for (; x + 16 <= n; x += 16) {
-    cv::v_uint8x16 v = cv::v_load(a + x), w = cv::v_load(b + x);
+  auto block = [&](int i) {
+    cv::v_uint8x16 v = cv::v_load(a + i), w = cv::v_load(b + i);
     v = Erode ? cv::v_min(v, w) : cv::v_max(v, w);
     if (c) {
-      const cv::v_uint8x16 u = cv::v_load(c + x);
+      const cv::v_uint8x16 u = cv::v_load(c + i);
       v = Erode ? cv::v_min(v, u) : cv::v_max(v, u);
     }
-    cv::v_store(out + x, v);
+    cv::v_store(out + i, v);
+  };
+  for (; x + 16 <= n; x += 16) block(x);
+  // The tail as one more block ending at n: where it overlaps, it recomputes the same
+  // values (also when out is a: min and max are idempotent).
+  if (x < n && n >= 16) {
+    block(n - 16);
+    x = n;
   }
 #endif
   for (; x < n; ++x) {
@@ -67,12 +74,17 @@ void run(const cv::Mat& pad, const std::vector<int>& half, int r, int width, int
   }
   dst.create(height, width, CV_8UC1);
   const int k = static_cast<int>(half.size());
+  std::vector<int> width_index(half.size(), -1);  // each kernel row's entry in widths
+  for (int i = 0; i < k; ++i)
+    if (half[static_cast<std::size_t>(i)] >= 0)
+      width_index[static_cast<std::size_t>(i)] =
+          static_cast<int>(std::find(widths.begin(), widths.end(), half[static_cast<std::size_t>(i)]) - widths.begin());
   for (int y = 0; y < height; ++y) {
     unsigned char* out = dst.ptr<unsigned char>(y);
     bool first = true;
     for (int i = 0; i < k; ++i) {
       if (half[static_cast<std::size_t>(i)] < 0) continue;
-      const int wi = static_cast<int>(std::find(widths.begin(), widths.end(), half[static_cast<std::size_t>(i)]) - widths.begin());
+      const int wi = width_index[static_cast<std::size_t>(i)];
       const unsigned char* src = rows_buf.ptr<unsigned char>(wi * ph + y + i) + r;
       if (first) {
         std::copy(src, src + width, out);
@@ -155,6 +167,50 @@ void chamfer_distance(const cv::Mat& sources, cv::Mat& dist, std::vector<std::in
     for (int x = w - 2; x >= 0; --x) t[x] = run = std::min(t[x], run + kStraight);
   }
   dist = cv::Mat(h, w, CV_32SC1, row(0), pw * sizeof(std::int32_t));
+}
+
+void majority_filter(const cv::Mat& src, cv::Mat& dst, int k, std::vector<unsigned char>& scratch) {
+  if (src.type() != CV_8UC1 || src.empty() || k < 1 || k % 2 == 0 || k > 31)
+    throw InputError("majority_filter: expected a non-empty 8-bit mask and an odd window of 1..31 px");
+  const int w = src.cols, h = src.rows, r = k / 2, half = k * k / 2;
+  dst.create(h, w, CV_8UC1);
+  // col[r + x]: how many of the rows y - r .. y + r (replicated) are non-zero at column x;
+  // the r entries each side replicate the first and last column.
+  scratch.assign(static_cast<std::size_t>(2 * w + 2 * r), 0);
+  unsigned char* col = scratch.data() + r;
+  unsigned char* acc = scratch.data() + w + 2 * r;  // the window's count along the row
+  auto add_row = [&](int y, bool add) {
+    const unsigned char* s = src.ptr<unsigned char>(std::clamp(y, 0, h - 1));
+    if (add)
+      for (int x = 0; x < w; ++x) col[x] = static_cast<unsigned char>(col[x] + (s[x] != 0));
+    else
+      for (int x = 0; x < w; ++x) col[x] = static_cast<unsigned char>(col[x] - (s[x] != 0));
+  };
+  for (int i = -r; i <= r; ++i) add_row(i, true);
+  for (int y = 0; y < h; ++y) {
+    for (int i = 1; i <= r; ++i) {
+      col[-i] = col[0];
+      col[w - 1 + i] = col[w - 1];
+    }
+    unsigned char* out = dst.ptr<unsigned char>(y);
+    if (k <= 15) {  // the window's count fits a byte: k shifted adds over the row, vectorised
+      for (int x = 0; x < w; ++x) acc[x] = col[x - r];
+      for (int j = -r + 1; j <= r; ++j)
+        for (int x = 0; x < w; ++x) acc[x] = static_cast<unsigned char>(acc[x] + col[x + j]);
+      for (int x = 0; x < w; ++x) out[x] = acc[x] > half ? 255 : 0;
+    } else {  // a running sum
+      int sum = 0;
+      for (int x = -r; x <= r; ++x) sum += col[x];
+      for (int x = 0; x < w; ++x) {
+        out[x] = sum > half ? 255 : 0;
+        if (x + 1 < w) sum += col[x + r + 1] - col[x - r];
+      }
+    }
+    if (y + 1 < h) {
+      add_row(y + r + 1, true);
+      add_row(y - r, false);
+    }
+  }
 }
 
 }  // namespace vgrasp

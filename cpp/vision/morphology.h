@@ -34,4 +34,10 @@ constexpr std::int32_t kChamferOne = 65536;
 constexpr std::int32_t kChamferFar = 0x3FFFFFFF;
 void chamfer_distance(const cv::Mat& sources, cv::Mat& dist, std::vector<std::int32_t>& scratch);
 
+/// The median filter of a 0/255 mask by a k x k window (k odd), borders replicated:
+/// 255 where more than half the window is non-zero (cv::medianBlur's result on such a
+/// mask, tested against it), from running column counts, so each pixel costs a few
+/// operations whatever k. `src` and `dst` must not share pixels.
+void majority_filter(const cv::Mat& src, cv::Mat& dst, int k, std::vector<unsigned char>& scratch);
+
 }  // namespace vgrasp

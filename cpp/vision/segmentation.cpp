@@ -37,13 +37,6 @@ int median_under(const cv::Mat& grey, const cv::Mat& mask) {
   return 255;
 }
 
-/// The median filter of a 0/255 mask: the majority of the window (exactly what
-/// cv::medianBlur gives on such a mask, borders replicated, at a fraction of its cost).
-void median_of_mask(const cv::Mat& src, cv::Mat& dst, int size) {
-  cv::blur(src, dst, cv::Size(size, size), cv::Point(-1, -1), cv::BORDER_REPLICATE);
-  cv::threshold(dst, dst, 127, 255, cv::THRESH_BINARY);
-}
-
 }  // namespace
 
 Segmenter::Segmenter(const VisionConfig& cfg) : cfg_(cfg) {}
@@ -110,7 +103,7 @@ void Segmenter::reach_edge(const cv::Mat& grey_roi, cv::Mat& m, cv::Point seed) 
   }
   keep_component(m, seed);
   if (cfg_.median_size > 1) {
-    median_of_mask(m, grow_, cfg_.median_size);
+    majority_filter(m, grow_, cfg_.median_size, majority_scratch_);
     if (grow_.at<uchar>(seed)) grow_.copyTo(m);
   }
   if (cfg_.fill_holes) fill_holes(m);
@@ -179,7 +172,7 @@ const Segmentation& Segmenter::segment(const cv::Mat& grey, const Vec2& seed) {
   const cv::Point seed_roi = start - roi.tl();
   const cv::Mat region = flood_mask_(roi + cv::Point(1, 1));
   if (cfg_.median_size > 1) {
-    median_of_mask(region, work_, cfg_.median_size);
+    majority_filter(region, work_, cfg_.median_size, majority_scratch_);
   } else {
     region.copyTo(work_);
   }

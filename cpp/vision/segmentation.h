@@ -48,6 +48,7 @@ class Segmenter {
   cv::Mat keep_mask_;  // (roi + 2) for the second fill that keeps the seed's part
   cv::Mat work_, smooth_, grow_, dist_, tmp_;  // the region's neighbourhood (roi)
   std::vector<std::int32_t> chamfer_scratch_;
+  std::vector<unsigned char> majority_scratch_;
   Segmentation result_;
   void fill_holes(cv::Mat& m);
   void reach_edge(const cv::Mat& grey_roi, cv::Mat& m, cv::Point seed);
