@@ -160,6 +160,7 @@ void bind_control(py::module_& m) {
       .def_readonly("seed_px", &ExecutionReport::seed_px)
       .def_readonly("seed_source", &ExecutionReport::seed_source)
       .def_readonly("plan_attempts", &ExecutionReport::plan_attempts)
+      .def_readonly("range_inset_mm", &ExecutionReport::range_inset_mm)
       .def_readonly("grip_n", &ExecutionReport::grip_n)
       .def_readonly("estimated_mass_g", &ExecutionReport::estimated_mass_g)
       .def_readonly("frames", &ExecutionReport::frames)

@@ -419,38 +419,43 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
   }
 
   // The hand in the image: each finger's range and tip mapped through its Jacobian,
-  // anchored at its LED's observed start.
-  Hand hand;
-  hand.force_limit = cfg_.hand.force_limit;
+  // anchored at its LED's observed start. The ranges are kept `inset` mm inside the
+  // model's: the real finger's reach differs from its model's by the model's error, and a
+  // plan at the model's boundary may lie beyond it.
   double scale = 0, det_sum = 0;
-  for (int f = 0; f < 4; ++f) {
-    const auto fi = static_cast<std::size_t>(f);
-    const FingerKinematics& k = kin_.finger(f);
-    const Vec2 start_px = tracker_.last()[fi];
-    const Vec2 start_mm = tip_cmd_[fi];
-    auto to_px = [&](const Vec2& mm) -> Vec2 { return start_px + J_[fi] * (mm - start_mm); };
-    // Kept range_inset_mm inside the model's range: the real finger's reach differs from
-    // its model's by the model's error, and a plan at the model's boundary may lie beyond it.
-    Polygon poly;
-    try {
-      poly = k.range_polygon_inset(e.range_inset_mm);
-    } catch (const InputError& err) {
-      fail(std::string("execution.range_inset_mm: the ") + kFingerNames[fi] + "'s range: " + err.what());
-    }
-    for (Vec2& v : poly) v = to_px(v);
-    Finger& fg = hand.fingers[fi];
-    fg.name = kFingerNames[fi];
-    fg.start = start_px;
-    try {
-      fg.range = FingerRange(to_px(k.range_centre()), poly);
-    } catch (const InputError& err) {
-      fail(std::string("the ") + kFingerNames[fi] + "'s range does not map into the image: " + err.what());
-    }
-    const double det = std::abs(J_[fi].determinant());
-    fg.tip_radius = kin_.geometry().tip_radius_mm * std::sqrt(det);
+  for (std::size_t f = 0; f < 4; ++f) {
+    const double det = std::abs(J_[f].determinant());
     scale += std::sqrt(det) / 4;
     det_sum += det / 4;
   }
+  auto hand_in_image = [&](double inset) {
+    Hand hand;
+    hand.force_limit = cfg_.hand.force_limit;
+    for (int f = 0; f < 4; ++f) {
+      const auto fi = static_cast<std::size_t>(f);
+      const FingerKinematics& k = kin_.finger(f);
+      const Vec2 start_px = tracker_.last()[fi];
+      const Vec2 start_mm = tip_cmd_[fi];
+      auto to_px = [&](const Vec2& mm) -> Vec2 { return start_px + J_[fi] * (mm - start_mm); };
+      Polygon poly;
+      try {
+        poly = k.range_polygon_inset(inset);
+      } catch (const InputError& err) {
+        fail(std::string("execution.range_inset_mm: the ") + kFingerNames[fi] + "'s range: " + err.what());
+      }
+      for (Vec2& v : poly) v = to_px(v);
+      Finger& fg = hand.fingers[fi];
+      fg.name = kFingerNames[fi];
+      fg.start = start_px;
+      try {
+        fg.range = FingerRange(to_px(k.range_centre()), poly);
+      } catch (const InputError& err) {
+        fail(std::string("the ") + kFingerNames[fi] + "'s range does not map into the image: " + err.what());
+      }
+      fg.tip_radius = kin_.geometry().tip_radius_mm * std::sqrt(std::abs(J_[fi].determinant()));
+    }
+    return hand;
+  };
   Config pc = cfg_;
   pc.trajectory.approach_distance_px = e.approach_distance_mm * scale;
   pc.trajectory.clearance_px = e.path_clearance_mm * scale;
@@ -469,22 +474,32 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
         if (polylines_cross(r.trajectories[a].points, r.trajectories[b].points)) return false;
     return true;
   };
-  bool have_good = false;
-  for (int attempt = 0; attempt < e.plan_attempts; ++attempt) {
-    pc.ga.random_seed = cfg_.ga.random_seed + static_cast<unsigned long long>(attempt);
-    Planner planner(pc);
-    PlanResult r;
-    try {
-      r = planner.plan_image(*frame, *rep.seed_px, hand);
-    } catch (const Error& err) {
-      fail(err.what());
+  // An object that no grasp reaches within the inset ranges (one at the edge of what the
+  // hand can span) is planned again in the model's full ranges: a grasp at the boundary may
+  // miss, none certainly does.
+  std::vector<double> insets{e.range_inset_mm};
+  if (e.range_inset_mm > 0) insets.push_back(0.0);
+  for (const double inset : insets) {
+    const Hand hand = hand_in_image(inset);
+    rep.range_inset_mm = inset;
+    bool have_good = false;
+    for (int attempt = 0; attempt < e.plan_attempts; ++attempt) {
+      pc.ga.random_seed = cfg_.ga.random_seed + static_cast<unsigned long long>(attempt);
+      Planner planner(pc);
+      PlanResult r;
+      try {
+        r = planner.plan_image(*frame, *rep.seed_px, hand);
+      } catch (const Error& err) {
+        fail(err.what());
+      }
+      ++rep.plan_attempts;
+      const bool good = r.feasible && routes_ok(r);
+      if (attempt == 0 || (good && (!have_good || r.grasp.Q > plan.grasp.Q))) plan = std::move(r);
+      have_good = have_good || good;
+      if (!plan.feasible) break;  // Q = 0 everywhere: another seed will not help
+      if (have_good) break;
     }
-    ++rep.plan_attempts;
-    const bool good = r.feasible && routes_ok(r);
-    if (attempt == 0 || (good && (!have_good || r.grasp.Q > plan.grasp.Q))) plan = std::move(r);
-    have_good = have_good || good;
-    if (!plan.feasible) break;  // Q = 0 everywhere: another seed will not help
-    if (have_good) break;
+    if (plan.feasible) break;
   }
   if (!plan.feasible) {
     rep.plan = plan;

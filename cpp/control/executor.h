@@ -68,6 +68,7 @@ struct ExecutionReport {
   std::optional<Vec2> seed_px;     ///< where segmentation was seeded
   std::string seed_source;         ///< "auto" or "given"
   int plan_attempts = 0;           ///< GA runs until every route was clear and reachable
+  double range_inset_mm = 0;       ///< how far inside the model's ranges the plan was made
   double grip_n = 0;               ///< grip scale chosen from the weight estimate
   double estimated_mass_g = 0;
   int frames = 0, dropped_frames = 0;

@@ -1009,6 +1009,9 @@ class ExecutionReport:
     def plan_attempts(self) -> int:
         ...
     @property
+    def range_inset_mm(self) -> float:
+        ...
+    @property
     def seed_px(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"] | None:
         ...
     @property

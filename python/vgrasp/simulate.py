@@ -137,6 +137,7 @@ class Trial:
             "fingers": fingers,
             "seed": {"source": r.seed_source or None, "point_px": None if r.seed_px is None else _pt(r.seed_px)},
             "plan_attempts": int(r.plan_attempts),
+            "range_inset_mm": _finite(r.range_inset_mm, 3),
             "grip_n": _finite(r.grip_n),
             "estimated_mass_g": _finite(r.estimated_mass_g, 2),
             "frames": {"captured": int(r.frames), "dropped": int(r.dropped_frames)},
