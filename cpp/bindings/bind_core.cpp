@@ -37,6 +37,80 @@ py::object toml_to_py(const toml::node& n) {
   if (const auto* v = n.as_string()) return py::str(v->get());
   throw Error("configuration: a value of a type the dict form does not have");
 }
+
+py::object field_to_py(const FieldValue& v) {
+  switch (v.index()) {
+    case 1: return py::bool_(std::get<bool>(v));
+    case 2: return py::int_(std::get<int>(v));
+    case 3: return py::float_(std::get<double>(v));
+    case 4: return py::str(std::get<std::string>(v));
+    default: return py::none();
+  }
+}
+
+// A Python value as the key's value would be read from a file (bool before int: Python's
+// True is an int). Anything else is refused with the key's name.
+FieldValue py_to_field(const py::handle& v, const std::string& key) {
+  if (v.is_none()) return std::monostate{};
+  if (PyBool_Check(v.ptr())) return v.cast<bool>();
+  if (PyLong_Check(v.ptr()) || (!PyFloat_Check(v.ptr()) && PyIndex_Check(v.ptr()))) {
+    const long long i = v.cast<long long>();
+    if (i < -2147483647LL || i > 2147483647LL) throw ConfigError(key + ": value out of range");
+    return static_cast<int>(i);
+  }
+  if (PyFloat_Check(v.ptr())) return v.cast<double>();
+  if (PyUnicode_Check(v.ptr())) return v.cast<std::string>();
+  throw ConfigError(key + ": expected a number, true/false or a string, got a " +
+                    std::string(py::str(py::type::handle_of(v).attr("__name__"))));
+}
+
+std::string field_doc(const FieldInfo& f) {
+  auto num = [](double x) { return std::string(py::str(py::float_(x))); };
+  switch (f.kind) {
+    case FieldInfo::Real: return "number from " + num(f.lo) + " to " + num(f.hi);
+    case FieldInfo::OptionalReal: return "number from " + num(f.lo) + " to " + num(f.hi) + ", or None (unset)";
+    case FieldInfo::Integer: return "integer from " + num(f.lo) + " to " + num(f.hi);
+    case FieldInfo::Boolean: return "True or False";
+    case FieldInfo::Text:
+      if (f.choices == "**") return "text";
+      if (f.choices == "*") return "non-empty text";
+      std::string list = f.choices;
+      for (char& ch : list)
+        if (ch == '|') ch = '/';
+      return "one of " + list;
+  }
+  return "";
+}
+
+// A section described by its table of fields: one property per key, read and written
+// through the same table as the file, each assignment checked as the file's value is.
+template <class S>
+void bind_field_section(py::module_& m, const char* cls) {
+  const std::string section = section_name<S>();
+  py::class_<S> c(m, cls, ("[" + section + "] section: one attribute per key (docs/configuration.md).").c_str());
+  c.def(py::init<>());
+  for (const FieldInfo& f : section_fields<S>()) {
+    const std::string name = f.name, key = section + "." + f.name;
+    c.def_property(
+        name.c_str(), [name](const S& s) { return field_to_py(get_field(s, name)); },
+        [name, key](S& s, const py::handle& v) { set_field(s, name, py_to_field(v, key)); },
+        ("`" + key + "`: " + field_doc(f)).c_str());
+  }
+  c.def("to_dict", [](const S& s) {
+    py::dict d;
+    for (const FieldInfo& f : section_fields<S>()) d[py::str(f.name)] = field_to_py(get_field(s, f.name));
+    return d;
+  }, "The section's keys and values (an unset optional is None).");
+  c.def("__repr__", [cls](const S& s) {
+    std::string r = std::string(cls) + "(";
+    bool first = true;
+    for (const FieldInfo& f : section_fields<S>()) {
+      r += (first ? "" : ", ") + f.name + "=" + std::string(py::repr(field_to_py(get_field(s, f.name))));
+      first = false;
+    }
+    return r + ")";
+  });
+}
 }  // namespace
 
 void bind_core(py::module_& m) {
@@ -106,8 +180,20 @@ void bind_core(py::module_& m) {
       .def_readwrite("approach_distance_px", &TrajectoryConfig::approach_distance_px)
       .def_readwrite("clearance_px", &TrajectoryConfig::clearance_px)
       .def_readwrite("points", &TrajectoryConfig::points);
+  bind_field_section<SimulationConfig>(m, "SimulationConfig");
+  bind_field_section<CameraConfig>(m, "CameraConfig");
+  bind_field_section<ExecutionConfig>(m, "ExecutionConfig");
+  bind_field_section<SceneConfig>(m, "SceneConfig");
+  bind_field_section<DriverConfig>(m, "DriverConfig");
+  bind_field_section<RealismConfig>(m, "RealismConfig");
   py::class_<Config>(m, "Config", "The whole configuration; sections as attributes. See docs/configuration.md.")
       .def(py::init<>())
+      .def_readwrite("simulation", &Config::simulation)
+      .def_readwrite("camera", &Config::camera)
+      .def_readwrite("execution", &Config::execution)
+      .def_readwrite("scene", &Config::scene)
+      .def_readwrite("driver", &Config::driver)
+      .def_readwrite("realism", &Config::realism)
       .def_readwrite("vision", &Config::vision)
       .def_readwrite("hand", &Config::hand)
       .def_readwrite("quality", &Config::quality)

@@ -496,7 +496,117 @@ toml::table fields_to_toml(const std::vector<Field>& fields) {
   return t;
 }
 
+
+const Field& find_field(const std::vector<Field>& fields, const char* section, const std::string& name) {
+  for (const Field& f : fields)
+    if (name == f.name) return f;
+  throw ConfigError(std::string(section) + "." + name + ": unknown key");
+}
+
+std::string value_type_name(const FieldValue& v) {
+  switch (v.index()) {
+    case 0: return "nothing";
+    case 1: return "a boolean";
+    case 2: return "an integer";
+    case 3: return "a number";
+    default: return "text";
+  }
+}
+
 }  // namespace
+
+template <>
+const char* section_name<SimulationConfig>() { return "simulation"; }
+template <>
+const char* section_name<CameraConfig>() { return "camera"; }
+template <>
+const char* section_name<ExecutionConfig>() { return "execution"; }
+template <>
+const char* section_name<SceneConfig>() { return "scene"; }
+template <>
+const char* section_name<DriverConfig>() { return "driver"; }
+template <>
+const char* section_name<RealismConfig>() { return "realism"; }
+
+template <class Section>
+std::vector<FieldInfo> section_fields() {
+  Section s;
+  std::vector<FieldInfo> out;
+  for (const Field& f : fields_of(s)) {
+    static constexpr FieldInfo::Kind kKinds[] = {FieldInfo::Real, FieldInfo::Integer, FieldInfo::Boolean,
+                                                 FieldInfo::Text, FieldInfo::OptionalReal};
+    out.push_back({kKinds[f.kind], f.name, f.lo, f.hi, f.choices});
+  }
+  return out;
+}
+
+template <class Section>
+FieldValue get_field(const Section& s, const std::string& name) {
+  const std::vector<Field> fields = const_fields(s);
+  const Field& f = find_field(fields, section_name<Section>(), name);
+  switch (f.kind) {
+    case Field::kReal: return *static_cast<const double*>(f.ptr);
+    case Field::kOptReal: {
+      const auto& o = *static_cast<const std::optional<double>*>(f.ptr);
+      return o ? FieldValue(*o) : FieldValue(std::monostate{});
+    }
+    case Field::kInt: return *static_cast<const int*>(f.ptr);
+    case Field::kBool: return *static_cast<const bool*>(f.ptr);
+    case Field::kStr: return *static_cast<const std::string*>(f.ptr);
+  }
+  return std::monostate{};
+}
+
+template <class Section>
+void set_field(Section& s, const std::string& name, const FieldValue& v) {
+  const std::string section = section_name<Section>();
+  Section trial = s;  // written and checked on a copy: a rejected value changes nothing
+  const std::vector<Field> fields = fields_of(trial);
+  const Field& f = find_field(fields, section.c_str(), name);
+  const std::string key = section + "." + name;
+  auto wrong = [&](const char* expected) { fail(key, std::string("expected ") + expected + ", got " + value_type_name(v)); };
+  const double* d = std::get_if<double>(&v);
+  const int* i = std::get_if<int>(&v);
+  switch (f.kind) {
+    case Field::kReal:
+      if (!d && !i) wrong("a number");
+      *static_cast<double*>(f.ptr) = d ? *d : *i;
+      break;
+    case Field::kOptReal:
+      if (!d && !i && v.index() != 0) wrong("a number or None");
+      if (v.index() == 0)
+        static_cast<std::optional<double>*>(f.ptr)->reset();
+      else
+        *static_cast<std::optional<double>*>(f.ptr) = d ? *d : *i;
+      break;
+    case Field::kInt:
+      if (!i) wrong("an integer");
+      *static_cast<int*>(f.ptr) = *i;
+      break;
+    case Field::kBool:
+      if (!std::holds_alternative<bool>(v)) wrong("true or false");
+      *static_cast<bool*>(f.ptr) = std::get<bool>(v);
+      break;
+    case Field::kStr:
+      if (!std::holds_alternative<std::string>(v)) wrong("a string");
+      *static_cast<std::string*>(f.ptr) = std::get<std::string>(v);
+      break;
+  }
+  validate_fields(section, {f});
+  s = trial;
+}
+
+#define VGRASP_FIELD_ACCESS(S)                                                \
+  template std::vector<FieldInfo> section_fields<S>();                       \
+  template FieldValue get_field<S>(const S&, const std::string&);            \
+  template void set_field<S>(S&, const std::string&, const FieldValue&);
+VGRASP_FIELD_ACCESS(SimulationConfig)
+VGRASP_FIELD_ACCESS(CameraConfig)
+VGRASP_FIELD_ACCESS(ExecutionConfig)
+VGRASP_FIELD_ACCESS(SceneConfig)
+VGRASP_FIELD_ACCESS(DriverConfig)
+VGRASP_FIELD_ACCESS(RealismConfig)
+#undef VGRASP_FIELD_ACCESS
 
 void apply_quality_preset(QualityConfig& q, const std::string& name, const std::string& key) {
   if (name == "default") {

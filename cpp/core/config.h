@@ -8,6 +8,8 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <variant>
+#include <vector>
 
 #include "core/geometry.h"
 
@@ -333,5 +335,35 @@ struct Config {
 };
 
 extern const std::array<const char*, 4> kFingerNames;  ///< "thumb", "index", "middle", "ring"
+
+// Generic access to the sections that one table of fields describes (simulation, camera,
+// execution, scene, driver, realism): the same table that parses, validates and writes them
+// gives the Python bindings their attributes. Section is one of those six structs.
+
+/// A key's value: an unset optional number is std::monostate.
+using FieldValue = std::variant<std::monostate, bool, int, double, std::string>;
+
+struct FieldInfo {
+  enum Kind { Real, OptionalReal, Integer, Boolean, Text } kind;
+  std::string name;
+  double lo = 0, hi = 0;  ///< closed bounds for numbers
+  std::string choices;    ///< text: allowed values separated by '|' ("*" any non-empty, "**" any)
+};
+
+/// The section's name in the TOML file ("simulation", ...).
+template <class Section>
+const char* section_name();
+/// Its keys, in the file's order.
+template <class Section>
+std::vector<FieldInfo> section_fields();
+/// Throws ConfigError ("section.key: unknown key") for a name the section does not have.
+template <class Section>
+FieldValue get_field(const Section& s, const std::string& name);
+/// Sets one key, checked as a file's value would be: a number for a number (an integer is
+/// one), an integer for an integer, true/false, text, or monostate to unset an optional;
+/// the bounds and choices as Config::validate checks them. Throws ConfigError naming
+/// "section.key"; the section is unchanged then.
+template <class Section>
+void set_field(Section& s, const std::string& name, const FieldValue& v);
 
 }  // namespace vgrasp

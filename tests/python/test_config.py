@@ -87,3 +87,42 @@ def test_to_dict_is_what_the_toml_text_parses_to(d):
 
     assert keys(direct) == keys(parsed)
     assert config_to_dict(cfg) == direct
+
+
+def test_every_section_is_an_attribute_with_the_files_keys():
+    cfg = vgrasp.load_config({"execution": {"range_inset_mm": 2.5}, "realism": {"profile": "harsh"}})
+    d = cfg.to_dict()
+    for section, keys in d.items():
+        obj = getattr(cfg, section)  # every section of the file is reachable
+        if section in ("simulation", "camera", "execution", "scene", "driver", "realism"):
+            attrs = obj.to_dict()
+            assert set(keys) <= set(attrs), section
+            for k, v in attrs.items():  # an unset optional is None, and absent from the file
+                assert keys.get(k) == v == getattr(obj, k), f"{section}.{k}"
+    assert cfg.execution.range_inset_mm == 2.5
+    assert cfg.realism.link_collisions is True  # the harsh profile's value
+
+
+def test_field_sections_are_settable_and_checked():
+    cfg = vgrasp.Config()
+    cfg.execution.range_inset_mm = 3  # an int is a number; the section is the config's own
+    cfg.simulation.object_mass_g = 25.0
+    cfg.realism.link_collisions = True
+    text = cfg.to_toml()
+    again = vgrasp.Config.from_toml(text)
+    assert again.execution.range_inset_mm == 3.0
+    assert again.simulation.object_mass_g == 25.0 and again.realism.link_collisions is True
+    cfg.simulation.object_mass_g = None
+    assert cfg.simulation.object_mass_g is None
+    with pytest.raises(vgrasp.ConfigError, match=r"^execution\.range_inset_mm: expected a number from 0 to 20, got -1"):
+        cfg.execution.range_inset_mm = -1
+    assert cfg.execution.range_inset_mm == 3.0  # unchanged by the refused value
+    with pytest.raises(vgrasp.ConfigError, match=r"^execution\.plan_attempts: expected an integer"):
+        cfg.execution.plan_attempts = 2.5
+    with pytest.raises(vgrasp.ConfigError, match=r"^execution\.seed: expected one of auto/given"):
+        cfg.execution.seed = "clicked"
+    with pytest.raises(vgrasp.ConfigError, match=r"^camera\.mirror: expected a number, true/false or a string"):
+        cfg.camera.mirror = [1]
+    with pytest.raises(AttributeError):
+        cfg.execution.no_such_key = 1
+    assert "range_inset_mm=3.0" in repr(cfg.execution)

@@ -387,5 +387,61 @@ TEST(ConfigExecutionSections, BadValuesNameTheKey) {
   expect("execution = 3\n", "execution");
 }
 
+// The field tables' generic access (what the Python attributes use): every key of a
+// section reads back what the file gives it; a bad assignment names the key and leaves the
+// section as it was.
+TEST(ConfigFieldAccess, ReadsWritesAndRejectsAsTheFileDoes) {
+  const Config c = Config::from_toml_string(
+      "[execution]\nrange_inset_mm = 2.5\nplan_attempts = 3\nseed = \"given\"\n"
+      "[simulation]\nobject_mass_g = 12\n[realism]\nlink_collisions = true\n");
+  EXPECT_EQ(std::get<double>(get_field(c.execution, "range_inset_mm")), 2.5);
+  EXPECT_EQ(std::get<int>(get_field(c.execution, "plan_attempts")), 3);
+  EXPECT_EQ(std::get<std::string>(get_field(c.execution, "seed")), "given");
+  EXPECT_EQ(std::get<double>(get_field(c.simulation, "object_mass_g")), 12.0);
+  EXPECT_TRUE(std::holds_alternative<std::monostate>(get_field(SimulationConfig{}, "object_mass_g")));
+  EXPECT_TRUE(std::get<bool>(get_field(c.realism, "link_collisions")));
+  EXPECT_STREQ(section_name<DriverConfig>(), "driver");
+
+  // Every key of a section is listed and readable, and a value written through the
+  // generic access comes back out of the file form unchanged.
+  Config w;
+  for (const FieldInfo& f : section_fields<ExecutionConfig>()) {
+    const FieldValue v = get_field(c.execution, f.name);
+    set_field(w.execution, f.name, v);
+    EXPECT_EQ(get_field(w.execution, f.name), v) << f.name;
+  }
+  EXPECT_EQ(w.to_toml(), [&] { Config x; x.execution = c.execution; return x.to_toml(); }());
+
+  ExecutionConfig e;
+  set_field(e, "range_inset_mm", FieldValue(3));  // an integer is a number
+  EXPECT_EQ(e.range_inset_mm, 3.0);
+  SimulationConfig s;
+  set_field(s, "object_mass_g", FieldValue(20.0));
+  EXPECT_EQ(s.object_mass_g, std::optional<double>(20.0));
+  set_field(s, "object_mass_g", FieldValue(std::monostate{}));
+  EXPECT_FALSE(s.object_mass_g.has_value());
+
+  auto expect_error = [](ExecutionConfig& sec, const std::string& key, const FieldValue& v, const std::string& msg) {
+    const FieldValue before = get_field(sec, key);
+    try {
+      set_field(sec, key, v);
+      ADD_FAILURE() << "no ConfigError for " << key;
+    } catch (const ConfigError& err) {
+      EXPECT_EQ(std::string(err.what()), msg);
+    }
+    EXPECT_EQ(get_field(sec, key), before) << key;
+  };
+  expect_error(e, "range_inset_mm", FieldValue(-1.0), "execution.range_inset_mm: expected a number from 0 to 20, got -1");
+  expect_error(e, "range_inset_mm", FieldValue(std::string("4")), "execution.range_inset_mm: expected a number, got text");
+  expect_error(e, "plan_attempts", FieldValue(2.0), "execution.plan_attempts: expected an integer, got a number");
+  expect_error(e, "seed", FieldValue(std::string("clicked")), "execution.seed: expected one of auto/given, got \"clicked\"");
+  try {
+    set_field(e, "no_such_key", FieldValue(1));
+    ADD_FAILURE() << "no ConfigError for an unknown key";
+  } catch (const ConfigError& err) {
+    EXPECT_STREQ(err.what(), "execution.no_such_key: unknown key");
+  }
+}
+
 }  // namespace
 }  // namespace vgrasp
