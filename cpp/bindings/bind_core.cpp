@@ -91,10 +91,33 @@ void bind_field_section(py::module_& m, const char* cls) {
   c.def(py::init<>());
   for (const FieldInfo& f : section_fields<S>()) {
     const std::string name = f.name, key = section + "." + f.name;
-    c.def_property(
-        name.c_str(), [name](const S& s) { return field_to_py(get_field(s, name)); },
-        [name, key](S& s, const py::handle& v) { set_field(s, name, py_to_field(v, key)); },
-        ("`" + key + "`: " + field_doc(f)).c_str());
+    const std::string doc = "`" + key + "`: " + field_doc(f);
+    auto setter = [name, key](S& s, const py::handle& v) { set_field(s, name, py_to_field(v, key)); };
+    // The getter returns the key's own type, so that the stubs and help() show it.
+    switch (f.kind) {
+      case FieldInfo::Real:
+        c.def_property(name.c_str(), [name](const S& s) { return std::get<double>(get_field(s, name)); }, setter, doc.c_str());
+        break;
+      case FieldInfo::OptionalReal:
+        c.def_property(
+            name.c_str(),
+            [name](const S& s) {
+              const FieldValue v = get_field(s, name);
+              return v.index() == 0 ? std::optional<double>() : std::optional<double>(std::get<double>(v));
+            },
+            setter, doc.c_str());
+        break;
+      case FieldInfo::Integer:
+        c.def_property(name.c_str(), [name](const S& s) { return std::get<int>(get_field(s, name)); }, setter, doc.c_str());
+        break;
+      case FieldInfo::Boolean:
+        c.def_property(name.c_str(), [name](const S& s) { return std::get<bool>(get_field(s, name)); }, setter, doc.c_str());
+        break;
+      case FieldInfo::Text:
+        c.def_property(name.c_str(), [name](const S& s) { return std::get<std::string>(get_field(s, name)); }, setter,
+                       doc.c_str());
+        break;
+    }
   }
   c.def("to_dict", [](const S& s) {
     py::dict d;
