@@ -58,7 +58,8 @@ void bind_core(py::module_& m) {
       .def_readwrite("normal_width_px", &VisionConfig::normal_width_px)
       .def_readwrite("fill_holes", &VisionConfig::fill_holes)
       .def_readwrite("seed_window_px", &VisionConfig::seed_window_px)
-      .def_readwrite("edge_reach_px", &VisionConfig::edge_reach_px);
+      .def_readwrite("edge_reach_px", &VisionConfig::edge_reach_px)
+      .def_readwrite("working_size_px", &VisionConfig::working_size_px);
   py::class_<HandConfig>(m, "HandConfig", "[hand] section (per-finger overrides only through TOML or a dict).")
       .def(py::init<>())
       .def_readwrite("force_limit", &HandConfig::force_limit)

@@ -335,7 +335,8 @@ Config parse_table(const toml::table& root, const std::string& profile_override 
                 {"min_area_px", integer(v.min_area_px)}, {"smoothing_sigma_px", num(v.smoothing_sigma_px)},
                 {"band_px", num(v.band_px)}, {"sample_spacing_px", num(v.sample_spacing_px)},
                 {"normal_width_px", num(v.normal_width_px)}, {"fill_holes", boolean(v.fill_holes)},
-                {"seed_window_px", integer(v.seed_window_px)}, {"edge_reach_px", integer(v.edge_reach_px)}});
+                {"seed_window_px", integer(v.seed_window_px)}, {"edge_reach_px", integer(v.edge_reach_px)},
+                {"working_size_px", integer(v.working_size_px)}});
   };
   top["hand"] = [&](const toml::node& n, const std::string& k) {
     HandConfig& h = c.hand;
@@ -574,6 +575,8 @@ void Config::validate() const {
           "expected an odd size from 1 to 31 px, got " + std::to_string(v.seed_window_px));
   require(v.edge_reach_px >= 0 && v.edge_reach_px <= 20, "vision.edge_reach_px",
           "expected 0..20 px, got " + std::to_string(v.edge_reach_px));
+  require(v.working_size_px == 0 || (v.working_size_px >= 160 && v.working_size_px <= 100000), "vision.working_size_px",
+          "expected 0 (off) or 160..100000 px, got " + std::to_string(v.working_size_px));
 
   require(hand.force_limit > 0, "hand.force_limit", "expected a positive ratio, got " + num_str(hand.force_limit));
   require(hand.range_scale > 0 && hand.range_scale <= 100, "hand.range_scale",
@@ -758,7 +761,8 @@ toml::table config_table(const Config& c) {
                                     {"normal_width_px", vision.normal_width_px},
                                     {"fill_holes", vision.fill_holes},
                                     {"seed_window_px", vision.seed_window_px},
-                                    {"edge_reach_px", vision.edge_reach_px}});
+                                    {"edge_reach_px", vision.edge_reach_px},
+                                    {"working_size_px", vision.working_size_px}});
   toml::table h{{"force_limit", hand.force_limit}, {"range_scale", hand.range_scale}};
   if (hand.tip_radius_px) h.insert("tip_radius_px", *hand.tip_radius_px);
   for (std::size_t i = 0; i < 4; ++i) {

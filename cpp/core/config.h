@@ -27,6 +27,9 @@ struct VisionConfig {
   bool fill_holes = true;               ///< fill the region's holes: the centre of mass is that of the outline's area
   int seed_window_px = 7;               ///< odd; the flood's reference grey is the median of this window at the seed
   int edge_reach_px = 8;                ///< px the region may grow to where the object meets the background; 0 = off
+  /// Images whose larger side exceeds this are segmented on a level reduced by an integer
+  /// factor (block means) and their contour refined at full resolution; 0 = never.
+  int working_size_px = 640;
 };
 
 /// Per-finger overrides of the default hand; anything left unset comes from the layout.

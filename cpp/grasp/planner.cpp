@@ -22,13 +22,14 @@ std::array<double, 4> frame_for_outline(const Polygon& outline) {
   return {0.5 * (x0 + x1) - 0.5 * w, 0.5 * (y0 + y1) - 0.5 * h, w, h};
 }
 
-Planner::Planner(const Config& cfg) : cfg_(cfg), segmenter_(cfg.vision), extractor_(cfg.vision), ga_(cfg.ga) {
+Planner::Planner(const Config& cfg) : cfg_(cfg), vision_(cfg.vision), ga_(cfg.ga) {
   cfg_.validate();
 }
 
 Contour Planner::analyse(const cv::Mat& grey, const Vec2& seed) {
-  last_seg_ = segmenter_.segment(grey, seed);
-  return extractor_.extract(grey, last_seg_);
+  Contour c = vision_.analyse(grey, seed);
+  last_seg_ = vision_.segmentation();
+  return c;
 }
 
 PlanResult Planner::plan_image(const cv::Mat& grey, const Vec2& seed) { return plan_image(grey, seed, nullptr); }
@@ -46,8 +47,8 @@ PlanResult Planner::plan_image(const cv::Mat& grey, const Vec2& seed, const Hand
   r.seed = seed;
   r.contour = analyse(grey, seed);
   r.area_px = last_seg_.area_px;
-  r.object_grey = extractor_.object_grey();
-  r.background_grey = extractor_.background_grey();
+  r.object_grey = vision_.object_grey();
+  r.background_grey = vision_.background_grey();
   r.frame = {0.0, 0.0, static_cast<double>(grey.cols), static_cast<double>(grey.rows)};
   r.timing.vision_ms = now_ms() - t0;
   finish(r, t0, hand);

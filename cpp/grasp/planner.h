@@ -13,6 +13,7 @@
 #include "grasp/trajectory.h"
 #include "hand/hand_model.h"
 #include "vision/contour.h"
+#include "vision/pipeline.h"
 #include "vision/segmentation.h"
 
 namespace vgrasp {
@@ -66,14 +67,15 @@ class Planner {
   /// Vision alone: segmentation and contour of the object under `seed`.
   Contour analyse(const cv::Mat& grey, const Vec2& seed);
   const Config& config() const { return cfg_; }
+  /// The last image's segmentation: centroid, bbox and area in image pixels; on an image
+  /// larger than vision.working_size_px the mask is at the reduced working level.
   const Segmentation& last_segmentation() const { return last_seg_; }
 
  private:
   PlanResult plan_image(const cv::Mat& grey, const Vec2& seed, const Hand* hand);
   void finish(PlanResult& r, double t_start_ms, const Hand* hand = nullptr);
   Config cfg_;
-  Segmenter segmenter_;
-  ContourExtractor extractor_;
+  VisionPipeline vision_;
   GeneticAlgorithm ga_;
   Segmentation last_seg_;
 };

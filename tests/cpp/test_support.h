@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -85,6 +86,24 @@ inline DistanceStats distance_stats(const std::vector<Vec2>& points, const Polyg
   }
   if (!points.empty()) s.mean /= static_cast<double>(points.size());
   return s;
+}
+
+/// The outward unit normal of the true polygon's edge nearest to p, and p's distance to
+/// the nearest vertex (corner).
+inline void nearest_edge(const Polygon& poly, const Vec2& p, Vec2& normal, double& corner_dist) {
+  double best = std::numeric_limits<double>::infinity();
+  corner_dist = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 a = poly[i], b = poly[(i + 1) % poly.size()];
+    corner_dist = std::min(corner_dist, (p - a).norm());
+    const double d = distance_to_polyline({a, b}, p);
+    if (d < best) {
+      best = d;
+      const Vec2 e = (b - a).normalized();
+      normal = Vec2(-e.y(), e.x());
+      if (point_in_polygon(poly, 0.5 * (a + b) + 0.5 * normal)) normal = -normal;
+    }
+  }
 }
 
 /// One rendered object, segmented and contoured with the default vision configuration.

@@ -229,6 +229,25 @@ TEST(Config, ValidateNamesTheKeyOfAStructValue) {
   VG_EXPECT_THROW_MSG(d.validate(), ConfigError, "quality.force_model");
 }
 
+TEST(Config, WorkingSize) {
+  EXPECT_EQ(Config{}.vision.working_size_px, 640);
+  for (int v : {0, 160, 640, 3840, 100000}) {
+    const Config c = Config::from_toml_string("[vision]\nworking_size_px = " + std::to_string(v) + "\n");
+    EXPECT_EQ(c.vision.working_size_px, v);
+    EXPECT_EQ(Config::from_toml_string(c.to_toml()).vision.working_size_px, v);
+  }
+  for (const char* bad : {"-1", "1", "159", "100001"}) {
+    SCOPED_TRACE(bad);
+    VG_EXPECT_THROW_MSG(Config::from_toml_string(std::string("[vision]\nworking_size_px = ") + bad + "\n"), ConfigError,
+                        "vision.working_size_px: expected 0 (off) or 160..100000 px, got " + std::string(bad));
+  }
+  expect_key_error("[vision]\nworking_size_px = 640.5\n", "vision.working_size_px");
+  expect_key_error("[vision]\nworking_size_px = \"auto\"\n", "vision.working_size_px");
+  Config c;
+  c.vision.working_size_px = 20;
+  VG_EXPECT_THROW_MSG(c.validate(), ConfigError, "vision.working_size_px: expected");
+}
+
 TEST(Config, ValidateRejectsNonFiniteValues) {
   // The TOML reader refuses inf and nan for every number; validate() must refuse what the
   // structs (set from C++ or Python) can hold but the TOML cannot: an infinite eps makes

@@ -17,6 +17,7 @@ using namespace vgrasp;
 using vgrasp::test::Analysed;
 using vgrasp::test::angle_deg;
 using vgrasp::test::distance_stats;
+using vgrasp::test::nearest_edge;
 using vgrasp::test::render_and_analyse;
 
 namespace {
@@ -52,24 +53,6 @@ void check_conventions(const Contour& c, const Polygon& truth) {
   }
   EXPECT_DOUBLE_EQ(c.max_radius(), L);
   EXPECT_DOUBLE_EQ(c.min_radius(), l);
-}
-
-/// The outward unit normal of the true polygon's edge nearest to p, and p's distance to
-/// the nearest vertex (corner).
-void nearest_edge(const Polygon& poly, const Vec2& p, Vec2& normal, double& corner_dist) {
-  double best = std::numeric_limits<double>::infinity();
-  corner_dist = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Vec2 a = poly[i], b = poly[(i + 1) % poly.size()];
-    corner_dist = std::min(corner_dist, (p - a).norm());
-    const double d = distance_to_polyline({a, b}, p);
-    if (d < best) {
-      best = d;
-      const Vec2 e = (b - a).normalized();
-      normal = Vec2(-e.y(), e.x());
-      if (point_in_polygon(poly, 0.5 * (a + b) + 0.5 * normal)) normal = -normal;
-    }
-  }
 }
 
 void check_square_normals(const Analysed& a) {
