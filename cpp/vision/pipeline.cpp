@@ -23,43 +23,43 @@ struct RoundedMean {
   std::uint64_t mul;
 };
 
-// The sums of f consecutive column sums, one per block f columns wide: F = f known at
-// compile time for the common factors (the inner loop unrolled), F = 0 for any other f.
-template <int F>
-void block_row_means(const std::uint16_t* acc, int f, int blocks, const RoundedMean& mean, unsigned char* o) {
-  const int step = F > 0 ? F : f;
-  for (int bx = 0; bx < blocks; ++bx, acc += step) {
-    std::uint32_t s = 0;
-    for (int i = 0; i < step; ++i) s += acc[i];
-    o[bx] = mean(s);
-  }
-}
-
 // Block means through 16-bit column sums: for each row of blocks, the f rows are summed
 // into acc (one entry per column; f * 255 fits 16 bits for f <= 257), then f columns per
-// block; rounded half up.
-void block_mean_rows(const cv::Mat& grey, int f, cv::Mat& out, std::uint16_t* acc) {
+// block; rounded half up. F = f known at compile time for the common factors (the loops
+// over a block's rows and columns unrolled), F = 0 for any other f.
+template <int F>
+void block_mean_rows(const cv::Mat& grey, int f_any, cv::Mat& out, std::uint16_t* acc) {
+  const int f = F > 0 ? F : f_any;
   const int W = grey.cols, H = grey.rows;
   const int w = out.cols, h = out.rows;
   const int w_full = W / f;  // blocks f columns wide
-  using RowFn = void (*)(const std::uint16_t*, int, int, const RoundedMean&, unsigned char*);
-  static constexpr RowFn kRow[] = {block_row_means<0>, block_row_means<0>, block_row_means<2>, block_row_means<3>,
-                                   block_row_means<4>, block_row_means<5>, block_row_means<6>, block_row_means<7>,
-                                   block_row_means<8>};
-  const RowFn row_means = f < static_cast<int>(std::size(kRow)) ? kRow[f] : block_row_means<0>;
   for (int by = 0; by < h; ++by) {
     const int y0 = by * f, y1 = std::min(H, y0 + f);
-    {
-      const unsigned char* g = grey.ptr<unsigned char>(y0);
-      for (int x = 0; x < W; ++x) acc[x] = g[x];
-    }
-    for (int y = y0 + 1; y < y1; ++y) {
-      const unsigned char* g = grey.ptr<unsigned char>(y);
-      for (int x = 0; x < W; ++x) acc[x] = static_cast<std::uint16_t>(acc[x] + g[x]);
+    if (F > 0 && y1 - y0 == F) {  // a whole row of blocks: all F rows in one pass
+      const unsigned char* g[F > 0 ? F : 1];
+      for (int i = 0; i < F; ++i) g[i] = grey.ptr<unsigned char>(y0 + i);
+      for (int x = 0; x < W; ++x) {
+        unsigned s = 0;
+        for (int i = 0; i < F; ++i) s += g[i][x];
+        acc[x] = static_cast<std::uint16_t>(s);
+      }
+    } else {
+      const unsigned char* g0 = grey.ptr<unsigned char>(y0);
+      for (int x = 0; x < W; ++x) acc[x] = g0[x];
+      for (int y = y0 + 1; y < y1; ++y) {
+        const unsigned char* g = grey.ptr<unsigned char>(y);
+        for (int x = 0; x < W; ++x) acc[x] = static_cast<std::uint16_t>(acc[x] + g[x]);
+      }
     }
     unsigned char* o = out.ptr<unsigned char>(by);
     const std::uint32_t rows = static_cast<std::uint32_t>(y1 - y0);
-    row_means(acc, f, w_full, RoundedMean(rows * static_cast<std::uint32_t>(f)), o);
+    const RoundedMean mean(rows * static_cast<std::uint32_t>(f));
+    const std::uint16_t* a = acc;
+    for (int bx = 0; bx < w_full; ++bx, a += f) {
+      std::uint32_t s = 0;
+      for (int i = 0; i < f; ++i) s += a[i];
+      o[bx] = mean(s);
+    }
     if (w_full < w) {  // the last, narrower block
       std::uint32_t s = 0;
       for (int x = w_full * f; x < W; ++x) s += acc[x];
@@ -159,7 +159,11 @@ void block_mean(const cv::Mat& grey, int f, cv::Mat& out, std::vector<std::uint1
   out.create((grey.rows + f - 1) / f, (grey.cols + f - 1) / f, CV_8UC1);
   if (f <= 257) {
     scratch.resize(static_cast<std::size_t>(grey.cols));
-    block_mean_rows(grey, f, out, scratch.data());
+    using Rows = void (*)(const cv::Mat&, int, cv::Mat&, std::uint16_t*);
+    static constexpr Rows kRows[] = {block_mean_rows<0>, block_mean_rows<0>, block_mean_rows<2>, block_mean_rows<3>,
+                                     block_mean_rows<4>, block_mean_rows<5>, block_mean_rows<6>, block_mean_rows<7>,
+                                     block_mean_rows<8>};
+    (f < static_cast<int>(std::size(kRows)) ? kRows[f] : block_mean_rows<0>)(grey, f, out, scratch.data());
   } else {
     block_mean_direct(grey, f, out);
   }
