@@ -16,10 +16,11 @@ both columns; the figures of the previous build are in bench/README.md.
             13 seeds per coin: worst region-area ratio and centroid distance
   speed     Planner.analyse (segmentation + contour + normals + centroid) on a decoded
             640x480 grey render, median of >= 20 runs each, interleaved; the decode step
-            vgrasp.read_image of a 640x480 PNG alone; and the same scene enlarged 6x to
-            3840x2880 (ratio to 640x480)
+            vgrasp.read_image of a 640x480 PNG alone; and the hexagon and square scenes
+            rendered at 640x480 and at 3840x2880 (six times the resolution): vision and
+            vgrasp.plan(array) times and their ratios, measured in one run
 
-    .venv/bin/python bench/bench_vision.py [--runs 30]
+    .venv/bin/python bench/bench_vision.py [--runs 30] [--large-only]
 """
 
 import argparse
@@ -183,8 +184,6 @@ def speed(cfgs, runs):
     print(f"\nspeed (medians of {runs} runs, interleaved; the machine is shared, so compare ratios)")
     image, _, c = vgrasp.render_paper_object("square")
     grey = vgrasp.to_grey(image)
-    big = np.ascontiguousarray(np.repeat(np.repeat(grey, 6, axis=0), 6, axis=1))
-    big_c = (6 * c[0] + 2.5, 6 * c[1] + 2.5)
     planners = {k: vgrasp.Planner(cfg) for k, cfg in cfgs.items()}
     for p in planners.values():
         p.analyse(grey, c)
@@ -200,23 +199,54 @@ def speed(cfgs, runs):
         what = "decode 640x480 PNG to grey (vgrasp.read_image)" if k == "decode" else f"vision 640x480, {k}"
         print(f"  {what:50s} {np.median(t[k]):7.3f} ms")
     print(f"  ratio after / before (640x480): {np.median(np.array(t['after']) / np.array(t['before'])):.2f}")
-    p = planners["after"]
-    n_small = len(p.analyse(grey, c))
-    p.analyse(big, big_c)
-    ts_small, ts_big = [], []
-    for _ in range(max(5, runs // 3)):
-        ts_small.append(timed(lambda: p.analyse(grey, c), 1))
-        ts_big.append(timed(lambda: p.analyse(big, big_c), 1))
-    n_big = len(p.analyse(big, big_c))
-    print(f"  vision 3840x2880 (the scene enlarged 6x), after: {np.median(ts_big):7.3f} ms, "
-          f"{np.median(np.array(ts_big) / np.array(ts_small)):.1f}x the 640x480 time; contour samples "
-          f"{n_big} vs {n_small}")
+    large_image(runs)
+
+
+def large_image(runs):
+    """The same scene at 640x480 and at 3840x2880 (rendered at six times the resolution,
+    24 px/mm): Planner.analyse and vgrasp.plan(array) on the decoded grey image, interleaved,
+    medians of `runs` runs each and the median of the per-run ratios."""
+    print(f"\nlarge image (vision.working_size_px = {vgrasp.Config().vision.working_size_px}): the same scene at "
+          f"3840x2880, medians of {runs} runs, interleaved")
+    for name in ("hexagon", "square"):
+        scenes = []
+        for scale in (1, 6):
+            image, _, c = vgrasp.render_paper_object(name, width=640 * scale, height=480 * scale,
+                                                     px_per_mm=4.0 * scale, colour=False)
+            scenes.append((np.ascontiguousarray(image), c))
+        off = vgrasp.Config()
+        off.vision.working_size_px = 0  # the image segmented as it is, as before the reduced level
+        p, p_off = vgrasp.Planner(vgrasp.Config()), vgrasp.Planner(off)
+        n = [len(p.analyse(img, c)) for img, c in scenes]
+        n_off = len(p_off.analyse(*scenes[1]))
+        for img, c in scenes:  # warm up
+            vgrasp.plan(img, c, random_seed=1)
+        vgrasp.plan(scenes[1][0], scenes[1][1], off, random_seed=1)
+        tv, tp = [[], [], []], [[], [], []]
+        for _ in range(runs):
+            for i, (img, c) in enumerate(scenes):
+                tv[i].append(timed(lambda: p.analyse(img, c), 1))
+                tp[i].append(timed(lambda: vgrasp.plan(img, c, random_seed=1), 1))
+            img, c = scenes[1]
+            tv[2].append(timed(lambda: p_off.analyse(img, c), 1))
+            tp[2].append(timed(lambda: vgrasp.plan(img, c, off, random_seed=1), 1))
+        tv, tp = np.array(tv), np.array(tp)
+        print(f"  {name}: vision (Planner.analyse) 640x480 {np.median(tv[0]):6.3f} ms, 3840x2880 "
+              f"{np.median(tv[1]):6.3f} ms, ratio {np.median(tv[1] / tv[0]):4.2f} (working_size_px = 0: "
+              f"{np.median(tv[2]):6.3f} ms, ratio {np.median(tv[2] / tv[0]):4.2f})")
+        print(f"  {name}: vgrasp.plan(array) 640x480 {np.median(tp[0]):6.3f} ms, 3840x2880 {np.median(tp[1]):6.3f} ms, "
+              f"ratio {np.median(tp[1] / tp[0]):4.2f}, target <= 2 (working_size_px = 0: {np.median(tp[2]):6.3f} ms, "
+              f"ratio {np.median(tp[2] / tp[0]):4.2f}); contour samples {n[1]} vs {n[0]} ({n_off} unreduced)")
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=30)
+    ap.add_argument("--large-only", action="store_true", help="only the 640x480 / 3840x2880 comparison")
     args = ap.parse_args()
+    if args.large_only:
+        large_image(max(20, args.runs))
+        return
     cfgs = configs()
     nine_objects(cfgs)
     corpus(cfgs)

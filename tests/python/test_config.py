@@ -34,6 +34,7 @@ def test_dict_and_file_agree(tmp_path):
         ({"hand": {"tip_radius_px": 0}}, "hand.tip_radius_px"),
         ({"hand": {"ring": {"tip_radius_px": -1.0}}}, "hand.ring.tip_radius_px"),
         ({"vision": {"median_size": 4}}, "vision.median_size"),
+        ({"vision": {"working_size_px": 100}}, "vision.working_size_px"),
         ({"quality": {"force_model": "magic"}}, "quality.force_model"),
         ({"hand": {"thumb": {"range_polygon_px": [[0, 0], [1, 1]]}}}, "hand.thumb.range_polygon_px"),
         ({"colour": 1}, "colour"),
@@ -43,6 +44,14 @@ def test_bad_values_name_the_key(d, key):
     with pytest.raises(vgrasp.ConfigError) as e:
         vgrasp.load_config(d)
     assert str(e.value).startswith(key), str(e.value)
+
+
+def test_working_size_attribute():
+    cfg = vgrasp.Config()
+    assert cfg.vision.working_size_px == 640
+    cfg.vision.working_size_px = 0
+    assert vgrasp.load_config({"vision": {"working_size_px": 1280}}).vision.working_size_px == 1280
+    assert "working_size_px = 0" in cfg.to_toml()
 
 
 def test_file_errors(tmp_path):
