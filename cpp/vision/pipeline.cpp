@@ -106,8 +106,8 @@ inline float bilinear(const cv::Mat& g, float x, float y) {
 // Signed grey along the line p + t n at t = t0 + step j, j = 0 .. count - 1: the mean of
 // `lines` parallel lines one pixel apart (1 or 3) minus `level`, times `sign` (> 0 on the
 // object's side).
-void profile(const cv::Mat& g, const Vec2& p, const Vec2& n, double t0, double step, int count, int lines,
-             float level, float sign, float* out) {
+void profile(const cv::Mat& g, const Vec2& p, const Vec2& n, double t0, double step, int count, int lines, float level,
+             float sign, float* out) {
   const Vec2 a = p + t0 * n, b = p + (t0 + step * (count - 1)) * n;
   const double m = lines > 1 ? 1.0 : 0.0;
   const Vec2 tg(-n.y() * m, n.x() * m);
@@ -151,7 +151,8 @@ bool nearest_crossing(const D& d, int count, double t0, double step, double t_re
 }  // namespace
 
 void block_mean(const cv::Mat& grey, int f, cv::Mat& out, std::vector<std::uint16_t>& scratch) {
-  if (grey.empty() || grey.type() != CV_8UC1 || f < 1) throw InputError("block_mean: expected an 8-bit grey image and f >= 1");
+  if (grey.empty() || grey.type() != CV_8UC1 || f < 1)
+    throw InputError("block_mean: expected an 8-bit grey image and f >= 1");
   if (f == 1) {
     grey.copyTo(out);
     return;
@@ -160,9 +161,9 @@ void block_mean(const cv::Mat& grey, int f, cv::Mat& out, std::vector<std::uint1
   if (f <= 257) {
     scratch.resize(static_cast<std::size_t>(grey.cols));
     using Rows = void (*)(const cv::Mat&, int, cv::Mat&, std::uint16_t*);
-    static constexpr Rows kRows[] = {block_mean_rows<0>, block_mean_rows<0>, block_mean_rows<2>, block_mean_rows<3>,
-                                     block_mean_rows<4>, block_mean_rows<5>, block_mean_rows<6>, block_mean_rows<7>,
-                                     block_mean_rows<8>};
+    static constexpr Rows kRows[] = {block_mean_rows<0>, block_mean_rows<0>, block_mean_rows<2>,
+                                     block_mean_rows<3>, block_mean_rows<4>, block_mean_rows<5>,
+                                     block_mean_rows<6>, block_mean_rows<7>, block_mean_rows<8>};
     (f < static_cast<int>(std::size(kRows)) ? kRows[f] : block_mean_rows<0>)(grey, f, out, scratch.data());
   } else {
     block_mean_direct(grey, f, out);
@@ -193,7 +194,8 @@ Contour VisionPipeline::analyse(const cv::Mat& grey, const Vec2& seed) {
   const long sx = std::lround(seed.x()), sy = std::lround(seed.y());
   if (sx < 0 || sy < 0 || sx >= grey.cols || sy >= grey.rows) {
     std::ostringstream os;
-    os << "seed (" << seed.x() << ", " << seed.y() << ") lies outside the " << grey.cols << "x" << grey.rows << " image";
+    os << "seed (" << seed.x() << ", " << seed.y() << ") lies outside the " << grey.cols << "x" << grey.rows
+       << " image";
     throw InputError(os.str());
   }
   block_mean(grey, f, reduced_, scratch_);
@@ -213,7 +215,8 @@ Contour VisionPipeline::analyse(const cv::Mat& grey, const Vec2& seed) {
   seg_ = s;
   seg_.centroid = fd * s.centroid + Vec2(half, half);
   seg_.area_px = s.area_px * f * f;
-  seg_.bbox = cv::Rect(s.bbox.x * f, s.bbox.y * f, s.bbox.width * f, s.bbox.height * f) & cv::Rect(0, 0, grey.cols, grey.rows);
+  seg_.bbox =
+      cv::Rect(s.bbox.x * f, s.bbox.y * f, s.bbox.width * f, s.bbox.height * f) & cv::Rect(0, 0, grey.cols, grey.rows);
 
   // Refinement at full resolution, along each sample's normal: first the crossing of the
   // level nearest the sample on a coarse profile (the centre line every pixel, smoothed

@@ -94,7 +94,7 @@ TEST(ReductionFactor, SmallestIntegerFactorToTheWorkingSize) {
   EXPECT_EQ(reduction_factor(3840, 2880, 0), 1);  // 0: never reduce
   for (int side = 161; side < 5000; side += 37) {
     const int f = reduction_factor(side, 10, 160);
-    EXPECT_LE((side + f - 1) / f, 160) << side;      // the level fits the working size
+    EXPECT_LE((side + f - 1) / f, 160) << side;        // the level fits the working size
     EXPECT_GT((side + f - 2) / (f - 1), 160) << side;  // and f - 1 would not
   }
 }
@@ -115,7 +115,7 @@ TEST(BlockMean, MatchesTheReferenceIncludingPartialBlocks) {
 TEST(BlockMean, ExactValuesAndRounding) {
   // 3 x 5, f = 2: blocks {1,2,3,4} = 2.5 -> 3 (half up), {5,6,7,8}... and partial ones.
   const cv::Mat g = (cv::Mat_<uchar>(3, 5) << 1, 2, 5, 6, 9,  //
-                     3, 4, 7, 8, 10,                         //
+                     3, 4, 7, 8, 10,                          //
                      0, 255, 100, 101, 7);
   std::vector<std::uint16_t> scratch;
   cv::Mat out;
