@@ -246,6 +246,62 @@ TEST_P(LargeImage, AgreesWithTheTrueOutline) {
 
 INSTANTIATE_TEST_SUITE_P(Objects, LargeImage, ::testing::Values("hexagon", "star"));
 
+// A camera with six times the pixels and the same optics (blur 6x as wide, in its pixels),
+// the object off-centre where the light falls off, dark on light and light on dark: the
+// large image's contour, centre of mass and area, in the small image's pixels, are no
+// worse than the 640 x 480 image's of the same scene.
+struct SceneVariant {
+  std::string object;
+  bool dark;
+};
+
+class LargeImageVsSmall : public ::testing::TestWithParam<SceneVariant> {};
+
+TEST_P(LargeImageVsSmall, NoWorseThanTheSmallImage) {
+  const SceneVariant v = GetParam();
+  struct Errors {
+    double mean, max, centroid, area;
+  };
+  Errors e[2];
+  for (int i = 0; i < 2; ++i) {
+    const int scale = i == 0 ? 1 : 6;
+    RenderParams prm;
+    prm.width = 640 * scale;
+    prm.height = 480 * scale;
+    prm.px_per_mm = 4.0 * scale;
+    prm.angle_rad = -0.5;
+    prm.centre_x = 200.0 * scale;
+    prm.centre_y = 170.0 * scale;
+    prm.blur_sigma_px = 0.8 * scale;
+    prm.dark_object = v.dark;
+    prm.colour = false;
+    prm.seed = 7;
+    const RenderedObject ro = render_object(object_spec(v.object).outline_mm, prm);
+    VisionPipeline pipe;
+    const Contour c = pipe.analyse(ro.image, ro.centroid_px);
+    ASSERT_EQ(pipe.factor(), scale);
+    const auto d = distance_stats(c.points(), ro.outline_px);
+    const double true_a = std::abs(signed_area(ro.outline_px));
+    e[i] = {d.mean / scale, d.max / scale, (c.centroid() - area_centroid(ro.outline_px)).norm() / scale,
+            std::abs(static_cast<double>(pipe.segmentation().area_px) / true_a - 1.0)};
+  }
+  SCOPED_TRACE(::testing::Message() << "640x480: mean " << e[0].mean << " max " << e[0].max << " centroid "
+                                    << e[0].centroid << "; 3840x2880 in 640x480 px: mean " << e[1].mean << " max "
+                                    << e[1].max << " centroid " << e[1].centroid);
+  EXPECT_LT(e[1].mean, e[0].mean + 0.02);
+  EXPECT_LT(e[1].max, e[0].max + 0.25);
+  EXPECT_LT(e[1].centroid, e[0].centroid + 0.06);
+  EXPECT_LT(e[1].centroid, 0.25);
+  EXPECT_LT(e[1].area, std::min(0.01, e[0].area + 0.001));
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, LargeImageVsSmall,
+                         ::testing::Values(SceneVariant{"star", true}, SceneVariant{"star", false},
+                                           SceneVariant{"cross", true}, SceneVariant{"cross", false}),
+                         [](const ::testing::TestParamInfo<SceneVariant>& info) {
+                           return info.param.object + (info.param.dark ? "_dark" : "_light");
+                         });
+
 TEST(VisionPipeline, LargeImageErrorsSpeakOfTheImage) {
   const Scene& sc = scene("hexagon", 6);
   VisionPipeline pipe;
