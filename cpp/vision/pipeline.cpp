@@ -173,7 +173,9 @@ void block_mean(const cv::Mat& grey, int f, cv::Mat& out, std::vector<std::uint1
 int reduction_factor(int width, int height, int working_size_px) {
   const int side = std::max(width, height);
   if (working_size_px <= 0 || side <= working_size_px) return 1;
-  return (side + working_size_px - 1) / working_size_px;
+  // Rounded down: the level is never coarser than working_size_px (an 800 x 600 camera is
+  // segmented as it is, not at 400 x 300).
+  return std::max(1, side / working_size_px);
 }
 
 VisionPipeline::VisionPipeline(const VisionConfig& cfg) : cfg_(cfg), segmenter_(cfg), extractor_(cfg) {}

@@ -1,8 +1,8 @@
 // The vision stage as the planner runs it: segmentation, contour, centre of mass, with
 // a cost that follows the outline rather than the pixel count on large images.
 //
-// An image whose larger side exceeds vision.working_size_px is segmented on a level
-// reduced by the smallest integer factor f that brings its larger side to at most
+// An image whose larger side is at least twice vision.working_size_px is segmented on a
+// level reduced by the largest integer factor f that keeps its larger side at least
 // working_size_px (each pixel the mean of an f x f block, so the level is the same scene
 // as a smaller camera's image, with less noise). The [vision] lengths (median, reach,
 // band, seed window, sample spacing, normal width) and min_area_px are then in that
@@ -30,7 +30,8 @@ namespace vgrasp {
 /// memory kept between calls. Throws InputError for an empty or non-8-bit-grey image.
 void block_mean(const cv::Mat& grey, int f, cv::Mat& out, std::vector<std::uint16_t>& scratch);
 
-/// The reduction factor for a width x height image: 1 at or below working_size_px (or 0).
+/// The reduction factor for a width x height image: the largest integer f whose level
+/// keeps its larger side at least working_size_px; 1 below twice that size (or with 0).
 int reduction_factor(int width, int height, int working_size_px);
 
 class VisionPipeline {

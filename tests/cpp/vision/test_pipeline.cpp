@@ -80,22 +80,24 @@ const Scene& scene(const std::string& object, int scale) {
 
 }  // namespace
 
-TEST(ReductionFactor, SmallestIntegerFactorToTheWorkingSize) {
+TEST(ReductionFactor, LargestIntegerFactorThatKeepsTheWorkingSize) {
   EXPECT_EQ(reduction_factor(640, 480, 640), 1);
   EXPECT_EQ(reduction_factor(480, 640, 640), 1);
   EXPECT_EQ(reduction_factor(100, 80, 640), 1);
-  EXPECT_EQ(reduction_factor(641, 480, 640), 2);
+  EXPECT_EQ(reduction_factor(641, 480, 640), 1);
+  EXPECT_EQ(reduction_factor(800, 600, 640), 1);  // never coarser than the working size
+  EXPECT_EQ(reduction_factor(1279, 960, 640), 1);
   EXPECT_EQ(reduction_factor(1280, 960, 640), 2);
-  EXPECT_EQ(reduction_factor(1281, 960, 640), 3);
+  EXPECT_EQ(reduction_factor(1919, 960, 640), 2);
   EXPECT_EQ(reduction_factor(3840, 2880, 640), 6);
   EXPECT_EQ(reduction_factor(2880, 3840, 640), 6);  // the larger side decides
-  EXPECT_EQ(reduction_factor(3841, 2880, 640), 7);
-  EXPECT_EQ(reduction_factor(3840, 2880, 1000), 4);
+  EXPECT_EQ(reduction_factor(3841, 2880, 640), 6);
+  EXPECT_EQ(reduction_factor(3840, 2880, 1000), 3);
   EXPECT_EQ(reduction_factor(3840, 2880, 0), 1);  // 0: never reduce
   for (int side = 161; side < 5000; side += 37) {
     const int f = reduction_factor(side, 10, 160);
-    EXPECT_LE((side + f - 1) / f, 160) << side;        // the level fits the working size
-    EXPECT_GT((side + f - 2) / (f - 1), 160) << side;  // and f - 1 would not
+    EXPECT_GE(side / f, 160) << side;       // the level keeps the working size
+    EXPECT_LT(side / (f + 1), 160) << side;  // and f + 1 would not
   }
 }
 
