@@ -25,6 +25,7 @@ import os
 import statistics
 import sys
 import time
+
 import tomllib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))

@@ -98,7 +98,7 @@ def build_info(vgrasp):
 
 def load_average():
     try:
-        return "%.2f %.2f %.2f" % os.getloadavg()
+        return " ".join(f"{x:.2f}" for x in os.getloadavg())
     except OSError:
         return "n/a"
 

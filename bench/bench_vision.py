@@ -31,7 +31,6 @@ import tempfile
 import time
 
 import numpy as np
-
 import vgrasp
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -225,11 +224,11 @@ def large_image(runs):
         tv, tp = [[], [], []], [[], [], []]
         for _ in range(runs):
             for i, (img, c) in enumerate(scenes):
-                tv[i].append(timed(lambda: p.analyse(img, c), 1))
-                tp[i].append(timed(lambda: vgrasp.plan(img, c, random_seed=1), 1))
+                tv[i].append(timed(lambda img=img, c=c, p=p: p.analyse(img, c), 1))
+                tp[i].append(timed(lambda img=img, c=c: vgrasp.plan(img, c, random_seed=1), 1))
             img, c = scenes[1]
-            tv[2].append(timed(lambda: p_off.analyse(img, c), 1))
-            tp[2].append(timed(lambda: vgrasp.plan(img, c, off, random_seed=1), 1))
+            tv[2].append(timed(lambda img=img, c=c, p_off=p_off: p_off.analyse(img, c), 1))
+            tp[2].append(timed(lambda img=img, c=c, off=off: vgrasp.plan(img, c, off, random_seed=1), 1))
         tv, tp = np.array(tv), np.array(tp)
         print(f"  {name}: vision (Planner.analyse) 640x480 {np.median(tv[0]):6.3f} ms, 3840x2880 "
               f"{np.median(tv[1]):6.3f} ms, ratio {np.median(tv[1] / tv[0]):4.2f} (working_size_px = 0: "

@@ -32,7 +32,6 @@ import json
 import math
 import os
 from dataclasses import dataclass, field
-from typing import List, Optional, Tuple
 
 import numpy as np
 
@@ -48,8 +47,8 @@ class Shape:
     name: str
     kind: str
     outline_mm: np.ndarray                     # N x 2, float64, CCW as displayed, centred on the area centroid
-    holes_mm: List[np.ndarray] = field(default_factory=list)  # each M x 2, clockwise as displayed
-    offset_mm: Tuple[float, float] = (0.0, 0.0)  # placement relative to the hand's / image's centre
+    holes_mm: list[np.ndarray] = field(default_factory=list)  # each M x 2, clockwise as displayed
+    offset_mm: tuple[float, float] = (0.0, 0.0)  # placement relative to the hand's / image's centre
 
     @property
     def size_mm(self) -> float:
@@ -66,7 +65,7 @@ def signed_area(p: np.ndarray) -> float:
     return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
 
 
-def _centroid_and_area(p: np.ndarray) -> Tuple[np.ndarray, float]:
+def _centroid_and_area(p: np.ndarray) -> tuple[np.ndarray, float]:
     x, y = p[:, 0], p[:, 1]
     xn, yn = np.roll(x, -1), np.roll(y, -1)
     cr = x * yn - xn * y
@@ -74,7 +73,7 @@ def _centroid_and_area(p: np.ndarray) -> Tuple[np.ndarray, float]:
     return np.array([((x + xn) * cr).sum(), ((y + yn) * cr).sum()]) / (6.0 * a), a
 
 
-def region_centroid(outline: np.ndarray, holes: List[np.ndarray]) -> np.ndarray:
+def region_centroid(outline: np.ndarray, holes: list[np.ndarray]) -> np.ndarray:
     """Area centroid of the outline minus its holes."""
     c, a = _centroid_and_area(outline)
     a = abs(a)
@@ -117,7 +116,7 @@ def is_simple(p: np.ndarray) -> bool:
     return True
 
 
-def _make(name: str, kind: str, outline: np.ndarray, holes: Optional[List[np.ndarray]] = None,
+def _make(name: str, kind: str, outline: np.ndarray, holes: list[np.ndarray] | None = None,
           angle_deg: float = 0.0, offset_mm=(0.0, 0.0)) -> Shape:
     outline = np.asarray(outline, dtype=np.float64)
     holes = [np.asarray(h, dtype=np.float64) for h in (holes or [])]
@@ -140,7 +139,7 @@ def _rect(w: float, h: float) -> np.ndarray:
     return np.array([[-w / 2, -h / 2], [w / 2, -h / 2], [w / 2, h / 2], [-w / 2, h / 2]])
 
 
-def _union_of_rects(cells: List[Tuple[int, int]], unit: float) -> np.ndarray:
+def _union_of_rects(cells: list[tuple[int, int]], unit: float) -> np.ndarray:
     """Outline of a union of unit squares on a grid (a polyomino without holes), traced along its boundary."""
     cellset = set(cells)
     edges = {}
@@ -167,7 +166,7 @@ def _union_of_rects(cells: List[Tuple[int, int]], unit: float) -> np.ndarray:
     return p[keep] * unit
 
 
-def _letter(cells: List[Tuple[int, int]], width_mm: float) -> np.ndarray:
+def _letter(cells: list[tuple[int, int]], width_mm: float) -> np.ndarray:
     p = _union_of_rects(cells, 1.0)
     span = max(p[:, 0].max() - p[:, 0].min(), p[:, 1].max() - p[:, 1].min())
     return p * (width_mm / span)
@@ -217,7 +216,7 @@ def _random_polygon(rng: np.random.Generator, nv: int, mean_r: float) -> np.ndar
             return p
 
 
-def _scale_to(p: np.ndarray, size_mm: float, holes: Optional[List[np.ndarray]] = None):
+def _scale_to(p: np.ndarray, size_mm: float, holes: list[np.ndarray] | None = None):
     d = p[:, None, :] - p[None, :, :]
     f = size_mm / float(np.sqrt((d ** 2).sum(-1)).max())
     return (p * f, [h * f for h in (holes or [])])
@@ -225,10 +224,10 @@ def _scale_to(p: np.ndarray, size_mm: float, holes: Optional[List[np.ndarray]] =
 
 # ----------------------------------------------------------------------------- the corpus
 
-def corpus(seed: int = 0) -> List[Shape]:
+def corpus(seed: int = 0) -> list[Shape]:
     """The corpus: at least 30 shapes, the same for the same seed. Names are unique."""
     rng = np.random.default_rng(seed)
-    out: List[Shape] = []
+    out: list[Shape] = []
 
     def ang() -> float:
         return float(rng.uniform(-30, 30))
@@ -302,7 +301,7 @@ def by_name(seed: int = 0) -> dict:
 # ----------------------------------------------------------------------------- rendering
 
 def outline_px(shape: Shape, width: int = 640, height: int = 480, px_per_mm: float = 3.2,
-               centre_px: Optional[Tuple[float, float]] = None) -> np.ndarray:
+               centre_px: tuple[float, float] | None = None) -> np.ndarray:
     """The outline in image pixels (pixel centres are integers). The area centroid lies at
     centre_px, by default the image's centre plus the shape's offset_mm."""
     return _to_px(shape.outline_mm, shape, width, height, px_per_mm, centre_px)
@@ -318,7 +317,7 @@ def _to_px(p, shape, width, height, px_per_mm, centre_px):
     return _centre(shape, width, height, px_per_mm, centre_px) + px_per_mm * np.asarray(p, dtype=np.float64)
 
 
-def coverage(polygons: List[np.ndarray], width: int, height: int, sub: int = 4) -> np.ndarray:
+def coverage(polygons: list[np.ndarray], width: int, height: int, sub: int = 4) -> np.ndarray:
     """Exact-in-x area coverage of the region bounded by `polygons` (outline and holes,
     px; nonzero winding, so holes must run opposite to the outline). `sub` sub-rows per pixel."""
     rows = height * sub
@@ -365,7 +364,7 @@ def _gauss_blur(img: np.ndarray, sigma: float) -> np.ndarray:
 
 
 def render(shape: Shape, width: int = 640, height: int = 480, px_per_mm: float = 3.2,
-           centre_px: Optional[Tuple[float, float]] = None, rng: Optional[np.random.Generator] = None,
+           centre_px: tuple[float, float] | None = None, rng: np.random.Generator | None = None,
            noise_sigma: float = 3.0, blur_sigma: float = 0.8, object_level: float = 55.0,
            background_level: float = 200.0, vignette: float = 0.18):
     """A camera-like grey image of the shape: (image uint8 HxW, seed_xy, outline_px N x 2).
@@ -387,7 +386,7 @@ def render(shape: Shape, width: int = 640, height: int = 480, px_per_mm: float =
     return img, _seed_point(out_px, holes_px, cov), out_px
 
 
-def _seed_point(out_px, holes_px, cov) -> Tuple[int, int]:
+def _seed_point(out_px, holes_px, cov) -> tuple[int, int]:
     """The fully covered pixel farthest from every boundary edge (a few candidates checked exactly)."""
     ys, xs = np.nonzero(cov > 0.999)
     if len(xs) == 0:
@@ -422,7 +421,7 @@ def write_outline(shape: Shape, path: str) -> None:
     os.replace(tmp, path)
 
 
-def write_corpus(outdir: str, seed: int = 0) -> List[str]:
+def write_corpus(outdir: str, seed: int = 0) -> list[str]:
     """Writes every outline as <name>.json into outdir; returns the paths."""
     os.makedirs(outdir, exist_ok=True)
     paths = []

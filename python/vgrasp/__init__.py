@@ -19,23 +19,23 @@ from ._core import (  # noqa: F401  (re-exports)
     ConfigError,
     Contour,
     Error,
+    ExecutionReport,
     ExhaustiveConfig,
     ExhaustiveResult,
     Finger,
+    FingerKinematics,
     GAConfig,
     GAResult,
     GeneticAlgorithm,
     GraspEvaluation,
     GraspQuality,
-    ExecutionReport,
-    FingerKinematics,
     Hand,
     HandConfig,
     HandKinematics,
     InputError,
     ObjectSpec,
-    PlanResult,
     Planner,
+    PlanResult,
     PlanTiming,
     QualityConfig,
     RenderParams,
@@ -49,29 +49,29 @@ from ._core import (  # noqa: F401  (re-exports)
     __version__,
     default_hand_geometry,
     detect_leds,
+    exhaustive_search,
+    extract_contour,
+    ferrari_canny_epsilon,
     find_object_seed,
     first_camera_frame,
-    random_trial,
-    run_trial,
-    exhaustive_search,
-    ferrari_canny_epsilon,
-    extract_contour,
     frame_for_outline,
     object_names,
     object_spec,
     plan_trajectories,
+    random_trial,
     read_image,
     render_object,
+    run_trial,
     segment,
     solve_forces,
     to_grey,
     write_image,
 )
 from .config import load_config  # noqa: F401
+from .objects import render_paper_object  # noqa: F401
 from .outline import read_outline  # noqa: F401
 from .plan import Plan, plan, plan_contour  # noqa: F401
-from .objects import render_paper_object  # noqa: F401
-from .simulate import Trial, simulate  # noqa: F401
 from .run import bare_sleep_loop, executable, run  # noqa: F401
+from .simulate import Trial, simulate  # noqa: F401
 
 __all__ = [name for name in dir() if not name.startswith("_")]

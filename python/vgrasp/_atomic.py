@@ -6,10 +6,10 @@ from __future__ import annotations
 
 import json
 import os
-from typing import Callable, Optional
+from collections.abc import Callable
 
 
-def write_atomic(path: str, write: Callable[[str], None], tmp: Optional[str] = None) -> None:
+def write_atomic(path: str, write: Callable[[str], None], tmp: str | None = None) -> None:
     """Calls ``write(tmp)`` to produce the file, then replaces ``path`` with it."""
     tmp = tmp or path + ".part"
     try:

@@ -24,7 +24,6 @@ import json
 import os
 import sys
 import time
-from typing import List, Optional
 
 from . import _atomic
 
@@ -392,8 +391,13 @@ def cmd_experiment(args) -> int:
         print(f"wrote {', '.join(paths)} and {path} ({res['wall_s']:.0f} s)")
         return EXIT_OK
     if args.which == "robustness":
-        from .experiments import ROBUSTNESS_OBJECTS, ROBUSTNESS_TRIALS, robustness_text, run_robustness, \
-            write_robustness
+        from .experiments import (
+            ROBUSTNESS_OBJECTS,
+            ROBUSTNESS_TRIALS,
+            robustness_text,
+            run_robustness,
+            write_robustness,
+        )
 
         if args.outdir:
             raise UsageError(f"experiment robustness: the output folder goes with --out, e.g. "
@@ -430,14 +434,14 @@ def cmd_experiment(args) -> int:
     return EXIT_OK
 
 
-def _names(text: str, flag: str) -> List[str]:
+def _names(text: str, flag: str) -> list[str]:
     names = [o.strip() for o in text.split(",") if o.strip()]
     if not names:
         raise UsageError(f"{flag}: expected comma-separated names, got '{text}'")
     return names
 
 
-def _objects(text: str) -> List[str]:
+def _objects(text: str) -> list[str]:
     import vgrasp
 
     objects = _names(text, "--objects")
@@ -554,7 +558,7 @@ def _version() -> str:
         return "unknown"
 
 
-def main(argv: Optional[List[str]] = None) -> int:
+def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "command", None):

@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import math
 import os
-from typing import Any, Mapping, Union
+from collections.abc import Mapping
+from typing import Any, Union
 
 from ._core import Config, ConfigError
 
@@ -20,7 +21,7 @@ ConfigLike = Union[None, str, "os.PathLike[str]", Mapping[str, Any], Config]
 PROFILES = ("ideal", "realistic", "harsh")
 
 
-def load_config(config: ConfigLike = None, profile: Union[None, str] = None) -> Config:
+def load_config(config: ConfigLike = None, profile: None | str = None) -> Config:
     """Returns a validated ``Config`` from None, a TOML path, a dict or a Config.
 
     profile: a realism profile ("ideal", "realistic", "harsh") that replaces the one the

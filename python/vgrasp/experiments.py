@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import os
 import time
-from typing import Callable, Dict, List, Mapping, Optional
+from collections.abc import Callable, Mapping
 
 import numpy as np
 
@@ -26,8 +26,8 @@ TABLE1_OBJECTS = ("hexagon", "triangle")
 TABLE1_STRATEGIES = ("tactile", "vision")
 
 
-def table1_tasks(trials: int = 10, random_seed: int = 1, config: Optional[Mapping] = None,
-                 profile: Optional[str] = None) -> List[dict]:
+def table1_tasks(trials: int = 10, random_seed: int = 1, config: Mapping | None = None,
+                 profile: str | None = None) -> list[dict]:
     """The sweep of Table 1: each object with each strategy, `trials` trials. Trial i of an
     object has the same seed for both strategies, so they meet the same poses and cameras."""
     random_seed = check_random_seed(random_seed, trials)
@@ -37,8 +37,8 @@ def table1_tasks(trials: int = 10, random_seed: int = 1, config: Optional[Mappin
 
 
 def run_table1(trials: int = 10, random_seed: int = 1, config=None, jobs: int = 2,
-               progress=None, profile: Optional[str] = None, engine=None, out_jsonl: Optional[str] = None,
-               resume: bool = False) -> Dict:
+               progress=None, profile: str | None = None, engine=None, out_jsonl: str | None = None,
+               resume: bool = False) -> dict:
     """Runs the comparison through the sweep engine (default: a local pool of `jobs`
     processes) and returns table1.json's content.
 
@@ -85,9 +85,9 @@ def _disagrees(t: Mapping) -> bool:
     return bool(o["controller_manipulated"]) != sweep.is_success(t)
 
 
-def _table1_cell(obj: str, strategy: str, ts: List[dict]) -> dict:
+def _table1_cell(obj: str, strategy: str, ts: list[dict]) -> dict:
     s = sweep.summarize(ts)
-    reasons: Dict[str, int] = {}
+    reasons: dict[str, int] = {}
     for t in ts:
         if not sweep.is_success(t):
             o = t["outcome"]
@@ -119,7 +119,7 @@ def _pct(iv) -> str:
     return f"{100 * iv[0]:.0f}-{100 * iv[1]:.0f} %"
 
 
-def table1_markdown(res: Dict) -> str:
+def table1_markdown(res: dict) -> str:
     """The table in the paper's layout, measured (with its 95 % Wilson interval) beside the
     paper's numbers."""
     n = res["trials"]
@@ -168,7 +168,7 @@ def table1_markdown(res: Dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def table1_text(res: Dict) -> str:
+def table1_text(res: dict) -> str:
     """The table as the paper prints it, measured [95 % interval] and paper side by side."""
     c = res["cells"]
     w = 22
@@ -189,7 +189,7 @@ def table1_text(res: Dict) -> str:
     return "\n".join(rows) + "\n"
 
 
-def write_table1(res: Dict, outdir: str) -> List[str]:
+def write_table1(res: dict, outdir: str) -> list[str]:
     os.makedirs(outdir, exist_ok=True)
     md = os.path.join(outdir, "table1.md")
     js = os.path.join(outdir, "table1.json")
@@ -233,8 +233,8 @@ def execution_figure(trial: Trial, path: str, title: str = "") -> None:
     _save(fig, path, 100)
 
 
-def run_figures(outdir: str, objects: Optional[List[str]] = None, random_seed: int = 1, config=None,
-                progress: Optional[Callable[[Trial], None]] = None, profile: Optional[str] = None) -> List[Dict]:
+def run_figures(outdir: str, objects: list[str] | None = None, random_seed: int = 1, config=None,
+                progress: Callable[[Trial], None] | None = None, profile: str | None = None) -> list[dict]:
     os.makedirs(outdir, exist_ok=True)
     cfg = _config_dict(config)
     profile = sweep.check_profile(profile or cfg.get("realism", {}).get("profile") or sweep.default_profile())
@@ -303,7 +303,7 @@ PAPER_OBJECT_FRICTION = 0.8
 #: The robustness axes, in ONE table: name -> (values swept, unit, what a value sets, (overrides, value of a profile)).
 #: Every axis starts at the ideal world's value and goes beyond `harsh`'s; all other values
 #: stay at the base profile's (realistic by default).
-ROBUSTNESS_AXES: Dict[str, tuple] = {
+ROBUSTNESS_AXES: dict[str, tuple] = {
     "camera_tilt": ((0.0, 5.0, 10.0, 20.0, 30.0), "deg",
                     "camera.tilt_max_deg = v (optical axis drawn up to v off vertical)",
                     _key("camera", "tilt_max_deg")),
@@ -333,7 +333,7 @@ def _profile_dict(profile: str) -> dict:
 
 
 def robustness_tasks(axes=None, trials: int = ROBUSTNESS_TRIALS, random_seed: int = 1, config=None,
-                     profile: Optional[str] = None, objects=ROBUSTNESS_OBJECTS, values=None):
+                     profile: str | None = None, objects=ROBUSTNESS_OBJECTS, values=None):
     """The sweep: [(axis, value, [tasks])]. values: {axis: [values]} to replace an axis's."""
     cfg = _config_dict(config)
     profile = sweep.check_profile(profile or cfg.get("realism", {}).get("profile") or sweep.default_profile())
@@ -364,8 +364,8 @@ def robustness_tasks(axes=None, trials: int = ROBUSTNESS_TRIALS, random_seed: in
 
 
 def run_robustness(axes=None, trials: int = ROBUSTNESS_TRIALS, random_seed: int = 1, config=None,
-                   profile: Optional[str] = None, engine=None, out_jsonl: Optional[str] = None,
-                   resume: bool = False, progress=None, objects=ROBUSTNESS_OBJECTS, values=None) -> Dict:
+                   profile: str | None = None, engine=None, out_jsonl: str | None = None,
+                   resume: bool = False, progress=None, objects=ROBUSTNESS_OBJECTS, values=None) -> dict:
     """Runs the robustness sweep; returns robustness.json's content."""
     t0 = time.perf_counter()
     profile, plan = robustness_tasks(axes, trials, random_seed, config, profile, objects, values)
@@ -390,12 +390,12 @@ def run_robustness(axes=None, trials: int = ROBUSTNESS_TRIALS, random_seed: int 
         entry = {"values": [v for v, _ in points], "unit": unit, "sets": doc, "profile_values": pv,
                  "strategies": {}}
         for strategy in TABLE1_STRATEGIES:
-            cols: Dict[str, list] = {k: [] for k in ("trials", "successes", "grasping_failures",
+            cols: dict[str, list] = {k: [] for k in ("trials", "successes", "grasping_failures",
                                                      "manipulation_failures", "success_rate",
                                                      "success_interval_95", "grasping_failure_interval_95",
                                                      "manipulation_failure_interval_95")}
-            per_object: Dict[str, list] = {o: [] for o in objects}
-            disagree: List[int] = []
+            per_object: dict[str, list] = {o: [] for o in objects}
+            disagree: list[int] = []
             for _, ts in points:
                 mine = [t for t in ts if t["strategy"] == strategy]
                 got = res.trials(mine)
@@ -446,7 +446,7 @@ def robustness_figure(axis: str, entry: Mapping, path: str) -> None:
     _save(fig, path, 110)
 
 
-def write_robustness(res: Dict, outdir: str) -> List[str]:
+def write_robustness(res: dict, outdir: str) -> list[str]:
     os.makedirs(outdir, exist_ok=True)
     js = os.path.join(outdir, "robustness.json")
     write_json_atomic(js, res)
@@ -458,7 +458,7 @@ def write_robustness(res: Dict, outdir: str) -> List[str]:
     return paths
 
 
-def robustness_text(res: Dict) -> str:
+def robustness_text(res: dict) -> str:
     rows = [f"Robustness, profile {res['profile']}: held through manipulation / trials "
             f"({res['trials_per_point']} per object and point on {', '.join(res['objects'])})"]
     for axis, e in res["axes"].items():

@@ -5,7 +5,6 @@ proportional to the force), the fingertips at contact and the approach trajector
 from __future__ import annotations
 
 import os
-from typing import Optional
 
 import numpy as np
 
@@ -23,10 +22,11 @@ def _pyplot():
     return plt
 
 
-def draw_plan(ax, plan, title: Optional[str] = None, show_ranges: bool = True) -> None:
+def draw_plan(ax, plan, title: str | None = None, show_ranges: bool = True) -> None:
     """Draws a :class:`vgrasp.Plan` on a matplotlib axis (image frame: y down)."""
     from matplotlib import patheffects
-    from matplotlib.patches import Circle, Polygon as MplPolygon
+    from matplotlib.patches import Circle
+    from matplotlib.patches import Polygon as MplPolygon
 
     r = plan.result
     if plan.image is not None:
@@ -84,7 +84,7 @@ def draw_plan(ax, plan, title: Optional[str] = None, show_ranges: bool = True) -
     ax.set_yticks([])
 
 
-def save_plan_figure(plan, path: str, title: Optional[str] = None, dpi: int = 110) -> None:
+def save_plan_figure(plan, path: str, title: str | None = None, dpi: int = 110) -> None:
     """Writes one plan's figure to a PNG (written beside, then moved into place)."""
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 4.8))

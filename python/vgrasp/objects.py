@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-from typing import Optional, Tuple
 
 import numpy as np
 
@@ -25,8 +24,8 @@ DEFAULT_ANGLES_DEG = {
 
 
 def render_paper_object(name: str, width: int = 640, height: int = 480, px_per_mm: float = 4.0,
-                        angle_deg: Optional[float] = None, noise_sigma: float = 3.0, seed: int = 1,
-                        colour: bool = True, dark_object: bool = True) -> Tuple[np.ndarray, np.ndarray, tuple]:
+                        angle_deg: float | None = None, noise_sigma: float = 3.0, seed: int = 1,
+                        colour: bool = True, dark_object: bool = True) -> tuple[np.ndarray, np.ndarray, tuple]:
     """Renders one of the nine objects; returns (image, true outline px, true centroid px)."""
     spec = object_spec(name)
     p = RenderParams()

@@ -13,11 +13,11 @@ import numpy as np
 from ._core import InputError
 
 
-def read_outline(path: "str | os.PathLike[str]") -> np.ndarray:
+def read_outline(path: str | os.PathLike[str]) -> np.ndarray:
     """Reads an outline file and returns an N x 2 float64 array; raises InputError."""
     path = os.fspath(path)
     try:
-        with open(path, "r", encoding="utf-8") as f:
+        with open(path, encoding="utf-8") as f:
             text = f.read()
     except OSError as e:
         raise InputError(f"cannot read contour file '{path}': {e.strerror or e}") from None

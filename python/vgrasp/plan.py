@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import os
 import time
-from typing import Any, Optional, Sequence, Tuple, Union
+from collections.abc import Sequence
+from typing import Any, Union
 
 import numpy as np
 
@@ -23,8 +24,8 @@ ImageLike = Union[str, "os.PathLike[str]", np.ndarray]
 class Plan:
     """A planned grasp: the core's :class:`PlanResult` plus where it came from."""
 
-    def __init__(self, result: PlanResult, config, image_path: Optional[str], contour_path: Optional[str],
-                 image: Optional[np.ndarray] = None):
+    def __init__(self, result: PlanResult, config, image_path: str | None, contour_path: str | None,
+                 image: np.ndarray | None = None):
         self.result = result
         self.config = config
         self.image_path = image_path
@@ -38,7 +39,7 @@ class Plan:
         return float(self.result.grasp.epsilon)
 
     @property
-    def warning(self) -> Optional[str]:
+    def warning(self) -> str | None:
         """One line when force closure was required and none was found; None otherwise."""
         return self.result.warning or None
 
@@ -171,7 +172,7 @@ def grasp_dict(e) -> dict:
     }
 
 
-def _with_seed(config: ConfigLike, random_seed: Optional[int]):
+def _with_seed(config: ConfigLike, random_seed: int | None):
     cfg = load_config(config)
     if random_seed is not None:
         if not isinstance(random_seed, (int, np.integer)) or isinstance(random_seed, bool) \
@@ -184,7 +185,7 @@ def _with_seed(config: ConfigLike, random_seed: Optional[int]):
     return cfg
 
 
-def _seed_pair(seed: Any) -> Tuple[float, float]:
+def _seed_pair(seed: Any) -> tuple[float, float]:
     try:
         x, y = seed
         return float(x), float(y)
@@ -193,7 +194,7 @@ def _seed_pair(seed: Any) -> Tuple[float, float]:
 
 
 def plan(image: ImageLike, seed: Sequence[float], config: ConfigLike = None,
-         random_seed: Optional[int] = None) -> Plan:
+         random_seed: int | None = None) -> Plan:
     """Plans a grasp on an image (a path, or a uint8 H x W / H x W x 3 RGB array).
 
     ``seed`` is the point (x, y) inside the object where a user would click (§4).
@@ -218,8 +219,8 @@ def plan(image: ImageLike, seed: Sequence[float], config: ConfigLike = None,
     return Plan(planner.plan_image(arr, s), cfg, None, None, arr)
 
 
-def plan_contour(points: Union[np.ndarray, Sequence[Sequence[float]], str, "os.PathLike[str]"],
-                 config: ConfigLike = None, random_seed: Optional[int] = None) -> Plan:
+def plan_contour(points: np.ndarray | Sequence[Sequence[float]] | str | os.PathLike[str],
+                 config: ConfigLike = None, random_seed: int | None = None) -> Plan:
     """Plans a grasp on an outline (N x 2 pixels, or a JSON/CSV outline file) without vision.
 
     The centre of mass is the polygon's area centroid; the default hand is laid out in the

@@ -15,7 +15,7 @@ import os
 import shutil
 import sys
 import threading
-from typing import Any, Dict, Optional
+from typing import Any
 
 from . import _core
 from .config import ConfigLike, load_config
@@ -38,8 +38,8 @@ def executable(name: str) -> str:
     raise FileNotFoundError(f"{name}: not found beside {sys.executable} nor on PATH (is vgrasp installed?)")
 
 
-def run(driver: Optional[str] = None, config: ConfigLike = None, log: Optional[str] = None,
-        idle_s: float = 0.0) -> Dict[str, Any]:
+def run(driver: str | None = None, config: ConfigLike = None, log: str | None = None,
+        idle_s: float = 0.0) -> dict[str, Any]:
     """Runs the controller; ``driver`` and ``log`` override the configuration's [driver]."""
     cfg = load_config(config)
     # Signal handlers can only be installed from the main thread; elsewhere the caller's
@@ -49,7 +49,7 @@ def run(driver: Optional[str] = None, config: ConfigLike = None, log: Optional[s
     return json.loads(text)
 
 
-def bare_sleep_loop(period_ms: float = 1.0, seconds: float = 1.0, fifo: bool = False) -> Dict[str, Any]:
+def bare_sleep_loop(period_ms: float = 1.0, seconds: float = 1.0, fifo: bool = False) -> dict[str, Any]:
     """The machine's bare wake-up latency: a clock_nanosleep loop with nothing in it (with fifo: under
     SCHED_FIFO with locked memory, as the controller's real-time thread). The figures of vgrasp-controller
     --bare-loop, as a dict."""

@@ -17,8 +17,8 @@ from __future__ import annotations
 import math
 import operator
 import os
+from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import ThreadPoolExecutor
-from typing import Callable, Iterable, List, Optional, Sequence, Union
 
 import numpy as np
 
@@ -80,7 +80,7 @@ class Trial:
         return self.outcome.truth["profile"]
 
     @property
-    def plan(self) -> Optional[Plan]:
+    def plan(self) -> Plan | None:
         r = self.report.plan
         return None if r is None else Plan(r, self.config, None, None, image=self.report.frame_initial)
 
@@ -163,7 +163,7 @@ def _truth_dict(o) -> dict:
     return d
 
 
-def _spec_for(obj: Union[str, np.ndarray, Sequence], strategy: str, seed: int, offset_mm: float):
+def _spec_for(obj: str | np.ndarray | Sequence, strategy: str, seed: int, offset_mm: float):
     """A random trial for a paper object's name, an outline file (mm) or an array of points (mm)."""
     if strategy not in STRATEGIES:
         raise _core.InputError(f"strategy: expected one of {', '.join(STRATEGIES)}, got '{strategy}'")
@@ -202,9 +202,9 @@ def check_random_seed(random_seed, trials: int = 1) -> int:
 
 
 def simulate(obj, strategy: str = "vision", trials: int = 1, random_seed: int = 1, config: ConfigLike = None,
-             faults: Optional[_core.CameraFaults] = None, keep_frames: bool = False, offset_mm: float = 8.0,
-             jobs: int = 1, progress: Optional[Callable[[Trial], None]] = None,
-             profile: Optional[str] = None) -> List[Trial]:
+             faults: _core.CameraFaults | None = None, keep_frames: bool = False, offset_mm: float = 8.0,
+             jobs: int = 1, progress: Callable[[Trial], None] | None = None,
+             profile: str | None = None) -> list[Trial]:
     """Runs `trials` randomised trials of one strategy on one object.
 
     profile: the realism profile ("ideal", "realistic", "harsh"; default: the
@@ -232,7 +232,7 @@ def simulate(obj, strategy: str = "vision", trials: int = 1, random_seed: int = 
 
 
 def run_specs(specs: Iterable, cfg, name: str, random_seed: int, jobs: int = 1,
-              progress: Optional[Callable[[Trial], None]] = None) -> List[Trial]:
+              progress: Callable[[Trial], None] | None = None) -> list[Trial]:
     specs = list(specs)
 
     def one(i_spec):

@@ -29,7 +29,7 @@ import math
 import multiprocessing
 import os
 import signal
-from typing import Callable, Dict, Iterable, Iterator, List, Mapping, Optional, Sequence, Tuple
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 
 from . import _core
 from .config import config_to_dict, load_config
@@ -73,7 +73,7 @@ def merge(base: Mapping, over: Mapping) -> dict:
     return out
 
 
-def read_config_file(path: Optional[str]) -> dict:
+def read_config_file(path: str | None) -> dict:
     """The keys written in a TOML file, as a dict (validated by the core first, so errors name
     the key). Only the written keys: a profile's values are not overwritten by defaults."""
     if path is None:
@@ -96,7 +96,7 @@ def build_config(config: Mapping, profile: str):
     return load_config(d)
 
 
-_HASHES: Dict[str, str] = {}
+_HASHES: dict[str, str] = {}
 
 
 def config_hash(config: Mapping, profile: str) -> str:
@@ -114,7 +114,7 @@ def config_hash(config: Mapping, profile: str) -> str:
 # ---- tasks and the trial function
 
 
-def make_task(obj, strategy: str, seed: int, profile: Optional[str] = None, config: Optional[Mapping] = None,
+def make_task(obj, strategy: str, seed: int, profile: str | None = None, config: Mapping | None = None,
               index: int = 0, random_seed: int = 0, offset_mm: float = 8.0) -> dict:
     """One trial to run. ``obj``: a paper object's name, an outline file (mm) or N x 2 points
     (mm); ``seed``: the trial's own seed (placement, camera, noise, realism draws)."""
@@ -145,12 +145,12 @@ def make_task(obj, strategy: str, seed: int, profile: Optional[str] = None, conf
             "random_seed": int(random_seed), "offset_mm": float(offset_mm)}
 
 
-def task_key(task: Mapping) -> Tuple:
+def task_key(task: Mapping) -> tuple:
     """What identifies a trial: (object, strategy, seed, profile, configuration hash)."""
     return (task["object"], task["strategy"], int(task["seed"]), task["profile"], task["config_hash"])
 
 
-def record_key(rec: Mapping) -> Tuple:
+def record_key(rec: Mapping) -> tuple:
     k = rec["key"]
     return (k["object"], k["strategy"], int(k["seed"]), k["profile"], k["config_hash"])
 
@@ -163,9 +163,9 @@ def run_task(task: Mapping) -> dict:
     {"error": {"type", "message"}, "key"} when the trial raised. ``wall`` holds what depends on
     the machine: the trial's wall and CPU time, its real-time factor, the worker's process id.
     """
-    from .simulate import Trial, _spec_for
-
     import time
+
+    from .simulate import Trial, _spec_for
 
     key = dict(zip(("object", "strategy", "seed", "profile", "config_hash"), task_key(task)))
     c0 = time.process_time()
@@ -253,8 +253,7 @@ class LocalEngine:
         pool = ctx.Pool(min(self.jobs, len(tasks)), initializer=_worker_init)
         ok = False
         try:
-            for rec in pool.imap_unordered(run_task, tasks, chunksize=1):
-                yield rec
+            yield from pool.imap_unordered(run_task, tasks, chunksize=1)
             ok = True
         finally:
             if ok:
@@ -274,7 +273,7 @@ class RayEngine:
 
     name = "ray"
 
-    def __init__(self, address: Optional[str] = None, workers: Optional[int] = None):
+    def __init__(self, address: str | None = None, workers: int | None = None):
         try:
             import ray  # noqa: F401
         except ImportError:
@@ -306,7 +305,7 @@ class RayEngine:
         remote = ray.remote(num_cpus=1, max_retries=0)(run_task)
         window = max(1, self.workers)
         todo = list(tasks)
-        pending: List = []
+        pending: list = []
         try:
             while todo or pending:
                 while todo and len(pending) < window:
@@ -320,7 +319,7 @@ class RayEngine:
                 ray.shutdown()
 
 
-def make_engine(name: str = "local", jobs: int = 2, address: Optional[str] = None):
+def make_engine(name: str = "local", jobs: int = 2, address: str | None = None):
     if name == "local":
         if address:
             raise _core.InputError("address: goes with the ray engine (--engine ray)")
@@ -333,7 +332,7 @@ def make_engine(name: str = "local", jobs: int = 2, address: Optional[str] = Non
 # ---- the results file
 
 
-def read_results(path: str, repair: bool = False) -> List[dict]:
+def read_results(path: str, repair: bool = False) -> list[dict]:
     """The records of a JSON-lines results file. A last line cut short (the process was
     killed while writing it) is dropped -- and cut off the file with ``repair`` -- any other
     bad line is an InputError naming it."""
@@ -341,7 +340,7 @@ def read_results(path: str, repair: bool = False) -> List[dict]:
         return []
     with open(path, "rb") as f:
         data = f.read()
-    recs: List[dict] = []
+    recs: list[dict] = []
     good_end = 0
     pos = 0
     lineno = 0
@@ -387,19 +386,19 @@ def is_success(trial: Mapping) -> bool:
 class SweepResult:
     """What a sweep produced: every record by key (resumed ones included)."""
 
-    def __init__(self, records: Dict[Tuple, dict], ran: int, resumed: int, wall_s: float):
+    def __init__(self, records: dict[tuple, dict], ran: int, resumed: int, wall_s: float):
         self.records = records
         self.ran = ran
         self.resumed = resumed
         self.wall_s = wall_s
 
-    def trials(self, tasks: Iterable[Mapping]) -> List[dict]:
+    def trials(self, tasks: Iterable[Mapping]) -> list[dict]:
         """The trial dicts of these tasks, in the tasks' order, with their wall-clock timing
         put back (the JSON of `vgrasp simulate --json`, less the plan)."""
         return [full_trial(self.records[task_key(t)]) for t in tasks]
 
-    def counts(self) -> Dict[str, Dict[str, int]]:
-        out: Dict[str, Dict[str, int]] = {}
+    def counts(self) -> dict[str, dict[str, int]]:
+        out: dict[str, dict[str, int]] = {}
         for rec in self.records.values():
             c = out.setdefault(rec["key"]["strategy"], {"trials": 0, "successes": 0})
             c["trials"] += 1
@@ -411,9 +410,9 @@ def _rates(counts: Mapping[str, Mapping[str, int]]) -> str:
     return "  ".join(f"{s} {c['successes']}/{c['trials']} ok" for s, c in sorted(counts.items()))
 
 
-def run_sweep(tasks: Sequence[Mapping], out: Optional[str] = None, engine=None, resume: bool = False,
+def run_sweep(tasks: Sequence[Mapping], out: str | None = None, engine=None, resume: bool = False,
               progress: bool = False, label: str = "sweep",
-              on_record: Optional[Callable[[dict], None]] = None, keep_errors: bool = False) -> SweepResult:
+              on_record: Callable[[dict], None] | None = None, keep_errors: bool = False) -> SweepResult:
     """Runs every task not already done; streams each record to ``out`` (JSON lines) as it
     finishes. Without ``resume`` an existing non-empty ``out`` is refused (nothing already
     written is overwritten). A trial that raised stops the sweep with its error (the records
@@ -425,10 +424,10 @@ def run_sweep(tasks: Sequence[Mapping], out: Optional[str] = None, engine=None, 
 
     engine = engine or LocalEngine()
     t0 = time.perf_counter()
-    unique: Dict[Tuple, Mapping] = {}
+    unique: dict[tuple, Mapping] = {}
     for t in tasks:
         unique.setdefault(task_key(t), t)
-    records: Dict[Tuple, dict] = {}
+    records: dict[tuple, dict] = {}
     if out is not None:
         d = os.path.dirname(os.path.abspath(out))
         if not os.path.isdir(d):
@@ -491,7 +490,7 @@ def run_sweep(tasks: Sequence[Mapping], out: Optional[str] = None, engine=None, 
 # ---- statistics
 
 
-def wilson(successes: int, trials: int, z: float = 1.959963984540054) -> Tuple[float, float]:
+def wilson(successes: int, trials: int, z: float = 1.959963984540054) -> tuple[float, float]:
     """The Wilson score interval of a binomial proportion (95 % for the default z).
     (0, 1) for no trials."""
     n = int(trials)
@@ -508,7 +507,7 @@ def wilson(successes: int, trials: int, z: float = 1.959963984540054) -> Tuple[f
     return (max(0.0, centre - half), min(1.0, centre + half))
 
 
-def interval(successes: int, trials: int, ndigits: int = 4) -> List[float]:
+def interval(successes: int, trials: int, ndigits: int = 4) -> list[float]:
     lo, hi = wilson(successes, trials)
     return [round(lo, ndigits), round(hi, ndigits)]
 

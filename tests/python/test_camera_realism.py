@@ -3,10 +3,10 @@ distorted, unevenly lit, with the whole hand in the picture; the LEDs stay in vi
 the vision strategy still grasps."""
 
 import math
-import tomllib
 
 import numpy as np
 import pytest
+import tomllib
 import vgrasp
 from vgrasp import _core
 

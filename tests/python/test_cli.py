@@ -6,7 +6,6 @@ import shutil
 import sys
 
 import pytest
-
 from conftest import assert_clean_error, circle_outline, run_cli
 
 
@@ -231,7 +230,6 @@ def test_png_with_trailing_bytes_and_truncated_bmp(square_image, tmp_path):
 
 def test_image_over_the_size_limit(tmp_path):
     import numpy as np
-
     import vgrasp
 
     big = tmp_path / "big.png"

@@ -1,7 +1,6 @@
 """Configuration: file, dict and object; errors that name the key."""
 
 import pytest
-
 import vgrasp
 from vgrasp.config import config_to_dict
 

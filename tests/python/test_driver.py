@@ -16,7 +16,6 @@ import subprocess
 import time
 
 import pytest
-
 import vgrasp
 
 CONTROLLER = vgrasp.executable("vgrasp-controller")

@@ -142,7 +142,7 @@ class Attacker:
             s.settimeout(0.3)
             try:
                 data = s.recv(65536)
-            except (socket.timeout, BlockingIOError):
+            except (TimeoutError, BlockingIOError):
                 continue
             except ConnectionRefusedError:
                 continue

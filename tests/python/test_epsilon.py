@@ -8,12 +8,10 @@ import sys
 
 import numpy as np
 import pytest
-
 import vgrasp
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 import shape_corpus  # noqa: E402
-
 from scipy import spatial  # noqa: E402  (test extra: the independent hull)
 
 

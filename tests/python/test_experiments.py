@@ -5,7 +5,6 @@ import json
 import pathlib
 
 import pytest
-
 import vgrasp
 from vgrasp import experiments, sweep
 

@@ -11,7 +11,6 @@ import sys
 
 import numpy as np
 import pytest
-
 import vgrasp
 from conftest import assert_clean_error, run_cli
 from vgrasp.cli import main

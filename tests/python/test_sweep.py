@@ -13,7 +13,6 @@ import sys
 import time
 
 import pytest
-
 import vgrasp
 from conftest import assert_clean_error, run_cli
 from vgrasp import sweep

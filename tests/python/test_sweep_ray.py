@@ -4,7 +4,6 @@ test dependency (scripts/setup.sh installs the `cluster` extra), so these tests 
 
 import pytest
 import ray
-
 from vgrasp import sweep
 
 

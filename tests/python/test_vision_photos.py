@@ -13,7 +13,6 @@ import os
 
 import numpy as np
 import pytest
-
 import vgrasp
 
 skimage_data = pytest.importorskip("skimage.data", reason="scikit-image (test extra) ships the photograph")

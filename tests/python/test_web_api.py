@@ -12,7 +12,6 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
-
 import vgrasp
 from vgrasp.cli import main as cli_main
 from vgrasp.web import ServerThread

@@ -10,7 +10,6 @@ import shutil
 
 import numpy as np
 import pytest
-
 import vgrasp
 from vgrasp.web import ServerThread
 

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import socket
 import sys
-from typing import Optional
 
 from .app import STATIC_DIR, create_app  # noqa: F401
 
@@ -31,7 +30,7 @@ def bind_socket(host: str = "127.0.0.1", port: int = 8000) -> socket.socket:
     return sock
 
 
-def make_server(host: str = "127.0.0.1", port: int = 8000, config: Optional[str] = None,
+def make_server(host: str = "127.0.0.1", port: int = 8000, config: str | None = None,
                 max_upload_bytes: int = 20 * 1024 * 1024, max_pixels: int = 40_000_000, log_level: str = "warning"):
     """(uvicorn.Server, socket, url) ready to run: ``server.run(sockets=[sock])``."""
     import uvicorn
@@ -47,7 +46,7 @@ def make_server(host: str = "127.0.0.1", port: int = 8000, config: Optional[str]
     return server, sock, f"http://{shown}:{actual}/"
 
 
-def serve(host: str = "127.0.0.1", port: int = 8000, config: Optional[str] = None, open_browser: bool = False,
+def serve(host: str = "127.0.0.1", port: int = 8000, config: str | None = None, open_browser: bool = False,
           max_upload_bytes: int = 20 * 1024 * 1024, max_pixels: int = 40_000_000) -> None:
     """Serves the page until interrupted; prints the URL."""
     server, sock, url = make_server(host, port, config, max_upload_bytes, max_pixels)
@@ -67,7 +66,7 @@ class ServerThread:
     """The server in a background thread of this process, on a free loopback port (tests,
     benchmarks, notebooks). ``url`` is its address; ``stop()`` ends it."""
 
-    def __init__(self, config: Optional[str] = None, host: str = "127.0.0.1", port: int = 0, **limits):
+    def __init__(self, config: str | None = None, host: str = "127.0.0.1", port: int = 0, **limits):
         import threading
 
         self.server, self._sock, self.url = make_server(host, port, config, **limits)

@@ -8,7 +8,7 @@ import json
 import logging
 import os
 import time
-from typing import Iterable, Optional
+from collections.abc import Iterable
 
 from starlette.applications import Starlette
 from starlette.concurrency import run_in_threadpool
@@ -90,7 +90,7 @@ class GuardMiddleware:
         return await self.app(scope, counted, timed_send)
 
 
-def create_app(config: Optional[str] = None, host: str = "127.0.0.1", port: int = 8000,
+def create_app(config: str | None = None, host: str = "127.0.0.1", port: int = 8000,
                max_upload_bytes: int = 20 * 1024 * 1024, max_pixels: int = 40_000_000,
                extra_hosts: Iterable[str] = ()):
     """The application. `host`/`port` are where it is served (for the Host check)."""
@@ -252,7 +252,7 @@ def _allowed_hosts(host: str, port: int, extra: Iterable[str]) -> set:
     return out
 
 
-def _text(v, what: str) -> Optional[str]:
+def _text(v, what: str) -> str | None:
     if v is None:
         return None
     if not isinstance(v, str):

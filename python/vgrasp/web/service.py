@@ -16,15 +16,17 @@ import threading
 import time
 import uuid
 from collections import OrderedDict
+from collections.abc import Mapping
 from concurrent.futures import ThreadPoolExecutor
-from typing import Any, Dict, Mapping, Optional, Tuple
+from typing import Any
 
 import numpy as np
 
 from .. import _core
 from ..cli import UsageError, _parse_seed
 from ..config import config_to_dict, load_config
-from ..plan import Plan, grasp_dict, plan as plan_image
+from ..plan import Plan, grasp_dict
+from ..plan import plan as plan_image
 
 try:
     import tomllib
@@ -74,7 +76,7 @@ def _refused_keys(d: Mapping[str, Any], where: str = ""):
             yield from _refused_keys(v, name)
 
 
-def image_size_from_header(data: bytes) -> Optional[Tuple[int, int]]:
+def image_size_from_header(data: bytes) -> tuple[int, int] | None:
     """(width, height) read from an image's header without decoding it, or None."""
     try:
         from PIL import Image
@@ -106,7 +108,7 @@ class _CachedPlan:
         self.plan = plan
         self.label = label
         self.lock = threading.Lock()
-        self._quality: Optional[_core.GraspQuality] = None
+        self._quality: _core.GraspQuality | None = None
         self.nbytes = int(plan.image.nbytes) if plan.image is not None else 0
 
     def quality(self) -> _core.GraspQuality:
@@ -120,7 +122,7 @@ class _CachedPlan:
 class PlanService:
     """Plans for the web server. Thread-safe: requests call it from worker threads."""
 
-    def __init__(self, config_path: Optional[str] = None, max_upload_bytes: int = DEFAULT_MAX_UPLOAD_BYTES,
+    def __init__(self, config_path: str | None = None, max_upload_bytes: int = DEFAULT_MAX_UPLOAD_BYTES,
                  max_pixels: int = DEFAULT_MAX_PIXELS, plan_cache: int = 64,
                  plan_cache_bytes: int = 256 * 1024 * 1024, max_parallel_plans: int = 4):
         self.config_path = config_path
@@ -131,16 +133,16 @@ class PlanService:
                 self.base_dict = tomllib.load(f)
         self.max_upload_bytes = int(max_upload_bytes)
         self.max_pixels = int(max_pixels)
-        self._cache: "OrderedDict[str, _CachedPlan]" = OrderedDict()
+        self._cache: OrderedDict[str, _CachedPlan] = OrderedDict()
         self._cache_max = int(plan_cache)
         self._cache_bytes_max = int(plan_cache_bytes)
         self._cache_lock = threading.Lock()
         self._planning = threading.BoundedSemaphore(max_parallel_plans)
-        self._objects: Dict[str, Tuple[np.ndarray, list]] = {}
+        self._objects: dict[str, tuple[np.ndarray, list]] = {}
         self._objects_lock = threading.Lock()
 
     # -- inputs --------------------------------------------------------------------------
-    def object_image(self, name: str) -> Tuple[np.ndarray, list]:
+    def object_image(self, name: str) -> tuple[np.ndarray, list]:
         """One of the nine objects as `vgrasp objects` writes it and `vgrasp plan` reads it
         back (the PNG decoded to grey), with its suggested click."""
         if name not in _core.object_names():
@@ -159,13 +161,14 @@ class PlanService:
         """The simulated camera's first frame of a trial of a paper object (grey)."""
         if name not in _core.object_names():
             raise WebError(f"object: unknown object '{name}' (known: {', '.join(_core.object_names())})")
-        from ..simulate import check_random_seed, trial_seed as seed_of
+        from ..simulate import check_random_seed
+        from ..simulate import trial_seed as seed_of
 
         seed = check_random_seed(trial_seed)
         spec = _core.random_trial(name, "vision", seed_of(seed, 0))
         return _core.first_camera_frame(spec, self.base_config)
 
-    def config_for(self, toml_text: Optional[str]) -> _core.Config:
+    def config_for(self, toml_text: str | None) -> _core.Config:
         """The server's configuration with a request's TOML laid over it key by key."""
         if toml_text is None or not toml_text.strip():
             return self.base_config
@@ -179,9 +182,9 @@ class PlanService:
         return load_config(_deep_merge(self.base_dict, over))
 
     # -- planning ------------------------------------------------------------------------
-    def plan(self, seed_text: str, *, object_name: Optional[str] = None, upload: Optional[bytes] = None,
-             upload_name: str = "", camera_seed: Optional[int] = None,
-             config_text: Optional[str] = None) -> dict:
+    def plan(self, seed_text: str, *, object_name: str | None = None, upload: bytes | None = None,
+             upload_name: str = "", camera_seed: int | None = None,
+             config_text: str | None = None) -> dict:
         """The plan JSON of `vgrasp plan --include-contour` plus `plan_id`."""
         if (object_name is None) == (upload is None):
             raise WebError("plan: give either 'image' (a file) or 'object' (one of the nine objects), not both")
@@ -312,11 +315,11 @@ class Job:
         self.object_name = object_name
         self.random_seed = random_seed
         self.state = "queued"  # queued, running, done, failed
-        self.error: Optional[str] = None
-        self.recording: Optional[_core.TrialRecording] = _core.TrialRecording()  # dropped once encoded
+        self.error: str | None = None
+        self.recording: _core.TrialRecording | None = _core.TrialRecording()  # dropped once encoded
         self.sim_time_s = 0.0
-        self.trial: Optional[dict] = None
-        self.playback: Optional[dict] = None
+        self.trial: dict | None = None
+        self.playback: dict | None = None
         self.frames_png: list = []
         self.created = time.time()
 
@@ -325,7 +328,7 @@ class Job:
         return float(rec.sim_time_s) if rec is not None else self.sim_time_s
 
     def to_dict(self) -> dict:
-        d: Dict[str, Any] = {"id": self.id, "object": self.object_name, "random_seed": self.random_seed,
+        d: dict[str, Any] = {"id": self.id, "object": self.object_name, "random_seed": self.random_seed,
                              "state": self.state,
                              "progress": {"sim_time_s": round(self.progress_s(), 3)}}
         if self.error:
@@ -348,7 +351,7 @@ class JobService:
         self.max_jobs, self.max_pending = int(max_jobs), int(max_pending)
         self.frame_period_s, self.frame_scale = float(frame_period_s), float(frame_scale)
         self.max_frames, self.force_period_s = int(max_frames), float(force_period_s)
-        self._jobs: "OrderedDict[str, Job]" = OrderedDict()
+        self._jobs: OrderedDict[str, Job] = OrderedDict()
         self._lock = threading.Lock()
         self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="vgrasp-sim")
 
