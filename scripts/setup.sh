@@ -14,6 +14,7 @@ DEB_PACKAGES=(
   chromium
   libsodium-dev
   libdeflate-dev
+  libcli11-dev
 )
 
 if command -v apt-get >/dev/null 2>&1; then
