@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "core/config.h"
+#include "core/rng.h"
 #include "grasp/quality.h"
-#include "grasp/rng.h"
 
 namespace vgrasp {
 

@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "core/errors.h"
-#include "grasp/rng.h"
+#include "core/rng.h"
 
 namespace vgrasp {
 

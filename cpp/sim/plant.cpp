@@ -17,7 +17,7 @@
 #include <utility>
 
 #include "core/errors.h"
-#include "grasp/rng.h"
+#include "core/rng.h"
 #include "sim/objects.h"
 
 namespace vgrasp {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/errors.h"
-#include "grasp/rng.h"
+#include "core/rng.h"
 
 namespace vgrasp {
 

@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/errors.h"
-#include "grasp/rng.h"
+#include "core/rng.h"
 
 namespace vgrasp {
 

@@ -7,11 +7,11 @@
 
 #include "../test_support.h"
 #include "core/errors.h"
+#include "core/rng.h"
 #include "grasp/exhaustive.h"
 #include "grasp/ga.h"
 #include "grasp/planner.h"
 #include "grasp/quality.h"
-#include "grasp/rng.h"
 #include "hand/hand_model.h"
 #include "sim/objects.h"
 #include "vision/image_io.h"

@@ -1,6 +1,7 @@
 // A small, fully specified random generator (xoshiro256** seeded through splitmix64)
-// so that a seed gives the same GA run on every build and platform, independent of the
-// standard library's distributions.
+// so that a seed gives the same GA run, camera noise and simulated trial on every build
+// and platform, independent of the standard library's distributions. In core because
+// grasp (the GA) and sim (camera, realism, plant, trials) both draw from it.
 #pragma once
 
 #include <cmath>
