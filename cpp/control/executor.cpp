@@ -42,9 +42,6 @@ Vec2 clamp_norm(const Vec2& v, double max_norm) {
 
 /// Whether two open polylines cross (a proper intersection of two of their segments).
 bool polylines_cross(const std::vector<Vec2>& p, const std::vector<Vec2>& q) {
-  auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) {
-    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-  };
   for (std::size_t i = 0; i + 1 < p.size(); ++i) {
     const Vec2 &a = p[i], &b = p[i + 1];
     for (std::size_t j = 0; j + 1 < q.size(); ++j) {

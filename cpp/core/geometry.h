@@ -1,5 +1,7 @@
-// Small planar geometry helpers shared by vision, hand and grasp.
-// All functions work in whatever frame their points are given in; callers say which.
+// Planar geometry shared by vision, hand, grasp, control and sim: areas, centroids,
+// containment and distances, self-intersection, the convex hull and the convex
+// decomposition (the simulated object's collision pieces). All functions work in
+// whatever frame their points are given in; callers say which.
 #pragma once
 
 #include <Eigen/Core>
@@ -18,6 +20,12 @@ struct Box {
   double width() const { return x1 - x0; }
   double height() const { return y1 - y0; }
 };
+
+/// Twice the signed area of the triangle o, a, b: positive when o -> a -> b turns the way a
+/// polygon of positive signed_area runs (counter-clockwise with y up), zero when collinear.
+inline double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
 
 /// Bounding box of the points; throws InputError for an empty set.
 Box bounding_box(const std::vector<Vec2>& points);
@@ -41,6 +49,21 @@ std::pair<long, long> find_self_intersection(const Polygon& poly);
 
 /// Perimeter of the closed polyline.
 double perimeter(const Polygon& poly);
+
+/// Convex hull by the monotone chain, with positive signed_area, starting at the lowest
+/// x (then y); collinear and repeated points are left out. Fewer than 3 points come back
+/// sorted by x, then y.
+Polygon convex_hull(Polygon points);
+
+/// The outline made ready for decomposition and integration: finite, consecutive duplicates
+/// and straight (collinear) vertices dropped, positive signed_area, simple. Throws
+/// InputError, its message starting with `what` ("what: the outline intersects itself ...").
+Polygon clean_outline(const Polygon& outline, const char* what);
+
+/// Convex decomposition of a simple polygon (ear-clipping triangulation merged into convex
+/// pieces, Hertel-Mehlhorn). Each piece counter-clockwise in the x-right, y-up sense of
+/// signed_area (positive area). Throws InputError for a self-intersecting or degenerate outline.
+std::vector<Polygon> convex_decomposition(const Polygon& outline);
 
 /// Wraps a value into [0, 1). Non-finite values give 0.
 inline double wrap01(double s) {

@@ -36,11 +36,6 @@ struct SceneObject {
   double yaw_rad = 0.0;       ///< rotation about the vertical
 };
 
-/// Convex decomposition of a simple polygon (ear-clipping triangulation merged into convex
-/// pieces, Hertel-Mehlhorn). Each piece counter-clockwise in the x-right, y-up sense of
-/// signed_area (positive area). Throws InputError for a self-intersecting or degenerate outline.
-std::vector<Polygon> convex_decomposition(const Polygon& outline);
-
 /// Mass properties of a uniform prism extruded from `outline_mm` (any orientation) between
 /// z = 0 and z = height_mm: the centre of mass in the outline's own frame (mm; z = height/2)
 /// and the full inertia tensor about it, in kg m^2 (the SI value MuJoCo is given). Throws

@@ -1,7 +1,10 @@
 // Planar geometry helpers: sign conventions, centroids, containment, distances, the
-// periodic arithmetic of s.
+// periodic arithmetic of s, the convex hull and the convex decomposition (the paper
+// objects' decompositions are tested with the plant, sim/test_plant.cpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <random>
 
 #include "../test_support.h"
@@ -184,4 +187,114 @@ TEST(Geometry, SelfIntersection) {
   EXPECT_EQ(find_self_intersection(with_midpoints).first, -1);
   const vgrasp::Polygon touching{{0, 0}, {10, 0}, {10, 10}, {5, 0}, {0, 10}};
   EXPECT_GE(find_self_intersection(touching).first, 0);
+}
+
+TEST(Geometry, CrossIsTwiceTheSignedTriangleArea) {
+  const Vec2 o(1, 1), a(4, 1), b(1, 3);
+  EXPECT_DOUBLE_EQ(cross(o, a, b), 6.0);  // counter-clockwise with y up: positive
+  EXPECT_DOUBLE_EQ(cross(o, b, a), -6.0);
+  EXPECT_DOUBLE_EQ(cross(o, a, b), 2.0 * signed_area({o, a, b}));
+  EXPECT_DOUBLE_EQ(cross(o, a, Vec2(7, 1)), 0.0);  // collinear
+}
+
+// --- convex hull ----------------------------------------------------------------------------
+
+TEST(ConvexHull, SquareWithInnerEdgeAndRepeatedPoints) {
+  // Corners in a scrambled order, points inside, midpoints on the edges, a repeat.
+  const Polygon pts = {{10, 10}, {5, 5}, {0, 10}, {5, 0}, {0, 0}, {10, 0}, {2, 7}, {10, 5}, {0, 0}, {5, 10}};
+  const Polygon h = convex_hull(pts);
+  const Polygon expected = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  ASSERT_EQ(h.size(), expected.size());
+  for (std::size_t i = 0; i < h.size(); ++i) EXPECT_EQ(h[i], expected[i]) << i;
+  EXPECT_DOUBLE_EQ(signed_area(h), 100.0);
+}
+
+TEST(ConvexHull, FewerThanThreePointsComeBackSorted) {
+  EXPECT_TRUE(convex_hull({}).empty());
+  const Polygon two = convex_hull({{3, 1}, {-2, 4}});
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0], Vec2(-2, 4));
+  EXPECT_EQ(two[1], Vec2(3, 1));
+}
+
+TEST(ConvexHull, RandomPointsAreAllInsideAConvexPositiveHullOfThemselves) {
+  std::mt19937_64 gen(5);
+  std::normal_distribution<double> d(0.0, 30.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    Polygon pts(3 + static_cast<std::size_t>(trial % 40));
+    for (Vec2& p : pts) p = Vec2(d(gen), d(gen));
+    const Polygon h = convex_hull(pts);
+    ASSERT_GE(h.size(), 3u);
+    EXPECT_GT(signed_area(h), 0.0);
+    const std::size_t n = h.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      EXPECT_GT(cross(h[i], h[(i + 1) % n], h[(i + 2) % n]), 0.0) << "not strictly convex at " << i;
+      EXPECT_NE(std::find(pts.begin(), pts.end(), h[i]), pts.end()) << "a hull vertex is not an input point";
+    }
+    for (const Vec2& p : pts)
+      for (std::size_t i = 0; i < n; ++i) ASSERT_GE(cross(h[i], h[(i + 1) % n], p), -1e-9) << "a point outside";
+  }
+}
+
+// --- outline cleaning and convex decomposition ----------------------------------------------
+
+TEST(CleanOutline, DropsRepeatsAndStraightVerticesAndTurnsItPositive) {
+  // A clockwise (y-up) square with a repeated corner, a straight vertex and the first
+  // point repeated at the end.
+  const Polygon p = clean_outline({{0, 0}, {0, 10}, {0, 10}, {10, 10}, {10, 5}, {10, 0}, {0, 0}}, "test");
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_DOUBLE_EQ(signed_area(p), 100.0);
+  VG_EXPECT_THROW_MSG(clean_outline({{0, 0}, {10, 10}, {10, 0}, {0, 10}}, "my outline"), InputError,
+                      "my outline: the outline intersects itself");
+}
+
+TEST(ConvexDecomposition, EitherOrientationAndCleanedInput) {
+  // An L shape, clockwise in the y-up sense, with a duplicated vertex and a straight one.
+  const Polygon l = {{0, 0}, {0, 20}, {10, 20}, {10, 10}, {10, 10}, {20, 10}, {30, 10}, {30, 0}};
+  const std::vector<Polygon> pieces = convex_decomposition(l);
+  EXPECT_EQ(pieces.size(), 2u);
+  double area = 0;
+  for (const Polygon& p : pieces) area += signed_area(p);
+  EXPECT_NEAR(area, 400.0, 1e-9);
+  Polygon reversed(l.rbegin(), l.rend());
+  double area_r = 0;
+  for (const Polygon& p : convex_decomposition(reversed)) area_r += signed_area(p);
+  EXPECT_NEAR(area_r, 400.0, 1e-9);
+}
+
+TEST(ConvexDecomposition, BadInput) {
+  VG_EXPECT_THROW_MSG(convex_decomposition({}), InputError, "at least 3 distinct points");
+  VG_EXPECT_THROW_MSG(convex_decomposition({{0, 0}, {1, 1}, {0, 0}, {1, 1}}), InputError, "at least 3 distinct points");
+  VG_EXPECT_THROW_MSG(convex_decomposition({{0, 0}, {1, 1}, {2, 2}}), InputError, "no area");
+  VG_EXPECT_THROW_MSG(convex_decomposition({{0, 0}, {10, 10}, {10, 0}, {0, 10}}), InputError, "intersects itself");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  VG_EXPECT_THROW_MSG(convex_decomposition({{0, 0}, {10, nan}, {10, 0}}), InputError, "non-finite");
+}
+
+TEST(ConvexDecomposition, RandomStarShapedPolygonsTileIntoConvexPieces) {
+  std::mt19937_64 gen(3);
+  std::uniform_real_distribution<double> radius(5.0, 50.0), jitter(0.0, 0.8);
+  for (int trial = 0; trial < 100; ++trial) {
+    const int n = 5 + trial % 30;
+    Polygon outline;
+    for (int k = 0; k < n; ++k) {
+      const double t = 2.0 * test::kPi * (k + jitter(gen)) / n;
+      const double r = radius(gen);
+      outline.emplace_back(r * std::cos(t), r * std::sin(t));
+    }
+    const std::vector<Polygon> pieces = convex_decomposition(outline);
+    ASSERT_FALSE(pieces.empty());
+    EXPECT_LE(pieces.size(), static_cast<std::size_t>(n - 2));  // at most the triangles
+    double area = 0;
+    for (const Polygon& piece : pieces) {
+      ASSERT_GE(piece.size(), 3u);
+      const std::size_t m = piece.size();
+      for (std::size_t i = 0; i < m; ++i) {
+        EXPECT_GE(cross(piece[(i + m - 1) % m], piece[i], piece[(i + 1) % m]), -1e-9) << "a piece is not convex";
+        EXPECT_NE(std::find(outline.begin(), outline.end(), piece[i]), outline.end()) << "a new vertex";
+      }
+      area += signed_area(piece);
+    }
+    EXPECT_NEAR(area, std::abs(signed_area(outline)), 1e-9 * std::abs(signed_area(outline)));
+  }
 }

@@ -1,4 +1,5 @@
-// The MuJoCo plant: convex decomposition, prism mass properties, the generated scene
+// The MuJoCo plant: the paper objects' convex decomposition (the decomposition's own tests
+// are in core/test_geometry.cpp), prism mass properties, the generated scene
 // against the kinematics, servo tracking, touch, a squeeze-and-lift, determinism.
 #include <gtest/gtest.h>
 
@@ -12,10 +13,6 @@
 using namespace vgrasp;
 
 namespace {
-
-double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
 
 bool inside_convex(const Polygon& piece, const Vec2& p) {
   for (std::size_t i = 0; i < piece.size(); ++i)
@@ -90,29 +87,6 @@ TEST(ConvexDecomposition, PaperObjects) {
   const std::size_t star_pieces = convex_decomposition(object_spec("star").outline_mm).size();
   EXPECT_GE(star_pieces, 3u);
   EXPECT_LE(star_pieces, 8u);
-}
-
-TEST(ConvexDecomposition, EitherOrientationAndCleanedInput) {
-  // An L shape, clockwise in the y-up sense, with a duplicated vertex and a straight one.
-  const Polygon l = {{0, 0}, {0, 20}, {10, 20}, {10, 10}, {10, 10}, {20, 10}, {30, 10}, {30, 0}};
-  const std::vector<Polygon> pieces = convex_decomposition(l);
-  EXPECT_EQ(pieces.size(), 2u);
-  double area = 0;
-  for (const Polygon& p : pieces) area += signed_area(p);
-  EXPECT_NEAR(area, 400.0, 1e-9);
-  Polygon reversed(l.rbegin(), l.rend());
-  double area_r = 0;
-  for (const Polygon& p : convex_decomposition(reversed)) area_r += signed_area(p);
-  EXPECT_NEAR(area_r, 400.0, 1e-9);
-}
-
-TEST(ConvexDecomposition, BadInput) {
-  VG_EXPECT_THROW_MSG(convex_decomposition({}), InputError, "at least 3 distinct points");
-  VG_EXPECT_THROW_MSG(convex_decomposition({{0, 0}, {1, 1}, {0, 0}, {1, 1}}), InputError, "at least 3 distinct points");
-  VG_EXPECT_THROW_MSG(convex_decomposition({{0, 0}, {1, 1}, {2, 2}}), InputError, "no area");
-  VG_EXPECT_THROW_MSG(convex_decomposition({{0, 0}, {10, 10}, {10, 0}, {0, 10}}), InputError, "intersects itself");
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  VG_EXPECT_THROW_MSG(convex_decomposition({{0, 0}, {10, nan}, {10, 0}}), InputError, "non-finite");
 }
 
 // --- mass properties ----------------------------------------------------------------------
