@@ -274,196 +274,238 @@ std::string result_json(const ControllerResult& r) {
   return j.str();
 }
 
-ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& opt) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  Config cfg = cfg_in;
-  cfg.validate();
-  if (cfg.execution.seed == "given")
-    throw ConfigError("execution.seed: the controller finds the object in the image itself; use \"auto\"");
-  const DriverConfig& d = cfg.driver;
-  const bool sim = d.driver == "sim";
+namespace {
 
-  RunGuard guard(opt.handle_signals);
-  EventLog log(d.log);
-  ControllerResult res;
-  const HandKinematics kin(default_hand_geometry());
-  RtSettings settings = settings_of(cfg, kin);
-  if (opt.bench_without_safety_layer) {
-    if (!(opt.idle_s > 0)) throw InputError("controller: the safety layer can only be left out of an idle benchmark");
-    settings.limiter = false;
+// ---- the steps of run_controller, in the order it takes them -------------------------------
+
+/// The driver, the camera and the clock: the in-process simulated world (lockstep,
+/// simulated time) or the UDP link to a hand controller and its camera (wall clock).
+/// Neither copied nor moved: `frames` refers to the camera it owns.
+class DriverSide {
+ public:
+  DriverSide(const Config& cfg, double period_s, EventLog& log) {
+    if (cfg.driver.driver == "sim")
+      open_sim(cfg, period_s);
+    else
+      open_udp(cfg, log);
   }
-  settings.first_state_timeout_ns = static_cast<std::int64_t>(opt.first_state_timeout_s * 1e9);
-  const double period_s = d.period_ms * 1e-3;
+  DriverSide(const DriverSide&) = delete;
+  DriverSide& operator=(const DriverSide&) = delete;
 
-  // ---- the driver, the camera and the clock
-  std::unique_ptr<SimWorld> world;
-  std::unique_ptr<SimulatedHandIO> sim_io;  // only for rendering the simulated camera
-  std::unique_ptr<SimDriver> sim_driver;
-  std::unique_ptr<UdpDriver> udp_driver;
-  std::unique_ptr<CameraClient> camera;
-  std::unique_ptr<Clock> clock;
   HandDriver* driver = nullptr;
   FrameSource frames;
-  if (sim) {
-    world = std::make_unique<SimWorld>(make_world(scene_trial(cfg.scene), cfg));
+  std::unique_ptr<Clock> clock;
+
+ private:
+  void open_sim(const Config& cfg, double period_s) {
+    world_ = std::make_unique<SimWorld>(make_world(scene_trial(cfg.scene), cfg));
     const double steps = period_s / cfg.simulation.timestep_s;
     const int n = static_cast<int>(std::lround(steps));
     if (n < 1 || std::abs(steps - n) > 1e-6)
       throw ConfigError("driver.period_ms: with the sim driver the period must be a whole number of "
-                        "simulation.timestep_s steps, got " + std::to_string(d.period_ms) + " ms");
-    sim_driver = std::make_unique<SimDriver>(*world->plant, n);
-    sim_io = std::make_unique<SimulatedHandIO>(*world->plant, *world->camera, 1);
-    driver = sim_driver.get();
-    frames = [&]() { return sim_io->capture(); };
+                        "simulation.timestep_s steps, got " + std::to_string(cfg.driver.period_ms) + " ms");
+    sim_driver_ = std::make_unique<SimDriver>(*world_->plant, n);
+    sim_io_ = std::make_unique<SimulatedHandIO>(*world_->plant, *world_->camera, 1);
+    driver = sim_driver_.get();
+    SimulatedHandIO* io = sim_io_.get();
+    frames = [io]() { return io->capture(); };
     clock = std::make_unique<ManualClock>();
-  } else {
+  }
+  void open_udp(const Config& cfg, EventLog& log) {
+    const DriverConfig& d = cfg.driver;
     const UdpEndpoint ep = parse_udp_url(d.driver);
     const wire::MacKey key = resolve_link_key(d.key_file, d.insecure, "driver");
     if (d.insecure)
       log.write(JsonLine("warning").add("message", "INSECURE: driver.insecure uses the all-zero key everyone knows; "
                                                    "any local process can impersonate the hand. Lab debugging only."));
-    udp_driver = std::make_unique<UdpDriver>(ep.host, ep.port, static_cast<std::int64_t>(d.max_packet_age_ms * 1e6),
-                                             key, static_cast<std::int64_t>(d.handshake_timeout_ms * 1e6));
-    if (!udp_driver->handshake_failure().empty())
-      log.write(JsonLine("handshake_failed").add("message", udp_driver->handshake_failure()));
-    camera = std::make_unique<CameraClient>(ep.host, ep.port + 1, udp_driver->session_key(), cfg.camera.width,
-                                            cfg.camera.height);
-    driver = udp_driver.get();
+    udp_driver_ = std::make_unique<UdpDriver>(ep.host, ep.port, static_cast<std::int64_t>(d.max_packet_age_ms * 1e6),
+                                              key, static_cast<std::int64_t>(d.handshake_timeout_ms * 1e6));
+    if (!udp_driver_->handshake_failure().empty())
+      log.write(JsonLine("handshake_failed").add("message", udp_driver_->handshake_failure()));
+    camera_ = std::make_unique<CameraClient>(ep.host, ep.port + 1, udp_driver_->session_key(), cfg.camera.width,
+                                             cfg.camera.height);
+    driver = udp_driver_.get();
     const auto timeout_ns = static_cast<std::int64_t>(d.camera_timeout_ms * 1e6);
-    frames = [&, timeout_ns]() { return camera->capture(timeout_ns); };
+    CameraClient* camera = camera_.get();
+    frames = [camera, timeout_ns]() { return camera->capture(timeout_ns); };
     clock = std::make_unique<MonotonicClock>();
   }
 
-  // Samples for percentiles: at most ten minutes' worth (the histogram and counts cover all).
-  const std::size_t samples =
-      std::min<std::size_t>(opt.timing_samples, static_cast<std::size_t>(600.0 / period_s));
-  RealTimeLoop loop(*driver, *clock, settings, samples);
-  log.write(JsonLine("start").add("driver", d.driver).add("period_ms", d.period_ms)
-                .add("strategy", cfg.execution.strategy).add("idle_s", opt.idle_s)
-                .add("link_timeout_ms", d.link_timeout_ms).add("safe_state", d.safe_state));
+  std::unique_ptr<SimWorld> world_;
+  std::unique_ptr<SimulatedHandIO> sim_io_;  // only for rendering the simulated camera
+  std::unique_ptr<SimDriver> sim_driver_;
+  std::unique_ptr<UdpDriver> udp_driver_;
+  std::unique_ptr<CameraClient> camera_;
+};
 
-  // ---- the logger: drains the loop's events while it runs
-  std::atomic<bool> logging{true};
-  auto drain = [&]() {
-    RtEvent e;
-    while (loop.next_event(e)) {
-      switch (e.kind) {
-        case RtEvent::Stall:
-          log.write(JsonLine("stall").add("cycle", static_cast<long long>(e.cycle)).add("late_ms", e.a));
-          break;
-        case RtEvent::Deadline:
-          log.write(JsonLine("deadline_miss").add("cycle", static_cast<long long>(e.cycle)).add("overrun_ms", e.a));
-          break;
-        case RtEvent::ForceClamp:
-          log.write(JsonLine("force_clamp").add("cycle", static_cast<long long>(e.cycle))
-                        .add("finger", kFingerNames[static_cast<std::size_t>(e.a)]).add("force_n", e.b));
-          break;
-        case RtEvent::SafeState:
-          log.write(JsonLine("safe_state").add("cycle", static_cast<long long>(e.cycle))
-                        .add("reason", stop_reason_name(static_cast<StopReason>(static_cast<int>(e.a))))
-                        .add("silence_ms", e.b).add("mode", d.safe_state).add("lift", d.safe_lift)
-                        .add("holding", loop.holding_at_stop()));
-          break;
-        case RtEvent::Stopped:
-          log.write(JsonLine("loop_stopped").add("cycle", static_cast<long long>(e.cycle)));
-          break;
-        case RtEvent::BadSetpoint:
-          log.write(JsonLine("bad_setpoint").add("cycle", static_cast<long long>(e.cycle)));
-          break;
-        case RtEvent::StaleState:
-          log.write(JsonLine("stale_state").add("cycle", static_cast<long long>(e.cycle)).add("age_ms", e.a));
-          break;
-        case RtEvent::StopDetail: {
-          JsonLine j("stop_detail");
-          j.add("cycle", static_cast<long long>(e.cycle)).add("value", e.b);
-          const StopReason r = loop.stop_reason();
-          const auto what = static_cast<std::size_t>(e.a);
-          if (r == StopReason::JointLimit || r == StopReason::JointSpeed)
-            j.add("finger", kFingerNames[what / 4 % 4]).add("joint", static_cast<int>(what % 4));
-          else if (what < 4)
-            j.add("finger", kFingerNames[what]);
-          log.write(j);
-          break;
-        }
-      }
+/// One of the loop's events as a line of the event log.
+void log_loop_event(EventLog& log, const RealTimeLoop& loop, const DriverConfig& d, const RtEvent& e) {
+  switch (e.kind) {
+    case RtEvent::Stall:
+      log.write(JsonLine("stall").add("cycle", static_cast<long long>(e.cycle)).add("late_ms", e.a));
+      break;
+    case RtEvent::Deadline:
+      log.write(JsonLine("deadline_miss").add("cycle", static_cast<long long>(e.cycle)).add("overrun_ms", e.a));
+      break;
+    case RtEvent::ForceClamp:
+      log.write(JsonLine("force_clamp").add("cycle", static_cast<long long>(e.cycle))
+                    .add("finger", kFingerNames[static_cast<std::size_t>(e.a)]).add("force_n", e.b));
+      break;
+    case RtEvent::SafeState:
+      log.write(JsonLine("safe_state").add("cycle", static_cast<long long>(e.cycle))
+                    .add("reason", stop_reason_name(static_cast<StopReason>(static_cast<int>(e.a))))
+                    .add("silence_ms", e.b).add("mode", d.safe_state).add("lift", d.safe_lift)
+                    .add("holding", loop.holding_at_stop()));
+      break;
+    case RtEvent::Stopped:
+      log.write(JsonLine("loop_stopped").add("cycle", static_cast<long long>(e.cycle)));
+      break;
+    case RtEvent::BadSetpoint:
+      log.write(JsonLine("bad_setpoint").add("cycle", static_cast<long long>(e.cycle)));
+      break;
+    case RtEvent::StaleState:
+      log.write(JsonLine("stale_state").add("cycle", static_cast<long long>(e.cycle)).add("age_ms", e.a));
+      break;
+    case RtEvent::StopDetail: {
+      JsonLine j("stop_detail");
+      j.add("cycle", static_cast<long long>(e.cycle)).add("value", e.b);
+      const StopReason r = loop.stop_reason();
+      const auto what = static_cast<std::size_t>(e.a);
+      if (r == StopReason::JointLimit || r == StopReason::JointSpeed)
+        j.add("finger", kFingerNames[what / 4 % 4]).add("joint", static_cast<int>(what % 4));
+      else if (what < 4)
+        j.add("finger", kFingerNames[what]);
+      log.write(j);
+      break;
     }
-  };
-  std::thread logger([&]() {
-    while (logging.load()) {
+  }
+}
+
+/// The logger thread: drains the loop's events into the event log every 5 ms while the
+/// run lasts, and once more when it is stopped (stop(), or leaving the scope).
+class EventDrain {
+ public:
+  EventDrain(EventLog& log, RealTimeLoop& loop, const DriverConfig& d) {
+    thread_ = std::thread([this, &log, &loop, &d]() {
+      auto drain = [&]() {
+        RtEvent e;
+        while (loop.next_event(e)) log_loop_event(log, loop, d, e);
+      };
+      while (running_.load()) {
+        drain();
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
       drain();
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    drain();
-  });
-  struct Joiner {
-    std::atomic<bool>& flag;
-    std::thread& t;
-    ~Joiner() {
-      flag.store(false);
-      if (t.joinable()) t.join();
-    }
-  } join_logger{logging, logger};
-
-  // ---- the real-time thread (udp) or lockstep (sim)
-  MemoryLock memory;
-  std::thread rt;
-  std::atomic<int> go{0};  // 0: wait, 1: run the loop, -1: leave without running it
-  std::promise<RealtimeGrant> granted;
-  std::future<RealtimeGrant> grant = granted.get_future();
-  struct RtJoiner {  // whatever happens on this thread, the real-time thread is stopped and joined
-    std::thread& t;
-    std::atomic<int>& go;
-    RealTimeLoop& loop;
-    ~RtJoiner() {
-      if (!t.joinable()) return;
-      if (go.load() == 0) go.store(-1);
-      loop.abort_internal();
-      t.join();
-    }
-  } join_rt{rt, go, loop};
-  if (sim) {
-    loop.start(clock->now_ns());
-    log.write(JsonLine("realtime").add("mode", "lockstep").add("note", "sim driver: simulated time, no real-time thread"));
-  } else {
-    RealtimeGrant g;
-    g.priority = d.rt_priority;
-    if (d.sched_fifo) g.mlockall = memory.lock(g.mlock_error);
-    else g.mlock_error = g.sched_error = "driver.sched_fifo is false";
-    rt = std::thread([&, g]() mutable {
-      if (d.sched_fifo) g.sched_fifo = set_fifo(d.rt_priority, g.sched_error);
-      prefault_stack();
-      g.stack_prefaulted = true;
-      granted.set_value(g);
-      while (go.load() == 0) std::this_thread::sleep_for(std::chrono::microseconds(200));
-      if (go.load() < 0) return;
-      loop.start(clock->now_ns());
-      while (loop.cycle()) {
-      }
     });
-    res.realtime = grant.get();
-    JsonLine rl("realtime");
-    rl.add("mode", "thread").add("sched_fifo", res.realtime.sched_fifo).add("mlockall", res.realtime.mlockall)
-        .add("stack_prefaulted", res.realtime.stack_prefaulted).add("priority", d.rt_priority);
-    if (!res.realtime.all()) rl.add("warning", "running without " + res.realtime.missing());
-    log.write(rl);
-    if (!res.realtime.all() && d.require_realtime) {
-      go.store(-1);
-      rt.join();
-      res.exit_code = kExitRefusedRealtime;
-      res.outcome = "refused";
-      res.reason = "driver.require_realtime is set and the system did not grant " + res.realtime.missing();
-      log.write(JsonLine("end").add("exit_code", res.exit_code).add("outcome", res.outcome).add("reason", res.reason));
-      return res;
-    }
-    if (!res.realtime.all())
-      std::fprintf(stderr, "vgrasp-controller: warning: running without %s\n", res.realtime.missing().c_str());
-    go.store(1);
+  }
+  ~EventDrain() { stop(); }
+  EventDrain(const EventDrain&) = delete;
+  EventDrain& operator=(const EventDrain&) = delete;
+  void stop() {
+    running_.store(false);
+    if (thread_.joinable()) thread_.join();
   }
 
-  // ---- the vision/servo thread's work (this thread)
-  RtHandIO io(loop, frames, period_s, sim);
+ private:
+  std::atomic<bool> running_{true};
+  std::thread thread_;
+};
+
+/// The real-time thread of a UDP run: SCHED_FIFO and locked memory as granted, then the
+/// loop's cycles once told to go. Whatever happens on the caller's thread, leaving the
+/// scope stops it and joins it (and then undoes the memory lock).
+class RtThread {
+ public:
+  RtThread(RealTimeLoop& loop, Clock& clock) : loop_(loop), clock_(clock) {}
+  ~RtThread() {
+    if (!thread_.joinable()) return;
+    if (go_.load() == 0) go_.store(-1);
+    loop_.abort_internal();
+    thread_.join();
+  }
+  RtThread(const RtThread&) = delete;
+  RtThread& operator=(const RtThread&) = delete;
+
+  /// Starts the thread, which then waits for go() or cancel(); returns what the system granted.
+  RealtimeGrant start(const DriverConfig& d) {
+    RealtimeGrant g;
+    g.priority = d.rt_priority;
+    if (d.sched_fifo) g.mlockall = memory_.lock(g.mlock_error);
+    else g.mlock_error = g.sched_error = "driver.sched_fifo is false";
+    std::future<RealtimeGrant> grant = granted_.get_future();
+    thread_ = std::thread([this, g, fifo = d.sched_fifo, priority = d.rt_priority]() mutable {
+      if (fifo) g.sched_fifo = set_fifo(priority, g.sched_error);
+      prefault_stack();
+      g.stack_prefaulted = true;
+      granted_.set_value(g);
+      while (go_.load() == 0) std::this_thread::sleep_for(std::chrono::microseconds(200));
+      if (go_.load() < 0) return;
+      loop_.start(clock_.now_ns());
+      while (loop_.cycle()) {
+      }
+    });
+    return grant.get();
+  }
+  void go() { go_.store(1); }
+  /// Leaves without running the loop.
+  void cancel() {
+    go_.store(-1);
+    thread_.join();
+  }
+  /// Waits for the loop to end.
+  void join() { thread_.join(); }
+
+ private:
+  RealTimeLoop& loop_;
+  Clock& clock_;
+  MemoryLock memory_;
+  std::promise<RealtimeGrant> granted_;
+  std::atomic<int> go_{0};  // 0: wait, 1: run the loop, -1: leave without running it
+  std::thread thread_;
+};
+
+/// The run's last line in the event log.
+void log_end(EventLog& log, const ControllerResult& res) {
+  log.write(JsonLine("end").add("exit_code", res.exit_code).add("outcome", res.outcome).add("reason", res.reason)
+                .add("stop", stop_reason_name(res.stop)).add("stop_cycle", static_cast<long long>(res.stop_cycle))
+                .add("silence_at_stop_ms", res.silence_at_stop_ms)
+                .add("signal_cycle", static_cast<long long>(res.signal_cycle)));
+}
+
+/// Starts the real-time thread and logs what it was granted. False (and `res` the
+/// refusal, logged) when real time is required and was not granted.
+bool start_realtime(RtThread& rt, const DriverConfig& d, EventLog& log, ControllerResult& res) {
+  res.realtime = rt.start(d);
+  JsonLine rl("realtime");
+  rl.add("mode", "thread").add("sched_fifo", res.realtime.sched_fifo).add("mlockall", res.realtime.mlockall)
+      .add("stack_prefaulted", res.realtime.stack_prefaulted).add("priority", d.rt_priority);
+  if (!res.realtime.all()) rl.add("warning", "running without " + res.realtime.missing());
+  log.write(rl);
+  if (!res.realtime.all() && d.require_realtime) {
+    rt.cancel();
+    res.exit_code = kExitRefusedRealtime;
+    res.outcome = "refused";
+    res.reason = "driver.require_realtime is set and the system did not grant " + res.realtime.missing();
+    log.write(JsonLine("end").add("exit_code", res.exit_code).add("outcome", res.outcome).add("reason", res.reason));
+    return false;
+  }
+  if (!res.realtime.all())
+    std::fprintf(stderr, "vgrasp-controller: warning: running without %s\n", res.realtime.missing().c_str());
+  rt.go();
+  return true;
+}
+
+/// What the vision/servo thread's work ended with.
+struct WorkOutcome {
   std::optional<ExecutionReport> report;
-  std::string hand_stopped, internal;
+  std::string hand_stopped;  ///< the hand stopped under the work (HandStopped)
+  std::string internal;      ///< the work itself failed (the hand was stopped safely first)
+};
+
+/// The vision/servo work, on this thread: the grasp (or holding the hand for opt.idle_s).
+WorkOutcome run_work(const Config& cfg, const ControllerOptions& opt, const HandKinematics& kin, RealTimeLoop& loop,
+                     RtHandIO& io, EventLog& log, double period_s, bool sim) {
+  WorkOutcome w;
   try {
     io.wait_for_hand(opt.first_state_timeout_s + 1.0);
     if (opt.idle_s > 0) {
@@ -483,54 +525,53 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
         if (!begun) j.add("ok", p.ok).add("message", p.message);
         log.write(j);
       });
-      report = cfg.execution.strategy == "tactile" ? exec.run_tactile() : exec.run_vision();
+      w.report = cfg.execution.strategy == "tactile" ? exec.run_tactile() : exec.run_vision();
     }
   } catch (const HandStopped& s) {
-    hand_stopped = s.what();
-    log.write(JsonLine("hand_stopped").add("message", hand_stopped));
+    w.hand_stopped = s.what();
+    log.write(JsonLine("hand_stopped").add("message", w.hand_stopped));
   } catch (const std::exception& e) {
     // A failure of the vision/servo thread itself: the hand is stopped safely first.
-    internal = e.what();
+    w.internal = e.what();
     loop.abort_internal();
-    log.write(JsonLine("internal_error").add("message", internal));
+    log.write(JsonLine("internal_error").add("message", w.internal));
   }
-  io.finish();
-  if (sim) {
-    while (loop.cycle()) {
-    }
-  } else {
-    rt.join();
-  }
-  logging.store(false);
-  logger.join();
+  return w;
+}
 
-  // ---- the outcome
+/// The loop's and the link's account of the run, into `res`.
+void collect_loop_account(ControllerResult& res, const RealTimeLoop& loop, const HandDriver& driver) {
   res.stop = loop.stop_reason();
   res.stop_cycle = loop.stop_cycle();
   res.silence_at_stop_ms = static_cast<double>(loop.silence_at_stop_ns()) * 1e-6;
   res.share_at_stop = loop.share_at_stop();
   res.since_last_valid_ms = static_cast<double>(loop.stop_time_ns() - loop.last_valid_at_stop_ns()) * 1e-6;
   res.signal_cycle = g_stop.load() ? g_signal_cycle.load() : 0;
-  res.report = report;
-  res.link = driver->counters();
+  res.link = driver.counters();
   res.timing = summarize(loop.timing());
   res.events_dropped = loop.events_dropped();
   res.limited_cycles = loop.limited_cycles();
   res.stale_states = loop.stale_states();
-  if (!internal.empty()) {
+}
+
+/// The exit code, outcome and reason (the README's table): an internal failure first,
+/// then a safety stop (the loop's, then one the work met), then the execution's failure.
+void map_exit_code(ControllerResult& res, const WorkOutcome& w) {
+  const std::optional<ExecutionReport>& report = w.report;
+  if (!w.internal.empty()) {
     res.exit_code = kExitInternal;
     res.outcome = "internal error";
-    res.reason = internal;
+    res.reason = w.internal;
   } else if (is_safety_stop(res.stop)) {
     res.exit_code = kExitSafetyStop;
     res.outcome = "safety stop";
     res.reason = stop_reason_name(res.stop);
     if (res.stop == StopReason::HandFault)
       res.reason += ": MuJoCo became unstable; lower simulation.servo_kp or simulation.timestep_s";
-  } else if (!hand_stopped.empty()) {
+  } else if (!w.hand_stopped.empty()) {
     res.exit_code = kExitSafetyStop;
     res.outcome = "safety stop";
-    res.reason = hand_stopped;
+    res.reason = w.hand_stopped;
   } else if (report && !report->failure.empty()) {
     const bool infeasible = (report->plan && !report->plan->feasible) ||
                             report->failure.find("no feasible grasp") != std::string::npos;
@@ -541,16 +582,77 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
     res.exit_code = kExitOk;
     res.outcome = "success";
   }
+}
+
+/// The loop's settings for this run (the safety layer left out only for an idle benchmark).
+RtSettings run_settings(const Config& cfg, const HandKinematics& kin, const ControllerOptions& opt) {
+  RtSettings settings = settings_of(cfg, kin);
+  if (opt.bench_without_safety_layer) {
+    if (!(opt.idle_s > 0)) throw InputError("controller: the safety layer can only be left out of an idle benchmark");
+    settings.limiter = false;
+  }
+  settings.first_state_timeout_ns = static_cast<std::int64_t>(opt.first_state_timeout_s * 1e9);
+  return settings;
+}
+
+}  // namespace
+
+ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  Config cfg = cfg_in;
+  cfg.validate();
+  if (cfg.execution.seed == "given")
+    throw ConfigError("execution.seed: the controller finds the object in the image itself; use \"auto\"");
+  const DriverConfig& d = cfg.driver;
+  const bool sim = d.driver == "sim";
+
+  RunGuard guard(opt.handle_signals);
+  EventLog log(d.log);
+  ControllerResult res;
+  const HandKinematics kin(default_hand_geometry());
+  const RtSettings settings = run_settings(cfg, kin, opt);
+  const double period_s = d.period_ms * 1e-3;
+  DriverSide io_side(cfg, period_s, log);
+
+  // Samples for percentiles: at most ten minutes' worth (the histogram and counts cover all).
+  const std::size_t samples =
+      std::min<std::size_t>(opt.timing_samples, static_cast<std::size_t>(600.0 / period_s));
+  RealTimeLoop loop(*io_side.driver, *io_side.clock, settings, samples);
+  log.write(JsonLine("start").add("driver", d.driver).add("period_ms", d.period_ms)
+                .add("strategy", cfg.execution.strategy).add("idle_s", opt.idle_s)
+                .add("link_timeout_ms", d.link_timeout_ms).add("safe_state", d.safe_state));
+  EventDrain logger(log, loop, d);
+
+  // The real-time thread (udp) or lockstep (sim: this thread steps the loop).
+  RtThread rt(loop, *io_side.clock);
+  if (sim) {
+    loop.start(io_side.clock->now_ns());
+    log.write(JsonLine("realtime").add("mode", "lockstep").add("note", "sim driver: simulated time, no real-time thread"));
+  } else if (!start_realtime(rt, d, log, res)) {
+    return res;
+  }
+
+  RtHandIO io(loop, io_side.frames, period_s, sim);
+  const WorkOutcome work = run_work(cfg, opt, kin, loop, io, log, period_s, sim);
+  io.finish();
+  if (sim) {
+    while (loop.cycle()) {
+    }
+  } else {
+    rt.join();
+  }
+  logger.stop();
+
+  collect_loop_account(res, loop, *io_side.driver);
+  res.report = work.report;
+  map_exit_code(res, work);
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   log.write(JsonLine("link").raw("counters", link_counters_json(res.link)));
   log.write(JsonLine("timing").raw("summary", timing_json(res.timing)));
   log.write(JsonLine("safety").add("limited_cycles", static_cast<long long>(res.limited_cycles))
                 .add("stale_states", static_cast<long long>(res.stale_states))
                 .add("events_dropped", static_cast<long long>(res.events_dropped)));
-  log.write(JsonLine("end").add("exit_code", res.exit_code).add("outcome", res.outcome).add("reason", res.reason)
-                .add("stop", stop_reason_name(res.stop)).add("stop_cycle", static_cast<long long>(res.stop_cycle))
-                .add("silence_at_stop_ms", res.silence_at_stop_ms)
-                .add("signal_cycle", static_cast<long long>(res.signal_cycle)));
+  log_end(log, res);
   return res;
 }
 
