@@ -217,7 +217,7 @@ int main(int argc, char** argv) {
 
     vgrasp::EmulatorOptions opt = a.opt;
     opt.die_exits_process = true;
-    opt.key = vgrasp::resolve_link_key(a.key_file, opt.insecure, "vgrasp-hand-emulator");
+    opt.key = vgrasp::resolve_link_key(a.key_file, opt.insecure, "");  // main() names the program
     if (opt.insecure)
       std::fprintf(stderr,
                    "vgrasp-hand-emulator: WARNING: --insecure: the link is not authenticated; any local "

@@ -87,14 +87,15 @@ void write_key_file(const std::string& path) {
   }
 }
 
-wire::MacKey resolve_link_key(const std::string& key_file, bool insecure, const char* who) {
+wire::MacKey resolve_link_key(const std::string& key_file, bool insecure, const char* who_) {
   wire::crypto_init();
+  const std::string who = *who_ ? std::string(who_) + ": " : std::string();
   if (insecure && !key_file.empty())
-    throw InputError(std::string(who) + ": give a key file or --insecure, not both");
+    throw InputError(who + "give a key file or --insecure, not both");
   if (insecure) return wire::insecure_key();
   if (key_file.empty())
-    throw InputError(std::string(who) +
-                     ": the UDP link needs a shared key: --key FILE or driver.key_file (make one with "
+    throw InputError(who +
+                     "the UDP link needs a shared key: --key FILE or driver.key_file (make one with "
                      "vgrasp-hand-emulator --keygen FILE), or --insecure for lab debugging");
   return load_key_file(key_file);
 }

@@ -19,7 +19,8 @@ wire::MacKey load_key_file(const std::string& path);
 void write_key_file(const std::string& path);
 
 /// Where a link's key comes from: a key file, or --insecure (the all-zero key everyone
-/// knows). Exactly one of them; throws InputError naming the fix otherwise.
+/// knows). Exactly one of them; throws InputError naming the fix otherwise, its message
+/// prefixed with "who: " (nothing for an empty `who`).
 wire::MacKey resolve_link_key(const std::string& key_file, bool insecure, const char* who);
 
 }  // namespace vgrasp
