@@ -13,6 +13,7 @@ DEB_PACKAGES=(
   libtomlplusplus-dev libgtest-dev libmujoco-dev
   chromium
   libsodium-dev
+  clang-format
   libdeflate-dev
   libcli11-dev
 )

@@ -21,6 +21,7 @@ if [[ -n "${SANITIZE:-}" ]]; then
     ctest --test-dir build/asan --output-on-failure -j "$JOBS" --timeout 600 "$@"
   exit 0
 fi
+bash scripts/format.sh --check  # the C++ sources as clang-format writes them
 cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release -DVGRASP_BUILD_TESTS=ON -DVGRASP_BUILD_PYTHON=OFF \
   -DVGRASP_WERROR=ON >/dev/null
 cmake --build build/cpp -j "$JOBS"

@@ -81,6 +81,12 @@ class VisionConfig:
     @smoothing_sigma_px.setter
     def smoothing_sigma_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def working_size_px(self) -> int:
+        ...
+    @working_size_px.setter
+    def working_size_px(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
 class HandConfig:
     """
     [hand] section (per-finger overrides only through TOML or a dict).
