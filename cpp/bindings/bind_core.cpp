@@ -4,8 +4,8 @@
 
 #include "core/config.h"
 #include "core/config_table.h"
-#include "core/profiles.h"
 #include "core/errors.h"
+#include "core/profiles.h"
 
 namespace py = pybind11;
 
@@ -40,11 +40,16 @@ py::object toml_to_py(const toml::node& n) {
 
 py::object field_to_py(const FieldValue& v) {
   switch (v.index()) {
-    case 1: return py::bool_(std::get<bool>(v));
-    case 2: return py::int_(std::get<int>(v));
-    case 3: return py::float_(std::get<double>(v));
-    case 4: return py::str(std::get<std::string>(v));
-    default: return py::none();
+    case 1:
+      return py::bool_(std::get<bool>(v));
+    case 2:
+      return py::int_(std::get<int>(v));
+    case 3:
+      return py::float_(std::get<double>(v));
+    case 4:
+      return py::str(std::get<std::string>(v));
+    default:
+      return py::none();
   }
 }
 
@@ -67,10 +72,14 @@ FieldValue py_to_field(const py::handle& v, const std::string& key) {
 std::string field_doc(const FieldInfo& f) {
   auto num = [](double x) { return std::string(py::str(py::float_(x))); };
   switch (f.kind) {
-    case FieldInfo::Real: return "number from " + num(f.lo) + " to " + num(f.hi);
-    case FieldInfo::OptionalReal: return "number from " + num(f.lo) + " to " + num(f.hi) + ", or None (unset)";
-    case FieldInfo::Integer: return "integer from " + num(f.lo) + " to " + num(f.hi);
-    case FieldInfo::Boolean: return "True or False";
+    case FieldInfo::Real:
+      return "number from " + num(f.lo) + " to " + num(f.hi);
+    case FieldInfo::OptionalReal:
+      return "number from " + num(f.lo) + " to " + num(f.hi) + ", or None (unset)";
+    case FieldInfo::Integer:
+      return "integer from " + num(f.lo) + " to " + num(f.hi);
+    case FieldInfo::Boolean:
+      return "True or False";
     case FieldInfo::Text:
       if (f.choices == "**") return "text";
       if (f.choices == "*") return "non-empty text";
@@ -96,7 +105,8 @@ void bind_field_section(py::module_& m, const char* cls) {
     // The getter returns the key's own type, so that the stubs and help() show it.
     switch (f.kind) {
       case FieldInfo::Real:
-        c.def_property(name.c_str(), [name](const S& s) { return std::get<double>(get_field(s, name)); }, setter, doc.c_str());
+        c.def_property(
+            name.c_str(), [name](const S& s) { return std::get<double>(get_field(s, name)); }, setter, doc.c_str());
         break;
       case FieldInfo::OptionalReal:
         c.def_property(
@@ -108,22 +118,28 @@ void bind_field_section(py::module_& m, const char* cls) {
             setter, doc.c_str());
         break;
       case FieldInfo::Integer:
-        c.def_property(name.c_str(), [name](const S& s) { return std::get<int>(get_field(s, name)); }, setter, doc.c_str());
+        c.def_property(
+            name.c_str(), [name](const S& s) { return std::get<int>(get_field(s, name)); }, setter, doc.c_str());
         break;
       case FieldInfo::Boolean:
-        c.def_property(name.c_str(), [name](const S& s) { return std::get<bool>(get_field(s, name)); }, setter, doc.c_str());
+        c.def_property(
+            name.c_str(), [name](const S& s) { return std::get<bool>(get_field(s, name)); }, setter, doc.c_str());
         break;
       case FieldInfo::Text:
-        c.def_property(name.c_str(), [name](const S& s) { return std::get<std::string>(get_field(s, name)); }, setter,
-                       doc.c_str());
+        c.def_property(
+            name.c_str(), [name](const S& s) { return std::get<std::string>(get_field(s, name)); }, setter,
+            doc.c_str());
         break;
     }
   }
-  c.def("to_dict", [](const S& s) {
-    py::dict d;
-    for (const FieldInfo& f : section_fields<S>()) d[py::str(f.name)] = field_to_py(get_field(s, f.name));
-    return d;
-  }, "The section's keys and values (an unset optional is None).");
+  c.def(
+      "to_dict",
+      [](const S& s) {
+        py::dict d;
+        for (const FieldInfo& f : section_fields<S>()) d[py::str(f.name)] = field_to_py(get_field(s, f.name));
+        return d;
+      },
+      "The section's keys and values (an unset optional is None).");
   c.def("__repr__", [cls](const S& s) {
     std::string r = std::string(cls) + "(";
     bool first = true;
@@ -171,8 +187,9 @@ void bind_core(py::module_& m) {
       .def_readwrite("friction", &QualityConfig::friction)
       .def_readwrite("require_force_closure", &QualityConfig::require_force_closure)
       .def_readonly("preset", &QualityConfig::preset)
-      .def("apply_preset", [](QualityConfig& q, const std::string& name) { apply_quality_preset(q, name); }, py::arg("name"),
-           "Resets the section to the preset \"default\" or \"paper\".");
+      .def(
+          "apply_preset", [](QualityConfig& q, const std::string& name) { apply_quality_preset(q, name); },
+          py::arg("name"), "Resets the section to the preset \"default\" or \"paper\".");
   py::class_<GAConfig>(m, "GAConfig", "[ga] section.")
       .def(py::init<>())
       .def_readwrite("population", &GAConfig::population)
@@ -194,8 +211,9 @@ void bind_core(py::module_& m) {
       .def_readwrite("polish_elites", &GAConfig::polish_elites)
       .def_readwrite("elite_separation", &GAConfig::elite_separation)
       .def_readonly("preset", &GAConfig::preset)
-      .def("apply_preset", [](GAConfig& g, const std::string& name) { apply_ga_preset(g, name); }, py::arg("name"),
-           "Resets the section to the preset \"default\" or \"paper\".");
+      .def(
+          "apply_preset", [](GAConfig& g, const std::string& name) { apply_ga_preset(g, name); }, py::arg("name"),
+          "Resets the section to the preset \"default\" or \"paper\".");
   py::class_<ExhaustiveConfig>(m, "ExhaustiveConfig", "[exhaustive] section.")
       .def(py::init<>())
       .def_readwrite("samples", &ExhaustiveConfig::samples);
@@ -224,13 +242,16 @@ void bind_core(py::module_& m) {
       .def_readwrite("ga", &Config::ga)
       .def_readwrite("exhaustive", &Config::exhaustive)
       .def_readwrite("trajectory", &Config::trajectory)
-      .def_static("from_toml", py::overload_cast<const std::string&, const std::string&>(&Config::from_toml_string), py::arg("text"), py::arg("source") = "<string>",
+      .def_static("from_toml", py::overload_cast<const std::string&, const std::string&>(&Config::from_toml_string),
+                  py::arg("text"), py::arg("source") = "<string>",
                   "Parses TOML text; raises ConfigError naming the key.")
-      .def_static("load", py::overload_cast<const std::string&>(&Config::from_toml_file), py::arg("path"), "Reads a TOML file; raises ConfigError.")
+      .def_static("load", py::overload_cast<const std::string&>(&Config::from_toml_file), py::arg("path"),
+                  "Reads a TOML file; raises ConfigError.")
       .def("to_toml", &Config::to_toml, "The whole effective configuration as TOML.")
-      .def("to_dict", [](const Config& c) { return table_to_dict(config_table(c)); },
-           "The whole effective configuration as a dict of the TOML file's shape (what "
-           "tomllib.loads(to_toml()) gives, without printing and parsing).")
+      .def(
+          "to_dict", [](const Config& c) { return table_to_dict(config_table(c)); },
+          "The whole effective configuration as a dict of the TOML file's shape (what "
+          "tomllib.loads(to_toml()) gives, without printing and parsing).")
       .def("validate", &Config::validate, "Raises ConfigError naming the first bad key.")
       .def("copy", [](const Config& c) { return Config(c); })
       .def("apply_profile", &apply_profile, py::arg("profile"),

@@ -22,7 +22,8 @@ namespace py = pybind11;
 inline cv::Mat image_view(const py::array& arr_in) {
   if (!py::isinstance<py::array_t<std::uint8_t>>(arr_in))
     throw InputError("image: expected a uint8 array, got dtype " + std::string(py::str(arr_in.dtype())));
-  py::array_t<std::uint8_t, py::array::c_style> arr = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(arr_in);
+  py::array_t<std::uint8_t, py::array::c_style> arr =
+      py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(arr_in);
   // `arr` is arr_in itself when it was already C-contiguous uint8, else a temporary copy
   // that dies with this function: then the Mat must own its pixels.
   const bool temporary = arr.ptr() != arr_in.ptr();
@@ -87,9 +88,11 @@ inline Polygon numpy_to_points(const py::object& obj, const std::string& what) {
 }
 
 inline Vec2 to_vec2(const py::object& obj, const std::string& what) {
-  if (!py::isinstance<py::sequence>(obj) || py::isinstance<py::str>(obj)) throw InputError(what + ": expected a pair (x, y)");
+  if (!py::isinstance<py::sequence>(obj) || py::isinstance<py::str>(obj))
+    throw InputError(what + ": expected a pair (x, y)");
   const py::sequence seq = obj.cast<py::sequence>();
-  if (py::len(seq) != 2) throw InputError(what + ": expected a pair (x, y), got " + std::to_string(py::len(seq)) + " values");
+  if (py::len(seq) != 2)
+    throw InputError(what + ": expected a pair (x, y), got " + std::to_string(py::len(seq)) + " values");
   try {
     return Vec2(seq[0].cast<double>(), seq[1].cast<double>());
   } catch (const py::cast_error&) {

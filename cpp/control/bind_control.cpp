@@ -54,8 +54,9 @@ void bind_control(py::module_& m) {
       .def_readonly("base_height_mm", &HandGeometry::base_height_mm);
   m.def("default_hand_geometry", &default_hand_geometry, "The default hand geometry.");
   py::class_<FingerKinematics>(m, "FingerKinematics", "Fingertip kinematics in the tip plane (hand frame, mm).")
-      .def("forward", [](const FingerKinematics& k, const JointVec& q) { return k.forward(q); }, py::arg("q"),
-           "Fingertip centre (x, y, z above the tip plane) for joints q (rad).")
+      .def(
+          "forward", [](const FingerKinematics& k, const JointVec& q) { return k.forward(q); }, py::arg("q"),
+          "Fingertip centre (x, y, z above the tip plane) for joints q (rad).")
       .def(
           "inverse",
           [](const FingerKinematics& k, const Vec2& p) -> py::object {
@@ -64,10 +65,12 @@ void bind_control(py::module_& m) {
             return py::cast(q);
           },
           py::arg("p"), "Joints putting the fingertip at p (mm), or None outside the range.")
-      .def("range_margin", &FingerKinematics::range_margin, py::arg("p"), "Signed distance to the range boundary (mm, + inside).")
+      .def("range_margin", &FingerKinematics::range_margin, py::arg("p"),
+           "Signed distance to the range boundary (mm, + inside).")
       .def("clamp_to_range", &FingerKinematics::clamp_to_range, py::arg("p"))
       .def_property_readonly("range_centre", &FingerKinematics::range_centre)
-      .def_property_readonly("range_polygon", [](const FingerKinematics& k) { return points_to_numpy(k.range_polygon()); })
+      .def_property_readonly("range_polygon",
+                             [](const FingerKinematics& k) { return points_to_numpy(k.range_polygon()); })
       .def(
           "range_polygon_inset",
           [](const FingerKinematics& k, double inset_mm) { return points_to_numpy(k.range_polygon_inset(inset_mm)); },
@@ -102,16 +105,23 @@ void bind_control(py::module_& m) {
       .def_readonly("cy", &CameraModel::cy)
       .def_readonly("R", &CameraModel::R)
       .def_readonly("t", &CameraModel::t)
-      .def("project", [](const CameraModel& c, const Eigen::Vector3d& p) { return c.project(p); }, py::arg("world_mm"));
+      .def(
+          "project", [](const CameraModel& c, const Eigen::Vector3d& p) { return c.project(p); }, py::arg("world_mm"));
 
-  py::class_<TrialSpec>(m, "TrialSpec", "One simulated trial: object, strategy, placement, camera and noise seeds, faults.")
+  py::class_<TrialSpec>(m, "TrialSpec",
+                        "One simulated trial: object, strategy, placement, camera and noise seeds, faults.")
       .def(py::init<>())
       .def_readwrite("object", &TrialSpec::object)
       .def_property(
-          "outline_mm", [](const TrialSpec& t) -> py::object { return t.outline_mm ? py::object(points_to_numpy(*t.outline_mm)) : py::none(); },
+          "outline_mm",
+          [](const TrialSpec& t) -> py::object {
+            return t.outline_mm ? py::object(points_to_numpy(*t.outline_mm)) : py::none();
+          },
           [](TrialSpec& t, const py::object& o) {
-            if (o.is_none()) t.outline_mm.reset();
-            else t.outline_mm = numpy_to_points(o, "outline_mm");
+            if (o.is_none())
+              t.outline_mm.reset();
+            else
+              t.outline_mm = numpy_to_points(o, "outline_mm");
           })
       .def_property(
           "strategy", [](const TrialSpec& t) { return std::string(strategy_name(t.strategy)); },
@@ -149,7 +159,8 @@ void bind_control(py::module_& m) {
       .def_readonly("out_of_range_cycles", &FingerReport::out_of_range_cycles)
       .def_readonly("led_lost_frames", &FingerReport::led_lost_frames);
   py::class_<ExecutionReport>(m, "ExecutionReport", "What the executor did and saw, phase by phase.")
-      .def_property_readonly("strategy", [](const ExecutionReport& r) { return std::string(strategy_name(r.strategy)); })
+      .def_property_readonly("strategy",
+                             [](const ExecutionReport& r) { return std::string(strategy_name(r.strategy)); })
       .def_readonly("grasped", &ExecutionReport::grasped)
       .def_readonly("manipulated", &ExecutionReport::manipulated)
       .def_readonly("failed_phase", &ExecutionReport::failed_phase)
@@ -188,59 +199,65 @@ void bind_control(py::module_& m) {
                     "Truth: each LED's true projection to the planned image goal at the end of the preshape, px")
       .def_readonly("contact_error_mm", &TrialOutcome::contact_error_mm,
                     "Truth: each fingertip's true contact to the planned contact point at the end of the approach, mm")
-      .def_property_readonly("judge", [](const TrialOutcome& o) {
-        py::dict d;
-        d["lift_lowest_mm"] = o.lift_lowest_mm;
-        d["lift_tilt_deg"] = o.lift_tilt_deg;
-        d["lift_tips"] = o.lift_tips;
-        d["final_lowest_mm"] = o.final_lowest_mm;
-        d["final_tilt_deg"] = o.final_tilt_deg;
-        d["final_tips"] = o.final_tips;
-        return d;
-      }, "What the truth judge saw at the end of the lift and at the end of the trial.")
-      .def_property_readonly("truth", [](const TrialOutcome& o) {
-        // The trial's drawn realism, in the units of the [realism] keys.
-        const WorldTruth& t = o.truth;
-        const PlantRealism& p = t.plant;
-        constexpr double deg = 180.0 / 3.14159265358979323846;
-        py::list links, bases, zeros, kp, gain, drift, tilt;
-        for (std::size_t f = 0; f < 4; ++f) {
-          links.append(py::make_tuple(t.link_scale[f][0], t.link_scale[f][1], t.link_scale[f][2]));
-          bases.append(py::make_tuple(t.base_offset_mm[f].x(), t.base_offset_mm[f].y()));
-          zeros.append(py::make_tuple(p.zero_offset_rad[f][0] * deg, p.zero_offset_rad[f][1] * deg,
-                                      p.zero_offset_rad[f][2] * deg, p.zero_offset_rad[f][3] * deg));
-          kp.append(p.servo_kp[f]);
-          gain.append(p.tactile_gain[f]);
-          drift.append(p.tactile_drift_n_per_s[f] * 10.0);
-          tilt.append(p.tactile_tilt_rad[f] * deg);
-        }
-        py::dict d;
-        d["profile"] = t.profile;
-        d["link_scale"] = links;
-        d["base_offset_mm"] = bases;
-        d["joint_zero_offset_deg"] = zeros;
-        d["tip_radius_mm"] = t.tip_radius_mm;
-        d["tip_compliance_mm_per_n"] = t.tip_compliance_mm_per_n;
-        d["servo_kp"] = kp;
-        d["servo_lag_s"] = p.servo_lag_s;
-        d["backlash_deg"] = p.backlash_rad * deg;
-        d["joint_noise_deg"] = p.joint_noise_rad * deg;
-        d["joint_quantum_deg"] = p.joint_quantum_rad * deg;
-        d["link_collisions"] = p.link_collisions;
-        d["tactile_gain"] = gain;
-        d["tactile_drift_n_10s"] = drift;
-        d["tactile_frame_error_deg"] = tilt;
-        d["tactile_hysteresis_n"] = p.tactile_hysteresis_n;
-        d["tactile_saturation_n"] = p.tactile_saturation_n;
-        d["tactile_dead_zone_n"] = p.tactile_dead_zone_n;
-        d["tactile_noise_n"] = p.tactile_noise_n;
-        d["object_height_mm"] = t.object_height_mm;
-        d["object_mass_g"] = t.object_mass_g;
-        d["fingertip_friction"] = t.fingertip_friction;
-        d["table_friction"] = t.table_friction;
-        d["com_offset_mm"] = py::make_tuple(p.com_offset_mm.x(), p.com_offset_mm.y());
-        return d;
-      }, "The values drawn for this trial within [realism] (never told to the controller).");
+      .def_property_readonly(
+          "judge",
+          [](const TrialOutcome& o) {
+            py::dict d;
+            d["lift_lowest_mm"] = o.lift_lowest_mm;
+            d["lift_tilt_deg"] = o.lift_tilt_deg;
+            d["lift_tips"] = o.lift_tips;
+            d["final_lowest_mm"] = o.final_lowest_mm;
+            d["final_tilt_deg"] = o.final_tilt_deg;
+            d["final_tips"] = o.final_tips;
+            return d;
+          },
+          "What the truth judge saw at the end of the lift and at the end of the trial.")
+      .def_property_readonly(
+          "truth",
+          [](const TrialOutcome& o) {
+            // The trial's drawn realism, in the units of the [realism] keys.
+            const WorldTruth& t = o.truth;
+            const PlantRealism& p = t.plant;
+            constexpr double deg = 180.0 / 3.14159265358979323846;
+            py::list links, bases, zeros, kp, gain, drift, tilt;
+            for (std::size_t f = 0; f < 4; ++f) {
+              links.append(py::make_tuple(t.link_scale[f][0], t.link_scale[f][1], t.link_scale[f][2]));
+              bases.append(py::make_tuple(t.base_offset_mm[f].x(), t.base_offset_mm[f].y()));
+              zeros.append(py::make_tuple(p.zero_offset_rad[f][0] * deg, p.zero_offset_rad[f][1] * deg,
+                                          p.zero_offset_rad[f][2] * deg, p.zero_offset_rad[f][3] * deg));
+              kp.append(p.servo_kp[f]);
+              gain.append(p.tactile_gain[f]);
+              drift.append(p.tactile_drift_n_per_s[f] * 10.0);
+              tilt.append(p.tactile_tilt_rad[f] * deg);
+            }
+            py::dict d;
+            d["profile"] = t.profile;
+            d["link_scale"] = links;
+            d["base_offset_mm"] = bases;
+            d["joint_zero_offset_deg"] = zeros;
+            d["tip_radius_mm"] = t.tip_radius_mm;
+            d["tip_compliance_mm_per_n"] = t.tip_compliance_mm_per_n;
+            d["servo_kp"] = kp;
+            d["servo_lag_s"] = p.servo_lag_s;
+            d["backlash_deg"] = p.backlash_rad * deg;
+            d["joint_noise_deg"] = p.joint_noise_rad * deg;
+            d["joint_quantum_deg"] = p.joint_quantum_rad * deg;
+            d["link_collisions"] = p.link_collisions;
+            d["tactile_gain"] = gain;
+            d["tactile_drift_n_10s"] = drift;
+            d["tactile_frame_error_deg"] = tilt;
+            d["tactile_hysteresis_n"] = p.tactile_hysteresis_n;
+            d["tactile_saturation_n"] = p.tactile_saturation_n;
+            d["tactile_dead_zone_n"] = p.tactile_dead_zone_n;
+            d["tactile_noise_n"] = p.tactile_noise_n;
+            d["object_height_mm"] = t.object_height_mm;
+            d["object_mass_g"] = t.object_mass_g;
+            d["fingertip_friction"] = t.fingertip_friction;
+            d["table_friction"] = t.table_friction;
+            d["com_offset_mm"] = py::make_tuple(p.com_offset_mm.x(), p.com_offset_mm.y());
+            return d;
+          },
+          "The values drawn for this trial within [realism] (never told to the controller).");
   m.def("run_trial", py::overload_cast<const TrialSpec&, const Config&>(&run_trial), py::arg("spec"),
         py::arg("config") = Config{}, py::call_guard<py::gil_scoped_release>(),
         "Runs one simulated trial (releases the GIL: trials may run in threads).");
@@ -259,8 +276,9 @@ void bind_control(py::module_& m) {
       .def_readwrite("frame_scale", &TrialRecording::frame_scale)
       .def_readwrite("max_frames", &TrialRecording::max_frames)
       .def_readwrite("force_period_s", &TrialRecording::force_period_s)
-      .def_property_readonly("sim_time_s", [](const TrialRecording& r) { return r.sim_time_s.load(); },
-                             "Simulated time so far (may be read while the trial runs).")
+      .def_property_readonly(
+          "sim_time_s", [](const TrialRecording& r) { return r.sim_time_s.load(); },
+          "Simulated time so far (may be read while the trial runs).")
       .def_property_readonly("frame_t_s", [](const TrialRecording& r) { return r.frame_t_s; })
       .def_property_readonly("frames",
                              [](const TrialRecording& r) {
@@ -285,10 +303,10 @@ void bind_control(py::module_& m) {
         return image_to_numpy(f);
       },
       py::arg("spec"), py::arg("config") = Config{},
-        "The simulated camera's first view of a trial's scene (uint8 grey), before anything moves.");
+      "The simulated camera's first view of a trial's scene (uint8 grey), before anything moves.");
   m.def(
-      "detect_leds", [](const py::array& img) { return points_to_numpy(detect_leds(grey_view(img))); }, py::arg("image"),
-      "Bright-blob centroids of a grey image (px).");
+      "detect_leds", [](const py::array& img) { return points_to_numpy(detect_leds(grey_view(img))); },
+      py::arg("image"), "Bright-blob centroids of a grey image (px).");
   m.def(
       "find_object_seed", [](const py::array& img) { return find_object_seed(grey_view(img)); }, py::arg("image"),
       "A point inside the largest dark object not touching the border, or None.");
@@ -297,7 +315,8 @@ void bind_control(py::module_& m) {
       [](const std::string& profile) {
         bool known = false;
         for (const char* p : kRealismProfiles) known = known || profile == p;
-        if (!known) throw ConfigError("camera profile: expected \"ideal\", \"realistic\" or \"harsh\", got \"" + profile + "\"");
+        if (!known)
+          throw ConfigError("camera profile: expected \"ideal\", \"realistic\" or \"harsh\", got \"" + profile + "\"");
         Config c;
         apply_camera_profile(c.camera, profile);
         return c.to_toml();

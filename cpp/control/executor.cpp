@@ -204,13 +204,14 @@ void GraspExecutor::identify_and_calibrate(ExecutionReport& rep) {
     if (!any_frame) fail("the camera delivered no frame for " + std::to_string(tries) + " frames");
     if (seen > 4 || step == kInwardSteps)
       fail("LED lost: " + std::to_string(seen) + " bright blobs where the four fingertip LEDs were expected at the " +
-           "start" + (step > 0 ? ", after moving the fingertips " + fmt(step * kInwardStep_mm, 0) +
-                                    " mm toward the hand's centre"
-                               : std::string()) +
+           "start" +
+           (step > 0 ? ", after moving the fingertips " + fmt(step * kInwardStep_mm, 0) + " mm toward the hand's centre"
+                     : std::string()) +
            " (the camera does not see the whole hand: check its mount and field of view)");
     std::array<Vec2, 4> goal = tip_cmd_;
     for (std::size_t f = 0; f < 4; ++f)
-      goal[f] = tip_cmd_[f] - kInwardStep_mm * (tip_cmd_[f].norm() > 1e-9 ? Vec2(tip_cmd_[f].normalized()) : Vec2::Zero());
+      goal[f] =
+          tip_cmd_[f] - kInwardStep_mm * (tip_cmd_[f].norm() > 1e-9 ? Vec2(tip_cmd_[f].normalized()) : Vec2::Zero());
     move_tips(goal, 20.0, {true, true, true, true});
     wait(0.1);
     const auto touch = io_.touch();
@@ -288,7 +289,8 @@ void GraspExecutor::identify_and_calibrate(ExecutionReport& rep) {
       if (b) moved = *b;
       if (moved.size() != 4) wait(frame_s);
     }
-    if (moved.size() != 4) fail("LED lost: four fingertip LEDs not seen while identifying the " + std::string(kFingerNames[fi]));
+    if (moved.size() != 4)
+      fail("LED lost: four fingertip LEDs not seen while identifying the " + std::string(kFingerNames[fi]));
     auto nearest_dist = [](const Vec2& p, const std::vector<Vec2>& set) {
       double best = 1e300;
       for (const Vec2& q : set) best = std::min(best, (p - q).norm());
@@ -408,7 +410,8 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
     const int sx = std::clamp(static_cast<int>(std::lround(s.x())), 2, no_fingers.cols - 3);
     const int sy = std::clamp(static_cast<int>(std::lround(s.y())), 2, no_fingers.rows - 3);
     std::array<uchar, 25> patch{};
-    for (int k = 0; k < 25; ++k) patch[static_cast<std::size_t>(k)] = no_fingers.at<uchar>(sy - 2 + k / 5, sx - 2 + k % 5);
+    for (int k = 0; k < 25; ++k)
+      patch[static_cast<std::size_t>(k)] = no_fingers.at<uchar>(sy - 2 + k / 5, sx - 2 + k % 5);
     std::nth_element(patch.begin(), patch.begin() + 12, patch.end());
     cv::Mat planning = frame->clone();
     erase_fingers(planning, chains, finger_r, table_grey, patch[12] + cfg_.vision.flood_tolerance / 2);
@@ -536,7 +539,7 @@ void GraspExecutor::servo_to_preshape(ExecutionReport& rep) {
   const PlanResult& plan = *rep.plan;
   const int led_timeout = kLostFramesMax;
   const double lookahead_px = 6.0;  // the carrot: how far along the path each frame aims
-  std::array<std::size_t, 4> wp{};         // current waypoint per finger
+  std::array<std::size_t, 4> wp{};  // current waypoint per finger
   std::array<bool, 4> done{};
   std::array<Vec2, 4> cmd_at_obs = tip_cmd_;  // commanded position when last observed
   std::array<Vec2, 4> goal = tip_cmd_;
@@ -752,7 +755,8 @@ void GraspExecutor::force_control(ExecutionReport& rep) {
   std::string worst;
   for (std::size_t f = 0; f < 4; ++f) {
     rep.fingers[f].measured_force_n = F[f];
-    worst += std::string(worst.empty() ? "" : ", ") + kFingerNames[f] + " " + fmt(F[f]) + "/" + fmt(target_force_[f]) + " N";
+    worst +=
+        std::string(worst.empty() ? "" : ", ") + kFingerNames[f] + " " + fmt(F[f]) + "/" + fmt(target_force_[f]) + " N";
   }
   fail("grip not within tolerance after " + fmt(e.force_timeout_s, 1) + " s: " + worst);
 }
@@ -814,9 +818,10 @@ void GraspExecutor::lift_and_manipulate(ExecutionReport& rep) {
     double tx, ty, rot_deg;
   };
   const double T = e.manip_translation_mm, R = e.manip_rotation_deg;
-  const Pose protocol[] = {{T, 0, 0}, {0, 0, 0}, {-T, 0, 0}, {0, 0, 0}, {0, T, 0}, {0, 0, 0},
-                           {0, -T, 0}, {0, 0, 0}, {0, 0, R}, {0, 0, 0}, {0, 0, -R}, {0, 0, 0}};
-  for (std::size_t f = 0; f < 4; ++f) rep.fingers[f].range_margin_min_mm = kin_.finger(static_cast<int>(f)).range_margin(base[f]);
+  const Pose protocol[] = {{T, 0, 0},  {0, 0, 0}, {-T, 0, 0}, {0, 0, 0}, {0, T, 0},  {0, 0, 0},
+                           {0, -T, 0}, {0, 0, 0}, {0, 0, R},  {0, 0, 0}, {0, 0, -R}, {0, 0, 0}};
+  for (std::size_t f = 0; f < 4; ++f)
+    rep.fingers[f].range_margin_min_mm = kin_.finger(static_cast<int>(f)).range_margin(base[f]);
   const std::array<int, 4> clamps_before = clamp_count_;
   Pose from{0, 0, 0};
   const int n_move = std::max(1, static_cast<int>(std::lround(e.manip_move_s / dt)));
@@ -833,7 +838,8 @@ void GraspExecutor::lift_and_manipulate(ExecutionReport& rep) {
         const auto fi = static_cast<std::size_t>(f);
         const Vec2 r = base[fi] - c;
         const Vec2 target = c + Vec2(ca * r.x() - sa * r.y() + tx, sa * r.x() + ca * r.y() + ty);
-        rep.fingers[fi].range_margin_min_mm = std::min(rep.fingers[fi].range_margin_min_mm, kin_.finger(f).range_margin(target));
+        rep.fingers[fi].range_margin_min_mm =
+            std::min(rep.fingers[fi].range_margin_min_mm, kin_.finger(f).range_margin(target));
         command_tip(f, target);
       }
       cycle();
@@ -859,7 +865,8 @@ void GraspExecutor::lift_and_manipulate(ExecutionReport& rep) {
   rep.manipulated = true;
   std::string margins;
   for (std::size_t f = 0; f < 4; ++f)
-    margins += std::string(margins.empty() ? "" : ", ") + kFingerNames[f] + " " + fmt(rep.fingers[f].range_margin_min_mm, 1);
+    margins +=
+        std::string(margins.empty() ? "" : ", ") + kFingerNames[f] + " " + fmt(rep.fingers[f].range_margin_min_mm, 1);
   end(rep, std::to_string(std::size(protocol)) + " moves held; smallest range margins (mm): " + margins);
 }
 

@@ -36,16 +36,16 @@ namespace vgrasp {
 enum class Strategy { Vision, Tactile };
 
 struct PhaseReport {
-  std::string name;       ///< "identify", "calibrate", "plan", "preshape", "approach", "force", "lift", "manipulate"
+  std::string name;  ///< "identify", "calibrate", "plan", "preshape", "approach", "force", "lift", "manipulate"
   bool ok = false;
   double start_s = 0, end_s = 0;
-  std::string message;    ///< what happened (or why it failed)
+  std::string message;  ///< what happened (or why it failed)
 };
 
 struct FingerReport {
   Eigen::Matrix2d jacobian = Eigen::Matrix2d::Zero();  ///< px per mm, as calibrated (vision)
-  int servo_iterations = 0;        ///< frames of visual feedback to the preshape
-  double final_image_error_px = 0; ///< at the preshape
+  int servo_iterations = 0;                            ///< frames of visual feedback to the preshape
+  double final_image_error_px = 0;                     ///< at the preshape
   bool contact = false;
   double contact_time_s = 0;
   double approach_travel_mm = 0;   ///< guarded approach (or closing) travel to contact
@@ -58,10 +58,10 @@ struct FingerReport {
 
 struct ExecutionReport {
   Strategy strategy = Strategy::Vision;
-  bool grasped = false;            ///< the controller believes it holds the object after the lift
-  bool manipulated = false;        ///< and still after the manipulation
-  std::string failed_phase;        ///< empty on success
-  std::string failure;             ///< why (no contact, slip, object dropped, finger out of range, LED lost, ...)
+  bool grasped = false;      ///< the controller believes it holds the object after the lift
+  bool manipulated = false;  ///< and still after the manipulation
+  std::string failed_phase;  ///< empty on success
+  std::string failure;       ///< why (no contact, slip, object dropped, finger out of range, LED lost, ...)
   std::vector<PhaseReport> phases;
   std::array<FingerReport, 4> fingers;
   std::optional<PlanResult> plan;  ///< vision strategy
@@ -115,8 +115,8 @@ class GraspExecutor {
   void identify_and_calibrate(ExecutionReport& rep);
   void plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px);
   void servo_to_preshape(ExecutionReport& rep);
-  void guarded_approach(ExecutionReport& rep, const std::array<Vec2, 4>& dirs_mm, const std::array<double, 4>& expected_mm,
-                        double speed_mm_s);
+  void guarded_approach(ExecutionReport& rep, const std::array<Vec2, 4>& dirs_mm,
+                        const std::array<double, 4>& expected_mm, double speed_mm_s);
   void force_control(ExecutionReport& rep);
   void lift_and_manipulate(ExecutionReport& rep);
   void begin(ExecutionReport& rep, const char* name);
@@ -135,14 +135,14 @@ class GraspExecutor {
   std::function<void(const PhaseReport&, bool)> phase_hook_;
   std::function<void(const PlanResult&)> plan_hook_;
   bool keep_frames_ = false;
-  std::array<Vec2, 4> tip_cmd_{};         ///< commanded fingertip positions (hand frame, tip plane)
+  std::array<Vec2, 4> tip_cmd_{};  ///< commanded fingertip positions (hand frame, tip plane)
   std::array<JointVec, 4> q_cmd_{};
   std::array<int, 4> clamp_count_{};
   double lift_cmd_ = 0;
   LedTracker tracker_;
   std::array<Eigen::Matrix2d, 4> J_{};
-  std::array<Vec2, 4> approach_dir_mm_{};  ///< unit, toward the object, hand frame
-  std::array<double, 4> approach_len_mm_{}; ///< planned approach length (travel limit = this + overrun)
+  std::array<Vec2, 4> approach_dir_mm_{};    ///< unit, toward the object, hand frame
+  std::array<double, 4> approach_len_mm_{};  ///< planned approach length (travel limit = this + overrun)
   std::array<double, 4> target_force_{};
   /// The grip's scale (docs/execution.md, force control): `F` low-pass filtered toward the
   /// readings `raw` by `alpha`, then the sum of `F` over the sum of the targets.

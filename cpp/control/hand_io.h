@@ -32,7 +32,7 @@ class HandIO {
   virtual void set_joint_targets(int finger, const JointVec& q) = 0;
   virtual void set_lift_mm(double mm) = 0;
   virtual JointVec joint_positions(int finger) const = 0;
-  virtual std::array<double, 4> touch() const = 0;   ///< N
+  virtual std::array<double, 4> touch() const = 0;  ///< N
 
   /// A camera frame (CV_8UC1) taken now; nullopt when the camera delivered none.
   virtual std::optional<cv::Mat> capture() = 0;

@@ -125,10 +125,10 @@ std::optional<Vec2> find_object_seed(const cv::Mat& grey, int min_area_px, const
   // A blank frame still splits into two classes (vignette, noise): require the region to
   // be clearly darker than a ring of the surroundings 3-4 px outside it (beyond the blur).
   const int pad = 5;
-  const cv::Rect box = cv::Rect(stats.at<int>(best, cv::CC_STAT_LEFT) - pad, stats.at<int>(best, cv::CC_STAT_TOP) - pad,
-                                stats.at<int>(best, cv::CC_STAT_WIDTH) + 2 * pad,
-                                stats.at<int>(best, cv::CC_STAT_HEIGHT) + 2 * pad) &
-                       cv::Rect(0, 0, grey.cols, grey.rows);
+  const cv::Rect box =
+      cv::Rect(stats.at<int>(best, cv::CC_STAT_LEFT) - pad, stats.at<int>(best, cv::CC_STAT_TOP) - pad,
+               stats.at<int>(best, cv::CC_STAT_WIDTH) + 2 * pad, stats.at<int>(best, cv::CC_STAT_HEIGHT) + 2 * pad) &
+      cv::Rect(0, 0, grey.cols, grey.rows);
   // The region misses the border, so the box keeps at least one background pixel around it.
   const cv::Mat inside = labels(box) == best;
   cv::Mat near, far;

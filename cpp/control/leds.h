@@ -12,7 +12,7 @@
 namespace vgrasp {
 
 struct LedParams {
-  int threshold = 235;           ///< grey level a LED pixel reaches
+  int threshold = 235;  ///< grey level a LED pixel reaches
   int min_area_px = 4;
   int max_area_px = 2000;
 };

@@ -1,18 +1,19 @@
 #define TOML_HEADER_ONLY 1
 #define TOML_EXCEPTIONS 1
 #include "core/config.h"
-#include "core/config_table.h"
+
+#include <toml++/toml.h>
 
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <vector>
-#include <toml++/toml.h>
 
+#include "core/config_table.h"
 #include "core/errors.h"
 #include "core/profiles.h"
 
@@ -22,19 +23,24 @@ const std::array<const char*, 4> kFingerNames = {"thumb", "index", "middle", "ri
 
 namespace {
 
-[[noreturn]] void fail(const std::string& key, const std::string& what) {
-  throw ConfigError(key + ": " + what);
-}
+[[noreturn]] void fail(const std::string& key, const std::string& what) { throw ConfigError(key + ": " + what); }
 
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    case toml::node_type::boolean: return "a boolean";
-    default: return "a date or time";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    case toml::node_type::boolean:
+      return "a boolean";
+    default:
+      return "a date or time";
   }
 }
 
@@ -65,7 +71,8 @@ std::string as_string(const toml::node& n, const std::string& key) {
 
 Vec2 as_point(const toml::node& n, const std::string& key) {
   const toml::array* a = n.as_array();
-  if (!a || a->size() != 2) fail(key, "expected a point [x, y], got " + (a ? "an array of " + std::to_string(a->size()) : type_name(n)));
+  if (!a || a->size() != 2)
+    fail(key, "expected a point [x, y], got " + (a ? "an array of " + std::to_string(a->size()) : type_name(n)));
   return Vec2(as_number(*a->get(0), key + "[0]"), as_number(*a->get(1), key + "[1]"));
 }
 
@@ -98,19 +105,20 @@ const toml::table& as_table(const toml::node& n, const std::string& key) {
   return *t;
 }
 
-
 // The simulation, camera and execution sections are described by one table of fields each:
 // the same table parses, validates and writes them, so a new key is one line here.
 struct Field {
   enum Kind { kReal, kInt, kBool, kStr, kOptReal } kind;
   const char* name;
   void* ptr;
-  double lo = 0, hi = 0;        ///< closed bounds for numbers
-  const char* choices = "";     ///< strings: allowed values separated by '|'
+  double lo = 0, hi = 0;     ///< closed bounds for numbers
+  const char* choices = "";  ///< strings: allowed values separated by '|'
 };
 
 Field real(const char* n, double& v, double lo, double hi) { return {Field::kReal, n, &v, lo, hi}; }
-Field opt_real(const char* n, std::optional<double>& v, double lo, double hi) { return {Field::kOptReal, n, &v, lo, hi}; }
+Field opt_real(const char* n, std::optional<double>& v, double lo, double hi) {
+  return {Field::kOptReal, n, &v, lo, hi};
+}
 Field integer_f(const char* n, int& v, double lo, double hi) { return {Field::kInt, n, &v, lo, hi}; }
 Field boolean_f(const char* n, bool& v) { return {Field::kBool, n, &v}; }
 Field choice(const char* n, std::string& v, const char* choices) { return {Field::kStr, n, &v, 0, 0, choices}; }
@@ -297,16 +305,24 @@ Handler section_reader(std::vector<Field> fields) {
     for (const Field& f : fields) {
       hs[f.name] = [f](const toml::node& n2, const std::string& k2) {
         switch (f.kind) {
-          case Field::kReal: *static_cast<double*>(f.ptr) = as_number(n2, k2); break;
-          case Field::kOptReal: *static_cast<std::optional<double>*>(f.ptr) = as_number(n2, k2); break;
+          case Field::kReal:
+            *static_cast<double*>(f.ptr) = as_number(n2, k2);
+            break;
+          case Field::kOptReal:
+            *static_cast<std::optional<double>*>(f.ptr) = as_number(n2, k2);
+            break;
           case Field::kInt: {
             const long long v = as_int(n2, k2);
             if (v < -2147483647LL || v > 2147483647LL) fail(k2, "value out of range");
             *static_cast<int*>(f.ptr) = static_cast<int>(v);
             break;
           }
-          case Field::kBool: *static_cast<bool*>(f.ptr) = as_bool(n2, k2); break;
-          case Field::kStr: *static_cast<std::string*>(f.ptr) = as_string(n2, k2); break;
+          case Field::kBool:
+            *static_cast<bool*>(f.ptr) = as_bool(n2, k2);
+            break;
+          case Field::kStr:
+            *static_cast<std::string*>(f.ptr) = as_string(n2, k2);
+            break;
         }
       };
     }
@@ -324,19 +340,27 @@ Config parse_table(const toml::table& root, const std::string& profile_override 
       dst = static_cast<int>(v);
     };
   };
-  auto str = [](std::string& dst) { return [&dst](const toml::node& n, const std::string& k) { dst = as_string(n, k); }; };
+  auto str = [](std::string& dst) {
+    return [&dst](const toml::node& n, const std::string& k) { dst = as_string(n, k); };
+  };
   auto boolean = [](bool& dst) { return [&dst](const toml::node& n, const std::string& k) { dst = as_bool(n, k); }; };
 
   std::map<std::string, Handler> top;
   top["vision"] = [&](const toml::node& n, const std::string& k) {
     VisionConfig& v = c.vision;
     read_table(as_table(n, k), k,
-               {{"flood_tolerance", integer(v.flood_tolerance)}, {"flood_range", str(v.flood_range)},
-                {"connectivity", integer(v.connectivity)}, {"median_size", integer(v.median_size)},
-                {"min_area_px", integer(v.min_area_px)}, {"smoothing_sigma_px", num(v.smoothing_sigma_px)},
-                {"band_px", num(v.band_px)}, {"sample_spacing_px", num(v.sample_spacing_px)},
-                {"normal_width_px", num(v.normal_width_px)}, {"fill_holes", boolean(v.fill_holes)},
-                {"seed_window_px", integer(v.seed_window_px)}, {"edge_reach_px", integer(v.edge_reach_px)},
+               {{"flood_tolerance", integer(v.flood_tolerance)},
+                {"flood_range", str(v.flood_range)},
+                {"connectivity", integer(v.connectivity)},
+                {"median_size", integer(v.median_size)},
+                {"min_area_px", integer(v.min_area_px)},
+                {"smoothing_sigma_px", num(v.smoothing_sigma_px)},
+                {"band_px", num(v.band_px)},
+                {"sample_spacing_px", num(v.sample_spacing_px)},
+                {"normal_width_px", num(v.normal_width_px)},
+                {"fill_holes", boolean(v.fill_holes)},
+                {"seed_window_px", integer(v.seed_window_px)},
+                {"edge_reach_px", integer(v.edge_reach_px)},
                 {"working_size_px", integer(v.working_size_px)}});
   };
   top["hand"] = [&](const toml::node& n, const std::string& k) {
@@ -350,9 +374,12 @@ Config parse_table(const toml::table& root, const std::string& profile_override 
       hh[kFingerNames[i]] = [&f](const toml::node& n2, const std::string& k2) {
         read_table(as_table(n2, k2), k2,
                    {{"start_px", [&f](const toml::node& n3, const std::string& k3) { f.start_px = as_point(n3, k3); }},
-                    {"range_centre_px", [&f](const toml::node& n3, const std::string& k3) { f.range_centre_px = as_point(n3, k3); }},
-                    {"range_polygon_px", [&f](const toml::node& n3, const std::string& k3) { f.range_polygon_px = as_polygon(n3, k3); }},
-                    {"tip_radius_px", [&f](const toml::node& n3, const std::string& k3) { f.tip_radius_px = as_number(n3, k3); }}});
+                    {"range_centre_px",
+                     [&f](const toml::node& n3, const std::string& k3) { f.range_centre_px = as_point(n3, k3); }},
+                    {"range_polygon_px",
+                     [&f](const toml::node& n3, const std::string& k3) { f.range_polygon_px = as_polygon(n3, k3); }},
+                    {"tip_radius_px",
+                     [&f](const toml::node& n3, const std::string& k3) { f.tip_radius_px = as_number(n3, k3); }}});
       };
     }
     read_table(as_table(n, k), k, hh);
@@ -364,9 +391,11 @@ Config parse_table(const toml::table& root, const std::string& profile_override 
       if (const toml::node* p = t->get("preset")) apply(as_string(*p, k + ".preset"), k + ".preset");
   };
   top["quality"] = [&](const toml::node& n, const std::string& k) {
-    preset_of(n, k, [&](const std::string& name, const std::string& key) { apply_quality_preset(c.quality, name, key); });
+    preset_of(n, k,
+              [&](const std::string& name, const std::string& key) { apply_quality_preset(c.quality, name, key); });
     read_table(as_table(n, k), k,
-               {{"eps", num(c.quality.eps)}, {"force_model", str(c.quality.force_model)},
+               {{"eps", num(c.quality.eps)},
+                {"force_model", str(c.quality.force_model)},
                 {"fingertip_fit", boolean(c.quality.fingertip_fit)},
                 {"fingertip_fit_tolerance_px", num(c.quality.fingertip_fit_tolerance_px)},
                 {"friction", num(c.quality.friction)},
@@ -378,19 +407,28 @@ Config parse_table(const toml::table& root, const std::string& profile_override 
     preset_of(n, k, [&](const std::string& name, const std::string& key) { apply_ga_preset(g, name, key); });
     read_table(as_table(n, k), k,
                {{"preset", [](const toml::node&, const std::string&) {}},
-                {"islands", integer(g.islands)}, {"migration_interval", integer(g.migration_interval)},
-                {"polish_elites", integer(g.polish_elites)}, {"elite_separation", num(g.elite_separation)},
-                {"population", integer(g.population)}, {"generations", integer(g.generations)},
-                {"random_seed", [&g](const toml::node& n2, const std::string& k2) {
+                {"islands", integer(g.islands)},
+                {"migration_interval", integer(g.migration_interval)},
+                {"polish_elites", integer(g.polish_elites)},
+                {"elite_separation", num(g.elite_separation)},
+                {"population", integer(g.population)},
+                {"generations", integer(g.generations)},
+                {"random_seed",
+                 [&g](const toml::node& n2, const std::string& k2) {
                    const long long v = as_int(n2, k2);
                    if (v < 0) fail(k2, "expected a non-negative integer, got " + std::to_string(v));
                    g.random_seed = static_cast<unsigned long long>(v);
                  }},
-                {"rate_replication", num(g.rate_replication)}, {"rate_crossover", num(g.rate_crossover)},
-                {"rate_mutation", num(g.rate_mutation)}, {"rate_interpolation", num(g.rate_interpolation)},
-                {"rate_extrapolation", num(g.rate_extrapolation)}, {"mutation_sigma", num(g.mutation_sigma)},
+                {"rate_replication", num(g.rate_replication)},
+                {"rate_crossover", num(g.rate_crossover)},
+                {"rate_mutation", num(g.rate_mutation)},
+                {"rate_interpolation", num(g.rate_interpolation)},
+                {"rate_extrapolation", num(g.rate_extrapolation)},
+                {"mutation_sigma", num(g.mutation_sigma)},
                 {"mutation_sigma_final", num(g.mutation_sigma_final)},
-                {"extrapolation_beta", num(g.extrapolation_beta)}, {"elitism", boolean(g.elitism)}, {"polish", boolean(g.polish)},
+                {"extrapolation_beta", num(g.extrapolation_beta)},
+                {"elitism", boolean(g.elitism)},
+                {"polish", boolean(g.polish)},
                 {"init", str(g.init)}});
   };
   top["exhaustive"] = [&](const toml::node& n, const std::string& k) {
@@ -399,7 +437,8 @@ Config parse_table(const toml::table& root, const std::string& profile_override 
   top["trajectory"] = [&](const toml::node& n, const std::string& k) {
     TrajectoryConfig& t = c.trajectory;
     read_table(as_table(n, k), k,
-               {{"approach_distance_px", num(t.approach_distance_px)}, {"clearance_px", num(t.clearance_px)},
+               {{"approach_distance_px", num(t.approach_distance_px)},
+                {"clearance_px", num(t.clearance_px)},
                 {"points", integer(t.points)}});
   };
   top["simulation"] = section_reader(fields_of(c.simulation));
@@ -441,7 +480,6 @@ void check_point(const Vec2& p, const std::string& key) {
           "expected finite coordinates within +-1e7 px, got [" + num_str(p.x()) + ", " + num_str(p.y()) + "]");
 }
 
-
 void validate_fields(const std::string& section, const std::vector<Field>& fields) {
   for (const Field& f : fields) {
     const std::string key = section + "." + f.name;
@@ -450,7 +488,9 @@ void validate_fields(const std::string& section, const std::vector<Field>& field
               "expected a number from " + num_str(f.lo) + " to " + num_str(f.hi) + ", got " + num_str(v));
     };
     switch (f.kind) {
-      case Field::kReal: check_range(*static_cast<const double*>(f.ptr)); break;
+      case Field::kReal:
+        check_range(*static_cast<const double*>(f.ptr));
+        break;
       case Field::kOptReal:
         if (const auto& o = *static_cast<const std::optional<double>*>(f.ptr)) check_range(*o);
         break;
@@ -460,7 +500,8 @@ void validate_fields(const std::string& section, const std::vector<Field>& field
                 "expected an integer from " + num_str(f.lo) + " to " + num_str(f.hi) + ", got " + std::to_string(v));
         break;
       }
-      case Field::kBool: break;
+      case Field::kBool:
+        break;
       case Field::kStr: {
         const std::string& v = *static_cast<const std::string*>(f.ptr);
         if (std::string(f.choices) == "**") break;  // any text
@@ -485,18 +526,25 @@ toml::table fields_to_toml(const std::vector<Field>& fields) {
   toml::table t;
   for (const Field& f : fields) {
     switch (f.kind) {
-      case Field::kReal: t.insert(f.name, *static_cast<const double*>(f.ptr)); break;
+      case Field::kReal:
+        t.insert(f.name, *static_cast<const double*>(f.ptr));
+        break;
       case Field::kOptReal:
         if (const auto& o = *static_cast<const std::optional<double>*>(f.ptr)) t.insert(f.name, *o);
         break;
-      case Field::kInt: t.insert(f.name, *static_cast<const int*>(f.ptr)); break;
-      case Field::kBool: t.insert(f.name, *static_cast<const bool*>(f.ptr)); break;
-      case Field::kStr: t.insert(f.name, *static_cast<const std::string*>(f.ptr)); break;
+      case Field::kInt:
+        t.insert(f.name, *static_cast<const int*>(f.ptr));
+        break;
+      case Field::kBool:
+        t.insert(f.name, *static_cast<const bool*>(f.ptr));
+        break;
+      case Field::kStr:
+        t.insert(f.name, *static_cast<const std::string*>(f.ptr));
+        break;
     }
   }
   return t;
 }
-
 
 const Field& find_field(const std::vector<Field>& fields, const char* section, const std::string& name) {
   for (const Field& f : fields)
@@ -506,28 +554,45 @@ const Field& find_field(const std::vector<Field>& fields, const char* section, c
 
 std::string value_type_name(const FieldValue& v) {
   switch (v.index()) {
-    case 0: return "nothing";
-    case 1: return "a boolean";
-    case 2: return "an integer";
-    case 3: return "a number";
-    default: return "text";
+    case 0:
+      return "nothing";
+    case 1:
+      return "a boolean";
+    case 2:
+      return "an integer";
+    case 3:
+      return "a number";
+    default:
+      return "text";
   }
 }
 
 }  // namespace
 
 template <>
-const char* section_name<SimulationConfig>() { return "simulation"; }
+const char* section_name<SimulationConfig>() {
+  return "simulation";
+}
 template <>
-const char* section_name<CameraConfig>() { return "camera"; }
+const char* section_name<CameraConfig>() {
+  return "camera";
+}
 template <>
-const char* section_name<ExecutionConfig>() { return "execution"; }
+const char* section_name<ExecutionConfig>() {
+  return "execution";
+}
 template <>
-const char* section_name<SceneConfig>() { return "scene"; }
+const char* section_name<SceneConfig>() {
+  return "scene";
+}
 template <>
-const char* section_name<DriverConfig>() { return "driver"; }
+const char* section_name<DriverConfig>() {
+  return "driver";
+}
 template <>
-const char* section_name<RealismConfig>() { return "realism"; }
+const char* section_name<RealismConfig>() {
+  return "realism";
+}
 
 template <class Section>
 std::vector<FieldInfo> section_fields() {
@@ -546,14 +611,18 @@ FieldValue get_field(const Section& s, const std::string& name) {
   const std::vector<Field> fields = const_fields(s);
   const Field& f = find_field(fields, section_name<Section>(), name);
   switch (f.kind) {
-    case Field::kReal: return *static_cast<const double*>(f.ptr);
+    case Field::kReal:
+      return *static_cast<const double*>(f.ptr);
     case Field::kOptReal: {
       const auto& o = *static_cast<const std::optional<double>*>(f.ptr);
       return o ? FieldValue(*o) : FieldValue(std::monostate{});
     }
-    case Field::kInt: return *static_cast<const int*>(f.ptr);
-    case Field::kBool: return *static_cast<const bool*>(f.ptr);
-    case Field::kStr: return *static_cast<const std::string*>(f.ptr);
+    case Field::kInt:
+      return *static_cast<const int*>(f.ptr);
+    case Field::kBool:
+      return *static_cast<const bool*>(f.ptr);
+    case Field::kStr:
+      return *static_cast<const std::string*>(f.ptr);
   }
   return std::monostate{};
 }
@@ -565,7 +634,9 @@ void set_field(Section& s, const std::string& name, const FieldValue& v) {
   const std::vector<Field> fields = fields_of(trial);
   const Field& f = find_field(fields, section.c_str(), name);
   const std::string key = section + "." + name;
-  auto wrong = [&](const char* expected) { fail(key, std::string("expected ") + expected + ", got " + value_type_name(v)); };
+  auto wrong = [&](const char* expected) {
+    fail(key, std::string("expected ") + expected + ", got " + value_type_name(v));
+  };
   const double* d = std::get_if<double>(&v);
   const int* i = std::get_if<int>(&v);
   switch (f.kind) {
@@ -597,9 +668,9 @@ void set_field(Section& s, const std::string& name, const FieldValue& v) {
   s = trial;
 }
 
-#define VGRASP_FIELD_ACCESS(S)                                                \
-  template std::vector<FieldInfo> section_fields<S>();                       \
-  template FieldValue get_field<S>(const S&, const std::string&);            \
+#define VGRASP_FIELD_ACCESS(S)                                    \
+  template std::vector<FieldInfo> section_fields<S>();            \
+  template FieldValue get_field<S>(const S&, const std::string&); \
   template void set_field<S>(S&, const std::string&, const FieldValue&);
 VGRASP_FIELD_ACCESS(SimulationConfig)
 VGRASP_FIELD_ACCESS(CameraConfig)
@@ -634,7 +705,6 @@ void apply_ga_preset(GAConfig& g, const std::string& name, const std::string& ke
   g.preset = name;
 }
 
-
 void Config::validate() const {
   // Values set from C++ or Python bypass the TOML reader: every real number must be finite.
   const std::pair<const char*, double> reals[] = {
@@ -658,7 +728,8 @@ void Config::validate() const {
       {"trajectory.approach_distance_px", trajectory.approach_distance_px},
       {"trajectory.clearance_px", trajectory.clearance_px},
   };
-  for (const auto& [key, value] : reals) require(std::isfinite(value), key, "expected a finite number, got " + num_str(value));
+  for (const auto& [key, value] : reals)
+    require(std::isfinite(value), key, "expected a finite number, got " + num_str(value));
   for (std::size_t i = 0; i < 4; ++i)
     if (hand.fingers[i].tip_radius_px)
       require(std::isfinite(*hand.fingers[i].tip_radius_px), std::string("hand.") + kFingerNames[i] + ".tip_radius_px",
@@ -704,7 +775,8 @@ void Config::validate() const {
       require(f.range_polygon_px->size() >= 3, k + ".range_polygon_px",
               "expected at least 3 points, got " + std::to_string(f.range_polygon_px->size()));
       for (const Vec2& p : *f.range_polygon_px) check_point(p, k + ".range_polygon_px");
-      require(std::abs(signed_area(*f.range_polygon_px)) > 1e-9, k + ".range_polygon_px", "the polygon encloses no area");
+      require(std::abs(signed_area(*f.range_polygon_px)) > 1e-9, k + ".range_polygon_px",
+              "the polygon encloses no area");
     }
     if (f.tip_radius_px)
       require(*f.tip_radius_px > 0 && *f.tip_radius_px <= kMaxPx, k + ".tip_radius_px",
@@ -738,7 +810,8 @@ void Config::validate() const {
           "expected more than 0 and at most 1, got " + num_str(ga.mutation_sigma));
   require(ga.mutation_sigma_final > 0 && ga.mutation_sigma_final <= 1, "ga.mutation_sigma_final",
           "expected more than 0 and at most 1, got " + num_str(ga.mutation_sigma_final));
-  require(ga.extrapolation_beta > 0, "ga.extrapolation_beta", "expected beta > 0, got " + num_str(ga.extrapolation_beta));
+  require(ga.extrapolation_beta > 0, "ga.extrapolation_beta",
+          "expected beta > 0, got " + num_str(ga.extrapolation_beta));
   require(quality.friction >= 0 && quality.friction <= 10, "quality.friction",
           "expected a friction coefficient in [0, 10], got " + num_str(quality.friction));
   require(ga.islands >= 1 && ga.islands <= ga.population / 2, "ga.islands",
@@ -749,7 +822,8 @@ void Config::validate() const {
           "expected 1 .. 64 elites, got " + std::to_string(ga.polish_elites));
   require(ga.elite_separation >= 0 && ga.elite_separation <= 0.5, "ga.elite_separation",
           "expected a distance in s within [0, 0.5], got " + num_str(ga.elite_separation));
-  require(ga.init == "range" || ga.init == "uniform", "ga.init", "expected \"range\" or \"uniform\", got \"" + ga.init + "\"");
+  require(ga.init == "range" || ga.init == "uniform", "ga.init",
+          "expected \"range\" or \"uniform\", got \"" + ga.init + "\"");
 
   require(exhaustive.samples >= 4 && exhaustive.samples <= 512, "exhaustive.samples",
           "expected 4..512 samples per finger, got " + std::to_string(exhaustive.samples));
@@ -794,7 +868,8 @@ void Config::validate() const {
       const std::string host = d.substr(6, colon == std::string::npos || colon < 6 ? 0 : colon - 6);
       const std::string port = colon == std::string::npos || colon < 6 ? "" : d.substr(colon + 1);
       ok = !host.empty() && !port.empty() && port.size() <= 5 &&
-           port.find_first_not_of("0123456789") == std::string::npos && std::stoi(port) >= 1 && std::stoi(port) <= 65534;
+           port.find_first_not_of("0123456789") == std::string::npos && std::stoi(port) >= 1 &&
+           std::stoi(port) <= 65534;
     }
     require(ok, "driver.driver", "expected \"sim\" or \"udp://HOST:PORT\" (PORT 1..65534), got \"" + d + "\"");
     require(driver.force_clamp_n <= driver.force_limit_n, "driver.force_clamp_n",
@@ -806,9 +881,9 @@ void Config::validate() const {
     require(driver.lift_min_mm <= driver.lift_max_mm, "driver.lift_min_mm",
             "expected at most driver.lift_max_mm (" + num_str(driver.lift_max_mm) + "), got " +
                 num_str(driver.lift_min_mm));
-    require(execution.lift_mm <= driver.lift_max_mm, "driver.lift_max_mm",
-            "expected at least execution.lift_mm (" + num_str(execution.lift_mm) + "), got " +
-                num_str(driver.lift_max_mm));
+    require(
+        execution.lift_mm <= driver.lift_max_mm, "driver.lift_max_mm",
+        "expected at least execution.lift_mm (" + num_str(execution.lift_mm) + "), got " + num_str(driver.lift_max_mm));
     require(driver.link_timeout_ms >= driver.period_ms, "driver.link_timeout_ms",
             "expected at least one period (driver.period_ms = " + num_str(driver.period_ms) + "), got " +
                 num_str(driver.link_timeout_ms));

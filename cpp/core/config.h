@@ -17,18 +17,18 @@ namespace vgrasp {
 
 /// §4 image analysis. Frame: image pixels.
 struct VisionConfig {
-  int flood_tolerance = 40;             ///< grey levels; a pixel joins if |I - I_ref| <= tolerance
-  std::string flood_range = "fixed";    ///< "fixed": I_ref is the seed's grey; "floating": the neighbour's
-  int connectivity = 4;                 ///< 4 or 8
-  int median_size = 5;                  ///< px, odd; 1 disables the median filter on the mask
-  int min_area_px = 400;                ///< smaller regions are refused as too small to grasp
-  double smoothing_sigma_px = 1.0;      ///< Gaussian smoothing of the grey levels before the sub-pixel edge; 0 = off
-  double band_px = 2.0;                 ///< the sub-pixel edge is searched within this distance of the mask's edge
-  double sample_spacing_px = 1.0;       ///< arc-length spacing of the contour samples
-  double normal_width_px = 6.0;         ///< the tangent is the chord over this arc length (smoothing width)
-  bool fill_holes = true;               ///< fill the region's holes: the centre of mass is that of the outline's area
-  int seed_window_px = 7;               ///< odd; the flood's reference grey is the median of this window at the seed
-  int edge_reach_px = 8;                ///< px the region may grow to where the object meets the background; 0 = off
+  int flood_tolerance = 40;           ///< grey levels; a pixel joins if |I - I_ref| <= tolerance
+  std::string flood_range = "fixed";  ///< "fixed": I_ref is the seed's grey; "floating": the neighbour's
+  int connectivity = 4;               ///< 4 or 8
+  int median_size = 5;                ///< px, odd; 1 disables the median filter on the mask
+  int min_area_px = 400;              ///< smaller regions are refused as too small to grasp
+  double smoothing_sigma_px = 1.0;    ///< Gaussian smoothing of the grey levels before the sub-pixel edge; 0 = off
+  double band_px = 2.0;               ///< the sub-pixel edge is searched within this distance of the mask's edge
+  double sample_spacing_px = 1.0;     ///< arc-length spacing of the contour samples
+  double normal_width_px = 6.0;       ///< the tangent is the chord over this arc length (smoothing width)
+  bool fill_holes = true;             ///< fill the region's holes: the centre of mass is that of the outline's area
+  int seed_window_px = 7;             ///< odd; the flood's reference grey is the median of this window at the seed
+  int edge_reach_px = 8;              ///< px the region may grow to where the object meets the background; 0 = off
   /// Images whose larger side exceeds this are segmented on a level reduced by an integer
   /// factor (block means) and their contour refined at full resolution; 0 = never.
   int working_size_px = 640;
@@ -44,16 +44,16 @@ struct FingerConfig {
 
 /// Hand model for planning. Frame: image pixels (until kinematics provide the ranges).
 struct HandConfig {
-  double force_limit = 1.0;          ///< largest finger force as a ratio to the thumb's (m0 = 1)
+  double force_limit = 1.0;             ///< largest finger force as a ratio to the thumb's (m0 = 1)
   std::optional<double> tip_radius_px;  ///< all fingertips; default 2.5% of the frame's smaller side
-  double range_scale = 1.0;          ///< scales the default ranges' extents
+  double range_scale = 1.0;             ///< scales the default ranges' extents
   std::array<FingerConfig, 4> fingers;  ///< thumb, index, middle, ring
 };
 
 /// §5 grasp quality.
 struct QualityConfig {
-  double eps = 1e-9;                 ///< g3's guard against division by zero
-  std::string force_model = "paper"; ///< "paper" (m2 = m3) or "relaxed" (least squares, m2 free of m3)
+  double eps = 1e-9;                  ///< g3's guard against division by zero
+  std::string force_model = "paper";  ///< "paper" (m2 = m3) or "relaxed" (least squares, m2 free of m3)
   /// g5 also refuses a contact where the fingertip, touching there, would cut into the
   /// object elsewhere (a concave corner narrower than the fingertip): the paper's
   /// "grasps that are not achievable with real (non point) fingers".
@@ -79,17 +79,18 @@ struct GAConfig {
   double rate_mutation = 0.35;
   double rate_interpolation = 0.15;
   double rate_extrapolation = 0.15;
-  double mutation_sigma = 0.03;      ///< standard deviation of each gene's Gaussian step (s units), first generation
+  double mutation_sigma = 0.03;  ///< standard deviation of each gene's Gaussian step (s units), first generation
   /// sigma of the last generation; in between sigma falls geometrically. Equal to
   /// mutation_sigma: a constant step.
   double mutation_sigma_final = 0.01;
-  double extrapolation_beta = 0.5;   ///< s_z = s_x + beta (s_x - s_y)
-  bool elitism = true;               ///< carry the best individual over unchanged
+  double extrapolation_beta = 0.5;  ///< s_z = s_x + beta (s_x - s_y)
+  bool elitism = true;              ///< carry the best individual over unchanged
   /// After the last generation, refine the best individual by a compass search along
   /// each gene (steps from 4 contour samples down to 1/4), accepting only improvements.
   /// Not in the paper; false returns the GA's individual untouched.
   bool polish = true;
-  std::string init = "range";        ///< "range": genes drawn where each finger reaches and its tip fits; "uniform": on all [0,1)
+  std::string init =
+      "range";  ///< "range": genes drawn where each finger reaches and its tip fits; "uniform": on all [0,1)
   /// Islands: the population is split into this many sub-populations that evolve apart
   /// (restarts in one run, the same evaluation budget), the best of each migrating to the
   /// next every `migration_interval` generations. 1: one population (the paper).
@@ -114,26 +115,27 @@ void apply_ga_preset(GAConfig& g, const std::string& name, const std::string& ke
 
 /// Exhaustive reference search (§5.1 held against it).
 struct ExhaustiveConfig {
-  int samples = 128;                 ///< N samples per finger on the contour, s = k / N
+  int samples = 128;  ///< N samples per finger on the contour, s = k / N
 };
 
 /// §5.2 approach trajectories. Frame: image pixels.
 struct TrajectoryConfig {
   double approach_distance_px = 25.0;  ///< length of the straight final approach along the force direction
   double clearance_px = 4.0;           ///< kept between the fingertip's surface and the object on the way
-  int points = 80;                      ///< samples of each trajectory
+  int points = 80;                     ///< samples of each trajectory
 };
 
 /// The simulated plant (MuJoCo). Frame: world/table millimetres (cpp/hand/kinematics.h).
 struct SimulationConfig {
-  double timestep_s = 0.001;            ///< physics step
-  double servo_kp = 4.0;                ///< joint position servo stiffness, N m / rad
-  double joint_damping = 0.04;          ///< N m s / rad
-  double link_mass_g = 5.0;             ///< each finger link
-  double arm_kp = 5000.0;               ///< lift axis servo stiffness, N / m (the hand's weight is fed forward)
-  double contact_timeconst_s = 0.005;   ///< MuJoCo solref time constant of the contacts (fingertip-object and object-table)
+  double timestep_s = 0.001;    ///< physics step
+  double servo_kp = 4.0;        ///< joint position servo stiffness, N m / rad
+  double joint_damping = 0.04;  ///< N m s / rad
+  double link_mass_g = 5.0;     ///< each finger link
+  double arm_kp = 5000.0;       ///< lift axis servo stiffness, N / m (the hand's weight is fed forward)
+  double contact_timeconst_s =
+      0.005;  ///< MuJoCo solref time constant of the contacts (fingertip-object and object-table)
   int noslip_iterations = 10;
-  double touch_noise_n = 0.005;         ///< Gaussian noise on each tactile reading, N
+  double touch_noise_n = 0.005;  ///< Gaussian noise on each tactile reading, N
   double table_friction = 0.4;
   /// Object overrides (unset: the paper object's documented default).
   std::optional<double> object_height_mm, object_mass_g, object_friction;
@@ -143,50 +145,50 @@ struct SimulationConfig {
 /// these bounds and never told to the controller.
 struct CameraConfig {
   int width = 640, height = 480;
-  double distance_mm = 500.0;           ///< nominal distance of the optical centre below the table
-  double distance_jitter_mm = 20.0;     ///< +- uniform
-  double focal_px = 1600.0;             ///< nominal focal length (3.2 px/mm at the table for 500 mm)
-  double focal_jitter = 0.04;           ///< relative, +- uniform
-  double principal_jitter_px = 8.0;     ///< +- uniform on the principal point
-  double tilt_max_deg = 3.0;            ///< optical axis off vertical, up to this
-  double yaw_max_deg = 5.0;             ///< rotation about the optical axis, +-
-  double shift_max_mm = 3.0;            ///< optical centre off the hand's centre, +- in x and y
-  bool mirror = false;                  ///< image mirrored (a mirror in the optical path)
+  double distance_mm = 500.0;        ///< nominal distance of the optical centre below the table
+  double distance_jitter_mm = 20.0;  ///< +- uniform
+  double focal_px = 1600.0;          ///< nominal focal length (3.2 px/mm at the table for 500 mm)
+  double focal_jitter = 0.04;        ///< relative, +- uniform
+  double principal_jitter_px = 8.0;  ///< +- uniform on the principal point
+  double tilt_max_deg = 3.0;         ///< optical axis off vertical, up to this
+  double yaw_max_deg = 5.0;          ///< rotation about the optical axis, +-
+  double shift_max_mm = 3.0;         ///< optical centre off the hand's centre, +- in x and y
+  bool mirror = false;               ///< image mirrored (a mirror in the optical path)
   double blur_sigma_px = 0.8;
-  double noise_sigma = 3.0;             ///< grey levels
+  double noise_sigma = 3.0;  ///< grey levels
   double object_level = 55, background_level = 200, fingertip_level = 120, led_level = 255;
   double led_radius_mm = 2.0;
   // Realism of the mount, the lens and the light (docs/camera.md); the defaults are the
   // ideal world's (off). The realism profiles set them (cpp/core/camera_profile.cpp).
-  double mirror_probability = 0.0;      ///< chance a trial's camera is mirrored (when mirror is false)
-  double distortion_max = 0.0;          ///< radial distortion at the image corner, +- this fraction of the radius
-  double vignette = 0.12;               ///< the table's light falls off by this fraction to the image corner
-  double light_gradient_max = 0.0;      ///< illumination varies linearly across the image by up to +- this fraction
-  double flicker = 0.0;                 ///< illumination changes by up to +- this fraction from frame to frame
-  double led_bloom_px = 0.0;            ///< width (sigma) of the halo an over-exposed LED blooms into; 0 = none
-  double led_bloom_gain = 0.0;          ///< the halo's peak, as a fraction of led_level
-  bool hand_silhouette = false;         ///< draw the finger links as the camera sees them from below
-  double link_level = 120;              ///< grey level of the finger links' silhouettes
+  double mirror_probability = 0.0;  ///< chance a trial's camera is mirrored (when mirror is false)
+  double distortion_max = 0.0;      ///< radial distortion at the image corner, +- this fraction of the radius
+  double vignette = 0.12;           ///< the table's light falls off by this fraction to the image corner
+  double light_gradient_max = 0.0;  ///< illumination varies linearly across the image by up to +- this fraction
+  double flicker = 0.0;             ///< illumination changes by up to +- this fraction from frame to frame
+  double led_bloom_px = 0.0;        ///< width (sigma) of the halo an over-exposed LED blooms into; 0 = none
+  double led_bloom_gain = 0.0;      ///< the halo's peak, as a fraction of led_level
+  bool hand_silhouette = false;     ///< draw the finger links as the camera sees them from below
+  double link_level = 120;          ///< grey level of the finger links' silhouettes
 };
 
 /// Grasp execution (§6). Hand-frame millimetres and seconds unless a key says px.
 struct ExecutionConfig {
-  double frame_period_s = 0.02;         ///< camera frame / visual-servo period
-  double calibration_move_mm = 4.0;     ///< size of each calibration move (1..10)
-  bool calibration_both_signs = true;   ///< average the + and - moves
-  double servo_gain = 0.6;              ///< fraction of the image error corrected per frame
-  double servo_speed_mm_s = 150.0;      ///< fastest fingertip motion under visual feedback
-  double servo_tolerance_px = 1.5;      ///< preshape reached when within this of the goal
+  double frame_period_s = 0.02;        ///< camera frame / visual-servo period
+  double calibration_move_mm = 4.0;    ///< size of each calibration move (1..10)
+  bool calibration_both_signs = true;  ///< average the + and - moves
+  double servo_gain = 0.6;             ///< fraction of the image error corrected per frame
+  double servo_speed_mm_s = 150.0;     ///< fastest fingertip motion under visual feedback
+  double servo_tolerance_px = 1.5;     ///< preshape reached when within this of the goal
   int servo_max_iterations = 400;
-  bool broyden = false;                 ///< online Jacobian update
-  int plan_attempts = 4;                ///< GA runs (seeds random_seed, +1, ...) until every route is clear and reachable
-  double approach_distance_mm = 10.0;   ///< pre-contact point this far out along the approach line
-  double path_clearance_mm = 5.0;       ///< fingertip surface kept this far from the object on the way to the preshape
-  double range_inset_mm = 4.0;          ///< the planner keeps every finger this far inside its model's range (model error)
-  double approach_speed_mm_s = 10.0;    ///< guarded approach
-  double approach_overrun_mm = 12.0;    ///< beyond the planned contact without touch: no contact
+  bool broyden = false;   ///< online Jacobian update
+  int plan_attempts = 4;  ///< GA runs (seeds random_seed, +1, ...) until every route is clear and reachable
+  double approach_distance_mm = 10.0;  ///< pre-contact point this far out along the approach line
+  double path_clearance_mm = 5.0;      ///< fingertip surface kept this far from the object on the way to the preshape
+  double range_inset_mm = 4.0;  ///< the planner keeps every finger this far inside its model's range (model error)
+  double approach_speed_mm_s = 10.0;  ///< guarded approach
+  double approach_overrun_mm = 12.0;  ///< beyond the planned contact without touch: no contact
   double contact_threshold_n = 0.05;
-  double assumed_density_g_cm3 = 1.0;   ///< for the weight estimate (area x height x density)
+  double assumed_density_g_cm3 = 1.0;  ///< for the weight estimate (area x height x density)
   double assumed_height_mm = 25.0;
   double assumed_friction = 0.5;
   double grip_safety = 5.0;             ///< friction capacity / estimated weight (docs/execution.md: why 5)
@@ -201,76 +203,76 @@ struct ExecutionConfig {
   // manipulation protocol (both strategies)
   double manip_translation_mm = 4.0;
   double manip_rotation_deg = 12.0;
-  double manip_move_s = 0.15;           ///< each move
+  double manip_move_s = 0.15;  ///< each move
   double manip_pause_s = 0.1;
   // tactile-only baseline (7.1)
   double tactile_preshape_radius_mm = 45.0;
   double tactile_close_speed_mm_s = 10.0;
-  double tactile_further_mm = 1.0;    ///< chosen so the squeeze is about the vision grip (docs/execution.md)
-  std::string seed = "auto";            ///< "auto": found in the image; "given": the experiment's click
-  std::string strategy = "vision";      ///< what vgrasp-controller runs: "vision" (§6) or "tactile" (§7.1)
+  double tactile_further_mm = 1.0;  ///< chosen so the squeeze is about the vision grip (docs/execution.md)
+  std::string seed = "auto";        ///< "auto": found in the image; "given": the experiment's click
+  std::string strategy = "vision";  ///< what vgrasp-controller runs: "vision" (§6) or "tactile" (§7.1)
 };
 
 /// The simulated world that the `sim` driver and vgrasp-hand-emulator put before the hand:
 /// which object, where, and the seeds of the camera drawn for it. The controller never
 /// reads it; it only sees images, joint and tactile readings.
 struct SceneConfig {
-  std::string object = "hexagon";       ///< a paper object's name (docs/objects.md)
-  double x_mm = 0, y_mm = 0;            ///< the object's centroid on the table (hand frame)
+  std::string object = "hexagon";  ///< a paper object's name (docs/objects.md)
+  double x_mm = 0, y_mm = 0;       ///< the object's centroid on the table (hand frame)
   double yaw_deg = 0;
-  int camera_seed = 1;                  ///< draws the camera's pose and intrinsics
-  int noise_seed = 1;                   ///< image and touch noise
+  int camera_seed = 1;  ///< draws the camera's pose and intrinsics
+  int noise_seed = 1;   ///< image and touch noise
 };
 
 /// The hand driver and its real-time loop (docs/driver.md).
 struct DriverConfig {
-  std::string driver = "sim";           ///< "sim" (in-process, lockstep) or "udp://HOST:PORT" (camera on PORT+1)
-  double period_ms = 1.0;               ///< real-time cycle
-  double link_timeout_ms = 20.0;        ///< no valid state for this long (cycles on time): safety stop
-  double degraded_window_ms = 250.0;    ///< sliding window of the valid-packet share
-  double degraded_min_share = 0.8;      ///< valid states per cycle over the window below this: safety stop
-  double vision_timeout_ms = 500.0;     ///< the vision/servo thread silent for this long: safety stop
-  double force_limit_n = 8.0;           ///< any tactile reading above: safety stop
-  double force_clamp_n = 4.0;           ///< a finger reading above stops squeezing (set-point held where it is)
-  double joint_margin_deg = 1.0;        ///< set-points clamped this far inside the joint limits
-  std::string safe_state = "hold";      ///< "hold" (keep the joints where they are) or "open"
-  double safe_linger_ms = 100.0;        ///< the safe command is repeated this long before the controller exits
-  double stall_threshold_ms = 2.0;      ///< a cycle woken later than this is the controller's own stall
-  double max_packet_age_ms = 10.0;      ///< a state delivered this much slower than the fastest: late, ignored
-  double camera_timeout_ms = 250.0;     ///< a frame not complete within this: dropped
-  bool sched_fifo = true;               ///< ask for SCHED_FIFO and locked memory (false: an ordinary thread)
-  bool require_realtime = false;        ///< refuse to run (exit 6) without SCHED_FIFO, mlockall and a prefaulted stack
-  int rt_priority = 80;                 ///< SCHED_FIFO priority of the real-time thread
-  std::string log = "";                 ///< JSON-lines event log ("" : none, "-" : standard error)
+  std::string driver = "sim";         ///< "sim" (in-process, lockstep) or "udp://HOST:PORT" (camera on PORT+1)
+  double period_ms = 1.0;             ///< real-time cycle
+  double link_timeout_ms = 20.0;      ///< no valid state for this long (cycles on time): safety stop
+  double degraded_window_ms = 250.0;  ///< sliding window of the valid-packet share
+  double degraded_min_share = 0.8;    ///< valid states per cycle over the window below this: safety stop
+  double vision_timeout_ms = 500.0;   ///< the vision/servo thread silent for this long: safety stop
+  double force_limit_n = 8.0;         ///< any tactile reading above: safety stop
+  double force_clamp_n = 4.0;         ///< a finger reading above stops squeezing (set-point held where it is)
+  double joint_margin_deg = 1.0;      ///< set-points clamped this far inside the joint limits
+  std::string safe_state = "hold";    ///< "hold" (keep the joints where they are) or "open"
+  double safe_linger_ms = 100.0;      ///< the safe command is repeated this long before the controller exits
+  double stall_threshold_ms = 2.0;    ///< a cycle woken later than this is the controller's own stall
+  double max_packet_age_ms = 10.0;    ///< a state delivered this much slower than the fastest: late, ignored
+  double camera_timeout_ms = 250.0;   ///< a frame not complete within this: dropped
+  bool sched_fifo = true;             ///< ask for SCHED_FIFO and locked memory (false: an ordinary thread)
+  bool require_realtime = false;      ///< refuse to run (exit 6) without SCHED_FIFO, mlockall and a prefaulted stack
+  int rt_priority = 80;               ///< SCHED_FIFO priority of the real-time thread
+  std::string log = "";               ///< JSON-lines event log ("" : none, "-" : standard error)
   // ---- the safety layer (docs/driver.md, "Command limits" and "Fault table")
-  double joint_speed_max_rad_s = 8.0;   ///< commanded joint velocity limit
+  double joint_speed_max_rad_s = 8.0;  ///< commanded joint velocity limit
   double joint_accel_max_rad_s2 = 400.0;
   double joint_jerk_max_rad_s3 = 40000.0;
-  double lift_min_mm = 0.0;             ///< commanded lift range
+  double lift_min_mm = 0.0;  ///< commanded lift range
   double lift_max_mm = 150.0;
   double lift_speed_max_mm_s = 100.0;
   double lift_accel_max_mm_s2 = 2000.0;
   double joint_stop_tolerance_deg = 5.0;  ///< a measured joint this far beyond its limit: safety stop
   double joint_speed_stop_rad_s = 25.0;   ///< a measured joint velocity above (over 10 states): safety stop
-  double max_state_age_ms = 10.0;       ///< no command is computed from an older state
-  double overrun_max_stall_ms = 10.0;   ///< one wake-up later than this: safety stop (overrun)
+  double max_state_age_ms = 10.0;         ///< no command is computed from an older state
+  double overrun_max_stall_ms = 10.0;     ///< one wake-up later than this: safety stop (overrun)
   double overrun_window_ms = 1000.0;
-  int overrun_max_late = 5;             ///< more own stalls than this within the window: safety stop
-  int force_filter_n = 3;               ///< force limit / negative tactile: N of the last M states
+  int overrun_max_late = 5;  ///< more own stalls than this within the window: safety stop
+  int force_filter_n = 3;    ///< force limit / negative tactile: N of the last M states
   int force_filter_m = 5;
-  double tactile_negative_n = -0.2;     ///< a reading below is implausible
-  double tactile_stuck_n = 0.05;        ///< a reading at most this while pressing (see press_error_deg) ...
-  double press_error_deg = 17.0;        ///< ... a flexion joint this far behind its command ...
-  double tactile_stuck_ms = 150.0;      ///< ... for this long: sensor fault
-  int send_fail_cycles = 10;            ///< sends failing this many cycles in a row: safety stop
-  double holding_n = 0.3;               ///< two fingers reading this: an object is held
-  bool open_releases_object = false;    ///< safe_state "open" opens even while an object is held
-  std::string safe_lift = "hold";       ///< the lift in the safe state: "hold" or "lower" (slowly)
+  double tactile_negative_n = -0.2;   ///< a reading below is implausible
+  double tactile_stuck_n = 0.05;      ///< a reading at most this while pressing (see press_error_deg) ...
+  double press_error_deg = 17.0;      ///< ... a flexion joint this far behind its command ...
+  double tactile_stuck_ms = 150.0;    ///< ... for this long: sensor fault
+  int send_fail_cycles = 10;          ///< sends failing this many cycles in a row: safety stop
+  double holding_n = 0.3;             ///< two fingers reading this: an object is held
+  bool open_releases_object = false;  ///< safe_state "open" opens even while an object is held
+  std::string safe_lift = "hold";     ///< the lift in the safe state: "hold" or "lower" (slowly)
   double safe_lower_speed_mm_s = 5.0;
-  double backoff_speed_rad_s = 0.5;     ///< a force-limit stop backs the offending finger off this fast
-  std::string key_file = "";            ///< udp: the shared key (docs/protocol.md); "" needs insecure
-  bool insecure = false;                ///< udp: the all-zero key everyone knows (lab debugging only)
-  double handshake_timeout_ms = 3000.0; ///< udp: the session handshake's answer must come within this
+  double backoff_speed_rad_s = 0.5;      ///< a force-limit stop backs the offending finger off this fast
+  std::string key_file = "";             ///< udp: the shared key (docs/protocol.md); "" needs insecure
+  bool insecure = false;                 ///< udp: the all-zero key everyone knows (lab debugging only)
+  double handshake_timeout_ms = 3000.0;  ///< udp: the session handshake's answer must come within this
 };
 
 /// Realism of the simulated world (docs/configuration.md, [realism]): bounds from which
@@ -279,31 +281,32 @@ struct DriverConfig {
 /// keys (core/profiles.h); a 0 bound means "exact" (the ideal world). The drawn values are
 /// the trial's truth, never told to the controller. The struct's defaults are "realistic".
 struct RealismConfig {
-  std::string profile = "realistic";    ///< "ideal", "realistic" or "harsh"
-  double tip_compliance_mm_per_n = 1.5; ///< fingertip deflection per N along its closing direction; 0: simulation.servo_kp
-  double servo_lag_s = 0.03;            ///< first-order time constant of each joint servo's set-point
-  double backlash_deg = 0.5;            ///< play of each joint's drive: a reversal takes this much before the joint follows
-  double joint_noise_deg = 0.05;        ///< Gaussian noise on each joint reading (sigma)
-  double joint_quantum_deg = 0.05;      ///< resolution of the joint readings
-  double model_link_error = 0.03;       ///< plant link length = model's x (1 +- this), uniform
-  double model_base_error_mm = 2.0;     ///< plant finger base = model's +- this in x and y
-  double model_zero_error_deg = 2.0;    ///< joint reading = true angle + offset, +- this
+  std::string profile = "realistic";  ///< "ideal", "realistic" or "harsh"
+  double tip_compliance_mm_per_n =
+      1.5;                          ///< fingertip deflection per N along its closing direction; 0: simulation.servo_kp
+  double servo_lag_s = 0.03;        ///< first-order time constant of each joint servo's set-point
+  double backlash_deg = 0.5;        ///< play of each joint's drive: a reversal takes this much before the joint follows
+  double joint_noise_deg = 0.05;    ///< Gaussian noise on each joint reading (sigma)
+  double joint_quantum_deg = 0.05;  ///< resolution of the joint readings
+  double model_link_error = 0.03;   ///< plant link length = model's x (1 +- this), uniform
+  double model_base_error_mm = 2.0;        ///< plant finger base = model's +- this in x and y
+  double model_zero_error_deg = 2.0;       ///< joint reading = true angle + offset, +- this
   double model_tip_radius_error_mm = 0.5;  ///< plant fingertip radius = model's +- this
-  double tactile_gain_error = 0.15;     ///< reading gain 1 +- this, per sensor
-  double tactile_drift_n = 0.02;        ///< offset drift reached after 10 s, +- this, per sensor
-  double tactile_hysteresis_n = 0.02;   ///< width of the reading's play (backlash-like hysteresis)
-  double tactile_saturation_n = 5.0;    ///< readings clip here; 0: never
-  double tactile_dead_zone_n = 0.02;    ///< readings below this read 0
-  double tactile_noise_n = 0.01;        ///< Gaussian noise (sigma), added to simulation.touch_noise_n in quadrature
-  double tactile_frame_error_deg = 5.0; ///< the sensor's normal is off the true normal by up to this
-  double object_mass_error = 0.30;      ///< mass = documented x (height / documented height) x (1 +- this)
-  double object_height_min_mm = 15.0;   ///< drawn height; min = max = 0: the object's documented height
+  double tactile_gain_error = 0.15;        ///< reading gain 1 +- this, per sensor
+  double tactile_drift_n = 0.02;           ///< offset drift reached after 10 s, +- this, per sensor
+  double tactile_hysteresis_n = 0.02;      ///< width of the reading's play (backlash-like hysteresis)
+  double tactile_saturation_n = 5.0;       ///< readings clip here; 0: never
+  double tactile_dead_zone_n = 0.02;       ///< readings below this read 0
+  double tactile_noise_n = 0.01;           ///< Gaussian noise (sigma), added to simulation.touch_noise_n in quadrature
+  double tactile_frame_error_deg = 5.0;    ///< the sensor's normal is off the true normal by up to this
+  double object_mass_error = 0.30;         ///< mass = documented x (height / documented height) x (1 +- this)
+  double object_height_min_mm = 15.0;      ///< drawn height; min = max = 0: the object's documented height
   double object_height_max_mm = 40.0;
-  double table_friction_min = 0.3;      ///< object-table friction drawn in [min, max]; both 0: simulation.table_friction
+  double table_friction_min = 0.3;  ///< object-table friction drawn in [min, max]; both 0: simulation.table_friction
   double table_friction_max = 0.6;
   double fingertip_friction_min = 0.4;  ///< fingertip-object friction drawn in [min, max]; both 0: the object's own
   double fingertip_friction_max = 1.0;
-  double com_offset = 0.10;             ///< centre of mass off the area centroid, up to this x the object's diameter
+  double com_offset = 0.10;  ///< centre of mass off the area centroid, up to this x the object's diameter
   /// Finger links, fingertips and palm collide with object, table and each other. Off in
   /// "realistic" until the controller copes (docs/configuration.md says why), on in "harsh".
   bool link_collisions = false;

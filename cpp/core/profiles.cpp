@@ -68,7 +68,8 @@ RealismConfig realism_profile(const std::string& profile) {
 void apply_profile(Config& c, const std::string& profile) {
   bool known = false;
   for (const char* p : kRealismProfiles) known = known || profile == p;
-  if (!known) throw ConfigError("realism.profile: expected \"ideal\", \"realistic\" or \"harsh\", got \"" + profile + "\"");
+  if (!known)
+    throw ConfigError("realism.profile: expected \"ideal\", \"realistic\" or \"harsh\", got \"" + profile + "\"");
   c.realism = realism_profile(profile);
   apply_camera_profile(c.camera, profile);
 }

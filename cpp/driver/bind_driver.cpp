@@ -47,10 +47,13 @@ void bind_driver(py::module_& m) {
       py::arg("period_ms") = 1.0, py::arg("seconds") = 1.0, py::arg("fifo") = false, py::arg("priority") = 80,
       "A bare clock_nanosleep(TIMER_ABSTIME) loop on the calling thread (the machine's wake-up latency); "
       "its figures as JSON text.");
-  m.def("parse_udp_url", [](const std::string& url) {
-    const UdpEndpoint e = parse_udp_url(url);
-    return py::make_tuple(e.host, e.port);
-  }, py::arg("url"), "Splits \"udp://HOST:PORT\" into (host, port); InputError otherwise.");
+  m.def(
+      "parse_udp_url",
+      [](const std::string& url) {
+        const UdpEndpoint e = parse_udp_url(url);
+        return py::make_tuple(e.host, e.port);
+      },
+      py::arg("url"), "Splits \"udp://HOST:PORT\" into (host, port); InputError otherwise.");
 }
 
 }  // namespace vgrasp::bind

@@ -208,11 +208,12 @@ bool CameraServer::wait_request(std::int64_t timeout_ns, std::uint32_t& request_
       have_pin_ = false;
       last_seq_ = 0;
     }
-    const bool ok = have_session_ && sender.sin_addr.s_addr == controller_.s_addr &&
-                    (!have_pin_ || (sender.sin_port == pin_.sin_port && sender.sin_addr.s_addr == pin_.sin_addr.s_addr)) &&
-                    static_cast<std::size_t>(n) <= buf_.size() - 1 &&
-                    wire::decode(buf_.data(), static_cast<std::size_t>(n), key_, req) == wire::DecodeError::Ok &&
-                    (!have_pin_ ? req.h.seq != 0 : static_cast<std::int32_t>(req.h.seq - last_seq_) > 0);
+    const bool ok =
+        have_session_ && sender.sin_addr.s_addr == controller_.s_addr &&
+        (!have_pin_ || (sender.sin_port == pin_.sin_port && sender.sin_addr.s_addr == pin_.sin_addr.s_addr)) &&
+        static_cast<std::size_t>(n) <= buf_.size() - 1 &&
+        wire::decode(buf_.data(), static_cast<std::size_t>(n), key_, req) == wire::DecodeError::Ok &&
+        (!have_pin_ ? req.h.seq != 0 : static_cast<std::int32_t>(req.h.seq - last_seq_) > 0);
     if (!ok) {
       ++c_.ignored;  // no answer, nothing changes
       continue;

@@ -10,11 +10,10 @@
 #include <array>
 #include <cstdint>
 #include <mutex>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "driver/link.h"
 #include "driver/udp.h"
@@ -93,15 +92,15 @@ class CameraClient {
   std::uint32_t seq_ = 0;
   std::int64_t last_time_ns_ = 0;
   CameraLinkCounters c_{};
-  std::vector<std::uint8_t> rx_;   ///< one datagram (one byte more than a chunk: truncation shows)
+  std::vector<std::uint8_t> rx_;  ///< one datagram (one byte more than a chunk: truncation shows)
   FrameAssembler asm_;
-  std::array<cv::Mat, 2> out_;     ///< the frames handed out (1 x max bytes each)
+  std::array<cv::Mat, 2> out_;  ///< the frames handed out (1 x max bytes each)
   std::size_t next_out_ = 0;
 };
 
 struct CameraServerCounters {
-  std::uint64_t requests = 0;     ///< authenticated, new, from the pinned peer: answered
-  std::uint64_t ignored = 0;      ///< anything else (no session, forged, replayed, another address): no answer
+  std::uint64_t requests = 0;  ///< authenticated, new, from the pinned peer: answered
+  std::uint64_t ignored = 0;   ///< anything else (no session, forged, replayed, another address): no answer
 };
 
 /// Hand-controller side: answers requests with frames -- only authenticated requests

@@ -16,10 +16,10 @@
 
 #include "core/errors.h"
 #include "driver/camera_link.h"
-#include "driver/session.h"
 #include "driver/clock.h"
 #include "driver/event_log.h"
 #include "driver/rt_hand_io.h"
+#include "driver/session.h"
 #include "driver/sim_driver.h"
 #include "driver/udp_driver.h"
 #include "sim/trial.h"
@@ -68,7 +68,8 @@ class RunGuard {
 
  private:
   bool signals_;
-  struct sigaction old_int_ {}, old_term_ {};
+  struct sigaction old_int_ {
+  }, old_term_{};
 };
 
 /// mlockall for the run, undone after it -- unless memory was locked before it began
@@ -104,12 +105,17 @@ void add_timing(JsonObject& j, const TimingSummary& t) {
   j.add("cycles", static_cast<long long>(t.cycles))
       .add("deadline_misses", static_cast<long long>(t.deadline_misses))
       .add("stalls", static_cast<long long>(t.stalls))
-      .add("late_p50_us", t.late_p50_us).add("late_p99_us", t.late_p99_us)
-      .add("late_p999_us", t.late_p999_us).add("late_worst_us", t.late_worst_us)
-      .add("jitter_p50_us", t.jitter_p50_us).add("jitter_p99_us", t.jitter_p99_us)
-      .add("jitter_p999_us", t.jitter_p999_us).add("jitter_worst_us", t.jitter_worst_us)
+      .add("late_p50_us", t.late_p50_us)
+      .add("late_p99_us", t.late_p99_us)
+      .add("late_p999_us", t.late_p999_us)
+      .add("late_worst_us", t.late_worst_us)
+      .add("jitter_p50_us", t.jitter_p50_us)
+      .add("jitter_p99_us", t.jitter_p99_us)
+      .add("jitter_p999_us", t.jitter_p999_us)
+      .add("jitter_worst_us", t.jitter_worst_us)
       .add("worst_cycle", static_cast<long long>(t.worst_cycle))
-      .add("compute_p50_us", t.compute_p50_us).add("compute_p99_us", t.compute_p99_us);
+      .add("compute_p50_us", t.compute_p50_us)
+      .add("compute_p99_us", t.compute_p99_us);
   // [[upper edge us (null: beyond the last), cycles], ...]
   std::string h = "[";
   for (std::size_t i = 0; i < t.jitter_histogram.size(); ++i) {
@@ -174,8 +180,8 @@ RtSettings settings_of(const Config& cfg, const HandKinematics& kin) {
   s.backoff_speed = d.backoff_speed_rad_s;
   // Braking from full speed, backing off or lowering: the safe state's motion gets the
   // time it needs (lowering from the top at the configured speed), plus a second.
-  s.safe_settle_max_cycles = static_cast<int>(
-      std::lround((1000.0 + 1000.0 * d.lift_max_mm / d.safe_lower_speed_mm_s) / d.period_ms));
+  s.safe_settle_max_cycles =
+      static_cast<int>(std::lround((1000.0 + 1000.0 * d.lift_max_mm / d.safe_lower_speed_mm_s) / d.period_ms));
   for (int f = 0; f < 4; ++f) {
     const auto fi = static_cast<std::size_t>(f);
     const FingerGeometry& g = kin.finger(f).geometry();
@@ -186,7 +192,8 @@ RtSettings settings_of(const Config& cfg, const HandKinematics& kin) {
       s.q_stop_max[fi][j] = g.q_max[j] + tolerance;
     }
     JointVec q = g.q_comfort;
-    if (!kin.finger(f).inverse(g.start_mm, q)) throw Error("controller: the " + g.name + "'s start is out of its reach");
+    if (!kin.finger(f).inverse(g.start_mm, q))
+      throw Error("controller: the " + g.name + "'s start is out of its reach");
     s.q_open[fi] = q;
   }
   return s;
@@ -241,17 +248,24 @@ std::string run_bare_loop(double period_ms, double seconds, bool fifo, int prior
 
 std::string result_json(const ControllerResult& r) {
   JsonObject j;
-  j.add("exit_code", r.exit_code).add("outcome", r.outcome).add("reason", r.reason)
-      .add("stop", stop_reason_name(r.stop)).add("stop_cycle", static_cast<long long>(r.stop_cycle))
+  j.add("exit_code", r.exit_code)
+      .add("outcome", r.outcome)
+      .add("reason", r.reason)
+      .add("stop", stop_reason_name(r.stop))
+      .add("stop_cycle", static_cast<long long>(r.stop_cycle))
       .add("silence_at_stop_ms", r.silence_at_stop_ms)
-      .add("since_last_valid_ms", r.since_last_valid_ms).add("share_at_stop", r.share_at_stop)
-      .add("signal_cycle", static_cast<long long>(r.signal_cycle)).add("wall_s", r.wall_s)
+      .add("since_last_valid_ms", r.since_last_valid_ms)
+      .add("share_at_stop", r.share_at_stop)
+      .add("signal_cycle", static_cast<long long>(r.signal_cycle))
+      .add("wall_s", r.wall_s)
       .add("events_dropped", static_cast<long long>(r.events_dropped))
       .add("limited_cycles", static_cast<long long>(r.limited_cycles))
       .add("stale_states", static_cast<long long>(r.stale_states));
   JsonObject rt;
-  rt.add("sched_fifo", r.realtime.sched_fifo).add("mlockall", r.realtime.mlockall)
-      .add("stack_prefaulted", r.realtime.stack_prefaulted).add("priority", r.realtime.priority);
+  rt.add("sched_fifo", r.realtime.sched_fifo)
+      .add("mlockall", r.realtime.mlockall)
+      .add("stack_prefaulted", r.realtime.stack_prefaulted)
+      .add("priority", r.realtime.priority);
   j.raw("realtime", rt.str());
   j.raw("link", link_counters_json(r.link));
   j.raw("timing", timing_json(r.timing));
@@ -266,9 +280,15 @@ std::string result_json(const ControllerResult& r) {
     }
     phases += "]";
     JsonObject ej;
-    ej.add("strategy", strategy_name(e.strategy)).add("grasped", e.grasped).add("manipulated", e.manipulated)
-        .add("failed_phase", e.failed_phase).add("failure", e.failure).add("frames", e.frames)
-        .add("dropped_frames", e.dropped_frames).add("grip_n", e.grip_n).raw("phases", phases);
+    ej.add("strategy", strategy_name(e.strategy))
+        .add("grasped", e.grasped)
+        .add("manipulated", e.manipulated)
+        .add("failed_phase", e.failed_phase)
+        .add("failure", e.failure)
+        .add("frames", e.frames)
+        .add("dropped_frames", e.dropped_frames)
+        .add("grip_n", e.grip_n)
+        .raw("phases", phases);
     j.raw("execution", ej.str());
   }
   return j.str();
@@ -302,8 +322,10 @@ class DriverSide {
     const double steps = period_s / cfg.simulation.timestep_s;
     const int n = static_cast<int>(std::lround(steps));
     if (n < 1 || std::abs(steps - n) > 1e-6)
-      throw ConfigError("driver.period_ms: with the sim driver the period must be a whole number of "
-                        "simulation.timestep_s steps, got " + std::to_string(cfg.driver.period_ms) + " ms");
+      throw ConfigError(
+          "driver.period_ms: with the sim driver the period must be a whole number of "
+          "simulation.timestep_s steps, got " +
+          std::to_string(cfg.driver.period_ms) + " ms");
     sim_driver_ = std::make_unique<SimDriver>(*world_->plant, n);
     sim_io_ = std::make_unique<SimulatedHandIO>(*world_->plant, *world_->camera, 1);
     driver = sim_driver_.get();
@@ -316,8 +338,9 @@ class DriverSide {
     const UdpEndpoint ep = parse_udp_url(d.driver);
     const wire::MacKey key = resolve_link_key(d.key_file, d.insecure, "driver");
     if (d.insecure)
-      log.write(JsonLine("warning").add("message", "INSECURE: driver.insecure uses the all-zero key everyone knows; "
-                                                   "any local process can impersonate the hand. Lab debugging only."));
+      log.write(JsonLine("warning").add("message",
+                                        "INSECURE: driver.insecure uses the all-zero key everyone knows; "
+                                        "any local process can impersonate the hand. Lab debugging only."));
     udp_driver_ = std::make_unique<UdpDriver>(ep.host, ep.port, static_cast<std::int64_t>(d.max_packet_age_ms * 1e6),
                                               key, static_cast<std::int64_t>(d.handshake_timeout_ms * 1e6));
     if (!udp_driver_->handshake_failure().empty())
@@ -348,13 +371,18 @@ void log_loop_event(EventLog& log, const RealTimeLoop& loop, const DriverConfig&
       log.write(JsonLine("deadline_miss").add("cycle", static_cast<long long>(e.cycle)).add("overrun_ms", e.a));
       break;
     case RtEvent::ForceClamp:
-      log.write(JsonLine("force_clamp").add("cycle", static_cast<long long>(e.cycle))
-                    .add("finger", kFingerNames[static_cast<std::size_t>(e.a)]).add("force_n", e.b));
+      log.write(JsonLine("force_clamp")
+                    .add("cycle", static_cast<long long>(e.cycle))
+                    .add("finger", kFingerNames[static_cast<std::size_t>(e.a)])
+                    .add("force_n", e.b));
       break;
     case RtEvent::SafeState:
-      log.write(JsonLine("safe_state").add("cycle", static_cast<long long>(e.cycle))
+      log.write(JsonLine("safe_state")
+                    .add("cycle", static_cast<long long>(e.cycle))
                     .add("reason", stop_reason_name(static_cast<StopReason>(static_cast<int>(e.a))))
-                    .add("silence_ms", e.b).add("mode", d.safe_state).add("lift", d.safe_lift)
+                    .add("silence_ms", e.b)
+                    .add("mode", d.safe_state)
+                    .add("lift", d.safe_lift)
                     .add("holding", loop.holding_at_stop()));
       break;
     case RtEvent::Stopped:
@@ -430,8 +458,10 @@ class RtThread {
   RealtimeGrant start(const DriverConfig& d) {
     RealtimeGrant g;
     g.priority = d.rt_priority;
-    if (d.sched_fifo) g.mlockall = memory_.lock(g.mlock_error);
-    else g.mlock_error = g.sched_error = "driver.sched_fifo is false";
+    if (d.sched_fifo)
+      g.mlockall = memory_.lock(g.mlock_error);
+    else
+      g.mlock_error = g.sched_error = "driver.sched_fifo is false";
     std::future<RealtimeGrant> grant = granted_.get_future();
     thread_ = std::thread([this, g, fifo = d.sched_fifo, priority = d.rt_priority]() mutable {
       if (fifo) g.sched_fifo = set_fifo(priority, g.sched_error);
@@ -466,8 +496,12 @@ class RtThread {
 
 /// The run's last line in the event log.
 void log_end(EventLog& log, const ControllerResult& res) {
-  log.write(JsonLine("end").add("exit_code", res.exit_code).add("outcome", res.outcome).add("reason", res.reason)
-                .add("stop", stop_reason_name(res.stop)).add("stop_cycle", static_cast<long long>(res.stop_cycle))
+  log.write(JsonLine("end")
+                .add("exit_code", res.exit_code)
+                .add("outcome", res.outcome)
+                .add("reason", res.reason)
+                .add("stop", stop_reason_name(res.stop))
+                .add("stop_cycle", static_cast<long long>(res.stop_cycle))
                 .add("silence_at_stop_ms", res.silence_at_stop_ms)
                 .add("signal_cycle", static_cast<long long>(res.signal_cycle)));
 }
@@ -477,8 +511,11 @@ void log_end(EventLog& log, const ControllerResult& res) {
 bool start_realtime(RtThread& rt, const DriverConfig& d, EventLog& log, ControllerResult& res) {
   res.realtime = rt.start(d);
   JsonLine rl("realtime");
-  rl.add("mode", "thread").add("sched_fifo", res.realtime.sched_fifo).add("mlockall", res.realtime.mlockall)
-      .add("stack_prefaulted", res.realtime.stack_prefaulted).add("priority", d.rt_priority);
+  rl.add("mode", "thread")
+      .add("sched_fifo", res.realtime.sched_fifo)
+      .add("mlockall", res.realtime.mlockall)
+      .add("stack_prefaulted", res.realtime.stack_prefaulted)
+      .add("priority", d.rt_priority);
   if (!res.realtime.all()) rl.add("warning", "running without " + res.realtime.missing());
   log.write(rl);
   if (!res.realtime.all() && d.require_realtime) {
@@ -573,8 +610,8 @@ void map_exit_code(ControllerResult& res, const WorkOutcome& w) {
     res.outcome = "safety stop";
     res.reason = w.hand_stopped;
   } else if (report && !report->failure.empty()) {
-    const bool infeasible = (report->plan && !report->plan->feasible) ||
-                            report->failure.find("no feasible grasp") != std::string::npos;
+    const bool infeasible =
+        (report->plan && !report->plan->feasible) || report->failure.find("no feasible grasp") != std::string::npos;
     res.exit_code = infeasible ? kExitInfeasible : kExitExecutionFailed;
     res.outcome = infeasible ? "no feasible grasp" : "execution failed";
     res.reason = report->failed_phase + ": " + report->failure;
@@ -615,19 +652,23 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
   DriverSide io_side(cfg, period_s, log);
 
   // Samples for percentiles: at most ten minutes' worth (the histogram and counts cover all).
-  const std::size_t samples =
-      std::min<std::size_t>(opt.timing_samples, static_cast<std::size_t>(600.0 / period_s));
+  const std::size_t samples = std::min<std::size_t>(opt.timing_samples, static_cast<std::size_t>(600.0 / period_s));
   RealTimeLoop loop(*io_side.driver, *io_side.clock, settings, samples);
-  log.write(JsonLine("start").add("driver", d.driver).add("period_ms", d.period_ms)
-                .add("strategy", cfg.execution.strategy).add("idle_s", opt.idle_s)
-                .add("link_timeout_ms", d.link_timeout_ms).add("safe_state", d.safe_state));
+  log.write(JsonLine("start")
+                .add("driver", d.driver)
+                .add("period_ms", d.period_ms)
+                .add("strategy", cfg.execution.strategy)
+                .add("idle_s", opt.idle_s)
+                .add("link_timeout_ms", d.link_timeout_ms)
+                .add("safe_state", d.safe_state));
   EventDrain logger(log, loop, d);
 
   // The real-time thread (udp) or lockstep (sim: this thread steps the loop).
   RtThread rt(loop, *io_side.clock);
   if (sim) {
     loop.start(io_side.clock->now_ns());
-    log.write(JsonLine("realtime").add("mode", "lockstep").add("note", "sim driver: simulated time, no real-time thread"));
+    log.write(
+        JsonLine("realtime").add("mode", "lockstep").add("note", "sim driver: simulated time, no real-time thread"));
   } else if (!start_realtime(rt, d, log, res)) {
     return res;
   }
@@ -649,7 +690,8 @@ ControllerResult run_controller(const Config& cfg_in, const ControllerOptions& o
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   log.write(JsonLine("link").raw("counters", link_counters_json(res.link)));
   log.write(JsonLine("timing").raw("summary", timing_json(res.timing)));
-  log.write(JsonLine("safety").add("limited_cycles", static_cast<long long>(res.limited_cycles))
+  log.write(JsonLine("safety")
+                .add("limited_cycles", static_cast<long long>(res.limited_cycles))
                 .add("stale_states", static_cast<long long>(res.stale_states))
                 .add("events_dropped", static_cast<long long>(res.events_dropped)));
   log_end(log, res);

@@ -19,8 +19,13 @@
 namespace vgrasp {
 
 enum ExitCode : int {
-  kExitOk = 0, kExitInternal = 1, kExitInput = 2, kExitInfeasible = 3,
-  kExitExecutionFailed = 4, kExitSafetyStop = 5, kExitRefusedRealtime = 6,
+  kExitOk = 0,
+  kExitInternal = 1,
+  kExitInput = 2,
+  kExitInfeasible = 3,
+  kExitExecutionFailed = 4,
+  kExitSafetyStop = 5,
+  kExitRefusedRealtime = 6,
 };
 
 struct ControllerOptions {
@@ -57,22 +62,22 @@ std::string run_bare_loop(double period_ms, double seconds, bool fifo, int prior
 
 struct ControllerResult {
   int exit_code = kExitInternal;
-  std::string outcome;                   ///< success | execution failed | no feasible grasp | safety stop | refused
-  std::string reason;                    ///< the failure or the stop's reason
+  std::string outcome;  ///< success | execution failed | no feasible grasp | safety stop | refused
+  std::string reason;   ///< the failure or the stop's reason
   StopReason stop = StopReason::None;
   std::uint64_t stop_cycle = 0;
-  double silence_at_stop_ms = 0;         ///< watchdog silence (on-time cycles) when the stop was decided
-  double since_last_valid_ms = 0;        ///< loop-clock time from the last valid state to the first safe command
-  double share_at_stop = 1;              ///< valid-state share of the window then
-  std::uint64_t signal_cycle = 0;        ///< the loop's cycle when a signal came (0: none)
+  double silence_at_stop_ms = 0;   ///< watchdog silence (on-time cycles) when the stop was decided
+  double since_last_valid_ms = 0;  ///< loop-clock time from the last valid state to the first safe command
+  double share_at_stop = 1;        ///< valid-state share of the window then
+  std::uint64_t signal_cycle = 0;  ///< the loop's cycle when a signal came (0: none)
   std::optional<ExecutionReport> report;
   RealtimeGrant realtime;
   wire::LinkCounters link;
   TimingSummary timing;
   double wall_s = 0;
-  std::uint64_t events_dropped = 0;      ///< lesser events the logger missed (safety events never are)
-  std::uint64_t limited_cycles = 0;      ///< cycles in which the command limiter changed the command
-  std::uint64_t stale_states = 0;        ///< states refused for being older than driver.max_state_age_ms
+  std::uint64_t events_dropped = 0;  ///< lesser events the logger missed (safety events never are)
+  std::uint64_t limited_cycles = 0;  ///< cycles in which the command limiter changed the command
+  std::uint64_t stale_states = 0;    ///< states refused for being older than driver.max_state_age_ms
 };
 
 /// Runs the controller. Throws ConfigError / InputError for bad configuration (exit 2)

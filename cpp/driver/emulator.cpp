@@ -7,9 +7,9 @@
 #include <array>
 #include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <mutex>
 #include <thread>
@@ -27,10 +27,10 @@ namespace {
 
 constexpr std::int64_t kNsPerS = 1'000'000'000;
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kMaxDrainPerStep = 4096;       ///< datagrams read per step at most (a flood cannot starve physics)
-constexpr std::int64_t kCameraPollNs = 20'000'000;        ///< camera thread's wait for a request
-constexpr std::int64_t kCameraFaultPollNs = 1'000'000;    ///< ... when its faults may hold chunks back
-constexpr std::int64_t kStallSliceNs = 5'000'000;         ///< an injected stall sleeps in slices (to see `stop`)
+constexpr int kMaxDrainPerStep = 4096;              ///< datagrams read per step at most (a flood cannot starve physics)
+constexpr std::int64_t kCameraPollNs = 20'000'000;  ///< camera thread's wait for a request
+constexpr std::int64_t kCameraFaultPollNs = 1'000'000;  ///< ... when its faults may hold chunks back
+constexpr std::int64_t kStallSliceNs = 5'000'000;       ///< an injected stall sleeps in slices (to see `stop`)
 constexpr std::uint64_t kCommandSeedSalt = 0x5A17C0DE5EEDULL;
 constexpr std::uint64_t kCameraSeedSalt = 0xCA3E5A5EEDULL;
 
@@ -46,9 +46,12 @@ std::string num(double v) {
 
 const char* mode_name(wire::Mode m) {
   switch (m) {
-    case wire::Mode::Run: return "run";
-    case wire::Mode::Hold: return "hold";
-    case wire::Mode::Open: return "open";
+    case wire::Mode::Run:
+      return "run";
+    case wire::Mode::Hold:
+      return "hold";
+    case wire::Mode::Open:
+      return "open";
   }
   return "unknown";
 }
@@ -217,7 +220,7 @@ struct HandEmulator::Impl {
   wire::SequenceFilter filter;
   wire::LinkCounters filter_base{};  ///< counters of earlier controllers (before a reset)
   EventLog log;
-  std::int64_t t0_ns = 0;            ///< run()'s start on the clock
+  std::int64_t t0_ns = 0;  ///< run()'s start on the clock
 
   // scene snapshot for the camera thread
   std::vector<Eigen::Vector3d> outline_local;  ///< the object's bottom face in its own frame
@@ -246,7 +249,7 @@ struct HandEmulator::Impl {
   bool have_command = false;
   bool wd_hold = false;
   std::int64_t first_cmd_ns = 0;
-  std::int64_t last_accept_ns = 0;      ///< clock time of the last accepted command
+  std::int64_t last_accept_ns = 0;  ///< clock time of the last accepted command
   // The watchdog's time: the emulator's own time awake. Each wake-up adds the time since
   // the previous one, but at most two periods, so a stall of the emulator itself (the
   // host took its processor; the controller was most likely frozen too) does not count
@@ -254,10 +257,10 @@ struct HandEmulator::Impl {
   std::int64_t awake_ns = 0;
   std::int64_t prev_wake_ns = 0;
   std::int64_t last_accept_awake_ns = 0;  ///< awake_ns at the last accepted command
-  bool have_peer = false;               ///< a session is pinned
-  sockaddr_in peer{};                   ///< the pinned controller
+  bool have_peer = false;                 ///< a session is pinned
+  sockaddr_in peer{};                     ///< the pinned controller
   wire::MacKey session_key{};
-  bool have_pending = false;            ///< a HelloAck went out; its sender's first valid command pins it
+  bool have_pending = false;  ///< a HelloAck went out; its sender's first valid command pins it
   sockaddr_in pending_peer{};
   wire::MacKey pending_key{};
   static constexpr std::size_t kNonceMemory = 256;  ///< nonces of authentic Hellos seen (replays are ignored)
@@ -463,10 +466,12 @@ struct HandEmulator::Impl {
       if (version != 0 && version != wire::kVersion) {
         filter.count_decode_error(wire::DecodeError::BadVersion);
         if (version_errors_logged++ < 10)
-          log.write(event("bad_version").add("from", address_text(from)).add("version", static_cast<long long>(version))
+          log.write(event("bad_version")
+                        .add("from", address_text(from))
+                        .add("version", static_cast<long long>(version))
                         .add("message", "a peer speaks protocol version " + std::to_string(version) +
-                                            "; this hand controller speaks version " +
-                                            std::to_string(wire::kVersion) + " (docs/protocol.md)"));
+                                            "; this hand controller speaks version " + std::to_string(wire::kVersion) +
+                                            " (docs/protocol.md)"));
         continue;
       }
       if (wire::peek_type(rx.data(), len) == static_cast<std::uint8_t>(wire::Type::Hello)) {
@@ -513,7 +518,9 @@ struct HandEmulator::Impl {
     if (!have_command) {
       have_command = true;
       first_cmd_ns = now;
-      log.write(event("first_command").add("from", address_text(peer)).add("mode", mode_name(c.mode))
+      log.write(event("first_command")
+                    .add("from", address_text(peer))
+                    .add("mode", mode_name(c.mode))
                     .add("seq", static_cast<long long>(c.h.seq)));
     }
     if (wd_hold) {
@@ -572,8 +579,10 @@ struct HandEmulator::Impl {
     Plant& plant = *world.plant;
     const std::int64_t t_begin = clock->now_ns();
     wire::Command cmd;
-    if (drain(t_begin, cmd)) apply_command(cmd, t_begin);
-    else check_watchdog(t_begin);
+    if (drain(t_begin, cmd))
+      apply_command(cmd, t_begin);
+    else
+      check_watchdog(t_begin);
 
     const std::int64_t s0 = clock->now_ns();
     plant.step();
@@ -768,7 +777,7 @@ void HandEmulator::Impl::run(const std::atomic<bool>& stop) {
       const std::int64_t back = clock->now_ns();
       ++st.stalls;
       prev_wake_ns = back;  // the stall is the emulator's own: not watchdog time
-      due = back + P;  // a stall: the time base moves, nothing is caught up
+      due = back + P;       // a stall: the time base moves, nothing is caught up
       log.write(event("stall_end").add("stalled_ms", static_cast<double>(back - now) * 1e-6));
       continue;
     }
@@ -782,7 +791,8 @@ void HandEmulator::Impl::run(const std::atomic<bool>& stop) {
       st.skipped_steps += static_cast<std::uint64_t>(skip);
       due += skip * P;
       behind = max_catchup;
-      log.write(event("steps_skipped").add("skipped", static_cast<long long>(skip))
+      log.write(event("steps_skipped")
+                    .add("skipped", static_cast<long long>(skip))
                     .add("late_ms", static_cast<double>(late) * 1e-6));
     }
     while (due <= now) {

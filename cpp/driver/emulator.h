@@ -64,50 +64,51 @@ struct EmulatorOptions {
   int port = 0;                     ///< control channel; 0: any free port (camera: the chosen one + 1)
   double command_timeout_s = 0.05;  ///< command watchdog
   WatchdogHold watchdog_hold = WatchdogHold::Setpoints;
-  double command_max_age_s = 0;     ///< SequenceFilter age limit for commands; 0: off (see docs/emulator.md)
-  FaultRates faults;                ///< applied to outgoing states
-  bool faults_both_ways = true;     ///< loss and corruption also to incoming commands
-  bool camera_faults = false;       ///< the same rates applied to the camera's chunks
+  double command_max_age_s = 0;  ///< SequenceFilter age limit for commands; 0: off (see docs/emulator.md)
+  FaultRates faults;             ///< applied to outgoing states
+  bool faults_both_ways = true;  ///< loss and corruption also to incoming commands
+  bool camera_faults = false;    ///< the same rates applied to the camera's chunks
   std::uint64_t fault_seed = 1;
-  double stall_at_s = -1;           ///< < 0: none; else after the first accepted command
-  double stall_s = 0;               ///< length of the injected stall
-  double die_at_s = -1;             ///< < 0: none; else after the first accepted command
-  bool die_exits_process = true;    ///< dying kills the process (SIGKILL); false: run() returns (tests)
-  double duration_s = 0;            ///< 0: until `stop`
-  int max_catchup_steps = 50;       ///< late steps run back to back at most; the rest are skipped
-  std::string log_path;             ///< JSON-lines events; "" none, "-" standard error
-  wire::MacKey key{};               ///< the long-term key (session::resolve_link_key)
-  bool insecure = false;            ///< the key is the all-zero one (--insecure): logged loudly
+  double stall_at_s = -1;         ///< < 0: none; else after the first accepted command
+  double stall_s = 0;             ///< length of the injected stall
+  double die_at_s = -1;           ///< < 0: none; else after the first accepted command
+  bool die_exits_process = true;  ///< dying kills the process (SIGKILL); false: run() returns (tests)
+  double duration_s = 0;          ///< 0: until `stop`
+  int max_catchup_steps = 50;     ///< late steps run back to back at most; the rest are skipped
+  std::string log_path;           ///< JSON-lines events; "" none, "-" standard error
+  wire::MacKey key{};             ///< the long-term key (session::resolve_link_key)
+  bool insecure = false;          ///< the key is the all-zero one (--insecure): logged loudly
 
   /// Throws InputError naming the first bad option.
   void validate() const;
 };
 
 struct EmulatorStats {
-  std::uint64_t steps = 0;            ///< physics steps run
-  std::uint64_t late_steps = 0;       ///< of them, run one period or more after their due time
-  std::uint64_t skipped_steps = 0;    ///< due but not run (catch-up bound exceeded; the time base moved)
-  std::uint64_t late_wakeups = 0;     ///< wake-ups that needed a catch-up
-  std::uint64_t stalls = 0;           ///< injected stalls
-  std::int64_t worst_wake_late_ns = 0;   ///< worst lateness of a wake-up behind its due time
+  std::uint64_t steps = 0;                          ///< physics steps run
+  std::uint64_t late_steps = 0;                     ///< of them, run one period or more after their due time
+  std::uint64_t skipped_steps = 0;                  ///< due but not run (catch-up bound exceeded; the time base moved)
+  std::uint64_t late_wakeups = 0;                   ///< wake-ups that needed a catch-up
+  std::uint64_t stalls = 0;                         ///< injected stalls
+  std::int64_t worst_wake_late_ns = 0;              ///< worst lateness of a wake-up behind its due time
   std::int64_t step_ns_total = 0, step_ns_max = 0;  ///< wall time of Plant::step()
   std::int64_t tick_ns_total = 0, tick_ns_max = 0;  ///< wall time of a whole step (I/O included)
-  std::uint64_t states_sent = 0;      ///< offered to the state link
-  std::uint64_t watchdog_holds = 0;   ///< times the watchdog took over
+  std::uint64_t states_sent = 0;                    ///< offered to the state link
+  std::uint64_t watchdog_holds = 0;                 ///< times the watchdog took over
   std::uint64_t mode_changes = 0;
   std::uint64_t controller_changes = 0;  ///< a new pinned controller (a session from a new sender)
-  std::uint64_t hellos_answered = 0;  ///< Hellos answered with a HelloAck
-  std::uint64_t hellos_ignored = 0;   ///< authentic Hellos not answered: replayed, or another sender while a session lives
-  std::uint64_t foreign = 0;          ///< datagrams from a sender with no session (not the pinned or pending one): ignored
-  std::uint64_t sessions = 0;         ///< sessions pinned
-  wire::LinkCounters commands{};      ///< SequenceFilter verdicts, over all controllers
+  std::uint64_t hellos_answered = 0;     ///< Hellos answered with a HelloAck
+  std::uint64_t hellos_ignored =
+      0;                          ///< authentic Hellos not answered: replayed, or another sender while a session lives
+  std::uint64_t foreign = 0;      ///< datagrams from a sender with no session (not the pinned or pending one): ignored
+  std::uint64_t sessions = 0;     ///< sessions pinned
+  wire::LinkCounters commands{};  ///< SequenceFilter verdicts, over all controllers
   FaultCounters state_faults{}, command_faults{}, camera_faults{};
   std::uint64_t frame_requests = 0, frames_sent = 0, frames_dropped = 0;  ///< dropped: the camera's fault
   std::uint64_t frame_requests_ignored = 0;  ///< camera datagrams not answered (no session, forged, replayed, foreign)
-  bool died = false;                  ///< the die_at fault ended run() (die_exits_process false)
+  bool died = false;                         ///< the die_at fault ended run() (die_exits_process false)
   bool unstable = false;
   double hand_time_s = 0;
-  double object_z_mm = 0;             ///< the truth: the object's height (its pose's z) above the table, mm
+  double object_z_mm = 0;  ///< the truth: the object's height (its pose's z) above the table, mm
 };
 
 class HandEmulator {

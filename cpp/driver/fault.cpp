@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstring>
 #include <sstream>
-#include <utility>
 #include <string>
+#include <utility>
 
 #include "core/errors.h"
 

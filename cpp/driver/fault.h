@@ -20,11 +20,11 @@
 namespace vgrasp {
 
 struct FaultRates {
-  double loss = 0;        ///< share of datagrams dropped
-  double delay = 0;       ///< share held back by delay_ms
-  double duplicate = 0;   ///< share sent twice
-  double reorder = 0;     ///< share held back until the next datagram has gone
-  double corrupt = 0;     ///< share with one bit flipped (after the MAC was computed)
+  double loss = 0;       ///< share of datagrams dropped
+  double delay = 0;      ///< share held back by delay_ms
+  double duplicate = 0;  ///< share sent twice
+  double reorder = 0;    ///< share held back until the next datagram has gone
+  double corrupt = 0;    ///< share with one bit flipped (after the MAC was computed)
   double delay_ms = 10;
   bool any() const noexcept { return loss > 0 || delay > 0 || duplicate > 0 || reorder > 0 || corrupt > 0; }
   /// Throws InputError naming the first rate outside [0, 1] or a negative delay.

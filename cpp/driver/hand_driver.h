@@ -18,12 +18,12 @@
 namespace vgrasp {
 
 struct HandState {
-  std::int64_t hand_time_ns = 0;       ///< the hand controller's time of the readings
-  std::uint32_t status = 0;            ///< wire::StatusBits
+  std::int64_t hand_time_ns = 0;  ///< the hand controller's time of the readings
+  std::uint32_t status = 0;       ///< wire::StatusBits
   std::uint32_t late_steps = 0;
   std::uint32_t command_seq = 0;
-  std::array<JointVec, 4> q{};         ///< rad
-  std::array<double, 4> touch_n{};     ///< N
+  std::array<JointVec, 4> q{};      ///< rad
+  std::array<double, 4> touch_n{};  ///< N
   double lift_mm = 0;
   /// The state's estimated age at the loop's `now_ns` of the receive() call that returned
   /// it: how long ago the hand took these readings, on the loop's clock (UdpDriver: from
@@ -34,7 +34,7 @@ struct HandState {
 struct HandCommand {
   wire::Mode mode = wire::Mode::Hold;
   std::uint32_t heartbeat = 0;
-  std::array<JointVec, 4> q{};         ///< set-points, rad
+  std::array<JointVec, 4> q{};  ///< set-points, rad
   double lift_mm = 0;
 };
 

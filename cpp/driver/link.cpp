@@ -20,16 +20,26 @@ std::int64_t abs64(std::int64_t v) noexcept {
 
 const char* verdict_name(Verdict v) noexcept {
   switch (v) {
-    case Verdict::Accepted: return "accepted";
-    case Verdict::Corrupt: return "corrupt";
-    case Verdict::BadVersion: return "bad_version";
-    case Verdict::WrongType: return "wrong_type";
-    case Verdict::Duplicate: return "duplicate";
-    case Verdict::Reordered: return "reordered";
-    case Verdict::Late: return "late";
-    case Verdict::Unauthenticated: return "unauthenticated";
-    case Verdict::SeqJump: return "seq_jump";
-    case Verdict::OffClock: return "off_clock";
+    case Verdict::Accepted:
+      return "accepted";
+    case Verdict::Corrupt:
+      return "corrupt";
+    case Verdict::BadVersion:
+      return "bad_version";
+    case Verdict::WrongType:
+      return "wrong_type";
+    case Verdict::Duplicate:
+      return "duplicate";
+    case Verdict::Reordered:
+      return "reordered";
+    case Verdict::Late:
+      return "late";
+    case Verdict::Unauthenticated:
+      return "unauthenticated";
+    case Verdict::SeqJump:
+      return "seq_jump";
+    case Verdict::OffClock:
+      return "off_clock";
   }
   return "unknown";
 }
@@ -124,13 +134,22 @@ std::int64_t SequenceFilter::age_ns(std::int64_t stamp_ns, std::int64_t now_ns) 
 
 void SequenceFilter::count_decode_error(DecodeError e) noexcept {
   switch (e) {
-    case DecodeError::Ok: return;  // not an error: the caller should have called check()
+    case DecodeError::Ok:
+      return;  // not an error: the caller should have called check()
     case DecodeError::WrongSize:
     case DecodeError::BadMagic:
-    case DecodeError::BadValue: ++c_.corrupt; break;
-    case DecodeError::BadMac: ++c_.unauthenticated; break;
-    case DecodeError::BadVersion: ++c_.bad_version; break;
-    case DecodeError::WrongType: ++c_.wrong_type; break;
+    case DecodeError::BadValue:
+      ++c_.corrupt;
+      break;
+    case DecodeError::BadMac:
+      ++c_.unauthenticated;
+      break;
+    case DecodeError::BadVersion:
+      ++c_.bad_version;
+      break;
+    case DecodeError::WrongType:
+      ++c_.wrong_type;
+      break;
   }
   ++c_.received;
 }

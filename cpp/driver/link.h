@@ -22,13 +22,23 @@ struct LinkCounters {
   std::uint64_t reordered = 0;    ///< older than the newest accepted (overtaken), not seen before, within the age limit
   std::uint64_t late = 0;         ///< not a duplicate, and slower than the age limit (new or overtaken)
   std::uint64_t unauthenticated = 0;  ///< the MAC did not match (forged, corrupted, another key or session)
-  std::uint64_t seq_jump = 0;     ///< a sequence number too far ahead, not (yet) confirmed by the next one
-  std::uint64_t off_clock = 0;    ///< stamped earlier than the clock model allows by more than the age limit
-  std::uint64_t clock_steps = 0;  ///< times the clock model was re-learned (confirmed step); not a verdict
+  std::uint64_t seq_jump = 0;         ///< a sequence number too far ahead, not (yet) confirmed by the next one
+  std::uint64_t off_clock = 0;        ///< stamped earlier than the clock model allows by more than the age limit
+  std::uint64_t clock_steps = 0;      ///< times the clock model was re-learned (confirmed step); not a verdict
 };
 
-enum class Verdict { Accepted, Corrupt, BadVersion, WrongType, Duplicate, Reordered, Late, Unauthenticated, SeqJump,
-                     OffClock };
+enum class Verdict {
+  Accepted,
+  Corrupt,
+  BadVersion,
+  WrongType,
+  Duplicate,
+  Reordered,
+  Late,
+  Unauthenticated,
+  SeqJump,
+  OffClock
+};
 const char* verdict_name(Verdict v) noexcept;
 
 /// Sequence and age filter for one direction of a link (docs/protocol.md, "Link filter").
@@ -52,7 +62,7 @@ class SequenceFilter {
  public:
   static constexpr std::uint32_t kJumpWindow = 1000;  ///< 1 s of datagrams at 1 kHz
   static constexpr int kStepConfirm = 8;
-  static constexpr std::int64_t kMaxDriftPpm = 250;   ///< allowance; the design bound is +-200 ppm
+  static constexpr std::int64_t kMaxDriftPpm = 250;  ///< allowance; the design bound is +-200 ppm
 
   explicit SequenceFilter(std::int64_t max_age_ns = 0) noexcept : max_age_ns_(max_age_ns) {}
 
@@ -81,11 +91,11 @@ class SequenceFilter {
   std::uint64_t window_ = 0;  ///< bit k: newest_ - k was accepted
   bool have_jump_ = false;
   std::uint32_t jump_seq_ = 0;
-  std::int64_t floor_ns_ = 0;      ///< F
-  std::int64_t floor_at_ns_ = 0;   ///< receive time F was last updated
-  int step_run_ = 0;               ///< disagreeing datagrams in a row
-  std::int64_t step_min_ns_ = 0;   ///< their smallest (receive - stamp)
-  std::int64_t step_first_ns_ = 0; ///< the first one's (receive - stamp)
+  std::int64_t floor_ns_ = 0;       ///< F
+  std::int64_t floor_at_ns_ = 0;    ///< receive time F was last updated
+  int step_run_ = 0;                ///< disagreeing datagrams in a row
+  std::int64_t step_min_ns_ = 0;    ///< their smallest (receive - stamp)
+  std::int64_t step_first_ns_ = 0;  ///< the first one's (receive - stamp)
 };
 
 }  // namespace vgrasp::wire

@@ -138,13 +138,20 @@ bool valid_mode(std::uint8_t m) noexcept {
 
 const char* decode_error_name(DecodeError e) noexcept {
   switch (e) {
-    case DecodeError::Ok: return "ok";
-    case DecodeError::WrongSize: return "wrong_size";
-    case DecodeError::BadMagic: return "bad_magic";
-    case DecodeError::BadVersion: return "bad_version";
-    case DecodeError::WrongType: return "wrong_type";
-    case DecodeError::BadMac: return "bad_mac";
-    case DecodeError::BadValue: return "bad_value";
+    case DecodeError::Ok:
+      return "ok";
+    case DecodeError::WrongSize:
+      return "wrong_size";
+    case DecodeError::BadMagic:
+      return "bad_magic";
+    case DecodeError::BadVersion:
+      return "bad_version";
+    case DecodeError::WrongType:
+      return "wrong_type";
+    case DecodeError::BadMac:
+      return "bad_mac";
+    case DecodeError::BadValue:
+      return "bad_value";
   }
   return "unknown";
 }

@@ -18,10 +18,10 @@
 namespace vgrasp::wire {
 
 constexpr std::uint16_t kMagic = 0x4756;  ///< bytes 'V' 'G' on the wire
-constexpr std::uint8_t kVersion = 2;  ///< version 1 (CRC32, no authentication) is refused
+constexpr std::uint8_t kVersion = 2;      ///< version 1 (CRC32, no authentication) is refused
 
-constexpr std::size_t kKeyBytes = 32;   ///< long-term and session keys
-constexpr std::size_t kMacBytes = 16;   ///< the MAC at the end of every datagram
+constexpr std::size_t kKeyBytes = 32;  ///< long-term and session keys
+constexpr std::size_t kMacBytes = 16;  ///< the MAC at the end of every datagram
 constexpr std::size_t kNonceBytes = 16;
 
 /// A 256-bit key: the long-term shared key (key file) or a session key.
@@ -50,11 +50,11 @@ enum class Mode : std::uint8_t { Run = 1, Hold = 2, Open = 3 };
 
 /// Status bits of a state packet.
 enum StatusBits : std::uint32_t {
-  kStatusRunning = 1u << 0,        ///< the servo loop is tracking commands
-  kStatusWatchdogHold = 1u << 1,   ///< no valid command for too long: holding on its own
-  kStatusStepLate = 1u << 2,       ///< the step this packet reports ran late
-  kStatusSafeHold = 1u << 3,       ///< holding because commanded (Mode::Hold)
-  kStatusSafeOpen = 1u << 4,       ///< opening because commanded (Mode::Open)
+  kStatusRunning = 1u << 0,       ///< the servo loop is tracking commands
+  kStatusWatchdogHold = 1u << 1,  ///< no valid command for too long: holding on its own
+  kStatusStepLate = 1u << 2,      ///< the step this packet reports ran late
+  kStatusSafeHold = 1u << 3,      ///< holding because commanded (Mode::Hold)
+  kStatusSafeOpen = 1u << 4,      ///< opening because commanded (Mode::Open)
 };
 
 constexpr std::size_t kHeaderBytes = 16;
@@ -75,20 +75,20 @@ struct Header {
 
 struct State {
   Header h;
-  std::int64_t hand_time_ns = 0;       ///< the controller's time of these readings
-  std::uint32_t status = 0;            ///< StatusBits
-  std::uint32_t late_steps = 0;        ///< steps the controller has run late since it started
-  std::uint32_t command_seq = 0;       ///< sequence number of the last valid command applied
-  std::array<double, 16> joints{};     ///< rad, finger-major (thumb j0..j3, index, middle, ring)
-  std::array<double, 4> touch_n{};     ///< fingertip normal force, N
-  double lift_mm = 0;                  ///< the arm's lift axis reading
+  std::int64_t hand_time_ns = 0;    ///< the controller's time of these readings
+  std::uint32_t status = 0;         ///< StatusBits
+  std::uint32_t late_steps = 0;     ///< steps the controller has run late since it started
+  std::uint32_t command_seq = 0;    ///< sequence number of the last valid command applied
+  std::array<double, 16> joints{};  ///< rad, finger-major (thumb j0..j3, index, middle, ring)
+  std::array<double, 4> touch_n{};  ///< fingertip normal force, N
+  double lift_mm = 0;               ///< the arm's lift axis reading
 };
 
 struct Command {
   Header h;
   Mode mode = Mode::Hold;
-  std::uint32_t heartbeat = 0;         ///< the real-time loop's cycle counter
-  std::array<double, 16> joints{};     ///< set-points, rad, finger-major
+  std::uint32_t heartbeat = 0;      ///< the real-time loop's cycle counter
+  std::array<double, 16> joints{};  ///< set-points, rad, finger-major
   double lift_mm = 0;
 };
 
@@ -119,9 +119,9 @@ struct FrameChunkHeader {
   std::uint32_t frame_id = 0;
   std::uint16_t width = 0, height = 0;
   std::uint16_t chunk_index = 0, chunk_count = 0;
-  std::uint32_t offset = 0;            ///< first pixel byte of this chunk within the frame
-  std::uint32_t length = 0;            ///< pixel bytes in this chunk
-  std::int64_t hand_time_ns = 0;       ///< when the frame was taken (controller's time)
+  std::uint32_t offset = 0;       ///< first pixel byte of this chunk within the frame
+  std::uint32_t length = 0;       ///< pixel bytes in this chunk
+  std::int64_t hand_time_ns = 0;  ///< when the frame was taken (controller's time)
 };
 
 /// Why a datagram was not acted upon (or Ok). BadMac: the MAC does not match under the

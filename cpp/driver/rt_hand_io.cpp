@@ -46,8 +46,10 @@ void RtHandIO::post() {
   // full the loop is not running, which the caller finds out next.
   while (!loop_.post(sp_)) {
     if (!loop_.running()) stopped();
-    if (lockstep_) loop_.cycle();
-    else std::this_thread::sleep_for(std::chrono::microseconds(100));
+    if (lockstep_)
+      loop_.cycle();
+    else
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
   }
 }
 
@@ -94,8 +96,10 @@ void RtHandIO::finish() {
   ++sp_.seq;
   sp_.finish = true;
   for (int i = 0; i < 1000 && !loop_.post(sp_); ++i) {
-    if (lockstep_) loop_.cycle();
-    else std::this_thread::sleep_for(std::chrono::microseconds(100));
+    if (lockstep_)
+      loop_.cycle();
+    else
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
   }
 }
 

@@ -11,22 +11,38 @@ namespace vgrasp {
 
 const char* stop_reason_name(StopReason r) noexcept {
   switch (r) {
-    case StopReason::None: return "none";
-    case StopReason::Finished: return "finished";
-    case StopReason::LinkTimeout: return "link timeout";
-    case StopReason::DegradedLink: return "degraded link";
-    case StopReason::VisionStall: return "vision thread stalled";
-    case StopReason::ForceLimit: return "force limit";
-    case StopReason::Signal: return "signal";
-    case StopReason::HandFault: return "hand fault";
-    case StopReason::Internal: return "internal error";
-    case StopReason::CommandLost: return "commands not reaching the hand";
-    case StopReason::Overrun: return "overrun";
-    case StopReason::JointLimit: return "joint limit";
-    case StopReason::JointSpeed: return "joint speed";
-    case StopReason::HandClockFrozen: return "hand clock frozen";
-    case StopReason::SensorFault: return "sensor fault";
-    case StopReason::SendFailure: return "send failure";
+    case StopReason::None:
+      return "none";
+    case StopReason::Finished:
+      return "finished";
+    case StopReason::LinkTimeout:
+      return "link timeout";
+    case StopReason::DegradedLink:
+      return "degraded link";
+    case StopReason::VisionStall:
+      return "vision thread stalled";
+    case StopReason::ForceLimit:
+      return "force limit";
+    case StopReason::Signal:
+      return "signal";
+    case StopReason::HandFault:
+      return "hand fault";
+    case StopReason::Internal:
+      return "internal error";
+    case StopReason::CommandLost:
+      return "commands not reaching the hand";
+    case StopReason::Overrun:
+      return "overrun";
+    case StopReason::JointLimit:
+      return "joint limit";
+    case StopReason::JointSpeed:
+      return "joint speed";
+    case StopReason::HandClockFrozen:
+      return "hand clock frozen";
+    case StopReason::SensorFault:
+      return "sensor fault";
+    case StopReason::SendFailure:
+      return "send failure";
   }
   return "unknown";
 }
@@ -58,7 +74,6 @@ double percentile(std::vector<float> v, double p) {
   const double hi = *std::min_element(v.begin() + static_cast<std::ptrdiff_t>(k) + 1, v.end());
   return lo + (rank - static_cast<double>(k)) * (hi - lo);
 }
-
 
 namespace {
 
@@ -100,7 +115,8 @@ RealTimeLoop::RealTimeLoop(HandDriver& driver, Clock& clock, const RtSettings& s
   CommandLimits lim;
   for (std::size_t f = 0; f < 4; ++f)
     for (std::size_t j = 0; j < 4; ++j)
-      lim.joint[f][j] = AxisLimits{s.q_min[f][j], s.q_max[f][j], s.joint_speed_max, s.joint_accel_max, s.joint_jerk_max};
+      lim.joint[f][j] =
+          AxisLimits{s.q_min[f][j], s.q_max[f][j], s.joint_speed_max, s.joint_accel_max, s.joint_jerk_max};
   // The lift has no jerk limit of its own (its servo's dynamics are slow next to the fingers').
   lim.lift = AxisLimits{s.lift_min_mm, s.lift_max_mm, s.lift_speed_max, s.lift_accel_max, 1e12};
   limiter_ = CommandLimiter(lim, static_cast<double>(s.period_ns) * 1e-9);
@@ -146,8 +162,8 @@ void RealTimeLoop::trip(StopReason r, std::int64_t now, double what, double valu
     for (double t : state_.touch_n) touching += t >= s_.holding_n;
   holding_at_stop_ = touching >= 2;
   // Open only when configured, and never dropping a held object unless that is configured too.
-  safe_open_ = r != StopReason::Finished && s_.safe_mode == wire::Mode::Open &&
-               (!holding_at_stop_ || s_.open_releases_object);
+  safe_open_ =
+      r != StopReason::Finished && s_.safe_mode == wire::Mode::Open && (!holding_at_stop_ || s_.open_releases_object);
   // Hold: where the commands come to rest, braking now (the hand keeps its grip: set-points
   // at the measured joints would relax the squeeze).
   safe_q_ = cmd_.q;
@@ -162,7 +178,8 @@ void RealTimeLoop::trip(StopReason r, std::int64_t now, double what, double valu
   if (r == StopReason::ForceLimit && state_fresh_) {
     const auto mask = static_cast<std::uint32_t>((std::uint64_t{1} << s_.force_filter_m) - 1);
     for (std::size_t f = 0; f < 4; ++f) {
-      backoff_[f] = __builtin_popcount(over_hist_[f] & mask) >= s_.force_filter_n || state_.touch_n[f] > s_.force_limit_n;
+      backoff_[f] =
+          __builtin_popcount(over_hist_[f] & mask) >= s_.force_filter_n || state_.touch_n[f] > s_.force_limit_n;
       if (backoff_[f]) safe_q_[f] = state_.q[f];
     }
   }
@@ -177,7 +194,8 @@ void RealTimeLoop::check_monitors(std::int64_t now, bool fresh) noexcept {
   // Measured joints beyond their limits (plus tolerance).
   for (std::size_t f = 0; f < 4; ++f)
     for (std::size_t j = 0; j < 4; ++j)
-      if (s_.q_stop_max[f][j] > s_.q_stop_min[f][j] && (st.q[f][j] < s_.q_stop_min[f][j] || st.q[f][j] > s_.q_stop_max[f][j]))
+      if (s_.q_stop_max[f][j] > s_.q_stop_min[f][j] &&
+          (st.q[f][j] < s_.q_stop_min[f][j] || st.q[f][j] > s_.q_stop_max[f][j]))
         return trip(StopReason::JointLimit, now, static_cast<double>(4 * f + j), st.q[f][j]);
   // Measured joint velocities over a baseline of states, on the hand's clock (one
   // reading's noise divided by one period would be a velocity of its own).
@@ -209,7 +227,7 @@ void RealTimeLoop::check_monitors(std::int64_t now, bool fresh) noexcept {
       return trip(StopReason::SensorFault, now, static_cast<double>(f), t);
     double trail = 0;
     if (cmd_.mode == wire::Mode::Run && !clamped_[f])
-      for (std::size_t j = 1; j < 4; ++j) trail = std::max(trail, cmd_.q[f][j] - st.q[f][j]);  // flexion: pressing is + 
+      for (std::size_t j = 1; j < 4; ++j) trail = std::max(trail, cmd_.q[f][j] - st.q[f][j]);  // flexion: pressing is +
     stuck_[f] = (t <= s_.stuck_zero_n && trail >= s_.press_error_rad) ? stuck_[f] + 1 : 0;
     if (stuck_[f] >= s_.stuck_cycles) return trip(StopReason::SensorFault, now, static_cast<double>(f), t);
   }
@@ -347,8 +365,10 @@ bool RealTimeLoop::cycle() noexcept {
       was_stale_ = true;
     } else if (advanced) {
       // The command echo must follow ours: the hand applies what we send.
-      if (have_state_ && static_cast<std::int32_t>(in.command_seq - last_echo_) <= 0) ++echo_stuck_;
-      else echo_stuck_ = 0;
+      if (have_state_ && static_cast<std::int32_t>(in.command_seq - last_echo_) <= 0)
+        ++echo_stuck_;
+      else
+        echo_stuck_ = 0;
       last_echo_ = in.command_seq;
       state_ = in;
       have_state_ = true;
@@ -422,7 +442,8 @@ bool RealTimeLoop::cycle() noexcept {
     } else if (!s_.limiter && have_state_ &&
                *std::max_element(state_.touch_n.begin(), state_.touch_n.end()) > s_.force_limit_n) {
       trip(StopReason::ForceLimit, now);  // the bare loop of benchmarks: the plain rule
-    } else if (s_.limiter && (check_monitors(now, fresh_in), reason_.load(std::memory_order_relaxed) != StopReason::None)) {
+    } else if (s_.limiter &&
+               (check_monitors(now, fresh_in), reason_.load(std::memory_order_relaxed) != StopReason::None)) {
       // a monitor tripped
     } else if (silence_ns_ >= link_limit && (since_stall_ >= s_.stall_grace_cycles || !s_.limiter)) {
       trip(frozen_ ? StopReason::HandClockFrozen : StopReason::LinkTimeout, now);

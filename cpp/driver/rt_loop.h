@@ -32,21 +32,21 @@ namespace vgrasp {
 
 enum class StopReason : std::uint8_t {
   None = 0,
-  Finished,       ///< the vision/servo thread said it is done
-  LinkTimeout,    ///< no valid state for link_timeout
-  DegradedLink,   ///< valid-state share under the minimum over the window
-  VisionStall,    ///< no set-point from the vision/servo thread for vision_timeout
-  ForceLimit,     ///< a tactile reading above the absolute limit
-  Signal,         ///< SIGINT / SIGTERM (or request_stop)
-  HandFault,      ///< the driver reported the hand unusable (simulation diverged)
-  Internal,       ///< the vision/servo thread failed (an internal error): stop the hand
-  CommandLost,    ///< the hand says it holds on its own watchdog, or its echo stopped following our commands
-  Overrun,        ///< the controller itself stalled beyond its budget
-  JointLimit,     ///< a measured joint beyond its limit (plus tolerance)
-  JointSpeed,     ///< a measured joint velocity beyond its stop limit
-  HandClockFrozen,///< states keep coming but the hand's clock does not advance
-  SensorFault,    ///< an implausible tactile reading (negative, non-finite, stuck at zero while pressing)
-  SendFailure,    ///< commands could not be sent, cycle after cycle
+  Finished,         ///< the vision/servo thread said it is done
+  LinkTimeout,      ///< no valid state for link_timeout
+  DegradedLink,     ///< valid-state share under the minimum over the window
+  VisionStall,      ///< no set-point from the vision/servo thread for vision_timeout
+  ForceLimit,       ///< a tactile reading above the absolute limit
+  Signal,           ///< SIGINT / SIGTERM (or request_stop)
+  HandFault,        ///< the driver reported the hand unusable (simulation diverged)
+  Internal,         ///< the vision/servo thread failed (an internal error): stop the hand
+  CommandLost,      ///< the hand says it holds on its own watchdog, or its echo stopped following our commands
+  Overrun,          ///< the controller itself stalled beyond its budget
+  JointLimit,       ///< a measured joint beyond its limit (plus tolerance)
+  JointSpeed,       ///< a measured joint velocity beyond its stop limit
+  HandClockFrozen,  ///< states keep coming but the hand's clock does not advance
+  SensorFault,      ///< an implausible tactile reading (negative, non-finite, stuck at zero while pressing)
+  SendFailure,      ///< commands could not be sent, cycle after cycle
 };
 const char* stop_reason_name(StopReason r) noexcept;
 /// A stop for safety (exit code 5) rather than the normal end.
@@ -61,7 +61,7 @@ struct RtSettings {
   std::int64_t vision_timeout_ns = 500'000'000;
   double force_limit_n = 8.0;
   double force_clamp_n = 4.0;
-  double force_release_share = 0.9;   ///< a clamped finger is released below this share of the clamp
+  double force_release_share = 0.9;  ///< a clamped finger is released below this share of the clamp
   std::int64_t stall_threshold_ns = 2'000'000;
   int safe_linger_cycles = 100;
   wire::Mode safe_mode = wire::Mode::Hold;
@@ -69,29 +69,29 @@ struct RtSettings {
   std::array<JointVec, 4> q_open{};          ///< the open posture (safe_mode Open)
 
   // ---- command limits (command_limiter.h); q_min/q_max above are the position limits
-  bool limiter = true;                 ///< false: benchmarks only (bench_rt.py's comparison)
-  double joint_speed_max = 8.0;        ///< rad/s, every joint
-  double joint_accel_max = 400.0;      ///< rad/s^2
-  double joint_jerk_max = 40000.0;     ///< rad/s^3
+  bool limiter = true;              ///< false: benchmarks only (bench_rt.py's comparison)
+  double joint_speed_max = 8.0;     ///< rad/s, every joint
+  double joint_accel_max = 400.0;   ///< rad/s^2
+  double joint_jerk_max = 40000.0;  ///< rad/s^3
   double lift_min_mm = 0, lift_max_mm = 150;
-  double lift_speed_max = 100.0;       ///< mm/s
-  double lift_accel_max = 2000.0;      ///< mm/s^2
+  double lift_speed_max = 100.0;   ///< mm/s
+  double lift_accel_max = 2000.0;  ///< mm/s^2
 
   // ---- measured-state monitors
   std::array<JointVec, 4> q_stop_min{}, q_stop_max{};  ///< a measured joint outside: JointLimit (all 0: off)
-  double joint_speed_stop = 25.0;      ///< rad/s over speed_baseline_cycles states: JointSpeed
+  double joint_speed_stop = 25.0;                      ///< rad/s over speed_baseline_cycles states: JointSpeed
   int speed_baseline_cycles = 10;
-  std::int64_t max_state_age_ns = 10'000'000;  ///< older states are never used for a command
-  int stall_grace_cycles = 2;          ///< on-time cycles after an own stall before silence counts
+  std::int64_t max_state_age_ns = 10'000'000;      ///< older states are never used for a command
+  int stall_grace_cycles = 2;                      ///< on-time cycles after an own stall before silence counts
   std::int64_t overrun_max_stall_ns = 10'000'000;  ///< one wake-up later than this: Overrun
   std::int64_t overrun_window_ns = 1'000'000'000;
-  int overrun_max_late = 5;            ///< more late wake-ups (> stall_threshold) than this in the window: Overrun
+  int overrun_max_late = 5;  ///< more late wake-ups (> stall_threshold) than this in the window: Overrun
   int force_filter_n = 3, force_filter_m = 5;  ///< force limit (and negative reading): N of the last M states
-  double tactile_negative_n = -0.2;    ///< a reading below: implausible
-  double stuck_zero_n = 0.05;          ///< a reading at most this ...
-  double press_error_rad = 0.3;        ///< ... while a flexion joint trails its command by this ...
-  int stuck_cycles = 150;              ///< ... for this many states: SensorFault
-  int send_fail_cycles = 10;           ///< consecutive cycles whose send failed: SendFailure
+  double tactile_negative_n = -0.2;            ///< a reading below: implausible
+  double stuck_zero_n = 0.05;                  ///< a reading at most this ...
+  double press_error_rad = 0.3;                ///< ... while a flexion joint trails its command by this ...
+  int stuck_cycles = 150;                      ///< ... for this many states: SensorFault
+  int send_fail_cycles = 10;                   ///< consecutive cycles whose send failed: SendFailure
 
   // ---- the safe state
   double holding_n = 0.3;              ///< two fingers reading this: an object is held
@@ -108,23 +108,32 @@ struct RtSettings {
 
 /// From the vision/servo thread to the loop.
 struct Setpoint {
-  std::uint64_t seq = 0;               ///< increasing; the loop uses the newest
+  std::uint64_t seq = 0;  ///< increasing; the loop uses the newest
   std::array<JointVec, 4> q{};
   double lift_mm = 0;
-  bool finish = false;                 ///< the execution is over: hold and stop
+  bool finish = false;  ///< the execution is over: hold and stop
 };
 
 /// From the loop to the vision/servo thread.
 struct StateSample {
   std::uint64_t cycle = 0;
   std::int64_t loop_time_ns = 0;
-  bool have_state = false;             ///< a valid state has come at all
+  bool have_state = false;  ///< a valid state has come at all
   HandState state;
   StopReason stopped = StopReason::None;
 };
 
 struct RtEvent {
-  enum Kind : std::uint8_t { Stall, ForceClamp, SafeState, Stopped, BadSetpoint, Deadline, StaleState, StopDetail } kind = Stall;
+  enum Kind : std::uint8_t {
+    Stall,
+    ForceClamp,
+    SafeState,
+    Stopped,
+    BadSetpoint,
+    Deadline,
+    StaleState,
+    StopDetail
+  } kind = Stall;
   std::uint64_t cycle = 0;
   std::int64_t time_ns = 0;
   /// Stall: lateness ms; ForceClamp: finger, N; SafeState: reason, silence ms; Deadline:
@@ -140,8 +149,8 @@ struct RtEvent {
 class CycleTiming {
  public:
   /// Upper edges (µs) of the period-jitter histogram's bins; a last bin takes the rest.
-  static constexpr std::array<double, 16> kBinEdgesUs = {1, 2, 5, 10, 20, 50, 100, 200, 500,
-                                                         1e3, 2e3, 5e3, 1e4, 2e4, 5e4, 1e5};
+  static constexpr std::array<double, 16> kBinEdgesUs = {1,   2,   5,   10,  20,  50,  100, 200,
+                                                         500, 1e3, 2e3, 5e3, 1e4, 2e4, 5e4, 1e5};
 
   explicit CycleTiming(std::size_t capacity = 0) {
     lateness_us_.reserve(capacity);
@@ -151,7 +160,8 @@ class CycleTiming {
   void record(std::int64_t lateness_ns, std::int64_t period_ns, std::int64_t nominal_ns) noexcept;
   /// The cycle's compute time, wake-up to send (steady clock), in ns.
   void record_compute(std::int64_t ns) noexcept {
-    if (compute_us_.size() < compute_us_.capacity()) compute_us_.push_back(static_cast<float>(static_cast<double>(ns) * 1e-3));
+    if (compute_us_.size() < compute_us_.capacity())
+      compute_us_.push_back(static_cast<float>(static_cast<double>(ns) * 1e-3));
   }
   void count_miss(std::uint64_t n = 1) noexcept { misses_ += n; }
   void count_stall() noexcept { ++stalls_; }
@@ -256,17 +266,17 @@ class RealTimeLoop {
 
   HandState state_{};
   bool have_state_ = false;
-  bool state_fresh_ = false;           ///< the state's age is within max_state_age_ns
-  std::int64_t state_taken_ns_ = 0;    ///< loop time of the newest valid state's readings
-  std::int64_t silence_ns_ = 0;        ///< age of the newest valid state (or time since start)
-  int since_stall_ = 1 << 30;          ///< on-time cycles since the last own stall
-  bool frozen_ = false;                ///< the last state that came did not advance the hand's clock
+  bool state_fresh_ = false;         ///< the state's age is within max_state_age_ns
+  std::int64_t state_taken_ns_ = 0;  ///< loop time of the newest valid state's readings
+  std::int64_t silence_ns_ = 0;      ///< age of the newest valid state (or time since start)
+  int since_stall_ = 1 << 30;        ///< on-time cycles since the last own stall
+  bool frozen_ = false;              ///< the last state that came did not advance the hand's clock
   std::uint64_t stale_count_ = 0;
   bool was_stale_ = false;
   std::array<std::int64_t, 64> late_times_{};  ///< loop times of the last late wake-ups (ring)
   std::size_t late_pos_ = 0, late_fill_ = 0;
   std::uint32_t last_echo_ = 0;
-  int echo_stuck_ = 0;                 ///< states in a row whose command echo did not advance
+  int echo_stuck_ = 0;                                     ///< states in a row whose command echo did not advance
   std::array<std::uint32_t, 4> over_hist_{}, neg_hist_{};  ///< per finger: bit i = over the limit i states ago
   std::array<int, 4> stuck_{};
   std::array<std::array<JointVec, 4>, 32> q_hist_{};  ///< measured joints of the last states (ring)
@@ -296,7 +306,7 @@ class RealTimeLoop {
   std::array<JointVec, 4> safe_q_{};
   double safe_lift_ = 0;
   bool safe_open_ = false, holding_at_stop_ = false, safe_moving_ = false;
-  std::array<bool, 4> backoff_{};      ///< fingers backing off after a force-limit stop
+  std::array<bool, 4> backoff_{};  ///< fingers backing off after a force-limit stop
 };
 
 }  // namespace vgrasp

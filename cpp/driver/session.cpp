@@ -90,8 +90,7 @@ void write_key_file(const std::string& path) {
 wire::MacKey resolve_link_key(const std::string& key_file, bool insecure, const char* who_) {
   wire::crypto_init();
   const std::string who = *who_ ? std::string(who_) + ": " : std::string();
-  if (insecure && !key_file.empty())
-    throw InputError(who + "give a key file or --insecure, not both");
+  if (insecure && !key_file.empty()) throw InputError(who + "give a key file or --insecure, not both");
   if (insecure) return wire::insecure_key();
   if (key_file.empty())
     throw InputError(who +

@@ -33,9 +33,7 @@ class SpscRing {
     tail_.store((t + 1) & (N - 1), std::memory_order_release);
     return true;
   }
-  bool empty() const noexcept {
-    return tail_.load(std::memory_order_acquire) == head_.load(std::memory_order_acquire);
-  }
+  bool empty() const noexcept { return tail_.load(std::memory_order_acquire) == head_.load(std::memory_order_acquire); }
 
  private:
   std::array<T, N> buf_{};
@@ -66,8 +64,8 @@ class TripleBuffer {
  private:
   static constexpr std::uint8_t kFresh = 0x4, kIndex = 0x3;
   std::array<T, 3> slots_{};
-  std::uint8_t write_ = 0;                 ///< writer's slot
-  std::uint8_t read_ = 1;                  ///< reader's slot
+  std::uint8_t write_ = 0;  ///< writer's slot
+  std::uint8_t read_ = 1;   ///< reader's slot
   alignas(64) std::atomic<std::uint8_t> middle_{2};
 };
 

@@ -21,8 +21,7 @@ std::string where(const std::string& host, int port) { return host + ":" + std::
 /// An IPv4 address (dotted quad, or "localhost") and port; throws InputError.
 sockaddr_in address(const std::string& host, int port, int min_port) {
   if (port < min_port || port > 65535)
-    throw InputError("udp: port of " + where(host, port) + " must be within " + std::to_string(min_port) +
-                     "..65535");
+    throw InputError("udp: port of " + where(host, port) + " must be within " + std::to_string(min_port) + "..65535");
   sockaddr_in a{};
   a.sin_family = AF_INET;
   a.sin_port = htons(static_cast<std::uint16_t>(port));
@@ -141,7 +140,8 @@ bool UdpSocket::wait_readable(std::int64_t timeout_ns) noexcept {
   for (;;) {
     const std::int64_t left = deadline - now();
     pollfd p{fd_, POLLIN, 0};
-    timespec ts{static_cast<time_t>(left > 0 ? left / 1000000000 : 0), static_cast<long>(left > 0 ? left % 1000000000 : 0)};
+    timespec ts{static_cast<time_t>(left > 0 ? left / 1000000000 : 0),
+                static_cast<long>(left > 0 ? left % 1000000000 : 0)};
     const int r = ::ppoll(&p, 1, &ts, nullptr);
     if (r > 0 && (p.revents & POLLIN) != 0) return true;
     if (r < 0 && errno != EINTR) return false;

@@ -74,8 +74,8 @@ void UdpDriver::handshake(const std::string& where, const wire::MacKey& key, std
   wire::random_nonce(a);
   wire::random_nonce(b);
   session_ = wire::derive_session_key(key, a, b);
-  handshake_failure_ = "no answer to the session handshake from " + where + " within " + ms +
-                       " ms: is a protocol-" + std::to_string(wire::kVersion) +
+  handshake_failure_ = "no answer to the session handshake from " + where + " within " + ms + " ms: is a protocol-" +
+                       std::to_string(wire::kVersion) +
                        " hand controller listening there, with the same key (or both --insecure)? A hand "
                        "controller ignores a new controller while another one's session is alive";
 }
@@ -90,7 +90,8 @@ long UdpDriver::receive_one(std::int64_t& realtime_stamp_ns, bool& stamped) noex
   msg.msg_control = control;
   msg.msg_controllen = sizeof control;
   ssize_t n = recvmsg(sock_.fd(), &msg, MSG_DONTWAIT | MSG_TRUNC);
-  if (n < 0 && errno == ECONNREFUSED) n = recvmsg(sock_.fd(), &msg, MSG_DONTWAIT | MSG_TRUNC);  // a reported refusal, not data
+  if (n < 0 && errno == ECONNREFUSED)
+    n = recvmsg(sock_.fd(), &msg, MSG_DONTWAIT | MSG_TRUNC);  // a reported refusal, not data
   if (n < 0) return -1;
   for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
     if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {

@@ -1,7 +1,8 @@
 // Grasp planning (§5): quality, GA, exhaustive reference, trajectories, whole planner.
 #include <pybind11/pybind11.h>
-#include <chrono>
 #include <pybind11/stl.h>
+
+#include <chrono>
 
 #include "bindings/numpy_conv.h"
 #include "grasp/epsilon.h"
@@ -46,17 +47,23 @@ void bind_grasp(py::module_& m) {
       .def_property_readonly("s", [](const GraspEvaluation& e) { return params_tuple(e.s); })
       .def_readonly("Q", &GraspEvaluation::Q)
       .def_property_readonly("g", [](const GraspEvaluation& e) { return std::vector<double>(e.g.begin(), e.g.end()); })
-      .def_property_readonly("forces", [](const GraspEvaluation& e) { return std::vector<double>(e.forces.begin(), e.forces.end()); },
-                             "[m0 = 1, m1, m2, m3]")
+      .def_property_readonly(
+          "forces", [](const GraspEvaluation& e) { return std::vector<double>(e.forces.begin(), e.forces.end()); },
+          "[m0 = 1, m1, m2, m3]")
       .def_readonly("forces_feasible", &GraspEvaluation::forces_feasible)
       .def_property_readonly("contacts", [](const GraspEvaluation& e) { return points_to_numpy(e.contacts); })
-      .def_property_readonly("inward_normals", [](const GraspEvaluation& e) { return points_to_numpy(e.inward_normals); })
-      .def_property_readonly("cos_psi", [](const GraspEvaluation& e) { return std::vector<double>(e.cos_psi.begin(), e.cos_psi.end()); })
-      .def_property_readonly("tip_fits", [](const GraspEvaluation& e) { return std::vector<bool>(e.tip_fits.begin(), e.tip_fits.end()); },
-                             "per contact: the fingertip touching there stays out of the object")
-      .def_readonly("epsilon", &GraspEvaluation::epsilon, "Ferrari-Canny epsilon (L1, quality.friction); 0: not force closure")
-      .def_property_readonly("range_ratio",
-                             [](const GraspEvaluation& e) { return std::vector<double>(e.range_ratio.begin(), e.range_ratio.end()); });
+      .def_property_readonly("inward_normals",
+                             [](const GraspEvaluation& e) { return points_to_numpy(e.inward_normals); })
+      .def_property_readonly(
+          "cos_psi", [](const GraspEvaluation& e) { return std::vector<double>(e.cos_psi.begin(), e.cos_psi.end()); })
+      .def_property_readonly(
+          "tip_fits", [](const GraspEvaluation& e) { return std::vector<bool>(e.tip_fits.begin(), e.tip_fits.end()); },
+          "per contact: the fingertip touching there stays out of the object")
+      .def_readonly("epsilon", &GraspEvaluation::epsilon,
+                    "Ferrari-Canny epsilon (L1, quality.friction); 0: not force closure")
+      .def_property_readonly("range_ratio", [](const GraspEvaluation& e) {
+        return std::vector<double>(e.range_ratio.begin(), e.range_ratio.end());
+      });
 
   m.def(
       "solve_forces",
@@ -64,9 +71,12 @@ void bind_grasp(py::module_& m) {
         Polygon p = numpy_to_points(u, "u");
         if (p.size() != 4) throw InputError("u: expected 4 directions, got " + std::to_string(p.size()));
         ForceModel fm;
-        if (model == "paper") fm = ForceModel::Paper;
-        else if (model == "relaxed") fm = ForceModel::Relaxed;
-        else throw InputError("model: expected \"paper\" or \"relaxed\", got \"" + model + "\"");
+        if (model == "paper")
+          fm = ForceModel::Paper;
+        else if (model == "relaxed")
+          fm = ForceModel::Relaxed;
+        else
+          throw InputError("model: expected \"paper\" or \"relaxed\", got \"" + model + "\"");
         std::array<Vec2, 4> ua{p[0], p[1], p[2], p[3]};
         std::array<double, 4> f;
         const bool ok = solve_forces(ua, fm, limit, f);
@@ -76,22 +86,32 @@ void bind_grasp(py::module_& m) {
       "Force magnitudes [1, m1, m2, m3] for unit directions u_i (4 x 2, centre to contact); returns (feasible, m).");
 
   py::class_<GraspQuality>(m, "GraspQuality", "Q = g1 g2 g3 g4 g5 of a contour, a hand and [quality] settings.")
-      .def(py::init<Contour, Hand, QualityConfig>(), py::arg("contour"), py::arg("hand"), py::arg("config") = QualityConfig())
-      .def("__call__", [](const GraspQuality& q, const py::object& s) { return q(to_params(s)); }, py::arg("s"),
-           "Q alone for s = (s0, s1, s2, s3).")
-      .def("evaluate", [](const GraspQuality& q, const py::object& s) { return q.evaluate(to_params(s)); }, py::arg("s"),
-           "Q with every component.")
-      .def("samples_in_range", [](const GraspQuality& q, int f) {
-             if (f < 0 || f > 3) throw InputError("finger: expected 0..3, got " + std::to_string(f));
-             return q.samples_in_range(f);
-           }, py::arg("finger"), "Contour sample indices inside the finger's range.")
-      .def("fitness", [](const GraspQuality& q, const py::object& s) {
-             bool fc = false;
-             const double f = q.fitness(to_params(s), &fc);
-             return py::make_tuple(f, fc);
-           }, py::arg("s"), "The search's objective and whether s is force closure: (fitness, force_closure).")
-      .def("epsilon", [](const GraspQuality& q, const py::object& s) { return q.epsilon(to_params(s)); }, py::arg("s"),
-           "Ferrari-Canny epsilon of the contacts of s.")
+      .def(py::init<Contour, Hand, QualityConfig>(), py::arg("contour"), py::arg("hand"),
+           py::arg("config") = QualityConfig())
+      .def(
+          "__call__", [](const GraspQuality& q, const py::object& s) { return q(to_params(s)); }, py::arg("s"),
+          "Q alone for s = (s0, s1, s2, s3).")
+      .def(
+          "evaluate", [](const GraspQuality& q, const py::object& s) { return q.evaluate(to_params(s)); }, py::arg("s"),
+          "Q with every component.")
+      .def(
+          "samples_in_range",
+          [](const GraspQuality& q, int f) {
+            if (f < 0 || f > 3) throw InputError("finger: expected 0..3, got " + std::to_string(f));
+            return q.samples_in_range(f);
+          },
+          py::arg("finger"), "Contour sample indices inside the finger's range.")
+      .def(
+          "fitness",
+          [](const GraspQuality& q, const py::object& s) {
+            bool fc = false;
+            const double f = q.fitness(to_params(s), &fc);
+            return py::make_tuple(f, fc);
+          },
+          py::arg("s"), "The search's objective and whether s is force closure: (fitness, force_closure).")
+      .def(
+          "epsilon", [](const GraspQuality& q, const py::object& s) { return q.epsilon(to_params(s)); }, py::arg("s"),
+          "Ferrari-Canny epsilon of the contacts of s.")
       .def_property_readonly("friction", &GraspQuality::friction)
       .def_property_readonly("contour", &GraspQuality::contour)
       .def_property_readonly("hand", &GraspQuality::hand);
@@ -124,28 +144,42 @@ void bind_grasp(py::module_& m) {
             return GAResult(seed ? ga.run(q, *seed) : ga.run(q));
           },
           py::arg("quality"), py::arg("seed") = py::none(), "Runs the GA; the same seed gives the same result.")
-      .def_static("crossover", [](const py::object& a, const py::object& b, int point) {
+      .def_static(
+          "crossover",
+          [](const py::object& a, const py::object& b, int point) {
             if (point < 0 || point > 2) throw InputError("point: expected 0, 1 or 2");
             GraspParams c1, c2;
             GeneticAlgorithm::crossover(to_params(a), to_params(b), point, c1, c2);
             return py::make_tuple(params_tuple(c1), params_tuple(c2));
-          }, py::arg("a"), py::arg("b"), py::arg("point"))
-      .def_static("interpolate", [](const py::object& a, const py::object& b) {
+          },
+          py::arg("a"), py::arg("b"), py::arg("point"))
+      .def_static(
+          "interpolate",
+          [](const py::object& a, const py::object& b) {
             return params_tuple(GeneticAlgorithm::interpolate(to_params(a), to_params(b)));
-          }, py::arg("a"), py::arg("b"))
-      .def_static("extrapolate", [](const py::object& x, const py::object& y, double beta) {
+          },
+          py::arg("a"), py::arg("b"))
+      .def_static(
+          "extrapolate",
+          [](const py::object& x, const py::object& y, double beta) {
             return params_tuple(GeneticAlgorithm::extrapolate(to_params(x), to_params(y), beta));
-          }, py::arg("x"), py::arg("y"), py::arg("beta"))
-      .def_static("mutate", [](const py::object& a, double sigma, unsigned long long seed) {
+          },
+          py::arg("x"), py::arg("y"), py::arg("beta"))
+      .def_static(
+          "mutate",
+          [](const py::object& a, double sigma, unsigned long long seed) {
             Rng rng(seed);
             return params_tuple(GeneticAlgorithm::mutate(to_params(a), sigma, rng));
-          }, py::arg("a"), py::arg("sigma"), py::arg("seed") = 1);
+          },
+          py::arg("a"), py::arg("sigma"), py::arg("seed") = 1);
 
   py::class_<ExhaustiveResult>(m, "ExhaustiveResult", "Best grasp on the N-per-finger grid.")
       .def_property_readonly("best_s", [](const ExhaustiveResult& r) { return params_tuple(r.best_s); })
       .def_readonly("best_q", &ExhaustiveResult::best_q)
       .def_readonly("samples", &ExhaustiveResult::samples)
-      .def_property_readonly("candidates", [](const ExhaustiveResult& r) { return std::vector<int>(r.candidates.begin(), r.candidates.end()); })
+      .def_property_readonly(
+          "candidates",
+          [](const ExhaustiveResult& r) { return std::vector<int>(r.candidates.begin(), r.candidates.end()); })
       .def_readonly("combinations", &ExhaustiveResult::combinations)
       .def_readonly("evaluations", &ExhaustiveResult::evaluations)
       .def_readonly("force_closure", &ExhaustiveResult::force_closure);
@@ -166,10 +200,12 @@ void bind_grasp(py::module_& m) {
           throw InputError("epsilon: expected 1..4 contacts and as many inward normals");
         return ferrari_canny_epsilon(p.data(), n.data(), p.size(), to_vec2(centre, "centre"), mu, scale);
       },
-      py::arg("contacts"), py::arg("inward_normals"), py::arg("centre"), py::arg("friction") = 0.5, py::arg("torque_scale") = 1.0,
+      py::arg("contacts"), py::arg("inward_normals"), py::arg("centre"), py::arg("friction") = 0.5,
+      py::arg("torque_scale") = 1.0,
       "Planar Ferrari-Canny epsilon (L1) of up to 4 point contacts with friction; 0 when not force closure.");
 
-  py::class_<Trajectory>(m, "Trajectory", "A finger's path from its start to the fingertip centre at contact (image px).")
+  py::class_<Trajectory>(m, "Trajectory",
+                         "A finger's path from its start to the fingertip centre at contact (image px).")
       .def_property_readonly("points", [](const Trajectory& t) { return points_to_numpy(t.points); })
       .def_readonly("precontact_index", &Trajectory::precontact_index)
       .def_readonly("clear", &Trajectory::clear)
@@ -181,8 +217,7 @@ void bind_grasp(py::module_& m) {
         return std::vector<Trajectory>(t.begin(), t.end());
       },
       py::arg("contour"), py::arg("hand"), py::arg("grasp"), py::arg("config") = TrajectoryConfig(),
-      py::arg("contact_tolerance_px") = 0.5,
-      "The four approach trajectories of a grasp (see Trajectory).");
+      py::arg("contact_tolerance_px") = 0.5, "The four approach trajectories of a grasp (see Trajectory).");
 
   py::class_<PlanTiming>(m, "PlanTiming", "Milliseconds per stage.")
       .def_readonly("vision_ms", &PlanTiming::vision_ms)
@@ -198,7 +233,8 @@ void bind_grasp(py::module_& m) {
       .def_readonly("from_image", &PlanResult::from_image)
       .def_readonly("image_width", &PlanResult::image_width)
       .def_readonly("image_height", &PlanResult::image_height)
-      .def_property_readonly("frame", [](const PlanResult& r) { return py::make_tuple(r.frame[0], r.frame[1], r.frame[2], r.frame[3]); })
+      .def_property_readonly(
+          "frame", [](const PlanResult& r) { return py::make_tuple(r.frame[0], r.frame[1], r.frame[2], r.frame[3]); })
       .def_property_readonly("seed", [](const PlanResult& r) { return vec2_to_tuple(r.seed); })
       .def_readonly("area_px", &PlanResult::area_px)
       .def_readonly("object_grey", &PlanResult::object_grey)
@@ -209,7 +245,9 @@ void bind_grasp(py::module_& m) {
       .def_readonly("warning", &PlanResult::warning, "one line when no force-closure grasp was found; empty otherwise")
       .def_readonly("grasp", &PlanResult::grasp)
       .def_readonly("ga", &PlanResult::ga)
-      .def_property_readonly("trajectories", [](const PlanResult& r) { return std::vector<Trajectory>(r.trajectories.begin(), r.trajectories.end()); })
+      .def_property_readonly(
+          "trajectories",
+          [](const PlanResult& r) { return std::vector<Trajectory>(r.trajectories.begin(), r.trajectories.end()); })
       .def_readonly("timing", &PlanResult::timing);
 
   py::class_<Planner>(m, "Planner", "The whole pipeline image -> grasp; keeps its working memory between plans.")
@@ -259,10 +297,13 @@ void bind_grasp(py::module_& m) {
           },
           py::arg("image"), py::arg("seed"), "Vision alone: the contour of the object under the seed.")
       .def_property_readonly("config", &Planner::config);
-  m.def("frame_for_outline", [](const py::object& pts) {
+  m.def(
+      "frame_for_outline",
+      [](const py::object& pts) {
         auto f = frame_for_outline(numpy_to_points(pts, "outline"));
         return py::make_tuple(f[0], f[1], f[2], f[3]);
-      }, py::arg("points"), "The frame (x0, y0, width, height) the default hand is laid out in for an outline.");
+      },
+      py::arg("points"), "The frame (x0, y0, width, height) the default hand is laid out in for an outline.");
 }
 
 }  // namespace vgrasp::bind

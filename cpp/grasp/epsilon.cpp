@@ -13,7 +13,9 @@ struct W3 {
   double x, y, z;
 };
 inline W3 sub(const W3& a, const W3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline W3 cross(const W3& a, const W3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+inline W3 cross(const W3& a, const W3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
 inline double dot(const W3& a, const W3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 // The 2k cone-edge wrenches (k with mu = 0) of the contacts; 0 when a contact has no
 // usable normal or a coordinate is not finite.
@@ -132,8 +134,10 @@ double ferrari_canny_epsilon(const Vec2* p, const Vec2* n, std::size_t k, const 
         bool pos = false, neg = false;
         for (std::size_t j = 0; j < m; ++j) {
           const double s = dot(nrm, w[j]) - off;
-          if (s > tol) pos = true;
-          else if (s < -tol) neg = true;
+          if (s > tol)
+            pos = true;
+          else if (s < -tol)
+            neg = true;
         }
         if (pos && neg) continue;  // not a supporting plane
         any = true;

@@ -18,8 +18,8 @@
 namespace vgrasp {
 
 /// epsilon of up to 4 contacts (n_contacts of them used); normals point into the object.
-double ferrari_canny_epsilon(const Vec2* contacts, const Vec2* inward_normals, std::size_t n_contacts, const Vec2& centre,
-                             double mu, double torque_scale);
+double ferrari_canny_epsilon(const Vec2* contacts, const Vec2* inward_normals, std::size_t n_contacts,
+                             const Vec2& centre, double mu, double torque_scale);
 
 /// Whether those contacts are force closure, i.e. ferrari_canny_epsilon(...) > 0, decided
 /// without computing epsilon: the 28 planes through the origin and two wrenches instead

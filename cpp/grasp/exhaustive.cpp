@@ -31,7 +31,8 @@ ExhaustiveResult exhaustive_search(const GraspQuality& q, int samples, bool requ
     if (cand[f].empty()) return r;  // no grasp: a finger reaches no sample
     // Visit the most promising candidates first so the bound bites early.
     std::sort(cand[f].begin(), cand[f].end(), [](const Cand& a, const Cand& b) { return a.rho < b.rho; });
-    min_v[f] = std::min_element(cand[f].begin(), cand[f].end(), [](const Cand& a, const Cand& b) { return a.v < b.v; })->v;
+    min_v[f] =
+        std::min_element(cand[f].begin(), cand[f].end(), [](const Cand& a, const Cand& b) { return a.v < b.v; })->v;
     min_rho[f] = cand[f].front().rho;
   }
   r.combinations = 1;

@@ -13,11 +13,11 @@ namespace vgrasp {
 struct ExhaustiveResult {
   GraspParams best_s{};
   double best_q = 0.0;
-  int samples = 0;                   ///< N
-  std::array<int, 4> candidates{};   ///< samples inside each finger's range
-  long long combinations = 0;        ///< product of the candidates
-  long long evaluations = 0;         ///< Q evaluated (the rest were bounded out)
-  bool force_closure = false;        ///< best_s is force closure (tested only when required)
+  int samples = 0;                  ///< N
+  std::array<int, 4> candidates{};  ///< samples inside each finger's range
+  long long combinations = 0;       ///< product of the candidates
+  long long evaluations = 0;        ///< Q evaluated (the rest were bounded out)
+  bool force_closure = false;       ///< best_s is force closure (tested only when required)
 };
 
 /// With `require_force_closure`, the best Q among the force-closure grasps (Q > 0 and

@@ -9,7 +9,8 @@
 namespace vgrasp {
 
 GeneticAlgorithm::GeneticAlgorithm(const GAConfig& cfg) : cfg_(cfg) {
-  if (cfg_.population < 2) throw ConfigError("ga.population: expected at least 2 individuals, got " + std::to_string(cfg_.population));
+  if (cfg_.population < 2)
+    throw ConfigError("ga.population: expected at least 2 individuals, got " + std::to_string(cfg_.population));
   if (cfg_.generations < 0) throw ConfigError("ga.generations: expected a non-negative count");
   const double r[5] = {cfg_.rate_replication, cfg_.rate_crossover, cfg_.rate_mutation, cfg_.rate_interpolation,
                        cfg_.rate_extrapolation};
@@ -170,7 +171,8 @@ GraspParams GeneticAlgorithm::random_individual(const GraspQuality& q, Rng& rng)
   return s;
 }
 
-void GeneticAlgorithm::polish(const GraspQuality& q, GraspParams& s, double& f, bool& fc, long long& evaluations) const {
+void GeneticAlgorithm::polish(const GraspQuality& q, GraspParams& s, double& f, bool& fc,
+                              long long& evaluations) const {
   // Compass search on the objective: each gene in turn, one step either way, keep what
   // improves it; halve the step when no move helps. Bounded: 5 step sizes, 20 sweeps each.
   const double sample = 1.0 / static_cast<double>(q.contour().size());
@@ -266,9 +268,10 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
 
   const double sigma_ratio = cfg_.mutation_sigma_final / cfg_.mutation_sigma;
   for (int gen = 0; gen < cfg_.generations; ++gen) {
-    const double sigma = cfg_.generations > 1
-                             ? cfg_.mutation_sigma * std::pow(sigma_ratio, static_cast<double>(gen) / (cfg_.generations - 1))
-                             : cfg_.mutation_sigma;
+    const double sigma =
+        cfg_.generations > 1
+            ? cfg_.mutation_sigma * std::pow(sigma_ratio, static_cast<double>(gen) / (cfg_.generations - 1))
+            : cfg_.mutation_sigma;
     std::size_t w = 0;  // next_[0, w) made so far
     std::size_t m = 0;  // new children so far: batch_s_[0, m), bound for next_[pending_[0, m)]
     for (std::size_t k = 0; k < K; ++k) {
@@ -281,8 +284,8 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
         ++w;
       };
       if (cfg_.elitism)
-        keep(static_cast<std::size_t>(std::max_element(fit_.begin() + static_cast<long>(b), fit_.begin() + static_cast<long>(e)) -
-                                      fit_.begin()));
+        keep(static_cast<std::size_t>(
+            std::max_element(fit_.begin() + static_cast<long>(b), fit_.begin() + static_cast<long>(e)) - fit_.begin()));
       auto add = [&]() -> GraspParams& {  // a new child's place, evaluated with the generation's others
         pending_[m] = w++;
         return batch_s_[m++];
@@ -341,15 +344,18 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
       const std::size_t KK = std::min<std::size_t>(K, best_of.size());
       for (std::size_t k = 0; k < KK; ++k)
         best_of[k] = static_cast<std::size_t>(std::max_element(fit_.begin() + static_cast<long>(bounds[k]),
-                                                               fit_.begin() + static_cast<long>(bounds[k + 1])) - fit_.begin());
+                                                               fit_.begin() + static_cast<long>(bounds[k + 1])) -
+                                              fit_.begin());
       std::array<GraspParams, 64> bs;
       std::array<double, 64> bf;
       std::array<unsigned char, 64> bc;
       for (std::size_t k = 0; k < KK; ++k) bs[k] = pop_[best_of[k]], bf[k] = fit_[best_of[k]], bc[k] = fc_[best_of[k]];
       for (std::size_t k = 0; k < KK; ++k) {
         const std::size_t to = (k + 1) % KK;
-        const std::size_t worst = static_cast<std::size_t>(std::min_element(fit_.begin() + static_cast<long>(bounds[to]),
-                                                                            fit_.begin() + static_cast<long>(bounds[to + 1])) - fit_.begin());
+        const std::size_t worst =
+            static_cast<std::size_t>(std::min_element(fit_.begin() + static_cast<long>(bounds[to]),
+                                                      fit_.begin() + static_cast<long>(bounds[to + 1])) -
+                                     fit_.begin());
         pop_[worst] = bs[k];
         fit_[worst] = bf[k];
         fc_[worst] = bc[k];
@@ -385,7 +391,8 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
       std::vector<std::size_t>& idx = order_;  // the island bounds are no longer needed
       idx.resize(P);
       std::iota(idx.begin(), idx.end(), std::size_t{0});
-      std::sort(idx.begin(), idx.end(), [&](std::size_t x, std::size_t y) { return fit_[x] > fit_[y] || (fit_[x] == fit_[y] && x < y); });
+      std::sort(idx.begin(), idx.end(),
+                [&](std::size_t x, std::size_t y) { return fit_[x] > fit_[y] || (fit_[x] == fit_[y] && x < y); });
       for (std::size_t j = 0; j < P && n_start < want; ++j) {
         const std::size_t i = idx[j];
         if (!(fit_[i] > 0.0)) break;

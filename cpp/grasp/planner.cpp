@@ -22,9 +22,7 @@ std::array<double, 4> frame_for_outline(const Polygon& outline) {
   return {0.5 * (x0 + x1) - 0.5 * w, 0.5 * (y0 + y1) - 0.5 * h, w, h};
 }
 
-Planner::Planner(const Config& cfg) : cfg_(cfg), vision_(cfg.vision), ga_(cfg.ga) {
-  cfg_.validate();
-}
+Planner::Planner(const Config& cfg) : cfg_(cfg), vision_(cfg.vision), ga_(cfg.ga) { cfg_.validate(); }
 
 Contour Planner::analyse(const cv::Mat& grey, const Vec2& seed) {
   Contour c = vision_.analyse(grey, seed);
@@ -60,14 +58,16 @@ PlanResult Planner::plan_contour(const Polygon& outline) {
   for (std::size_t i = 0; i < outline.size(); ++i)
     if (!std::isfinite(outline[i].x()) || !std::isfinite(outline[i].y()))
       throw InputError("contour: point " + std::to_string(i) + " is not finite (NaN or infinite)");
-  if (outline.size() < 3) throw InputError("contour: expected at least 3 points, got " + std::to_string(outline.size()));
+  if (outline.size() < 3)
+    throw InputError("contour: expected at least 3 points, got " + std::to_string(outline.size()));
   // Consecutive repeats are harmless (dropped when resampling); crossing edges are not:
   // such an outline has no inside, so no centre of mass and no outward normals.
   Polygon distinct;
   for (const Vec2& p : outline)
     if (distinct.empty() || p != distinct.back()) distinct.push_back(p);
   while (distinct.size() > 1 && distinct.front() == distinct.back()) distinct.pop_back();
-  if (distinct.size() < 3 || std::abs(signed_area(distinct)) < 1e-9) throw InputError("contour: the outline encloses no area");
+  if (distinct.size() < 3 || std::abs(signed_area(distinct)) < 1e-9)
+    throw InputError("contour: the outline encloses no area");
   const auto [ei, ej] = find_self_intersection(distinct);
   if (ei >= 0)
     throw InputError("contour: the outline crosses itself (edges " + std::to_string(ei) + " and " + std::to_string(ej) +
@@ -100,13 +100,15 @@ void Planner::finish(PlanResult& r, double t0, const Hand* hand) {
   r.timing.setup_ms = t_setup - t1;
   // The polish runs inside the GA's call; split the GA's time by the share of evaluations.
   const double run_ms = t_ga - t_setup;
-  const double share = r.ga.evaluations > 0 ? static_cast<double>(r.ga.polish_evaluations) / static_cast<double>(r.ga.evaluations) : 0.0;
+  const double share =
+      r.ga.evaluations > 0 ? static_cast<double>(r.ga.polish_evaluations) / static_cast<double>(r.ga.evaluations) : 0.0;
   r.timing.polish_ms = run_ms * share;
   r.timing.ga_ms = run_ms - r.timing.polish_ms;
   r.timing.epsilon_ms = t2 - t_ga;
   r.timing.plan_ms = t2 - t1;
-  if (r.feasible) r.trajectories = plan_trajectories(r.contour, r.hand, r.grasp, cfg_.trajectory,
-                                                    cfg_.quality.fingertip_fit ? cfg_.quality.fingertip_fit_tolerance_px : 0.5);
+  if (r.feasible)
+    r.trajectories = plan_trajectories(r.contour, r.hand, r.grasp, cfg_.trajectory,
+                                       cfg_.quality.fingertip_fit ? cfg_.quality.fingertip_fit_tolerance_px : 0.5);
   const double t3 = now_ms();
   r.timing.trajectory_ms = t3 - t2;
   r.timing.total_ms = t3 - t0;

@@ -4,8 +4,8 @@
 #pragma once
 
 #include <array>
-#include <string>
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "core/config.h"
 #include "grasp/ga.h"
@@ -19,27 +19,27 @@
 namespace vgrasp {
 
 struct PlanTiming {
-  double vision_ms = 0;      ///< segmentation + contour
-  double plan_ms = 0;        ///< quality set-up + GA (+ polish + epsilon): setup + ga + polish + epsilon
+  double vision_ms = 0;  ///< segmentation + contour
+  double plan_ms = 0;    ///< quality set-up + GA (+ polish + epsilon): setup + ga + polish + epsilon
   double trajectory_ms = 0;
   double total_ms = 0;
-  double decode_ms = 0;      ///< image decoding (a file) or conversion to grey (an array); filled by the caller
-  double setup_ms = 0;       ///< hand layout and the quality's tables (ranges, fingertip fit)
-  double ga_ms = 0;          ///< the GA's generations
-  double polish_ms = 0;      ///< the polish from the elites (part of the GA's run, estimated by its share of evaluations)
-  double epsilon_ms = 0;     ///< the final evaluation with epsilon
+  double decode_ms = 0;   ///< image decoding (a file) or conversion to grey (an array); filled by the caller
+  double setup_ms = 0;    ///< hand layout and the quality's tables (ranges, fingertip fit)
+  double ga_ms = 0;       ///< the GA's generations
+  double polish_ms = 0;   ///< the polish from the elites (part of the GA's run, estimated by its share of evaluations)
+  double epsilon_ms = 0;  ///< the final evaluation with epsilon
 };
 
 struct PlanResult {
   bool from_image = true;
-  int image_width = 0, image_height = 0;        ///< 0 for an outline
-  std::array<double, 4> frame{};                ///< x0, y0, width, height the hand was laid out in
+  int image_width = 0, image_height = 0;  ///< 0 for an outline
+  std::array<double, 4> frame{};          ///< x0, y0, width, height the hand was laid out in
   Vec2 seed = Vec2::Zero();
   long long area_px = 0;                        ///< region pixels (image) or polygon area (outline)
   double object_grey = 0, background_grey = 0;  ///< measured grey levels (image only)
   Contour contour;
   Hand hand;
-  bool feasible = false;                        ///< Q > 0 somewhere the GA searched
+  bool feasible = false;  ///< Q > 0 somewhere the GA searched
   /// Under quality.require_force_closure, a one-line warning when the search found no
   /// force-closure grasp (the best-Q grasp is returned with epsilon = 0); empty otherwise.
   std::string warning;

@@ -127,13 +127,20 @@ bool solve_forces(const std::array<Vec2, 4>& u, ForceModel model, double limit, 
 }
 
 GraspQuality::GraspQuality(Contour contour, Hand hand, const QualityConfig& cfg)
-    : contour_(std::move(contour)), hand_(std::move(hand)), eps_(cfg.eps), mu_(cfg.friction),
-      cone_cos_(1.0 / std::sqrt(1.0 + cfg.friction * cfg.friction)), require_fc_(cfg.require_force_closure) {
+    : contour_(std::move(contour)),
+      hand_(std::move(hand)),
+      eps_(cfg.eps),
+      mu_(cfg.friction),
+      cone_cos_(1.0 / std::sqrt(1.0 + cfg.friction * cfg.friction)),
+      require_fc_(cfg.require_force_closure) {
   if (contour_.size() < 3) throw InputError("grasp quality: the contour has fewer than 3 samples");
   if (!(mu_ >= 0.0) || !std::isfinite(mu_)) throw ConfigError("quality.friction: expected a finite coefficient >= 0");
-  if (cfg.force_model == "paper") model_ = ForceModel::Paper;
-  else if (cfg.force_model == "relaxed") model_ = ForceModel::Relaxed;
-  else throw ConfigError("quality.force_model: expected \"paper\" or \"relaxed\", got \"" + cfg.force_model + "\"");
+  if (cfg.force_model == "paper")
+    model_ = ForceModel::Paper;
+  else if (cfg.force_model == "relaxed")
+    model_ = ForceModel::Relaxed;
+  else
+    throw ConfigError("quality.force_model: expected \"paper\" or \"relaxed\", got \"" + cfg.force_model + "\"");
   compute_fingertip_fit(contour_, hand_, cfg, fits_);
   // The per-evaluation tests that depend on one finger and one segment alone, tabulated:
   // the fingertip fits at both ends of segment k (samples k and k + 1), and the squared
@@ -306,7 +313,8 @@ __attribute__((target("avx2"))) void GraspQuality::q_avx2(const GraspParams* s, 
     const double* row[4] = {&tp_[4 * static_cast<std::size_t>(kk[0])], &tp_[4 * static_cast<std::size_t>(kk[1])],
                             &tp_[4 * static_cast<std::size_t>(kk[2])], &tp_[4 * static_cast<std::size_t>(kk[3])]};
     __m256d at_k[4], at_k1[4];
-    transpose4(_mm256_loadu_pd(row[0]), _mm256_loadu_pd(row[1]), _mm256_loadu_pd(row[2]), _mm256_loadu_pd(row[3]), at_k);
+    transpose4(_mm256_loadu_pd(row[0]), _mm256_loadu_pd(row[1]), _mm256_loadu_pd(row[2]), _mm256_loadu_pd(row[3]),
+               at_k);
     transpose4(_mm256_loadu_pd(row[0] + 4), _mm256_loadu_pd(row[1] + 4), _mm256_loadu_pd(row[2] + 4),
                _mm256_loadu_pd(row[3] + 4), at_k1);
     __m256d* dst[4] = {&px[i], &py[i], &nx[i], &ny[i]};
@@ -342,8 +350,9 @@ __attribute__((target("avx2"))) void GraspQuality::q_avx2(const GraspParams* s, 
   const __m256d m1 = _mm256_div_pd(_mm256_sub_pd(_mm256_mul_pd(rx, d), _mm256_mul_pd(b, ry)), det);
   const __m256d m2 = _mm256_div_pd(_mm256_sub_pd(_mm256_mul_pd(a, ry), _mm256_mul_pd(c, rx)), det);
   const __m256d limit = _mm256_set1_pd(hand_.force_limit);
-  const __m256d feasible = _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(m1, zero, _CMP_GE_OQ), _mm256_cmp_pd(m2, zero, _CMP_GE_OQ)),
-                                         _mm256_and_pd(_mm256_cmp_pd(m1, limit, _CMP_LE_OQ), _mm256_cmp_pd(m2, limit, _CMP_LE_OQ)));
+  const __m256d feasible =
+      _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(m1, zero, _CMP_GE_OQ), _mm256_cmp_pd(m2, zero, _CMP_GE_OQ)),
+                    _mm256_and_pd(_mm256_cmp_pd(m1, limit, _CMP_LE_OQ), _mm256_cmp_pd(m2, limit, _CMP_LE_OQ)));
   bad = _mm256_or_pd(bad, _mm256_andnot_pd(feasible, _mm256_castsi256_pd(_mm256_set1_epi64x(-1))));
   if (all_lanes(bad)) return give_zero();
   // g2: worst ratio of normal to total force (normal interpolated between samples).
@@ -401,7 +410,8 @@ void GraspQuality::fitness_batch(const GraspParams* s, std::size_t n, double* f,
   static const bool avx2 = __builtin_cpu_supports("avx2");
   if (avx2 && model_ == ForceModel::Paper) {
     auto in01 = [](const GraspParams& x) {
-      return x[0] >= 0.0 && x[0] < 1.0 && x[1] >= 0.0 && x[1] < 1.0 && x[2] >= 0.0 && x[2] < 1.0 && x[3] >= 0.0 && x[3] < 1.0;
+      return x[0] >= 0.0 && x[0] < 1.0 && x[1] >= 0.0 && x[1] < 1.0 && x[2] >= 0.0 && x[2] < 1.0 && x[3] >= 0.0 &&
+             x[3] < 1.0;
     };
     std::array<Contacts, 4> c;
     double qv[4];
@@ -524,7 +534,8 @@ GraspEvaluation GraspQuality::evaluate(const GraspParams& s_in) const {
   for (std::size_t i = 0; i < 4; ++i)
     for (std::size_t j = i + 1; j < 4; ++j)
       if ((e.contacts[i] - e.contacts[j]).squaredNorm() <
-          (hand_.fingers[i].tip_radius + hand_.fingers[j].tip_radius) * (hand_.fingers[i].tip_radius + hand_.fingers[j].tip_radius))
+          (hand_.fingers[i].tip_radius + hand_.fingers[j].tip_radius) *
+              (hand_.fingers[i].tip_radius + hand_.fingers[j].tip_radius))
         e.g[4] = 0.0;
   e.Q = e.g[0] * e.g[1] * e.g[2] * e.g[3] * e.g[4];
   e.epsilon = ferrari_canny_epsilon(e.contacts, e.inward_normals, contour_.centroid(), mu_, L_);

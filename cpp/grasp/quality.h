@@ -18,15 +18,15 @@ using GraspParams = std::array<double, 4>;  ///< s_0..s_3 in [0, 1)
 struct GraspEvaluation {
   GraspParams s{};
   double Q = 0;
-  std::array<double, 5> g{};          ///< g1..g5
-  std::array<double, 4> forces{};     ///< m_0 = 1, m_1, m_2, m_3 (0 where infeasible)
+  std::array<double, 5> g{};       ///< g1..g5
+  std::array<double, 4> forces{};  ///< m_0 = 1, m_1, m_2, m_3 (0 where infeasible)
   bool forces_feasible = false;
-  std::array<Vec2, 4> contacts{};     ///< p_i = alpha(s_i)
+  std::array<Vec2, 4> contacts{};  ///< p_i = alpha(s_i)
   std::array<Vec2, 4> inward_normals{};
-  std::array<double, 4> cos_psi{};    ///< cos of the angle between F_i and the inward normal
-  std::array<double, 4> range_ratio{};///< rho_i = |p_i - d_i| / r_i
-  std::array<bool, 4> tip_fits{};     ///< the fingertip touching at p_i stays out of the object
-  double epsilon = 0;                 ///< Ferrari-Canny epsilon at quality.friction (0: no force closure)
+  std::array<double, 4> cos_psi{};      ///< cos of the angle between F_i and the inward normal
+  std::array<double, 4> range_ratio{};  ///< rho_i = |p_i - d_i| / r_i
+  std::array<bool, 4> tip_fits{};       ///< the fingertip touching at p_i stays out of the object
+  double epsilon = 0;                   ///< Ferrari-Canny epsilon at quality.friction (0: no force closure)
 };
 
 enum class ForceModel { Paper, Relaxed };
@@ -78,7 +78,7 @@ class GraspQuality {
   const std::vector<int>& samples_to_start(int finger) const { return start_[static_cast<std::size_t>(finger)]; }
 
  private:
-  struct Contacts {  // what the fast path keeps for the force-closure test
+  struct Contacts {            // what the fast path keeps for the force-closure test
     std::array<Vec2, 4> p, n;  // contacts, outward normals (interpolated, not normalised)
     std::array<double, 4> m, cos_psi;
   };
@@ -95,17 +95,17 @@ class GraspQuality {
   bool require_fc_ = false;
   double L_, l_;
   std::array<std::vector<int>, 4> in_range_;
-  std::array<std::vector<int>, 4> start_;  // in range and the fingertip fits (or in range, if none fits)
-  std::array<std::vector<double>, 4> rho_;  // rho of each finger at each contour sample
-  std::array<std::vector<unsigned char>, 4> fits_;  // fingertip fit of each finger at each sample (1 = fits)
+  std::array<std::vector<int>, 4> start_;               // in range and the fingertip fits (or in range, if none fits)
+  std::array<std::vector<double>, 4> rho_;              // rho of each finger at each contour sample
+  std::array<std::vector<unsigned char>, 4> fits_;      // fingertip fit of each finger at each sample (1 = fits)
   std::array<std::vector<unsigned char>, 4> seg_fits_;  // ... at both ends of segment k (samples k, k + 1)
-  std::array<std::array<double, 4>, 4> touch2_{};  // (r_i + r_j)^2: closer contacts overlap
+  std::array<std::array<double, 4>, 4> touch2_{};       // (r_i + r_j)^2: closer contacts overlap
   // The batched path's tables: samples 0..n-1 then samples 0 and 1 again, so that k + 1
   // needs no wrap (and k = n, s * n rounding up to n, reads sample 0 as locate() makes it).
-  std::vector<double> tp_;                      // row k: x, y, nx, ny of sample k (point, outward normal)
-  std::array<std::vector<double>, 4> trho0_;    // finger f, segment k: rho at sample k, +inf where the tip does not fit
-  std::array<std::vector<double>, 4> trho1_;    // ... rho at sample k + 1, +inf likewise
-  double g3_num0_ = 0, g3_den_ = 1;                  // 4 L and 4 (L - l) + eps, as q_fast computes them
+  std::vector<double> tp_;                    // row k: x, y, nx, ny of sample k (point, outward normal)
+  std::array<std::vector<double>, 4> trho0_;  // finger f, segment k: rho at sample k, +inf where the tip does not fit
+  std::array<std::vector<double>, 4> trho1_;  // ... rho at sample k + 1, +inf likewise
+  double g3_num0_ = 0, g3_den_ = 1;           // 4 L and 4 (L - l) + eps, as q_fast computes them
 };
 
 }  // namespace vgrasp

@@ -132,11 +132,11 @@ std::vector<Vec2> resample(const std::vector<Vec2>& path, int n) {
   return out;
 }
 
-/// Shortest 8-connected path on a grid of `res` px (2 px, coarser for huge frames) through cells whose clearance is at least
-/// `need`, from `a` to `b`; then shortened (line of sight) and smoothed (Catmull-Rom).
-constexpr double kMinRes = 2.0;       // px per grid cell
+/// Shortest 8-connected path on a grid of `res` px (2 px, coarser for huge frames) through cells whose clearance is at
+/// least `need`, from `a` to `b`; then shortened (line of sight) and smoothed (Catmull-Rom).
+constexpr double kMinRes = 2.0;          // px per grid cell
 constexpr double kRangeRatioMax = 0.98;  // a route stays this far inside its finger's range
-constexpr double kMaxCells = 4.0e6;   // the grid never grows past this (huge frames get coarser cells)
+constexpr double kMaxCells = 4.0e6;      // the grid never grows past this (huge frames get coarser cells)
 
 std::vector<Vec2> grid_route(const Contour& contour, const Vec2& a, const Vec2& b, const Vec2& end_dir, double need_px,
                              const FingerRange* range = nullptr) {
@@ -159,7 +159,8 @@ std::vector<Vec2> grid_route(const Contour& contour, const Vec2& a, const Vec2& 
   std::vector<cv::Point> pts;
   pts.reserve(poly.size());
   for (const Vec2& p : poly)
-    pts.emplace_back(static_cast<int>(std::lround((p.x() - x0) / res * 16)), static_cast<int>(std::lround((p.y() - y0) / res * 16)));
+    pts.emplace_back(static_cast<int>(std::lround((p.x() - x0) / res * 16)),
+                     static_cast<int>(std::lround((p.y() - y0) / res * 16)));
   cv::fillPoly(free_space, std::vector<std::vector<cv::Point>>{pts}, cv::Scalar(0), cv::LINE_8, 4);
   cv::Mat dist;
   cv::distanceTransform(free_space, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
@@ -202,7 +203,8 @@ std::vector<Vec2> grid_route(const Contour& contour, const Vec2& a, const Vec2& 
   }
   if (parent[static_cast<std::size_t>(gi)] < 0 && gi != si) return {};
   std::vector<Vec2> raw;
-  for (int i = gi; i != -1; i = parent[static_cast<std::size_t>(i)]) raw.emplace_back(x0 + res * (i % W), y0 + res * (i / W));
+  for (int i = gi; i != -1; i = parent[static_cast<std::size_t>(i)])
+    raw.emplace_back(x0 + res * (i % W), y0 + res * (i / W));
   std::reverse(raw.begin(), raw.end());
   raw.front() = a;
   raw.back() = b;
@@ -348,9 +350,11 @@ std::array<Trajectory, 4> plan_trajectories(const Contour& contour, const Hand& 
     }();
     const double app_len = (approach.back() - approach.front()).norm();
     const int total = cfg.points;
-    int n_app = std::clamp(static_cast<int>(std::lround(total * app_len / std::max(1e-9, route_len + app_len))), 4, total - 4);
+    int n_app =
+        std::clamp(static_cast<int>(std::lround(total * app_len / std::max(1e-9, route_len + app_len))), 4, total - 4);
     int n_route = total - n_app;
-    std::vector<Vec2> rr = route.size() >= 2 ? resample(route, n_route) : std::vector<Vec2>(static_cast<std::size_t>(n_route), a);
+    std::vector<Vec2> rr =
+        route.size() >= 2 ? resample(route, n_route) : std::vector<Vec2>(static_cast<std::size_t>(n_route), a);
     std::vector<Vec2> aa = resample(approach, n_app + 1);
     t.points = rr;
     t.points.back() = pre;

@@ -18,11 +18,12 @@
 namespace vgrasp {
 
 struct Trajectory {
-  std::vector<Vec2> points;    ///< start first; the last point is the fingertip centre at contact
-  int precontact_index = 0;    ///< index of the pre-contact (preshape) point
-  bool clear = true;           ///< the fingertip keeps clear of the object on the way and overlaps it by at most the contact tolerance on the approach
-  double min_clearance_px = 0; ///< smallest gap between fingertip surface and object before the approach
-  bool in_range = true;        ///< the route to the pre-contact point stays inside the finger's range
+  std::vector<Vec2> points;  ///< start first; the last point is the fingertip centre at contact
+  int precontact_index = 0;  ///< index of the pre-contact (preshape) point
+  bool clear = true;  ///< the fingertip keeps clear of the object on the way and overlaps it by at most the contact
+                      ///< tolerance on the approach
+  double min_clearance_px = 0;  ///< smallest gap between fingertip surface and object before the approach
+  bool in_range = true;         ///< the route to the pre-contact point stays inside the finger's range
 };
 
 /// Plans the four approach trajectories of a grasp.

@@ -58,11 +58,13 @@ FingerRange::FingerRange(const Vec2& centre, Polygon polygon) : centre_(centre),
       if (std::abs(den) < 1e-15) continue;
       const double t = (a.x() * e.y() - a.y() * e.x()) / den;
       const double u = (a.x() * dir.y() - a.y() * dir.x()) / den;
-      if (t > 1e-12 && u >= -1e-12 && u <= 1.0 + 1e-12) table_[static_cast<std::size_t>(k)] = std::min(table_[static_cast<std::size_t>(k)], t);
+      if (t > 1e-12 && u >= -1e-12 && u <= 1.0 + 1e-12)
+        table_[static_cast<std::size_t>(k)] = std::min(table_[static_cast<std::size_t>(k)], t);
     }
   }
   for (int k = 0; k < kTable; ++k)
-    if (!std::isfinite(table_[static_cast<std::size_t>(k)])) throw InputError("finger range: a ray from the centre does not meet the polygon");
+    if (!std::isfinite(table_[static_cast<std::size_t>(k)]))
+      throw InputError("finger range: a ray from the centre does not meet the polygon");
   table_[kTable] = table_[0];
 }
 
@@ -114,7 +116,8 @@ Hand Hand::for_frame(double x0, double y0, double width, double height, const Ha
     } catch (const InputError& e) {
       const std::string why = std::string(e.what()).substr(std::string("finger range: ").size());
       if (!fc.range_polygon_px && !fc.range_centre_px)  // the default range, scaled: its scale is to blame
-        throw ConfigError("hand.range_scale: the default " + std::string(f.name) + " range cannot be built (" + why + ")");
+        throw ConfigError("hand.range_scale: the default " + std::string(f.name) + " range cannot be built (" + why +
+                          ")");
       throw ConfigError(key + ": " + why);
     }
   }

@@ -45,12 +45,12 @@ struct Finger {
   std::string name;
   Vec2 start = Vec2::Zero();  ///< fingertip centre before the grasp
   FingerRange range;
-  double tip_radius = 1.0;    ///< px
+  double tip_radius = 1.0;  ///< px
 };
 
 struct Hand {
   std::array<Finger, 4> fingers;
-  double force_limit = 1.0;   ///< largest finger force as a ratio to the thumb's
+  double force_limit = 1.0;  ///< largest finger force as a ratio to the thumb's
 
   /// The default hand for an image frame (x0, y0, width, height), with the
   /// configuration's overrides applied (docs/configuration.md, [hand], describes the layout).

@@ -31,12 +31,12 @@ using JointVec = std::array<double, 4>;  ///< q0 abduction, q1..q3 flexion, radi
 
 struct FingerGeometry {
   std::string name;
-  Vec2 base_mm = Vec2::Zero();          ///< base joint's position in the hand frame (x, y)
-  double heading_rad = 0.0;             ///< finger's horizontal direction at q0 = 0 (atan2 in x, y)
-  std::array<double, 3> link_mm{};      ///< proximal, middle, distal (distal ends at the tip centre)
-  JointVec q_min{}, q_max{};            ///< joint limits
-  JointVec q_comfort{};                 ///< posture preferred when resolving the redundancy
-  Vec2 start_mm = Vec2::Zero();         ///< fingertip's start position in the tip plane
+  Vec2 base_mm = Vec2::Zero();      ///< base joint's position in the hand frame (x, y)
+  double heading_rad = 0.0;         ///< finger's horizontal direction at q0 = 0 (atan2 in x, y)
+  std::array<double, 3> link_mm{};  ///< proximal, middle, distal (distal ends at the tip centre)
+  JointVec q_min{}, q_max{};        ///< joint limits
+  JointVec q_comfort{};             ///< posture preferred when resolving the redundancy
+  Vec2 start_mm = Vec2::Zero();     ///< fingertip's start position in the tip plane
 };
 
 struct HandGeometry {

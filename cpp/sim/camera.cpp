@@ -289,7 +289,7 @@ std::optional<Eigen::Matrix2d> CameraModel::plane_jacobian(const Eigen::Vector3d
   const double s = 1.0 + k1 * r2;
   Eigen::Matrix2d D;
   D << s + 2 * k1 * x * x, 2 * k1 * x * y, 2 * k1 * x * y, s + 2 * k1 * y * y;
-  Eigen::Matrix2d N;  // d(x, y) / d(world x, world y), the point moving in its horizontal plane
+  Eigen::Matrix2d N;             // d(x, y) / d(world x, world y), the point moving in its horizontal plane
   for (int k = 0; k < 2; ++k) {  // moving along world x (k = 0) or y (k = 1) moves c by R.col(k)
     const Eigen::Vector3d dc = R.col(k);
     N(0, k) = (dc.x() * c.z() - c.x() * dc.z()) / (c.z() * c.z());
@@ -387,7 +387,8 @@ SimCamera::SimCamera(const CameraModel& model, const CameraConfig& cfg, std::uin
       const double dx = x - model.cx;
       const double lit = 1.0 + gx * dx + gy * dy;
       if (g) g[x] = static_cast<float>(lit);
-      b[x] = static_cast<float>(cfg.background_level * lit * (1.0 - cfg.vignette * (dx * dx + dy * dy) / (rmax * rmax)));
+      b[x] =
+          static_cast<float>(cfg.background_level * lit * (1.0 - cfg.vignette * (dx * dx + dy * dy) / (rmax * rmax)));
     }
   }
 }

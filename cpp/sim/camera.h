@@ -25,19 +25,19 @@ struct CameraModel {
   /// world -> camera rotation; with a mirror in the optical path (CameraConfig::mirror)
   /// it is a reflection (camera x negated, det R = -1).
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d t = Eigen::Vector3d::Zero();      ///< world -> camera translation, mm
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();  ///< world -> camera translation, mm
   /// Radial lens distortion: the normalised image point (x, y) = (Xc.x, Xc.y) / Xc.z is
   /// scaled by 1 + k1 (x^2 + y^2) before the intrinsics (k1 < 0 barrel, > 0 pincushion).
   double k1 = 0.0;
   /// How a random camera was mounted (for tests and reports; the controller never sees it).
   struct Mount {
-    double tilt_rad = 0.0;     ///< optical axis off vertical
-    double toward_rad = 0.0;   ///< direction (in the table's x, y) the axis leans to
-    double yaw_rad = 0.0;      ///< rotation about the optical axis
-    double distance_mm = 0.0;  ///< optical centre to the aim point, along the axis
+    double tilt_rad = 0.0;       ///< optical axis off vertical
+    double toward_rad = 0.0;     ///< direction (in the table's x, y) the axis leans to
+    double yaw_rad = 0.0;        ///< rotation about the optical axis
+    double distance_mm = 0.0;    ///< optical centre to the aim point, along the axis
     Vec2 aim_mm = Vec2::Zero();  ///< the table point the axis passes through
     bool mirrored = false;
-    double distortion = 0.0;   ///< radial distortion at the image corner, fraction of its radius
+    double distortion = 0.0;  ///< radial distortion at the image corner, fraction of its radius
   } mount;
   /// Pixel of a world point (mm); nullopt when behind the camera, or (barrel distortion)
   /// so far off the axis that the lens model folds back.
@@ -69,12 +69,12 @@ inline Eigen::Vector3d led_point(const Eigen::Vector3d& tip_centre_mm, double ti
 
 /// Faults injected into the camera's frames. Frame numbers count render() calls from 0.
 struct CameraFaults {
-  int hide_led_finger = -1;        ///< this finger's LED is not seen ...
-  int hide_led_from = 0;           ///< ... from this frame ...
-  int hide_led_frames = 0;         ///< ... for this many frames
-  std::vector<int> drop_frames;    ///< these frames are not delivered
-  double extra_noise_sigma = 0;    ///< added to the noise ...
-  int extra_noise_from = 0;        ///< ... from this frame on
+  int hide_led_finger = -1;      ///< this finger's LED is not seen ...
+  int hide_led_from = 0;         ///< ... from this frame ...
+  int hide_led_frames = 0;       ///< ... for this many frames
+  std::vector<int> drop_frames;  ///< these frames are not delivered
+  double extra_noise_sigma = 0;  ///< added to the noise ...
+  int extra_noise_from = 0;      ///< ... from this frame on
 };
 
 /// What the camera sees: positions in world mm.
@@ -86,7 +86,7 @@ struct CameraScene {
   /// k + 1 (proximal, middle, distal), drawn when CameraConfig::hand_silhouette and
   /// link_radius_mm > 0.
   std::array<std::array<Eigen::Vector3d, 4>, 4> finger_chains{};
-  double link_radius_mm = 0.0;                  ///< 0: the links are not drawn
+  double link_radius_mm = 0.0;  ///< 0: the links are not drawn
 };
 
 /// Renders what a CameraModel sees. Drawing order follows depth: a fingertip whose lowest
@@ -110,13 +110,13 @@ class SimCamera {
   CameraFaults faults_;
   std::uint64_t seed_;
   int frame_ = 0;
-  cv::Mat work_;              // CV_32F luminance of the frame being drawn
-  cv::Mat background_;        // CV_32F lit table with its vignette and light gradient (fixed per camera)
-  cv::Mat light_;             // CV_32F light gradient (1 + g) on the shapes; empty when uniform
-  cv::Mat noise_;             // CV_32F noise field of the current frame
-  std::vector<float> acc_;    // coverage accumulation rows of the polygon rasteriser
-  std::vector<Vec2> poly_px_; // projected footprint
-  std::vector<Vec2> disc_px_; // disc (fingertip or LED) being drawn
+  cv::Mat work_;                           // CV_32F luminance of the frame being drawn
+  cv::Mat background_;                     // CV_32F lit table with its vignette and light gradient (fixed per camera)
+  cv::Mat light_;                          // CV_32F light gradient (1 + g) on the shapes; empty when uniform
+  cv::Mat noise_;                          // CV_32F noise field of the current frame
+  std::vector<float> acc_;                 // coverage accumulation rows of the polygon rasteriser
+  std::vector<Vec2> poly_px_;              // projected footprint
+  std::vector<Vec2> disc_px_;              // disc (fingertip or LED) being drawn
   std::vector<Eigen::Vector3d> edge_pts_;  // footprint outline subdivided for the lens's curvature
 };
 

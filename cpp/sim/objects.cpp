@@ -34,8 +34,8 @@ Polygon regular_polygon(int n, double r, double phase_rad) {
 }
 
 const std::vector<std::string>& object_names() {
-  static const std::vector<std::string> names = {"cross", "circle", "hexagon", "pentagon", "pie_slice",
-                                                 "square", "star", "trapezoid", "triangle"};
+  static const std::vector<std::string> names = {"cross",  "circle", "hexagon",   "pentagon", "pie_slice",
+                                                 "square", "star",   "trapezoid", "triangle"};
   return names;
 }
 
@@ -49,7 +49,8 @@ ObjectSpec object_spec(const std::string& name) {
   o.friction = 0.8;
   if (name == "cross") {
     const double a = 25, b = 8;  // half length, half width of the arms
-    o.outline_mm = {{-b, -a}, {b, -a}, {b, -b}, {a, -b}, {a, b}, {b, b}, {b, a}, {-b, a}, {-b, b}, {-a, b}, {-a, -b}, {-b, -b}};
+    o.outline_mm = {{-b, -a}, {b, -a}, {b, -b}, {a, -b}, {a, b},   {b, b},
+                    {b, a},   {-b, a}, {-b, b}, {-a, b}, {-a, -b}, {-b, -b}};
     o.mass_g = 40;
   } else if (name == "circle") {
     o.outline_mm = regular_polygon(360, 24.0);
@@ -107,7 +108,8 @@ RenderedObject render_object(const Polygon& outline_mm, const RenderParams& prm)
   const Vec2 c_mm = area_centroid(outline_mm);
   for (const Vec2& p : outline_mm) {
     const Vec2 q = p - c_mm;
-    out.outline_px.emplace_back(cx + prm.px_per_mm * (ca * q.x() - sa * q.y()), cy + prm.px_per_mm * (sa * q.x() + ca * q.y()));
+    out.outline_px.emplace_back(cx + prm.px_per_mm * (ca * q.x() - sa * q.y()),
+                                cy + prm.px_per_mm * (sa * q.x() + ca * q.y()));
   }
   out.centroid_px = Vec2(cx, cy);
 
@@ -118,7 +120,8 @@ RenderedObject render_object(const Polygon& outline_mm, const RenderParams& prm)
   const double x0 = bb.x0, y0 = bb.y0, x1 = bb.x1, y1 = bb.y1;
   const cv::Rect img(0, 0, prm.width, prm.height);
   const cv::Rect box = cv::Rect(static_cast<int>(std::floor(x0)) - 2, static_cast<int>(std::floor(y0)) - 2,
-                                static_cast<int>(std::ceil(x1 - x0)) + 5, static_cast<int>(std::ceil(y1 - y0)) + 5) & img;
+                                static_cast<int>(std::ceil(x1 - x0)) + 5, static_cast<int>(std::ceil(y1 - y0)) + 5) &
+                       img;
   cv::Mat coverage(prm.height, prm.width, CV_32F, cv::Scalar(0));
   if (box.area() > 0) {
     cv::Mat big(box.height * S, box.width * S, CV_8UC1, cv::Scalar(0));
@@ -127,7 +130,8 @@ RenderedObject render_object(const Polygon& outline_mm, const RenderParams& prm)
     for (const Vec2& p : out.outline_px) {
       // big-pixel centre coordinate X = (x - box.x + 1/2) S - 1/2
       const double X = (p.x() - box.x + 0.5) * S - 0.5, Y = (p.y() - box.y + 0.5) * S - 0.5;
-      pts.emplace_back(static_cast<int>(std::lround(X * (1 << shift))), static_cast<int>(std::lround(Y * (1 << shift))));
+      pts.emplace_back(static_cast<int>(std::lround(X * (1 << shift))),
+                       static_cast<int>(std::lround(Y * (1 << shift))));
     }
     cv::fillPoly(big, std::vector<std::vector<cv::Point>>{pts}, cv::Scalar(255), cv::LINE_8, shift);
     cv::Mat small;
@@ -152,7 +156,8 @@ RenderedObject render_object(const Polygon& outline_mm, const RenderParams& prm)
       l[x] = static_cast<float>(a[x] * o + (1.0 - a[x]) * b);
     }
   }
-  if (prm.blur_sigma_px > 0) cv::GaussianBlur(lum, lum, cv::Size(0, 0), prm.blur_sigma_px, prm.blur_sigma_px, cv::BORDER_REPLICATE);
+  if (prm.blur_sigma_px > 0)
+    cv::GaussianBlur(lum, lum, cv::Size(0, 0), prm.blur_sigma_px, prm.blur_sigma_px, cv::BORDER_REPLICATE);
   cv::RNG rng(prm.seed);
   const double tint[3] = {0.97, 1.0, 1.04};  // a slightly bluish table (R, G, B)
   if (prm.colour) {

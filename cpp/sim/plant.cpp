@@ -61,8 +61,7 @@ PrismMassProperties prism_mass_properties(const Polygon& outline_mm, double heig
   return out;
 }
 
-SceneObject scene_object(const ObjectSpec& spec, const SimulationConfig& cfg, const Vec2& position_mm,
-                         double yaw_rad) {
+SceneObject scene_object(const ObjectSpec& spec, const SimulationConfig& cfg, const Vec2& position_mm, double yaw_rad) {
   SceneObject o;
   o.outline_mm = spec.outline_mm;
   o.height_mm = cfg.object_height_mm.value_or(spec.height_mm);
@@ -136,9 +135,9 @@ struct Plant::Impl {
   PlantRealism real;
   bool exact = true;
   Rng real_rng;
-  double lag_alpha = 1.0;                       // per step, 1 - exp(-dt / servo_lag_s)
+  double lag_alpha = 1.0;                                       // per step, 1 - exp(-dt / servo_lag_s)
   std::array<JointVec, 4> cmd{}, played{}, lagged{}, q_read{};  // true-angle set-points and readings
-  std::array<double, 4> hyst{};                 // the tactile play's output
+  std::array<double, 4> hyst{};                                 // the tactile play's output
 
   void read_touch() noexcept {
     if (!real.tactile_model) {
@@ -384,7 +383,8 @@ double Plant::object_lowest_mm() const noexcept {
   const ObjectPose pose = s.pose_now();
   double lo = std::numeric_limits<double>::infinity();
   for (const Vec2& v : s.outline_local_mm)
-    for (double z : {0.0, s.height_mm}) lo = std::min(lo, (pose.position_mm + pose.rotation * Eigen::Vector3d(v.x(), v.y(), z)).z());
+    for (double z : {0.0, s.height_mm})
+      lo = std::min(lo, (pose.position_mm + pose.rotation * Eigen::Vector3d(v.x(), v.y(), z)).z());
   return lo;
 }
 

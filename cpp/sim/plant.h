@@ -28,12 +28,12 @@ namespace vgrasp {
 
 /// An object placed on the table.
 struct SceneObject {
-  Polygon outline_mm;         ///< simple polygon, any orientation; placed with its area centroid at position
+  Polygon outline_mm;  ///< simple polygon, any orientation; placed with its area centroid at position
   double height_mm = 25.0;
   double mass_g = 40.0;
-  double friction = 0.8;      ///< against the fingertips
+  double friction = 0.8;            ///< against the fingertips
   Vec2 position_mm = Vec2::Zero();  ///< area centroid on the table (world x, y)
-  double yaw_rad = 0.0;       ///< rotation about the vertical
+  double yaw_rad = 0.0;             ///< rotation about the vertical
 };
 
 /// Mass properties of a uniform prism extruded from `outline_mm` (any orientation) between
@@ -55,8 +55,8 @@ SceneObject scene_object(const ObjectSpec& spec, const SimulationConfig& cfg, co
                          double yaw_rad = 0.0);
 
 struct ObjectPose {
-  Eigen::Vector3d position_mm = Eigen::Vector3d::Zero();  ///< the outline's centroid at the bottom face
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity(); ///< object frame -> world
+  Eigen::Vector3d position_mm = Eigen::Vector3d::Zero();   ///< the outline's centroid at the bottom face
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< object frame -> world
 };
 
 struct FingerChain;  // the finger links' truth, at the end of this file
@@ -89,7 +89,7 @@ class Plant {
 
   // --- readings (what a real controller gets) ---
   JointVec joint_positions(int finger) const noexcept;
-  double lift_mm() const noexcept;                    ///< the lift axis reading
+  double lift_mm() const noexcept;  ///< the lift axis reading
   /// Tactile readings, N, never negative: MuJoCo's touch sensors plus Gaussian noise, or
   /// under realism the sensor model (normal component through the sensor's own frame, dead
   /// zone, gain, hysteresis, saturation, drift, noise; docs/simulation.md).

@@ -128,9 +128,11 @@ WorldTruth draw_world_truth(const RealismConfig& r, const SimulationConfig& sim,
   t.object_height_mm = r.object_height_max_mm > 0
                            ? r.object_height_min_mm + (r.object_height_max_mm - r.object_height_min_mm) * u_h
                            : object.height_mm;
-  t.object_mass_g = object.mass_g * (t.object_height_mm / object.height_mm) * (1.0 + (2 * u_m - 1) * r.object_mass_error);
-  t.table_friction = r.table_friction_max > 0 ? r.table_friction_min + (r.table_friction_max - r.table_friction_min) * u_tf
-                                              : sim.table_friction;
+  t.object_mass_g =
+      object.mass_g * (t.object_height_mm / object.height_mm) * (1.0 + (2 * u_m - 1) * r.object_mass_error);
+  t.table_friction = r.table_friction_max > 0
+                         ? r.table_friction_min + (r.table_friction_max - r.table_friction_min) * u_tf
+                         : sim.table_friction;
   p.table_friction = r.table_friction_max > 0 ? t.table_friction : 0.0;
   t.fingertip_friction = r.fingertip_friction_max > 0
                              ? r.fingertip_friction_min + (r.fingertip_friction_max - r.fingertip_friction_min) * u_ff

@@ -17,7 +17,7 @@ constexpr double kPi = 3.14159265358979323846;
 // small outline is not made of lead nor a large one of foam.
 constexpr double kOutlineDensity_g_mm3 = 1.15e-3;
 constexpr double kOutlineHeight_mm = 25.0;
-}
+}  // namespace
 
 SimulatedHandIO::SimulatedHandIO(Plant& plant, SimCamera& camera, int steps_per_cycle)
     : plant_(plant), camera_(camera), steps_(steps_per_cycle), period_(plant.timestep_s() * steps_per_cycle) {
@@ -114,7 +114,8 @@ SimWorld make_world(const TrialSpec& spec, const Config& cfg) {
     for (const Vec2& p : obj.outline_mm)
       placed.emplace_back(obj.position_mm.x() + c * p.x() - s * p.y(), obj.position_mm.y() + s * p.x() + c * p.y());
     for (const FingerGeometry& f : geometry.fingers)
-      if (point_in_polygon(placed, f.start_mm) || distance_to_polyline(placed, f.start_mm) < geometry.tip_radius_mm + 1.0)
+      if (point_in_polygon(placed, f.start_mm) ||
+          distance_to_polyline(placed, f.start_mm) < geometry.tip_radius_mm + 1.0)
         throw InputError("trial: the object reaches the " + f.name +
                          "'s start position; it must fit between the open hand's fingertips");
   }
@@ -134,8 +135,8 @@ TrialSpec scene_trial(const SceneConfig& scene) {
   return t;
 }
 
-TruthVerdict judge_truth(const std::vector<TruthSample>& log, double lift_end_s, double protocol_end_s,
-                         double lift_mm, const Vec2& placed_xy, const std::string& stopped_in) {
+TruthVerdict judge_truth(const std::vector<TruthSample>& log, double lift_end_s, double protocol_end_s, double lift_mm,
+                         const Vec2& placed_xy, const std::string& stopped_in) {
   TruthVerdict v;
   const double threshold = 0.5 * lift_mm;
   constexpr double kMaxTilt_deg = 15.0;
@@ -210,8 +211,9 @@ TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg) { return run_tr
 TrialOutcome run_trial(const TrialSpec& spec, const Config& cfg, TrialRecording& recording) {
   if (!(recording.frame_period_s > 0) || !(recording.force_period_s > 0) || !(recording.frame_scale > 0) ||
       recording.frame_scale > 1 || recording.max_frames < 0)
-    throw InputError("recording: expected frame_period_s > 0, force_period_s > 0, 0 < frame_scale <= 1 and "
-                     "max_frames >= 0");
+    throw InputError(
+        "recording: expected frame_period_s > 0, force_period_s > 0, 0 < frame_scale <= 1 and "
+        "max_frames >= 0");
   return run_trial_impl(spec, cfg, &recording);
 }
 
@@ -295,7 +297,8 @@ TrialOutcome run_trial_impl(const TrialSpec& spec, const Config& cfg_in, TrialRe
     if (p.name == "preshape") {
       for (std::size_t f = 0; f < 4; ++f) {
         const Trajectory& t = plan_seen->trajectories[f];
-        const auto led = out.camera.project(led_point(plant.fingertip_world_mm(static_cast<int>(f)), plant.hand().tip_radius_mm));
+        const auto led =
+            out.camera.project(led_point(plant.fingertip_world_mm(static_cast<int>(f)), plant.hand().tip_radius_mm));
         if (led && t.precontact_index >= 0 && static_cast<std::size_t>(t.precontact_index) < t.points.size())
           out.preshape_led_error_px[f] = (*led - t.points[static_cast<std::size_t>(t.precontact_index)]).norm();
       }

@@ -44,13 +44,13 @@ class SimulatedHandIO final : public HandIO {
 };
 
 struct TrialSpec {
-  std::string object = "hexagon";       ///< a paper object's name (ignored when outline_mm is set)
-  std::optional<Polygon> outline_mm;    ///< any simple outline, mm (centred on its centroid by the trial)
+  std::string object = "hexagon";     ///< a paper object's name (ignored when outline_mm is set)
+  std::optional<Polygon> outline_mm;  ///< any simple outline, mm (centred on its centroid by the trial)
   Strategy strategy = Strategy::Vision;
-  Vec2 position_mm = Vec2::Zero();      ///< where the object's centroid is placed
+  Vec2 position_mm = Vec2::Zero();  ///< where the object's centroid is placed
   double yaw_rad = 0;
-  std::uint64_t camera_seed = 1;        ///< draws the camera's pose and intrinsics
-  std::uint64_t noise_seed = 1;         ///< image and touch noise
+  std::uint64_t camera_seed = 1;  ///< draws the camera's pose and intrinsics
+  std::uint64_t noise_seed = 1;   ///< image and touch noise
   CameraFaults faults;
   bool keep_frames = false;
 };
@@ -65,14 +65,14 @@ struct TrialOutcome {
   // judged from the truth alone (docs/simulation.md, "The truth judge"): "up" means the
   // object's lowest point above half the lift height, its plane tilted less than 15 degrees
   // from the horizontal, and at least three fingertips touching it.
-  bool picked_up = false;           ///< up at the end of the lift phase
-  bool held = false;                ///< up from then on through the whole manipulation protocol and 0.5 s after
-  std::string reason;               ///< why not (empty on success): "not lifted", "knocked over", "dropped", ...
-  double lift_height_mm = 0;        ///< object's bottom (its frame origin) at the end of the lift hold
-  double final_height_mm = 0;       ///< 0.5 s after the executor ended (set-points held)
-  double lift_lowest_mm = 0;        ///< lowest point at the end of the lift
-  double lift_tilt_deg = 0;         ///< tilt at the end of the lift
-  int lift_tips = 0;                ///< fingertips touching it then
+  bool picked_up = false;      ///< up at the end of the lift phase
+  bool held = false;           ///< up from then on through the whole manipulation protocol and 0.5 s after
+  std::string reason;          ///< why not (empty on success): "not lifted", "knocked over", "dropped", ...
+  double lift_height_mm = 0;   ///< object's bottom (its frame origin) at the end of the lift hold
+  double final_height_mm = 0;  ///< 0.5 s after the executor ended (set-points held)
+  double lift_lowest_mm = 0;   ///< lowest point at the end of the lift
+  double lift_tilt_deg = 0;    ///< tilt at the end of the lift
+  int lift_tips = 0;           ///< fingertips touching it then
   double final_lowest_mm = 0, final_tilt_deg = 0;
   int final_tips = 0;
   // Servo accuracy from the truth (vision strategy; NaN where the phase did not end well).
@@ -105,12 +105,11 @@ struct SimWorld {
 };
 
 /// Builds a trial's world: draws its realism (cfg.realism, from spec.noise_seed; the
-/// [simulation] object overrides win over the drawn object data), checks the object (a paper object's name, or outline_mm:
-/// finite, at least 3 distinct points, simple; centred on its area centroid, with the
-/// default prism's physical data), places it, checks that it fits between the open hand's
-/// fingertips, and builds the plant and the camera. `cfg` is validated first. Throws
-/// InputError (unknown object, bad outline, object over a fingertip's start) or
-/// ConfigError (bad configuration).
+/// [simulation] object overrides win over the drawn object data), checks the object (a paper object's name, or
+/// outline_mm: finite, at least 3 distinct points, simple; centred on its area centroid, with the default prism's
+/// physical data), places it, checks that it fits between the open hand's fingertips, and builds the plant and the
+/// camera. `cfg` is validated first. Throws InputError (unknown object, bad outline, object over a fingertip's start)
+/// or ConfigError (bad configuration).
 SimWorld make_world(const TrialSpec& spec, const Config& cfg);
 
 /// The trial of a configuration's [scene] (object, x_mm, y_mm, yaw_deg, camera_seed,
@@ -130,7 +129,7 @@ struct TruthSample {
 
 struct TruthVerdict {
   bool picked_up = false, held = false;
-  std::string reason;      ///< empty on success
+  std::string reason;  ///< empty on success
 };
 
 /// The truth judge (docs/simulation.md). Up: lowest point above half of `lift_mm`, tilt
@@ -158,9 +157,9 @@ struct TrialRecording {
   double frame_scale = 0.5;
   int max_frames = 300;
   double force_period_s = 0.01;
-  std::atomic<double> sim_time_s{0};     ///< progress: the trial's simulated time so far
-  std::vector<double> frame_t_s;         ///< simulated time of each frame
-  std::vector<cv::Mat> frames;           ///< CV_8UC1
+  std::atomic<double> sim_time_s{0};  ///< progress: the trial's simulated time so far
+  std::vector<double> frame_t_s;      ///< simulated time of each frame
+  std::vector<cv::Mat> frames;        ///< CV_8UC1
   std::vector<double> force_t_s;
   std::vector<std::array<double, 4>> touch_n;       ///< what the tactile sensors read (N)
   std::vector<std::array<double, 4>> true_force_n;  ///< the simulation's true normal forces (N)

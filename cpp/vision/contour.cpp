@@ -15,8 +15,7 @@ namespace vgrasp {
 // ---------------------------------------------------------------------------------
 // Contour: conventions, resampling, normals
 
-Contour Contour::from_outline(const Polygon& outline, const Vec2& centroid, double spacing_px,
-                              double normal_width_px) {
+Contour Contour::from_outline(const Polygon& outline, const Vec2& centroid, double spacing_px, double normal_width_px) {
   if (!(spacing_px > 0)) throw InputError("contour: the sample spacing must be positive");
   if (!std::isfinite(centroid.x()) || !std::isfinite(centroid.y())) throw InputError("contour: non-finite centroid");
   Polygon p;
@@ -28,8 +27,7 @@ Contour Contour::from_outline(const Polygon& outline, const Vec2& centroid, doub
     if (p.empty() || (q - p.back()).norm() > 1e-9) p.push_back(q);
   }
   while (p.size() > 1 && (p.front() - p.back()).norm() <= 1e-9) p.pop_back();
-  if (p.size() < 3)
-    throw InputError("contour: expected at least 3 distinct points, got " + std::to_string(p.size()));
+  if (p.size() < 3) throw InputError("contour: expected at least 3 distinct points, got " + std::to_string(p.size()));
   const double area = signed_area(p);
   if (std::abs(area) < 1e-9) throw InputError("contour: the outline encloses no area");
   if (area > 0) std::reverse(p.begin(), p.end());  // make it counter-clockwise as displayed (negative area)
@@ -46,10 +44,12 @@ Contour Contour::from_outline(const Polygon& outline, const Vec2& centroid, doub
   if (!(L / spacing_px <= kMaxSamples)) {
     std::ostringstream os;
     const double need = std::ceil(L / kMaxSamples);
-    os << "contour: " << L << " px of outline at " << spacing_px << " px spacing would need more than "
-       << kMaxSamples << " samples; ";
-    if (need <= 1000) os << "set vision.sample_spacing_px to at least " << need << " or give the outline in image pixels";
-    else os << "the outline is far larger than a camera image: give it in image pixels";
+    os << "contour: " << L << " px of outline at " << spacing_px << " px spacing would need more than " << kMaxSamples
+       << " samples; ";
+    if (need <= 1000)
+      os << "set vision.sample_spacing_px to at least " << need << " or give the outline in image pixels";
+    else
+      os << "the outline is far larger than a camera image: give it in image pixels";
     throw InputError(os.str());
   }
   const std::size_t N = std::max<std::size_t>(16, static_cast<std::size_t>(std::lround(L / spacing_px)));
@@ -79,12 +79,14 @@ Contour Contour::from_outline(const Polygon& outline, const Vec2& centroid, doub
   const long n = static_cast<long>(N);
   c.normals_.resize(N);
   for (long k = 0; k < n; ++k) {
-    const Vec2 t = c.points_[static_cast<std::size_t>((k + h) % n)] - c.points_[static_cast<std::size_t>((k - h % n + n) % n)];
+    const Vec2 t =
+        c.points_[static_cast<std::size_t>((k + h) % n)] - c.points_[static_cast<std::size_t>((k - h % n + n) % n)];
     const double len = t.norm();
     c.normals_[static_cast<std::size_t>(k)] = len > 0 ? Vec2(-t.y() / len, t.x() / len) : Vec2(0, 0);
   }
   for (std::size_t k = 0; k < N; ++k)  // a zero chord (degenerate outline): borrow a neighbour's normal
-    if (c.normals_[k].squaredNorm() == 0) c.normals_[k] = c.normals_[(k + 1) % N].squaredNorm() > 0 ? c.normals_[(k + 1) % N] : Vec2(0, -1);
+    if (c.normals_[k].squaredNorm() == 0)
+      c.normals_[k] = c.normals_[(k + 1) % N].squaredNorm() > 0 ? c.normals_[(k + 1) % N] : Vec2(0, -1);
 
   c.max_r_ = 0;
   c.min_r_ = std::numeric_limits<double>::infinity();
@@ -123,7 +125,8 @@ Contour ContourExtractor::extract(const cv::Mat& grey, const Segmentation& seg) 
   const double sigma = cfg_.smoothing_sigma_px;
   const int band = static_cast<int>(std::ceil(cfg_.band_px));
   const int pad = band + 4 + static_cast<int>(std::ceil(3 * sigma));
-  const cv::Rect roi = (seg.bbox + cv::Size(2 * pad, 2 * pad) - cv::Point(pad, pad)) & cv::Rect(0, 0, grey.cols, grey.rows);
+  const cv::Rect roi =
+      (seg.bbox + cv::Size(2 * pad, 2 * pad) - cv::Point(pad, pad)) & cv::Rect(0, 0, grey.cols, grey.rows);
   if (roi.width < 3 || roi.height < 3) throw InputError("contour: the region is too small for a boundary");
 
   grey(roi).convertTo(field_, CV_32F);
@@ -220,8 +223,13 @@ Contour ContourExtractor::extract(const cv::Mat& grey, const Segmentation& seg) 
         const float f0 = e == 0 || e == 3 ? a : e == 1 ? b : d;  // top a-b, right b-c, bottom d-c, left a-d
         const float f1 = e == 0 ? b : e == 3 ? d : c;
         edge_t_[static_cast<std::size_t>(ids[e])] = static_cast<float>(crossing(f0, f1));
-        if (!i0 && i1) { order[e] = 1; entry[ne++] = e; }
-        else { order[e] = -1; exit_[nx++] = e; }
+        if (!i0 && i1) {
+          order[e] = 1;
+          entry[ne++] = e;
+        } else {
+          order[e] = -1;
+          exit_[nx++] = e;
+        }
       }
       auto link = [&](int from_id, int to_id) {
         next_[static_cast<std::size_t>(from_id)] = to_id;
@@ -264,7 +272,10 @@ Contour ContourExtractor::extract(const cv::Mat& grey, const Segmentation& seg) 
       loop_.push_back(id % 2 == 0 ? Vec2(ex + t, ey) : Vec2(ex, ey + t));
       next_[id] = -1;
       id = static_cast<std::size_t>(nx);
-      if (id == id0) { closed = true; break; }
+      if (id == id0) {
+        closed = true;
+        break;
+      }
     }
     if (!closed || loop_.size() < 3) continue;
     const double a = signed_area(loop_);

@@ -24,8 +24,7 @@ class Contour {
   /// to the conventions, resamples it uniformly every `spacing_px` of arc length and
   /// computes normals. `centroid` is the object's centre of mass. Throws InputError for
   /// fewer than 3 distinct points, non-finite values or a zero-area outline.
-  static Contour from_outline(const Polygon& outline, const Vec2& centroid, double spacing_px,
-                              double normal_width_px);
+  static Contour from_outline(const Polygon& outline, const Vec2& centroid, double spacing_px, double normal_width_px);
 
   std::size_t size() const { return points_.size(); }
   const std::vector<Vec2>& points() const { return points_; }

@@ -102,9 +102,14 @@ cv::Mat to_grey(const cv::Mat& image, bool rgb_order) {
     throw InputError("image: expected 8-bit data (uint8), got depth code " + std::to_string(image.depth()));
   cv::Mat grey;
   switch (image.channels()) {
-    case 1: return image;
-    case 3: cv::cvtColor(image, grey, rgb_order ? cv::COLOR_RGB2GRAY : cv::COLOR_BGR2GRAY); return grey;
-    case 4: cv::cvtColor(image, grey, rgb_order ? cv::COLOR_RGBA2GRAY : cv::COLOR_BGRA2GRAY); return grey;
+    case 1:
+      return image;
+    case 3:
+      cv::cvtColor(image, grey, rgb_order ? cv::COLOR_RGB2GRAY : cv::COLOR_BGR2GRAY);
+      return grey;
+    case 4:
+      cv::cvtColor(image, grey, rgb_order ? cv::COLOR_RGBA2GRAY : cv::COLOR_BGRA2GRAY);
+      return grey;
     default:
       throw InputError("image: expected 1, 3 or 4 channels, got " + std::to_string(image.channels()));
   }
@@ -113,11 +118,14 @@ cv::Mat to_grey(const cv::Mat& image, bool rgb_order) {
 void write_image(const std::string& path, const cv::Mat& image, bool rgb_order) {
   if (image.empty()) throw InputError("write_image: the image is empty");
   cv::Mat out;  // never convert in place: the caller's (possibly numpy-owned) pixels stay as they are
-  if (image.channels() == 3 && rgb_order) cv::cvtColor(image, out, cv::COLOR_RGB2BGR);
-  else out = image;
+  if (image.channels() == 3 && rgb_order)
+    cv::cvtColor(image, out, cv::COLOR_RGB2BGR);
+  else
+    out = image;
   std::vector<unsigned char> buf;
   const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos) throw InputError("write_image: '" + path + "' has no file extension to choose a format");
+  if (dot == std::string::npos)
+    throw InputError("write_image: '" + path + "' has no file extension to choose a format");
   bool ok = false;
   try {
     ok = cv::imencode(path.substr(dot), out, buf);

@@ -111,8 +111,10 @@ void EllipseMorphology::apply(const cv::Mat& parent, const cv::Rect& roi, int k,
     int j1 = -1, j2 = -1;
     for (int j = 0; j < k; ++j)
       if (kr[j]) {
-        if (j1 < 0) j1 = j;
-        else if (j2 != j - 1) runs = false;
+        if (j1 < 0)
+          j1 = j;
+        else if (j2 != j - 1)
+          runs = false;
         j2 = j;
       }
     if (j1 < 0) continue;
@@ -120,8 +122,10 @@ void EllipseMorphology::apply(const cv::Mat& parent, const cv::Rect& roi, int k,
     half_[static_cast<std::size_t>(i)] = r - j1;
   }
   if (!runs) {  // not a row-wise centred shape: OpenCV's filter
-    if (erode) cv::erode(parent(roi), dst, kernel);
-    else cv::dilate(parent(roi), dst, kernel);
+    if (erode)
+      cv::erode(parent(roi), dst, kernel);
+    else
+      cv::dilate(parent(roi), dst, kernel);
     return;
   }
   // The padded source: parent pixels where they exist, the neutral value outside the parent.
@@ -131,12 +135,15 @@ void EllipseMorphology::apply(const cv::Mat& parent, const cv::Rect& roi, int k,
   const cv::Rect want(roi.x - r, roi.y - r, roi.width + 2 * r, roi.height + 2 * r);
   const cv::Rect have = want & cv::Rect(0, 0, parent.cols, parent.rows);
   parent(have).copyTo(pad_(have - want.tl()));
-  if (erode) run<true>(pad_, half_, r, roi.width, roi.height, rows_, dst);
-  else run<false>(pad_, half_, r, roi.width, roi.height, rows_, dst);
+  if (erode)
+    run<true>(pad_, half_, r, roi.width, roi.height, rows_, dst);
+  else
+    run<false>(pad_, half_, r, roi.width, roi.height, rows_, dst);
 }
 
 void chamfer_distance(const cv::Mat& sources, cv::Mat& dist, std::vector<std::int32_t>& scratch) {
-  if (sources.type() != CV_8UC1 || sources.empty()) throw InputError("chamfer_distance: expected a non-empty 8-bit image");
+  if (sources.type() != CV_8UC1 || sources.empty())
+    throw InputError("chamfer_distance: expected a non-empty 8-bit image");
   // The weights of OpenCV's DIST_L2 3 x 3 mask in its fixed point (round(0.955 * 2^16), round(1.3693 * 2^16)).
   constexpr std::int32_t kStraight = 62587, kDiagonal = 89738;
   const int w = sources.cols, h = sources.rows;
@@ -150,7 +157,8 @@ void chamfer_distance(const cv::Mat& sources, cv::Mat& dist, std::vector<std::in
     std::int32_t* t = row(y);
     const unsigned char* s = sources.ptr<unsigned char>(y);
     for (int x = 0; x < w; ++x) {
-      const std::int32_t v = std::min(std::min(up[x] + kStraight, std::min(up[x - 1], up[x + 1]) + kDiagonal), kChamferFar);
+      const std::int32_t v =
+          std::min(std::min(up[x] + kStraight, std::min(up[x - 1], up[x + 1]) + kDiagonal), kChamferFar);
       t[x] = s[x] ? 0 : v;
     }
     std::int32_t run = t[0];
@@ -160,7 +168,8 @@ void chamfer_distance(const cv::Mat& sources, cv::Mat& dist, std::vector<std::in
     const std::int32_t* down = row(y + 1);
     std::int32_t* t = row(y);
     for (int x = 0; x < w; ++x) {
-      const std::int32_t v = std::min(std::min(down[x] + kStraight, std::min(down[x - 1], down[x + 1]) + kDiagonal), kChamferFar);
+      const std::int32_t v =
+          std::min(std::min(down[x] + kStraight, std::min(down[x - 1], down[x + 1]) + kDiagonal), kChamferFar);
       t[x] = std::min(t[x], v);
     }
     std::int32_t run = t[w - 1];

@@ -37,12 +37,18 @@ bool harmless_chunk(const unsigned char* t, bool colour, bool before_idat) {
 int png_channels(int colour, int depth) {
   const bool d8_16 = depth == 8 || depth == 16, low = depth == 1 || depth == 2 || depth == 4 || depth == 8;
   switch (colour) {
-    case 0: return low || depth == 16 ? 1 : 0;
-    case 2: return d8_16 ? 3 : 0;
-    case 3: return low ? 1 : 0;
-    case 4: return d8_16 ? 2 : 0;
-    case 6: return d8_16 ? 4 : 0;
-    default: return 0;
+    case 0:
+      return low || depth == 16 ? 1 : 0;
+    case 2:
+      return d8_16 ? 3 : 0;
+    case 3:
+      return low ? 1 : 0;
+    case 4:
+      return d8_16 ? 2 : 0;
+    case 6:
+      return d8_16 ? 4 : 0;
+    default:
+      return 0;
   }
 }
 
@@ -97,7 +103,8 @@ void unfilter_pixels(unsigned char filter, unsigned char* row, const unsigned ch
           up_left[k] = up;
         }
       return;
-    default: return;
+    default:
+      return;
   }
 }
 
@@ -109,10 +116,18 @@ bool unfilter(unsigned char filter, unsigned char* row, const unsigned char* pre
     return true;
   }
   switch (bpp) {  // n is a whole number of pixels
-    case 1: unfilter_pixels<1>(filter, row, prev, n); break;
-    case 2: unfilter_pixels<2>(filter, row, prev, n); break;
-    case 3: unfilter_pixels<3>(filter, row, prev, n); break;
-    default: unfilter_pixels<4>(filter, row, prev, n); break;
+    case 1:
+      unfilter_pixels<1>(filter, row, prev, n);
+      break;
+    case 2:
+      unfilter_pixels<2>(filter, row, prev, n);
+      break;
+    case 3:
+      unfilter_pixels<3>(filter, row, prev, n);
+      break;
+    default:
+      unfilter_pixels<4>(filter, row, prev, n);
+      break;
   }
   return true;
 }
@@ -124,7 +139,9 @@ constexpr std::uint32_t kRed = 29900u * 32768u / 100000u, kGreen = 58700u * 3276
 
 void row_to_grey(const unsigned char* src, unsigned char* dst, int width, int channels) {
   switch (channels) {
-    case 1: std::memcpy(dst, src, static_cast<std::size_t>(width)); break;
+    case 1:
+      std::memcpy(dst, src, static_cast<std::size_t>(width));
+      break;
     case 2:
       for (int x = 0; x < width; ++x) dst[x] = src[2 * x];
       break;
@@ -158,7 +175,8 @@ PngGrey decode_png_grey(const unsigned char* data, std::size_t size, cv::Mat& ou
   // The pixel data alone (without the filter bytes, interlaced or not) is at least this much.
   const double least_raw = static_cast<double>(w) * static_cast<double>(h) * channels * depth / 8.0;
   if (least_raw > kMaxInflateRatio * static_cast<double>(size) + 65536.0) return PngGrey::kCorrupt;
-  if (depth != 8 || ihdr[10] != 0 || ihdr[11] != 0 || ihdr[12] != 0) return PngGrey::kNotCovered;  // deflate, filter 0, no interlace
+  if (depth != 8 || ihdr[10] != 0 || ihdr[11] != 0 || ihdr[12] != 0)
+    return PngGrey::kNotCovered;                 // deflate, filter 0, no interlace
   if (colour == 3) return PngGrey::kNotCovered;  // palette
   Scratch& s = scratch();
   if (!s.inflater) return PngGrey::kNotCovered;
@@ -205,8 +223,9 @@ PngGrey decode_png_grey(const unsigned char* data, std::size_t size, cv::Mat& ou
   if (static_cast<double>(raw_size) > kMaxInflateRatio * static_cast<double>(z_len) + 65536.0) return PngGrey::kCorrupt;
   s.raw.resize(raw_size);
   std::size_t got = 0;
-  const bool inflated = libdeflate_zlib_decompress(s.inflater.get(), z, z_len, s.raw.data(), raw_size, &got) ==
-                            LIBDEFLATE_SUCCESS && got == raw_size;
+  const bool inflated =
+      libdeflate_zlib_decompress(s.inflater.get(), z, z_len, s.raw.data(), raw_size, &got) == LIBDEFLATE_SUCCESS &&
+      got == raw_size;
   bool ok = inflated;
   if (ok) {
     s.zero.assign(row_bytes, 0);

@@ -116,15 +116,17 @@ const Segmentation& Segmenter::segment(const cv::Mat& grey, const Vec2& seed) {
   const int sy = static_cast<int>(std::lround(seed.y()));
   if (sx < 0 || sy < 0 || sx >= grey.cols || sy >= grey.rows) {
     std::ostringstream os;
-    os << "seed (" << seed.x() << ", " << seed.y() << ") lies outside the " << grey.cols << "x" << grey.rows << " image";
+    os << "seed (" << seed.x() << ", " << seed.y() << ") lies outside the " << grey.cols << "x" << grey.rows
+       << " image";
     throw InputError(os.str());
   }
   const int W = grey.cols, H = grey.rows;
   const bool fixed = cfg_.flood_range == "fixed";
   // The flood's reference grey: the median of a window at the seed. The flood starts at
   // the window's pixel nearest the seed whose grey lies within the tolerance of it.
-  const cv::Rect win = cv::Rect(sx - cfg_.seed_window_px / 2, sy - cfg_.seed_window_px / 2, cfg_.seed_window_px,
-                                cfg_.seed_window_px) & cv::Rect(0, 0, W, H);
+  const cv::Rect win =
+      cv::Rect(sx - cfg_.seed_window_px / 2, sy - cfg_.seed_window_px / 2, cfg_.seed_window_px, cfg_.seed_window_px) &
+      cv::Rect(0, 0, W, H);
   int ref = grey.at<uchar>(sy, sx);
   cv::Point start(sx, sy);
   if (fixed && win.area() > 1) {
@@ -157,8 +159,8 @@ const Segmentation& Segmenter::segment(const cv::Mat& grey, const Vec2& seed) {
   auto border_error = [&]() {
     std::ostringstream os;
     os << "the region grown from seed (" << sx << ", " << sy << ") reaches the image border: the seed lies on the"
-       << " background, or the object is cut by the image's edge (seed grey " << static_cast<int>(grey.at<uchar>(sy, sx))
-       << ", tolerance " << cfg_.flood_tolerance << ")";
+       << " background, or the object is cut by the image's edge (seed grey "
+       << static_cast<int>(grey.at<uchar>(sy, sx)) << ", tolerance " << cfg_.flood_tolerance << ")";
     return InputError(os.str());
   };
   if (reaches_border(box)) throw border_error();

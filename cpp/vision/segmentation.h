@@ -21,11 +21,11 @@
 namespace vgrasp {
 
 struct Segmentation {
-  cv::Mat mask;        ///< CV_8U, full image size, 255 on the object, 0 elsewhere
-  cv::Rect bbox;       ///< bounding box of the mask's non-zero pixels
-  Vec2 centroid;       ///< mean (x, y) of the region's pixels
+  cv::Mat mask;   ///< CV_8U, full image size, 255 on the object, 0 elsewhere
+  cv::Rect bbox;  ///< bounding box of the mask's non-zero pixels
+  Vec2 centroid;  ///< mean (x, y) of the region's pixels
   long long area_px = 0;
-  int seed_grey = 0;   ///< grey level at the seed
+  int seed_grey = 0;       ///< grey level at the seed
   int reference_grey = 0;  ///< the flood's reference: the median of vision.seed_window_px at the seed
 };
 
@@ -45,7 +45,7 @@ class Segmenter {
   VisionConfig cfg_;
   cv::Mat flood_mask_;  // (H + 2) x (W + 2), as cv::floodFill wants it
   cv::Mat filtered_;
-  cv::Mat keep_mask_;  // (roi + 2) for the second fill that keeps the seed's part
+  cv::Mat keep_mask_;                          // (roi + 2) for the second fill that keeps the seed's part
   cv::Mat work_, smooth_, grow_, dist_, tmp_;  // the region's neighbourhood (roi)
   std::vector<std::int32_t> chamfer_scratch_;
   std::vector<unsigned char> majority_scratch_;

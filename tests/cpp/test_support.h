@@ -3,6 +3,7 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +12,6 @@
 #include <limits>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "core/geometry.h"
 #include "hand/kinematics.h"
@@ -27,21 +26,21 @@ namespace vgrasp::test {
 constexpr double kPi = 3.14159265358979323846;
 
 /// Expects `stmt` to throw `type` whose what() contains `substr`.
-#define VG_EXPECT_THROW_MSG(stmt, type, substr)                                                 \
-  do {                                                                                          \
-    bool vg_thrown_ = false;                                                                    \
-    try {                                                                                       \
-      stmt;                                                                                     \
-    } catch (const type& vg_e_) {                                                               \
-      vg_thrown_ = true;                                                                        \
-      const std::string vg_msg_ = vg_e_.what();                                                 \
-      EXPECT_NE(vg_msg_.find(substr), std::string::npos)                                        \
-          << "message \"" << vg_msg_ << "\" does not contain \"" << (substr) << "\"";           \
-    } catch (const std::exception& vg_e_) {                                                     \
-      ADD_FAILURE() << "expected " #type ", got another exception: " << vg_e_.what();           \
-      vg_thrown_ = true;                                                                        \
-    }                                                                                           \
-    if (!vg_thrown_) ADD_FAILURE() << "expected " #type " from: " #stmt;                         \
+#define VG_EXPECT_THROW_MSG(stmt, type, substr)                                       \
+  do {                                                                                \
+    bool vg_thrown_ = false;                                                          \
+    try {                                                                             \
+      stmt;                                                                           \
+    } catch (const type& vg_e_) {                                                     \
+      vg_thrown_ = true;                                                              \
+      const std::string vg_msg_ = vg_e_.what();                                       \
+      EXPECT_NE(vg_msg_.find(substr), std::string::npos)                              \
+          << "message \"" << vg_msg_ << "\" does not contain \"" << (substr) << "\""; \
+    } catch (const std::exception& vg_e_) {                                           \
+      ADD_FAILURE() << "expected " #type ", got another exception: " << vg_e_.what(); \
+      vg_thrown_ = true;                                                              \
+    }                                                                                 \
+    if (!vg_thrown_) ADD_FAILURE() << "expected " #type " from: " #stmt;              \
   } while (0)
 
 /// A regular n-gon of circumradius r about c, counter-clockwise as displayed (y down).

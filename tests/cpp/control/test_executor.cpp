@@ -108,7 +108,8 @@ TEST(Execution, SameSpecSameResult) {
 
 TEST(Execution, TactileBaselineTouchesWithAllFingers) {
   const TrialOutcome o = run_trial(random_trial("hexagon", Strategy::Tactile, 5), ideal());
-  for (std::size_t f = 0; f < 4; ++f) EXPECT_TRUE(o.report.fingers[f].contact) << "finger " << f << ": " << o.report.failure;
+  for (std::size_t f = 0; f < 4; ++f)
+    EXPECT_TRUE(o.report.fingers[f].contact) << "finger " << f << ": " << o.report.failure;
   EXPECT_TRUE(o.picked_up) << o.report.failure;
   EXPECT_FALSE(o.report.plan.has_value());
 }
@@ -179,8 +180,11 @@ TEST_P(ExecutionSlow, VisionGraspLiftAndManipulate) {
   for (std::uint64_t seed = 21; seed < 24 && held < 2; ++seed, ++run) {
     const TrialOutcome o = run_trial(random_trial(GetParam(), Strategy::Vision, seed), ideal());
     EXPECT_TRUE(o.picked_up) << "trial " << seed << ": " << o.report.failed_phase << ": " << o.report.failure;
-    if (o.held) ++held;
-    else std::printf("trial %llu not held: %s: %s\n", static_cast<unsigned long long>(seed), o.report.failed_phase.c_str(), o.report.failure.c_str());
+    if (o.held)
+      ++held;
+    else
+      std::printf("trial %llu not held: %s: %s\n", static_cast<unsigned long long>(seed), o.report.failed_phase.c_str(),
+                  o.report.failure.c_str());
   }
   EXPECT_GE(held, 2) << "held in " << held << " of " << run << " trials";
 }

@@ -22,10 +22,10 @@ Vec2 led_px(const CameraModel& m, const Eigen::Vector3d& tip) { return *m.projec
 
 TEST(DetectLeds, AreaFilterAndWeightedCentroid) {
   cv::Mat img(100, 120, CV_8UC1, cv::Scalar(100));
-  img.at<uchar>(10, 10) = 255;                                       // 1 px: too small
-  img(cv::Rect(60, 50, 50, 45)).setTo(250);                          // 2250 px: too large
-  img(cv::Rect(20, 30, 3, 2)).setTo(240);                            // 6 px, uniform: the box centre
-  img(cv::Rect(40, 60, 2, 2)).setTo(236);                            // 4 px with one brighter pixel
+  img.at<uchar>(10, 10) = 255;               // 1 px: too small
+  img(cv::Rect(60, 50, 50, 45)).setTo(250);  // 2250 px: too large
+  img(cv::Rect(20, 30, 3, 2)).setTo(240);    // 6 px, uniform: the box centre
+  img(cv::Rect(40, 60, 2, 2)).setTo(236);    // 4 px with one brighter pixel
   img.at<uchar>(60, 40) = 255;
   const std::vector<Vec2> b = detect_leds(img);
   ASSERT_EQ(b.size(), 2u);

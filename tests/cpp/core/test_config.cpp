@@ -107,9 +107,7 @@ TEST(Config, DefaultsValidate) {
   EXPECT_EQ(c.vision.median_size % 2, 1);
 }
 
-TEST(Config, EmptyTextGivesDefaults) {
-  expect_configs_equal(Config::from_toml_string(""), Config{});
-}
+TEST(Config, EmptyTextGivesDefaults) { expect_configs_equal(Config::from_toml_string(""), Config{}); }
 
 TEST(Config, DefaultsRoundTrip) {
   const Config c;
@@ -429,7 +427,11 @@ TEST(ConfigFieldAccess, ReadsWritesAndRejectsAsTheFileDoes) {
     set_field(w.execution, f.name, v);
     EXPECT_EQ(get_field(w.execution, f.name), v) << f.name;
   }
-  EXPECT_EQ(w.to_toml(), [&] { Config x; x.execution = c.execution; return x.to_toml(); }());
+  EXPECT_EQ(w.to_toml(), [&] {
+    Config x;
+    x.execution = c.execution;
+    return x.to_toml();
+  }());
 
   ExecutionConfig e;
   set_field(e, "range_inset_mm", FieldValue(3));  // an integer is a number
@@ -450,10 +452,13 @@ TEST(ConfigFieldAccess, ReadsWritesAndRejectsAsTheFileDoes) {
     }
     EXPECT_EQ(get_field(sec, key), before) << key;
   };
-  expect_error(e, "range_inset_mm", FieldValue(-1.0), "execution.range_inset_mm: expected a number from 0 to 20, got -1");
-  expect_error(e, "range_inset_mm", FieldValue(std::string("4")), "execution.range_inset_mm: expected a number, got text");
+  expect_error(e, "range_inset_mm", FieldValue(-1.0),
+               "execution.range_inset_mm: expected a number from 0 to 20, got -1");
+  expect_error(e, "range_inset_mm", FieldValue(std::string("4")),
+               "execution.range_inset_mm: expected a number, got text");
   expect_error(e, "plan_attempts", FieldValue(2.0), "execution.plan_attempts: expected an integer, got a number");
-  expect_error(e, "seed", FieldValue(std::string("clicked")), "execution.seed: expected one of auto/given, got \"clicked\"");
+  expect_error(e, "seed", FieldValue(std::string("clicked")),
+               "execution.seed: expected one of auto/given, got \"clicked\"");
   try {
     set_field(e, "no_such_key", FieldValue(1));
     ADD_FAILURE() << "no ConfigError for an unknown key";

@@ -71,7 +71,7 @@ TEST(Geometry, PointInPolygon) {
   EXPECT_TRUE(point_in_polygon(l, Vec2(1, 1)));
   EXPECT_TRUE(point_in_polygon(l, Vec2(1, 5)));
   EXPECT_TRUE(point_in_polygon(l, Vec2(5, 5)));
-  EXPECT_FALSE(point_in_polygon(l, Vec2(4, 2)));   // the notch [2,6]x[0,4]
+  EXPECT_FALSE(point_in_polygon(l, Vec2(4, 2)));  // the notch [2,6]x[0,4]
   EXPECT_FALSE(point_in_polygon(l, Vec2(-0.1, 3)));
   EXPECT_FALSE(point_in_polygon(l, Vec2(3, 6.1)));
   EXPECT_FALSE(point_in_polygon(l, Vec2(100, 100)));

@@ -75,8 +75,8 @@ bool trap_unexpected_syscalls() {
   if (sigaction(SIGSYS, &sa, nullptr) != 0) return false;
   // Allowed: the driver's datagram I/O, the sleep and clock reads, and what a thread
   // needs to return from a signal and to end.
-  const unsigned allowed[] = {SYS_recvmsg,       SYS_recvfrom, SYS_sendto,       SYS_sendmsg, SYS_clock_nanosleep,
-                              SYS_clock_gettime, SYS_rt_sigreturn, SYS_exit,     SYS_exit_group, SYS_madvise};
+  const unsigned allowed[] = {SYS_recvmsg,       SYS_recvfrom,     SYS_sendto, SYS_sendmsg,    SYS_clock_nanosleep,
+                              SYS_clock_gettime, SYS_rt_sigreturn, SYS_exit,   SYS_exit_group, SYS_madvise};
   constexpr std::size_t n = sizeof allowed / sizeof allowed[0];
   sock_filter prog[4 + 2 * n + 2];
   std::size_t k = 0;

@@ -13,8 +13,8 @@ struct RtCounts {
   std::uint64_t allocations = 0;
   std::uint64_t locks = 0;
   std::uint64_t syscalls = 0;
-  int trapped_seen = 0;               ///< how many of syscall_numbers are set
-  long syscall_numbers[8] = {};       ///< the first few trapped (syscall numbers)
+  int trapped_seen = 0;          ///< how many of syscall_numbers are set
+  long syscall_numbers[8] = {};  ///< the first few trapped (syscall numbers)
 };
 
 /// Counting on/off for the calling thread; read() returns and clears this thread's counts.

@@ -4,15 +4,15 @@
 // server answers only authenticated, new requests of the session's host (nothing else
 // gets a byte back); oversized, overlapping and duplicate chunks are rejected with the
 // client's memory fixed; a flood of stale chunks cannot hold capture() past its timeout.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <functional>
 #include <random>
 #include <thread>
-#include <atomic>
-#include <arpa/inet.h>
 
 #include "core/errors.h"
 #include "driver/camera_link.h"
@@ -115,7 +115,7 @@ TEST(CameraLink, OddSizesAndNonContinuousImages) {
   const cv::Mat big = random_frame(300, 200, 2);
   const cv::Mat roi = big(cv::Rect(7, 5, 123, 77));  // not continuous
   ASSERT_FALSE(roi.isContinuous());
-  const cv::Mat tiny = random_frame(3, 2, 3);  // one chunk of 6 bytes
+  const cv::Mat tiny = random_frame(3, 2, 3);      // one chunk of 6 bytes
   const cv::Mat exact = random_frame(8192, 2, 4);  // exactly two full chunks
   const cv::Mat* frames[] = {&roi, &tiny, &exact};
   ServerThread server(3, [&](CameraServer& s, int i, std::uint32_t id, const sockaddr_in& from) {

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "../test_support.h"
 #include "control/leds.h"
 #include "core/errors.h"
 #include "core/profiles.h"
@@ -27,7 +28,6 @@
 #include "driver/udp.h"
 #include "hand/kinematics.h"
 #include "sim/trial.h"
-#include "../test_support.h"
 #include "wire_support.h"
 
 namespace vgrasp {
@@ -402,7 +402,8 @@ TEST(Emulator, ThePeerIsPinnedAndANewControllerMustHandshakeOnceTheSessionLapses
     a.receive();
   }
   EXPECT_FALSE(b.sock.wait_readable(50'000'000));  // not one byte for b
-  ASSERT_TRUE(a.drive(1.0, true, wire::Mode::Run, q, [](const wire::State& s) { return (s.status & wire::kStatusRunning) != 0; }));
+  ASSERT_TRUE(a.drive(1.0, true, wire::Mode::Run, q,
+                      [](const wire::State& s) { return (s.status & wire::kStatusRunning) != 0; }));
   EmulatorStats st = r.emu.stats();
   EXPECT_EQ(st.controller_changes, 0u);
   EXPECT_GE(st.foreign, 40u);

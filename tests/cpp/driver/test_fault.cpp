@@ -2,9 +2,8 @@
 // driver does: loss at about its rate, duplicates, reordering and corruption counted by
 // the filter as exactly what the link did, delays released by flush at their due time,
 // the hold-back bound, determinism for a seed, and the rates' validation.
-#include <gtest/gtest.h>
-
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 
 #include <array>
 #include <bitset>
@@ -246,8 +245,7 @@ TEST(FaultyLink, AReorderedDatagramGoesRightAfterTheNextOne) {
   FaultyLink link(r.tx, rates, 8);
   r.run(link, 200);
   std::array<std::uint8_t, kStateBytes> out{};
-  while (link.counters().sent < link.counters().offered)
-    link.send_to(out.data(), r.next_state(out.data(), 0), r.to, 0);
+  while (link.counters().sent < link.counters().offered) link.send_to(out.data(), r.next_state(out.data(), 0), r.to, 0);
   r.drain(20 * kMs);
   const std::vector<std::uint32_t>& a = r.arrivals;
   ASSERT_EQ(a.size(), link.counters().offered);

@@ -47,7 +47,7 @@ TEST(LinkFilter, FirstPacketAndInOrderAreAccepted) {
 TEST(LinkFilter, GapsAreAcceptedAsNew) {
   SequenceFilter f;
   EXPECT_EQ(at(f, 1), Verdict::Accepted);
-  EXPECT_EQ(at(f, 5), Verdict::Accepted);        // 2..4 lost: nothing to hold against 5
+  EXPECT_EQ(at(f, 5), Verdict::Accepted);         // 2..4 lost: nothing to hold against 5
   EXPECT_EQ(at(f, 5 + 1000), Verdict::Accepted);  // a jump of the whole jump window: still new
   EXPECT_EQ(f.newest_seq(), 1005u);
 }
@@ -82,7 +82,7 @@ TEST(LinkFilter, FarOldPacketIsReordered) {
   EXPECT_EQ(at(f, 1), Verdict::Accepted);
   EXPECT_EQ(at(f, 100000), Verdict::SeqJump);   // far ahead: held as a candidate
   EXPECT_EQ(at(f, 100001), Verdict::Accepted);  // continued: the jump is confirmed
-  EXPECT_EQ(at(f, 1), Verdict::Reordered);  // accepted once, but far outside the window
+  EXPECT_EQ(at(f, 1), Verdict::Reordered);      // accepted once, but far outside the window
   EXPECT_EQ(at(f, 99999), Verdict::Reordered);
   // Half the sequence space away is "older" (serial arithmetic cannot tell; old is the safe side).
   EXPECT_EQ(at(f, 100001u + 0x80000000u), Verdict::Reordered);
@@ -183,7 +183,8 @@ TEST(LinkFilter, AClockStepIsRelearnedAfterStepConfirmDatagramsEitherWay) {
 }
 
 TEST(LinkFilter, OneBadTimestampDoesNotLockTheLinkOut) {
-  for (const std::int64_t bad : {std::int64_t{9'000'000'000'000'000'000LL}, std::int64_t{-8'000'000'000'000'000'000LL}, std::int64_t{0}}) {
+  for (const std::int64_t bad :
+       {std::int64_t{9'000'000'000'000'000'000LL}, std::int64_t{-8'000'000'000'000'000'000LL}, std::int64_t{0}}) {
     SequenceFilter f(10 * kMs);
     std::uint32_t seq = 1;
     std::int64_t t = 5'000 * kMs;
@@ -211,8 +212,8 @@ TEST(LinkFilter, DuplicatesAndRejectedDatagramsChangeNothing) {
 
 TEST(LinkFilter, AgeIsMeasuredAgainstNow) {
   SequenceFilter f(10 * kMs);
-  ASSERT_EQ(f.check(1, 1000 * kMs, 1000 * kMs + 100'000), Verdict::Accepted);   // offset + 0.1 ms transit
-  EXPECT_EQ(f.age_ns(1000 * kMs, 1000 * kMs + 100'000), 0);  // read as it came
+  ASSERT_EQ(f.check(1, 1000 * kMs, 1000 * kMs + 100'000), Verdict::Accepted);  // offset + 0.1 ms transit
+  EXPECT_EQ(f.age_ns(1000 * kMs, 1000 * kMs + 100'000), 0);                    // read as it came
   // Read 100 ms later (the reader stalled): 100 ms old, although it came on time.
   const std::int64_t age = f.age_ns(1000 * kMs, 1100 * kMs + 100'000);
   EXPECT_GE(age, 100 * kMs - 100'000);
@@ -221,7 +222,8 @@ TEST(LinkFilter, AgeIsMeasuredAgainstNow) {
 
 TEST(LinkFilter, WrapAroundAtTwoToThe32) {
   SequenceFilter f;
-  for (std::uint32_t s : {0xFFFFFFFDu, 0xFFFFFFFEu, 0xFFFFFFFFu, 0u, 1u, 2u}) EXPECT_EQ(at(f, s), Verdict::Accepted) << s;
+  for (std::uint32_t s : {0xFFFFFFFDu, 0xFFFFFFFEu, 0xFFFFFFFFu, 0u, 1u, 2u})
+    EXPECT_EQ(at(f, s), Verdict::Accepted) << s;
   EXPECT_EQ(f.newest_seq(), 2u);
   EXPECT_EQ(at(f, 0xFFFFFFFFu), Verdict::Duplicate);  // 3 back across the wrap
   EXPECT_EQ(at(f, 0u), Verdict::Duplicate);
@@ -252,7 +254,7 @@ TEST(LinkFilter, LateByAgeUnderAClockOffset) {
   EXPECT_EQ(send(3, 2, 0.1), Verdict::Accepted);
   // then 15 ms is 14.9 ms slower than the fastest: late, counted, not acted upon.
   EXPECT_EQ(send(4, 3, 15.0), Verdict::Late);
-  EXPECT_EQ(f.newest_seq(), 3u);  // a late packet does not advance the sequence
+  EXPECT_EQ(f.newest_seq(), 3u);                   // a late packet does not advance the sequence
   EXPECT_EQ(send(5, 4, 10.0), Verdict::Accepted);  // 9.9 ms slower: within the limit
   EXPECT_EQ(send(6, 5, 10.2), Verdict::Late);      // 10.1 ms slower: over it
   EXPECT_EQ(send(6, 6, 0.1), Verdict::Accepted);   // a fresh copy of 6 in time is acted upon
@@ -278,8 +280,8 @@ TEST(LinkFilter, OvertakenPacketsAreLateWhenSlowAndDuplicatesWhateverTheirAge) {
   EXPECT_EQ(f.check(10, 0, 0), Verdict::Accepted);
   EXPECT_EQ(f.check(11, kMs, kMs), Verdict::Accepted);
   EXPECT_EQ(f.check(10, 0, 50 * kMs), Verdict::Duplicate);
-  EXPECT_EQ(f.check(9, 0, 50 * kMs), Verdict::Late);                 // delayed 50 ms and overtaken
-  EXPECT_EQ(f.check(8, 0, kMs / 2), Verdict::Reordered);            // overtaken, but within the limit
+  EXPECT_EQ(f.check(9, 0, 50 * kMs), Verdict::Late);      // delayed 50 ms and overtaken
+  EXPECT_EQ(f.check(8, 0, kMs / 2), Verdict::Reordered);  // overtaken, but within the limit
   EXPECT_EQ(f.counters().late, 1u);
   EXPECT_EQ(f.counters().reordered, 1u);
 }

@@ -4,7 +4,6 @@
 // too), type, any single bit, another key, a non-finite number, an unknown mode, an
 // inconsistent chunk -- is recognised.
 #include <gtest/gtest.h>
-
 #include <sodium.h>
 
 #include <array>
@@ -46,8 +45,14 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Doubles whose bit patterns a careless encoding would not keep.
-constexpr double kAwkward[] = {0.0,     -0.0,   1.0 / 3.0, -2.5e-310 /* subnormal */, 4.9406564584124654e-324,
-                               1.7976931348623157e308, -1e-300, 3.14159265358979323846};
+constexpr double kAwkward[] = {0.0,
+                               -0.0,
+                               1.0 / 3.0,
+                               -2.5e-310 /* subnormal */,
+                               4.9406564584124654e-324,
+                               1.7976931348623157e308,
+                               -1e-300,
+                               3.14159265358979323846};
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
@@ -302,8 +307,8 @@ TEST(WireProtocol, LayoutIsTheDocumentedOne) {
   State s = sample_state();
   s.h.seq = 0x04030201u;
   s.h.stamp_ns = 0x0C0B0A0908070605LL;
-  s.joints[0] = 1.0;   // 0x3FF0000000000000
-  s.lift_mm = -2.0;    // 0xC000000000000000
+  s.joints[0] = 1.0;  // 0x3FF0000000000000
+  s.lift_mm = -2.0;   // 0xC000000000000000
   std::array<std::uint8_t, kStateBytes> b{};
   encode(s, kKey, b.data());
   EXPECT_EQ(b[0], 'V');

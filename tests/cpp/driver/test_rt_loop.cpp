@@ -103,7 +103,6 @@ int run_until_stop(RealTimeLoop& loop, int max, std::uint64_t& seq, double q1 = 
   return n;
 }
 
-
 bool is_safe(const HandCommand& c) { return c.mode == wire::Mode::Hold || c.mode == wire::Mode::Open; }
 
 TEST(RtLoop, LinkTimeoutSafeWithinTimeoutPlusOneCycle) {
@@ -127,8 +126,8 @@ TEST(RtLoop, LinkTimeoutSafeWithinTimeoutPlusOneCycle) {
   ASSERT_NE(first_safe, 0u);
   EXPECT_EQ(loop.stop_reason(), StopReason::LinkTimeout);
   const std::int64_t to_safe = d.sent_at[first_safe] - last_valid;
-  EXPECT_LE(to_safe, 21 * kMs);   // the link timeout plus one cycle
-  EXPECT_GE(to_safe, 20 * kMs);   // and not before the timeout
+  EXPECT_LE(to_safe, 21 * kMs);  // the link timeout plus one cycle
+  EXPECT_GE(to_safe, 20 * kMs);  // and not before the timeout
   EXPECT_EQ(d.sent[first_safe - 1].mode, wire::Mode::Run);
   EXPECT_EQ(loop.silence_at_stop_ns(), 20 * kMs);
   // Hold: the last set-points sent, so the hand keeps its grip.
@@ -373,8 +372,7 @@ TEST(RtLoop, MeasuredJointsBeyondTheirLimitsOrTooFastAreAStop) {
     std::normal_distribution<double> noise(0, 0.1 * kPi / 180);
     for (int i = 0; i < 5000 && loop.stop_reason() == StopReason::None; ++i) {
       for (std::size_t f = 0; f < 4; ++f)
-        for (std::size_t j = 0; j < 4; ++j)
-          d.next.q[f][j] = 0.3 + noise(rng) + ((i / 7) % 2 ? 0.5 : 0.0) * kPi / 180;
+        for (std::size_t j = 0; j < 4; ++j) d.next.q[f][j] = 0.3 + noise(rng) + ((i / 7) % 2 ? 0.5 : 0.0) * kPi / 180;
       run_until_stop(loop, 1, seq, 0.3);
     }
     EXPECT_EQ(loop.stop_reason(), StopReason::None) << stop_reason_name(loop.stop_reason());
@@ -909,17 +907,34 @@ TEST(RtLoop, PropertyNoCommandedStepExceedsTheLimits) {
           d.next.q[f][j] += 0.05 * ((d.sent.empty() ? 0.3 : last.q[f][j]) - d.next.q[f][j]) + 1e-3 * (u(rng) - 0.5);
       d.next.touch_n[1] = u(rng) < 0.3 ? 4.0 + 3.0 * u(rng) : 1.0 * u(rng);
       d.next.touch_n[0] = u(rng) < 0.01 ? 9.0 : 0.5;  // single spikes over the limit
-      if (i == 0) start = d.next;  // the first state: where the run starts, at rest
+      if (i == 0) start = d.next;                     // the first state: where the run starts, at rest
       if (i == fault_at) {
         switch (fault) {
-          case 0: loop.request_stop(); break;
-          case 1: d.deliver = false; break;
-          case 2: d.next.age_ns = 50 * kMs; break;
-          case 3: d.next.touch_n[2] = 9.0; break;
-          case 4: d.freeze_clock = true; d.next.hand_time_ns = clock.now_ns(); break;
-          case 5: d.fault = true; break;
-          case 6: d.next.q[3][0] = 1.0; break;
-          default: loop.abort_internal(); break;
+          case 0:
+            loop.request_stop();
+            break;
+          case 1:
+            d.deliver = false;
+            break;
+          case 2:
+            d.next.age_ns = 50 * kMs;
+            break;
+          case 3:
+            d.next.touch_n[2] = 9.0;
+            break;
+          case 4:
+            d.freeze_clock = true;
+            d.next.hand_time_ns = clock.now_ns();
+            break;
+          case 5:
+            d.fault = true;
+            break;
+          case 6:
+            d.next.q[3][0] = 1.0;
+            break;
+          default:
+            loop.abort_internal();
+            break;
         }
       }
       if (i > fault_at && fault == 3) d.next.touch_n[2] = 9.0;
@@ -992,10 +1007,10 @@ testing::RtCounts count_cycles(RealTimeLoop& loop, int cycles, bool trap_syscall
 
 /// The instruments cannot work under AddressSanitizer (it owns malloc and the threads'
 /// system calls): a test that relies on them says so instead of passing unchecked.
-#define SKIP_WITHOUT_INSTRUMENTS()                                                               \
-  if (!testing::malloc_interposed())                                                             \
+#define SKIP_WITHOUT_INSTRUMENTS()                                                              \
+  if (!testing::malloc_interposed())                                                            \
   GTEST_SKIP() << "built with AddressSanitizer: allocations, locks and system calls cannot be " \
-                  "counted (the sanitizer owns malloc and makes system calls of its own); the "  \
+                  "counted (the sanitizer owns malloc and makes system calls of its own); the " \
                   "ordinary build checks them"
 
 TEST(RtHygiene, SimDriverTenThousandCyclesNoAllocationNoLock) {
@@ -1030,7 +1045,7 @@ TEST(RtHygiene, SimDriverTenThousandCyclesNoAllocationNoLock) {
   stop = true;
   producer.join();
   EXPECT_EQ(loop.stop_reason(), StopReason::Signal) << stop_reason_name(loop.stop_reason());
-  EXPECT_FALSE(loop.running());                      // tripped, lingered and ended inside the count
+  EXPECT_FALSE(loop.running());  // tripped, lingered and ended inside the count
   EXPECT_EQ(loop.timing().cycles(), 20u + 9850u + 101u);
   EXPECT_EQ(c.allocations, 0u);
   EXPECT_EQ(c.locks, 0u);
@@ -1082,7 +1097,7 @@ TEST(RtHygiene, UdpDriverTenThousandCyclesOnlyIoAndSleepSystemCalls) {
   stop = true;
   peer.join();
   EXPECT_EQ(loop.stop_reason(), StopReason::Signal) << stop_reason_name(loop.stop_reason());
-  EXPECT_GT(loop.force_clamps(), 0u);  // the clamp's path ran too
+  EXPECT_GT(loop.force_clamps(), 0u);       // the clamp's path ran too
   EXPECT_GT(d.counters().accepted, 1000u);  // the states came and were taken
   EXPECT_EQ(c.allocations, 0u);
   EXPECT_EQ(c.locks, 0u);

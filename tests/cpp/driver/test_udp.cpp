@@ -1,8 +1,7 @@
 // The UDP socket over loopback: send and receive both ways, nothing pending, truncation,
 // a dead peer (no throw), addresses and URLs refused with one-line messages.
-#include <gtest/gtest.h>
-
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 
 #include <array>
 #include <cstring>
@@ -188,10 +187,10 @@ TEST(UdpSocket, ParseUdpUrl) {
   EXPECT_EQ(e.host, "localhost");
   EXPECT_EQ(e.port, 1);
   EXPECT_EQ(parse_udp_url("udp://10.0.0.2:65535").port, 65535);
-  for (const char* bad : {"", "sim", "127.0.0.1:5000", "tcp://127.0.0.1:5000", "udp://", "udp://127.0.0.1",
-                          "udp://127.0.0.1:", "udp://:5000", "udp://127.0.0.1:0", "udp://127.0.0.1:65536",
-                          "udp://127.0.0.1:5x", "udp://127.0.0.1:-5", "udp://hand:5000", "udp://[::1]:5000",
-                          "udp://127.0.0.1:123456"}) {
+  for (const char* bad :
+       {"", "sim", "127.0.0.1:5000", "tcp://127.0.0.1:5000", "udp://", "udp://127.0.0.1",
+        "udp://127.0.0.1:", "udp://:5000", "udp://127.0.0.1:0", "udp://127.0.0.1:65536", "udp://127.0.0.1:5x",
+        "udp://127.0.0.1:-5", "udp://hand:5000", "udp://[::1]:5000", "udp://127.0.0.1:123456"}) {
     const std::string m = message_of<InputError>([&] { parse_udp_url(bad); });
     EXPECT_NE(m.find(std::string("'") + bad + "'"), std::string::npos) << bad << ": " << m;
     EXPECT_EQ(m.find('\n'), std::string::npos) << m;

@@ -53,15 +53,18 @@ struct Fuzzer {
   std::uint64_t u(std::uint64_t n) { return n == 0 ? 0 : rng() % n; }
   double any_double() {
     switch (u(6)) {
-      case 0: return std::numeric_limits<double>::quiet_NaN();
-      case 1: return u(2) ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+      case 0:
+        return std::numeric_limits<double>::quiet_NaN();
+      case 1:
+        return u(2) ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
       case 2: {
         const std::uint64_t bits = rng();
         double d;
         std::memcpy(&d, &bits, 8);
         return d;
       }
-      default: return std::uniform_real_distribution<double>(-10, 10)(rng);
+      default:
+        return std::uniform_real_distribution<double>(-10, 10)(rng);
     }
   }
   Header header() {
@@ -105,8 +108,12 @@ void damage(Fuzzer& f, std::vector<std::uint8_t>& b) {
       }
       break;
     }
-    case 1: b.resize(f.u(b.size())); break;
-    case 2: b.resize(b.size() + 1 + f.u(64), static_cast<std::uint8_t>(f.rng())); break;
+    case 1:
+      b.resize(f.u(b.size()));
+      break;
+    case 2:
+      b.resize(b.size() + 1 + f.u(64), static_cast<std::uint8_t>(f.rng()));
+      break;
     default: {
       b.resize(f.u(kChunkMaxBytes + 32));
       for (auto& x : b) x = static_cast<std::uint8_t>(f.rng());
@@ -144,7 +151,7 @@ TEST(WireFuzz, DecodeMacFilterAndReassemblyHoldTheirInvariants) {
   std::vector<std::uint8_t> payload(kChunkPayloadMax);
 
   for (std::uint64_t i = 0; i < cases; ++i) {
-    const int kind = static_cast<int>(f.u(4));    // state, command, request+hello, chunk
+    const int kind = static_cast<int>(f.u(4));      // state, command, request+hello, chunk
     const int mutation = static_cast<int>(f.u(6));  // 0 valid, 1 damaged, 2 other key, 3 v1, 4-5 semantic + re-MAC
     now += 1 + static_cast<std::int64_t>(f.u(2'000'000));
     b.assign(kChunkMaxBytes, 0);
@@ -263,7 +270,7 @@ TEST(WireFuzz, DecodeMacFilterAndReassemblyHoldTheirInvariants) {
       ch.offset = static_cast<std::uint32_t>(mutation >= 4 && f.u(2) ? f.rng() : ch.chunk_index * kChunkPayloadMax);
       const std::uint64_t rest = total > ch.offset ? total - ch.offset : 1;
       ch.length = static_cast<std::uint32_t>(mutation >= 4 && f.u(2) ? 1 + f.u(kChunkPayloadMax)
-                                                                      : std::min<std::uint64_t>(kChunkPayloadMax, rest));
+                                                                     : std::min<std::uint64_t>(kChunkPayloadMax, rest));
       if (ch.length == 0 || ch.length > kChunkPayloadMax) ch.length = 1;
       for (std::uint32_t k = 0; k < ch.length; ++k) payload[k] = static_cast<std::uint8_t>(f.rng());
       b.resize(encode(ch, payload.data(), mutation == 2 ? f.other : f.key, b.data()));
@@ -294,7 +301,7 @@ TEST(WireFuzz, DecodeMacFilterAndReassemblyHoldTheirInvariants) {
   const LinkCounters& c = filter.counters();
   EXPECT_EQ(c.received, c.accepted + c.corrupt + c.bad_version + c.wrong_type + c.duplicate + c.reordered + c.late +
                             c.unauthenticated + c.seq_jump + c.off_clock);
-  EXPECT_EQ(damaged_decoded, 0u);  // nothing damaged, foreign-keyed or of version 1 ever decoded
+  EXPECT_EQ(damaged_decoded, 0u);           // nothing damaged, foreign-keyed or of version 1 ever decoded
   EXPECT_GT(accepted_states, cases / 200);  // the filter's accepting path ran (most stamps are off)
   EXPECT_GT(c.seq_jump + c.reordered, 0u);
   EXPECT_GT(chunks_taken, 0u);

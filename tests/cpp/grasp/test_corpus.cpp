@@ -60,8 +60,9 @@ void run_preset(const std::string& preset, bool worst_target) {
               cfg.quality.require_force_closure ? "required" : "not required");
   for (const CorpusShape& s : shapes) {
     SCOPED_TRACE(s.name);
-    const GraspQuality q(Contour::from_outline(s.outline, s.centre, cfg.vision.sample_spacing_px, cfg.vision.normal_width_px),
-                         Hand::for_frame(0, 0, 640, 480, cfg.hand), cfg.quality);
+    const GraspQuality q(
+        Contour::from_outline(s.outline, s.centre, cfg.vision.sample_spacing_px, cfg.vision.normal_width_px),
+        Hand::for_frame(0, 0, 640, 480, cfg.hand), cfg.quality);
     const ExhaustiveResult ex = exhaustive_search(q, 128, cfg.quality.require_force_closure);
     ASSERT_GT(ex.best_q, 0.0);
     std::printf("  %-14s exhaustive %.5f%s:", s.name.c_str(), ex.best_q, ex.force_closure ? " (fc)" : "");

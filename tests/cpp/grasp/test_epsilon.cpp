@@ -57,7 +57,8 @@ TEST(Epsilon, TwoFingersWithFrictionMatchTheClosedForm) {
     // Square of side 2a, opposite side midpoints; rho = a sqrt 2 (the corners), c = mu / sqrt 2.
     const double a = 4;
     const Vec2 p[2] = {{a, 0}, {-a, 0}}, n[2] = {{-1, 0}, {1, 0}};
-    EXPECT_NEAR(ferrari_canny_epsilon(p, n, 2, Vec2(0, 0), mu, a * std::sqrt(2.0)), two_finger(mu, mu / std::sqrt(2.0)), 1e-12);
+    EXPECT_NEAR(ferrari_canny_epsilon(p, n, 2, Vec2(0, 0), mu, a * std::sqrt(2.0)), two_finger(mu, mu / std::sqrt(2.0)),
+                1e-12);
   }
   EXPECT_NEAR(circle_eps(2, 10, 0.5, 10), 1.0 / 3.0, 1e-12);
 }
@@ -94,7 +95,8 @@ TEST(Epsilon, GrowsWithFrictionAndIgnoresNormalLength) {
     last = e;
   }
   const Vec2 p[2] = {{10, 0}, {-10, 0}}, n1[2] = {{-1, 0}, {1, 0}}, n2[2] = {{-7, 0}, {0.1, 0}};
-  EXPECT_DOUBLE_EQ(ferrari_canny_epsilon(p, n1, 2, Vec2(0, 0), 0.5, 10), ferrari_canny_epsilon(p, n2, 2, Vec2(0, 0), 0.5, 10));
+  EXPECT_DOUBLE_EQ(ferrari_canny_epsilon(p, n1, 2, Vec2(0, 0), 0.5, 10),
+                   ferrari_canny_epsilon(p, n2, 2, Vec2(0, 0), 0.5, 10));
 }
 
 TEST(Epsilon, TheClosureTestAgreesWithEpsilonOnRandomGrasps) {
@@ -153,7 +155,8 @@ TEST(Epsilon, QualityReportsItAndItsForceClosureTestAgrees) {
   const Vec2 c(320, 240);
   QualityConfig cfg;
   cfg.friction = 0.5;
-  const GraspQuality q(Contour::from_outline(test::circle_polygon(c, 100, 360), c, 1.0, 6.0), Hand::for_frame(0, 0, 640, 480), cfg);
+  const GraspQuality q(Contour::from_outline(test::circle_polygon(c, 100, 360), c, 1.0, 6.0),
+                       Hand::for_frame(0, 0, 640, 480), cfg);
   // The fast force-closure test (interior equilibrium, else the exact epsilon) agrees with
   // epsilon > 0 on every grasp with Q > 0 of a coarse grid.
   int tested = 0, closure = 0;
@@ -188,7 +191,8 @@ TEST(Epsilon, QualityReportsItAndItsForceClosureTestAgrees) {
 TEST(Epsilon, ExhaustiveUnderTheRequirementReturnsForceClosureWhenOneExists) {
   const Vec2 c(320, 240);
   QualityConfig cfg;
-  const GraspQuality q(Contour::from_outline(test::circle_polygon(c, 100, 360), c, 1.0, 6.0), Hand::for_frame(0, 0, 640, 480), cfg);
+  const GraspQuality q(Contour::from_outline(test::circle_polygon(c, 100, 360), c, 1.0, 6.0),
+                       Hand::for_frame(0, 0, 640, 480), cfg);
   const ExhaustiveResult plain = exhaustive_search(q, 32), fc = exhaustive_search(q, 32, true);
   EXPECT_TRUE(fc.force_closure);
   EXPECT_GT(q.evaluate(fc.best_s).epsilon, 0.0);

@@ -333,7 +333,8 @@ TEST(GARun, RejectsBadConfiguration) {
   cfg.population = 1;
   EXPECT_THROW(GeneticAlgorithm{cfg}, ConfigError);
   GAConfig zero;
-  zero.rate_replication = zero.rate_crossover = zero.rate_mutation = zero.rate_interpolation = zero.rate_extrapolation = 0;
+  zero.rate_replication = zero.rate_crossover = zero.rate_mutation = zero.rate_interpolation = zero.rate_extrapolation =
+      0;
   EXPECT_THROW(GeneticAlgorithm{zero}, ConfigError);
   GAConfig neg;
   neg.rate_mutation = -1;
@@ -373,7 +374,7 @@ TEST(GAvsExhaustive, NineObjectsN96TenSeeds) {
       for (double x : qs) std::printf(" %.5f", x);
       std::printf("  (threshold %.5f)\n", 0.98 * ex.best_q);
     }
-    EXPECT_GE(pass, 8) << name << ": GA best_q >= 0.98 x exhaustive (" << ex.best_q << ") on only " << pass
-                       << " of " << kSeeds << " seeds";
+    EXPECT_GE(pass, 8) << name << ": GA best_q >= 0.98 x exhaustive (" << ex.best_q << ") on only " << pass << " of "
+                       << kSeeds << " seeds";
   }
 }

@@ -85,9 +85,7 @@ double objective(const std::array<double, 4>& m) {
   return (m[1] - 0.5) * (m[1] - 0.5) + (m[2] - 0.5) * (m[2] - 0.5) + (m[3] - 0.5) * (m[3] - 0.5);
 }
 
-void expect_product(const GraspEvaluation& e) {
-  EXPECT_EQ(e.Q, e.g[0] * e.g[1] * e.g[2] * e.g[3] * e.g[4]);
-}
+void expect_product(const GraspEvaluation& e) { EXPECT_EQ(e.Q, e.g[0] * e.g[1] * e.g[2] * e.g[3] * e.g[4]); }
 
 }  // namespace
 
@@ -317,10 +315,10 @@ TEST(GraspQuality, G4ByHandFromRangeCentres) {
     const GraspEvaluation e = GraspQuality(c, square_hand(p, 100)).evaluate(kSym);
     EXPECT_NEAR(e.g[3], 1.0, 1e-9);  // rho = 0 everywhere
   }
-  const std::array<Vec2, 4> centres = {p[0] + Vec2(0, -30),    // p0 - d0 = (0, 30): rho 0.3
-                                       p[1] + Vec2(-40, 0),    // (40, 0): rho 0.4
-                                       p[2],                   // rho 0
-                                       p[3] + Vec2(50, 50)};   // (-50, -50) on the diagonal: rho 0.5
+  const std::array<Vec2, 4> centres = {p[0] + Vec2(0, -30),   // p0 - d0 = (0, 30): rho 0.3
+                                       p[1] + Vec2(-40, 0),   // (40, 0): rho 0.4
+                                       p[2],                  // rho 0
+                                       p[3] + Vec2(50, 50)};  // (-50, -50) on the diagonal: rho 0.5
   const GraspQuality q(c, square_hand(centres, 100));
   const GraspEvaluation e = q.evaluate(kSym);
   EXPECT_NEAR(e.range_ratio[0], 0.3, 1e-9);
@@ -509,8 +507,8 @@ TEST(GraspQuality, BatchedFitnessIsTheScalarFitnessToTheBit) {
         for (std::size_t j = 0; j < n; ++j) {
           bool want_fc = true;
           const double want = q.fitness(s[j], &want_fc);
-          ASSERT_EQ(std::memcmp(&f[j], &want, sizeof want), 0) << model << " fc " << fc_required << " grasp " << j << ": "
-                                                                << f[j] << " vs " << want;
+          ASSERT_EQ(std::memcmp(&f[j], &want, sizeof want), 0)
+              << model << " fc " << fc_required << " grasp " << j << ": " << f[j] << " vs " << want;
           ASSERT_EQ(fc[j], want_fc ? 1 : 0) << model << " grasp " << j;
           positive += want > 0.0;
           closure += want_fc;
@@ -531,7 +529,8 @@ TEST(GraspQuality, NonFiniteSIsNoGrasp) {
   const GraspQuality q(circle_contour(), big_circle_hand(kSym));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  for (const GraspParams& s : {GraspParams{nan, kSym[1], kSym[2], kSym[3]}, GraspParams{kSym[0], kSym[1], inf, kSym[3]}}) {
+  for (const GraspParams& s :
+       {GraspParams{nan, kSym[1], kSym[2], kSym[3]}, GraspParams{kSym[0], kSym[1], inf, kSym[3]}}) {
     EXPECT_EQ(q(s), 0.0);
     try {
       const GraspEvaluation e = q.evaluate(s);
@@ -561,7 +560,8 @@ TEST(GraspQuality, SamplesInRange) {
   for (int f = 0; f < 4; ++f) {
     std::vector<int> expect;
     for (std::size_t k = 0; k < q.contour().size(); ++k)
-      if (h.fingers[static_cast<std::size_t>(f)].range.contains(q.contour().points()[k])) expect.push_back(static_cast<int>(k));
+      if (h.fingers[static_cast<std::size_t>(f)].range.contains(q.contour().points()[k]))
+        expect.push_back(static_cast<int>(k));
     EXPECT_EQ(q.samples_in_range(f), expect) << f;
     EXPECT_FALSE(expect.empty()) << f;
   }

@@ -38,7 +38,8 @@ void check_trajectories(const PlanResult& r, const TrajectoryConfig& cfg, const 
     for (std::size_t k = static_cast<std::size_t>(t.precontact_index); k < t.points.size(); ++k) {
       EXPECT_LT(std::abs((t.points[k] - end).dot(side)), 0.5) << "approach point " << k << " off the line";
       if (k + 1 < t.points.size()) {
-        EXPECT_GT((t.points[k + 1] - t.points[k]).dot(toward_c), 0.0) << "approach point " << k << " not moving toward c";
+        EXPECT_GT((t.points[k + 1] - t.points[k]).dot(toward_c), 0.0)
+            << "approach point " << k << " not moving toward c";
       }
     }
     const double approach_len = (t.points[static_cast<std::size_t>(t.precontact_index)] - end).norm();
@@ -51,8 +52,8 @@ void check_trajectories(const PlanResult& r, const TrajectoryConfig& cfg, const 
       EXPECT_FALSE(point_in_polygon(poly, q)) << "point " << k << " inside the object";
       const double d = distance_to_polyline(poly, q);
       closest = std::min(closest, d);
-      EXPECT_GE(d, tip - 0.5) << "point " << k << " of " << t.points.size() << " at " << q.transpose()
-                              << " is " << d << " px from the contour, tip radius " << tip;
+      EXPECT_GE(d, tip - 0.5) << "point " << k << " of " << t.points.size() << " at " << q.transpose() << " is " << d
+                              << " px from the contour, tip radius " << tip;
     }
     EXPECT_TRUE(t.clear);
     // No jumps: consecutive points are close compared with the path's length.

@@ -97,7 +97,8 @@ TEST(FingerRange, RejectsBadRanges) {
 TEST(HandLayout, DefaultLayoutFor640x480) {
   const Hand h = Hand::for_frame(0, 0, 640, 480);
   ASSERT_EQ(h.fingers.size(), 4u);
-  for (int i = 0; i < 4; ++i) EXPECT_EQ(h.fingers[static_cast<std::size_t>(i)].name, kFingerNames[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_EQ(h.fingers[static_cast<std::size_t>(i)].name, kFingerNames[static_cast<std::size_t>(i)]);
   const Vec2 thumb = h.fingers[0].start, index = h.fingers[1].start, middle = h.fingers[2].start,
              ring = h.fingers[3].start;
   // Thumb at the bottom centre, middle at the top centre.
@@ -195,8 +196,8 @@ TEST(HandLayout, RangeScaleScalesExtents) {
   for (std::size_t i = 0; i < 4; ++i)
     for (int k = 0; k < 16; ++k) {
       const double t = 2 * kPi * k / 16;
-      EXPECT_NEAR(b.fingers[i].range.extent(std::cos(t), std::sin(t)), 2.0 * a.fingers[i].range.extent(std::cos(t), std::sin(t)),
-                  1e-6);
+      EXPECT_NEAR(b.fingers[i].range.extent(std::cos(t), std::sin(t)),
+                  2.0 * a.fingers[i].range.extent(std::cos(t), std::sin(t)), 1e-6);
     }
 }
 

@@ -140,7 +140,8 @@ void expect_joint_space_inside_range(const FingerKinematics& k, double h, std::m
     const Eigen::Vector3d t = k.forward(q);
     if (std::abs(t.z()) >= 0.3) continue;
     ++kept;
-    ASSERT_GT(k.range_margin(t.head<2>()), -0.5) << g.name << " q " << q[0] << " " << q[1] << " " << q[2] << " " << q[3];
+    ASSERT_GT(k.range_margin(t.head<2>()), -0.5)
+        << g.name << " q " << q[0] << " " << q[1] << " " << q[2] << " " << q[3];
   }
   EXPECT_GT(kept, 150) << g.name;
   // Exactly in the plane: sample q0, q2, q3 (hyperextension included) and solve q1 on both
@@ -235,9 +236,9 @@ TEST(FingerKinematics, InverseRejectsOutOfRangeTargets) {
   const FingerKinematics& k = hand().finger(0);
   const FingerGeometry& g = k.geometry();
   JointVec q{1, 2, 3, 4};
-  EXPECT_FALSE(k.inverse(g.base_mm, q));                             // below the base: r = 0
-  EXPECT_FALSE(k.inverse(g.base_mm + Vec2(0, 200), q));              // out of reach
-  EXPECT_FALSE(k.inverse(g.base_mm + Vec2(60, 0), q));               // abduction beyond its limit
+  EXPECT_FALSE(k.inverse(g.base_mm, q));                 // below the base: r = 0
+  EXPECT_FALSE(k.inverse(g.base_mm + Vec2(0, 200), q));  // out of reach
+  EXPECT_FALSE(k.inverse(g.base_mm + Vec2(60, 0), q));   // abduction beyond its limit
   EXPECT_FALSE(k.inverse(Vec2(std::nan(""), 0), q));
   EXPECT_EQ(q, (JointVec{1, 2, 3, 4}));
 }
@@ -539,7 +540,8 @@ TEST(FingerPosture, SolvesAGeometryWhoseRangeIsNotAPlanningRange) {
       EXPECT_LE(q[j], g.q_max[j] + 1e-9);
     }
   }
-  EXPECT_FALSE(solve_finger_posture(g, h, g.base_mm, q));                                 // no abduction angle
+  EXPECT_FALSE(solve_finger_posture(g, h, g.base_mm, q));  // no abduction angle
   const double reach = g.link_mm[0] + g.link_mm[1] + g.link_mm[2];
-  EXPECT_FALSE(solve_finger_posture(g, h, g.base_mm + (reach + 5) * (g.start_mm - g.base_mm).normalized(), q));  // out of reach
+  EXPECT_FALSE(
+      solve_finger_posture(g, h, g.base_mm + (reach + 5) * (g.start_mm - g.base_mm).normalized(), q));  // out of reach
 }

@@ -10,8 +10,8 @@
 #include "../test_support.h"
 #include "control/hand_mask.h"
 #include "control/leds.h"
-#include "core/profiles.h"
 #include "core/errors.h"
+#include "core/profiles.h"
 #include "grasp/planner.h"
 #include "sim/camera.h"
 #include "sim/objects.h"
@@ -184,8 +184,8 @@ TEST(CameraModel, DefaultBoundsKeepTheStartLedsInView) {
           const Vec2 p = *m.project(led);
           const double r = m.fx * cfg.led_radius_mm / (m.R * led + m.t).z();
           // Distance from the LED disc to the image's edge (pixel centres 0 .. w - 1).
-          worst = std::min({worst, p.x() - r + 0.5, p.y() - r + 0.5, m.width - 0.5 - (p.x() + r),
-                            m.height - 0.5 - (p.y() + r)});
+          worst = std::min(
+              {worst, p.x() - r + 0.5, p.y() - r + 0.5, m.width - 0.5 - (p.x() + r), m.height - 0.5 - (p.y() + r)});
         }
   }
   std::printf("start LEDs: at least %.1f px inside the image over 2000 random cameras\n", worst);
@@ -299,7 +299,7 @@ TEST(SimCamera, PlannerRecoversTheProjectedFootprint) {
       ASSERT_EQ(frame->size(), cv::Size(640, 480));
       const Contour c = planner.analyse(*frame, centroid);
       const double area_err = std::abs(std::abs(signed_area(c.points())) - area) / area;
-      const double centroid_err = (c.centroid() - centroid).norm();                      // the planner's centre of mass
+      const double centroid_err = (c.centroid() - centroid).norm();                    // the planner's centre of mass
       const double poly_centroid_err = (area_centroid(c.points()) - centroid).norm();  // the sub-pixel contour's
       EXPECT_LT(area_err, 0.015);
       EXPECT_LT(centroid_err, 0.5);
@@ -510,8 +510,9 @@ TEST(CameraMount, ProjectionMatchesAnIndependentConstruction) {
     for (std::uint64_t seed = 1; seed <= 200; ++seed) {
       SCOPED_TRACE(std::string(profile) + " seed " + std::to_string(seed));
       const CameraModel m = CameraModel::random(cfg, seed);
-      for (const Eigen::Vector3d& p : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(70, -50, 6), Eigen::Vector3d(-70, -50, 6),
-                                       Eigen::Vector3d(0, 56, 6), Eigen::Vector3d(-35, 20, 40), Eigen::Vector3d(90, 80, 0)}) {
+      for (const Eigen::Vector3d& p :
+           {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(70, -50, 6), Eigen::Vector3d(-70, -50, 6),
+            Eigen::Vector3d(0, 56, 6), Eigen::Vector3d(-35, 20, 40), Eigen::Vector3d(90, 80, 0)}) {
         const auto a = m.project(p), b = independent_pixel(m, p);
         ASSERT_TRUE(a && b);
         EXPECT_NEAR(a->x(), b->x(), 1e-7);
@@ -561,7 +562,8 @@ TEST(CameraMount, PlaneJacobianWithDistortionMatchesFiniteDifferences) {
   const CameraConfig cfg = profile_camera("harsh");
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const CameraModel m = CameraModel::random(cfg, seed);
-    for (const Eigen::Vector3d& w : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(70, -50, 6), Eigen::Vector3d(-60, 40, 30)}) {
+    for (const Eigen::Vector3d& w :
+         {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(70, -50, 6), Eigen::Vector3d(-60, 40, 30)}) {
       const Eigen::Matrix2d J = *m.plane_jacobian(w);
       const double h = 1e-4;
       for (int k = 0; k < 2; ++k) {
@@ -624,7 +626,8 @@ TEST(SimCamera, LightVariesAcrossTheImageAndBetweenFrames) {
       const cv::Mat img = *cam.render(empty);
       means.push_back(cv::mean(img)[0]);
       // The gradient is linear: opposite corners differ by at most 2 x 10 %, the centre is the mean.
-      const double a = img.at<uchar>(0, 0), b = img.at<uchar>(479, 639), c = img.at<uchar>(0, 639), e = img.at<uchar>(479, 0);
+      const double a = img.at<uchar>(0, 0), b = img.at<uchar>(479, 639), c = img.at<uchar>(0, 639),
+                   e = img.at<uchar>(479, 0);
       widest = std::max({widest, std::abs(a - b) / (a + b) * 2, std::abs(c - e) / (c + e) * 2});
       EXPECT_LE(std::abs(a - b), 0.2 * 180 * 1.03 + 1);
     }
@@ -750,7 +753,8 @@ TEST(HandMask, FingerTouchingTheObjectIsKeptOutOfItsRegion) {
     const double reference = static_cast<double>(seg.segment(*cam.render(alone), seed_px).area_px);
     const double merged = static_cast<double>(seg.segment(frame, seed_px).area_px);
     // As the executor does: under the fingers, keep what is as dark as the object at the seed.
-    const int seed_grey = frame.at<uchar>(static_cast<int>(std::lround(seed_px.y())), static_cast<int>(std::lround(seed_px.x())));
+    const int seed_grey =
+        frame.at<uchar>(static_cast<int>(std::lround(seed_px.y())), static_cast<int>(std::lround(seed_px.x())));
     cv::Mat erased = frame.clone();
     erase_fingers(erased, chains, radius, 255, seed_grey + vision.flood_tolerance / 2);
     const double area = static_cast<double>(seg.segment(erased, seed_px).area_px);
@@ -765,9 +769,10 @@ TEST(HandMask, FingerTouchingTheObjectIsKeptOutOfItsRegion) {
     EXPECT_LT(std::abs(area / truth_area - 1), 0.05) << "area " << area << " px, truth " << truth_area << " px";
     EXPECT_GT(merged / reference - 1, 0.05) << "without the mask the finger should join the region";
   }
-  std::printf("finger touching the box, fingers masked: area within %.2f %% of the box's alone, %.2f %% of the "
-              "footprint's; without the mask at least %.1f %% too large\n",
-              100 * worst, 100 * worst_truth, 100 * merged_least);
+  std::printf(
+      "finger touching the box, fingers masked: area within %.2f %% of the box's alone, %.2f %% of the "
+      "footprint's; without the mask at least %.1f %% too large\n",
+      100 * worst, 100 * worst_truth, 100 * merged_least);
 }
 
 TEST(HandMask, BadInputThrows) {

@@ -10,8 +10,8 @@
 using namespace vgrasp;
 
 TEST(Objects, NineNames) {
-  const std::vector<std::string> expect = {"cross", "circle", "hexagon", "pentagon", "pie_slice",
-                                           "square", "star", "trapezoid", "triangle"};
+  const std::vector<std::string> expect = {"cross",  "circle", "hexagon",   "pentagon", "pie_slice",
+                                           "square", "star",   "trapezoid", "triangle"};
   EXPECT_EQ(object_names(), expect);
   EXPECT_EQ(std::set<std::string>(expect.begin(), expect.end()).size(), 9u);
 }
@@ -106,8 +106,9 @@ TEST(Render, TrueOutlineAndCentroid) {
   // Rotation by +0.7 rad in the y-down frame: (1, 0) goes to (cos, sin).
   const Vec2 d = (b.outline_px[1] - b.outline_px[0]) / 4.0;
   const Vec2 e = o.outline_mm[1] - o.outline_mm[0];
-  EXPECT_LT((d - Vec2(std::cos(0.7) * e.x() - std::sin(0.7) * e.y(), std::sin(0.7) * e.x() + std::cos(0.7) * e.y())).norm(),
-            1e-9);
+  EXPECT_LT(
+      (d - Vec2(std::cos(0.7) * e.x() - std::sin(0.7) * e.y(), std::sin(0.7) * e.x() + std::cos(0.7) * e.y())).norm(),
+      1e-9);
 }
 
 TEST(Render, DarkOnLightAndReverse) {

@@ -2,7 +2,6 @@
 // are in core/test_geometry.cpp), prism mass properties, the generated scene
 // against the kinematics, servo tracking, touch, a squeeze-and-lift, determinism.
 #include <gtest/gtest.h>
-
 #include <mujoco/mujoco.h>
 
 #include "../test_support.h"

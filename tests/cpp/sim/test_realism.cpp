@@ -10,12 +10,12 @@
 #include <functional>
 #include <map>
 
+#include "../test_support.h"
 #include "core/errors.h"
 #include "core/profiles.h"
 #include "grasp/quality.h"
 #include "sim/realism.h"
 #include "sim/trial.h"
-#include "../test_support.h"
 
 namespace vgrasp {
 namespace {
@@ -134,10 +134,12 @@ TEST(RealismDraws, IdealIsExactAndRealisticStaysWithinItsBounds) {
     EXPECT_LE(std::abs(t.tip_radius_mm - model.tip_radius_mm), r.model_tip_radius_error_mm + 1e-12);
     for (std::size_t f = 0; f < 4; ++f) {
       for (std::size_t k = 0; k < 3; ++k) {
-        EXPECT_LE(std::abs(t.hand.fingers[f].link_mm[k] / model.fingers[f].link_mm[k] - 1.0), r.model_link_error + 1e-12);
+        EXPECT_LE(std::abs(t.hand.fingers[f].link_mm[k] / model.fingers[f].link_mm[k] - 1.0),
+                  r.model_link_error + 1e-12);
         any_differs = any_differs || t.hand.fingers[f].link_mm[k] != model.fingers[f].link_mm[k];
       }
-      EXPECT_LE((t.hand.fingers[f].base_mm - model.fingers[f].base_mm).cwiseAbs().maxCoeff(), r.model_base_error_mm + 1e-12);
+      EXPECT_LE((t.hand.fingers[f].base_mm - model.fingers[f].base_mm).cwiseAbs().maxCoeff(),
+                r.model_base_error_mm + 1e-12);
       for (double z : t.plant.zero_offset_rad[f]) EXPECT_LE(std::abs(z), r.model_zero_error_deg * M_PI / 180 + 1e-12);
       EXPECT_LE(std::abs(t.plant.tactile_gain[f] - 1.0), r.tactile_gain_error + 1e-12);
     }
@@ -154,7 +156,7 @@ TEST(RealismPlant, FingertipDeflectsByItsComplianceUnderOneNewton) {
   const ObjectSpec spec = object_spec("square");
   ObjectPhysics phys = physics_of("square");
   WorldTruth t = draw_world_truth(real.realism, real.simulation, model, phys, 3);
-  t.plant.servo_lag_s = 0;    // the static deflection only
+  t.plant.servo_lag_s = 0;  // the static deflection only
   t.plant.backlash_rad = 0;
   SceneObject obj = scene_object(spec, real.simulation);
   Plant plant(t.hand, obj, real.simulation, 1, t.plant);

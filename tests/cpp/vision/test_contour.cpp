@@ -218,7 +218,7 @@ TEST(ContourExtraction, BadInput) {
   EXPECT_THROW(ex.extract(ro.image, seg), InputError);  // colour, not grey
   cv::Mat half;
   cv::Mat(grey, cv::Rect(0, 0, 320, 240)).copyTo(half);
-  EXPECT_THROW(ex.extract(half, seg), InputError);      // mask of another size
+  EXPECT_THROW(ex.extract(half, seg), InputError);  // mask of another size
   // No contrast: a uniform image under a valid mask.
   const cv::Mat flat(grey.size(), CV_8UC1, cv::Scalar(128));
   VG_EXPECT_THROW_MSG(ex.extract(flat, seg), InputError, "grey levels");

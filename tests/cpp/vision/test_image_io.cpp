@@ -1,13 +1,14 @@
 // Image files: every unreadable file is an InputError; write/read round trips.
 #include <gtest/gtest.h>
+#include <libdeflate.h>
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <tuple>
-#include <utility>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "../test_support.h"
@@ -15,8 +16,6 @@
 #include "sim/objects.h"
 #include "vision/image_io.h"
 #include "vision/png_grey.h"
-
-#include <libdeflate.h>
 
 using namespace vgrasp;
 using vgrasp::test::TempDir;
@@ -222,8 +221,9 @@ std::vector<unsigned char> encode_png(const cv::Mat& img, std::size_t idat) {
   ihdr.insert(ihdr.end(), {8, static_cast<unsigned char>(colour), 0, 0, 0});
   put_chunk(out, "IHDR", ihdr);
   for (std::size_t at = 0; at < comp.size(); at += idat)
-    put_chunk(out, "IDAT", std::vector<unsigned char>(comp.begin() + static_cast<std::ptrdiff_t>(at),
-                                                      comp.begin() + static_cast<std::ptrdiff_t>(std::min(comp.size(), at + idat))));
+    put_chunk(out, "IDAT",
+              std::vector<unsigned char>(comp.begin() + static_cast<std::ptrdiff_t>(at),
+                                         comp.begin() + static_cast<std::ptrdiff_t>(std::min(comp.size(), at + idat))));
   put_chunk(out, "IEND", {});
   return out;
 }
@@ -290,7 +290,8 @@ TEST(ImageIO, DirectPngDecodeMatchesOpenCV) {
     for (const cv::Mat& img : {grey, ga, base, rgba}) {
       const std::string what = "channels " + std::to_string(img.channels());
       for (std::size_t idat : {std::size_t{1} << 30, std::size_t{97}}) {  // one IDAT chunk, many
-        expect_same_as_opencv(encode_png(img, idat), dir.file("t.png"), what + ", every filter, IDAT " + std::to_string(idat), true);
+        expect_same_as_opencv(encode_png(img, idat), dir.file("t.png"),
+                              what + ", every filter, IDAT " + std::to_string(idat), true);
         ++cases;
       }
       if (img.channels() == 2) continue;  // OpenCV writes no grey + alpha
@@ -299,9 +300,11 @@ TEST(ImageIO, DirectPngDecodeMatchesOpenCV) {
         for (int level : {0, 1, 9}) {
           std::vector<unsigned char> png;
           cv::Mat bgr = img;  // imencode takes BGR(A); the test only needs some colour image
-          ASSERT_TRUE(cv::imencode(".png", bgr, png, {cv::IMWRITE_PNG_COMPRESSION, level, cv::IMWRITE_PNG_STRATEGY, strategy}));
-          expect_same_as_opencv(png, dir.file("t.png"), what + ", libpng strategy " + std::to_string(strategy) +
-                                ", level " + std::to_string(level), true);
+          ASSERT_TRUE(
+              cv::imencode(".png", bgr, png, {cv::IMWRITE_PNG_COMPRESSION, level, cv::IMWRITE_PNG_STRATEGY, strategy}));
+          expect_same_as_opencv(
+              png, dir.file("t.png"),
+              what + ", libpng strategy " + std::to_string(strategy) + ", level " + std::to_string(level), true);
           ++cases;
         }
     }
@@ -322,7 +325,8 @@ std::vector<std::pair<std::string, std::vector<unsigned char>>> chunks_of(const 
   for (std::size_t pos = 8; pos + 12 <= png.size();) {
     const std::size_t len = (std::size_t{png[pos]} << 24) | (std::size_t{png[pos + 1]} << 16) |
                             (std::size_t{png[pos + 2]} << 8) | std::size_t{png[pos + 3]};
-    out.emplace_back(std::string(png.begin() + static_cast<std::ptrdiff_t>(pos + 4), png.begin() + static_cast<std::ptrdiff_t>(pos + 8)),
+    out.emplace_back(std::string(png.begin() + static_cast<std::ptrdiff_t>(pos + 4),
+                                 png.begin() + static_cast<std::ptrdiff_t>(pos + 8)),
                      std::vector<unsigned char>(png.begin() + static_cast<std::ptrdiff_t>(pos + 8),
                                                 png.begin() + static_cast<std::ptrdiff_t>(pos + 8 + len)));
     pos += 12 + len;
@@ -388,11 +392,14 @@ TEST(ImageIO, DirectPngDecodeRefusesDamage) {
   // A header stating far more pixels than the file can hold: refused before any allocation,
   // whether the path would decode it or leave it to OpenCV (16-bit, interlaced).
   for (const auto& [w, h, depth, interlace] : {std::tuple<std::uint32_t, std::uint32_t, int, int>{6000, 6000, 8, 0},
-                                               {6000, 6000, 16, 0}, {6000, 6000, 8, 1}, {20000, 20000, 8, 0}}) {
+                                               {6000, 6000, 16, 0},
+                                               {6000, 6000, 8, 1},
+                                               {20000, 20000, 8, 0}}) {
     const auto f = png_of(with_ihdr(w, h, depth, 0, interlace));
     int ww = 0, hh = 0;
     const PngGrey r = decode_png_grey(f.data(), f.size(), out, kMaxImagePixels, &ww, &hh);
-    EXPECT_EQ(r, static_cast<double>(w) * h > kMaxImagePixels ? PngGrey::kTooLarge : PngGrey::kCorrupt) << w << "x" << h;
+    EXPECT_EQ(r, static_cast<double>(w) * h > kMaxImagePixels ? PngGrey::kTooLarge : PngGrey::kCorrupt)
+        << w << "x" << h;
     EXPECT_EQ(ww, static_cast<int>(w));
     EXPECT_EQ(hh, static_cast<int>(h));
     write_bytes(path, f);
@@ -414,7 +421,8 @@ TEST(ImageIO, DirectPngDecodeRefusesDamage) {
   for (std::size_t i = 0; i < chunks.size(); ++i)
     if (chunks[i].first == "IDAT") idat_at = i;
   ASSERT_GT(idat_at, 0u);
-  for (std::size_t keep : {std::size_t{0}, std::size_t{2}, chunks[idat_at].second.size() / 2, chunks[idat_at].second.size() - 1}) {
+  for (std::size_t keep :
+       {std::size_t{0}, std::size_t{2}, chunks[idat_at].second.size() / 2, chunks[idat_at].second.size() - 1}) {
     auto c = chunks;
     c[idat_at].second.resize(keep);
     const auto f = png_of(c);
@@ -453,7 +461,8 @@ TEST(ImageIO, DirectPngDecodeRefusesDamage) {
   }
   {
     // EXIF with orientation 3 (rotated 180 degrees): OpenCV turns the image, so the reader leaves it to OpenCV.
-    const std::vector<unsigned char> exif = {'M', 'M', 0, 42, 0, 0, 0, 8, 0, 1, 0x01, 0x12, 0, 3, 0, 0, 0, 1, 0, 3, 0, 0, 0, 0, 0, 0};
+    const std::vector<unsigned char> exif = {'M', 'M', 0, 42, 0, 0, 0, 8, 0, 1, 0x01, 0x12, 0,
+                                             3,   0,   0, 0,  1, 0, 3, 0, 0, 0, 0,    0,    0};
     const auto f = with_chunk_after_ihdr(png, "eXIf", exif);
     EXPECT_EQ(decode_png_grey(f.data(), f.size(), out, kMaxImagePixels), PngGrey::kNotCovered);
     expect_reader_agrees(f, path, "eXIf");

@@ -1,8 +1,7 @@
 #include <gtest/gtest.h>
 
-#include <opencv2/imgproc.hpp>
-
 #include <cstdint>
+#include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "core/errors.h"
@@ -33,8 +32,10 @@ TEST(EllipseMorphology, MatchesOpenCV) {
       const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k));
       for (bool erode : {true, false}) {
         cv::Mat ref, ours;
-        if (erode) cv::erode(img(roi), ref, kernel);
-        else cv::dilate(img(roi), ref, kernel);
+        if (erode)
+          cv::erode(img(roi), ref, kernel);
+        else
+          cv::dilate(img(roi), ref, kernel);
         m.apply(img, roi, k, erode, ours);
         ASSERT_EQ(ours.size(), ref.size());
         ASSERT_EQ(cv::norm(ours, ref, cv::NORM_INF), 0.0) << "trial " << trial << " k " << k << " erode " << erode;

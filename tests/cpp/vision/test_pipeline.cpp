@@ -96,7 +96,7 @@ TEST(ReductionFactor, LargestIntegerFactorThatKeepsTheWorkingSize) {
   EXPECT_EQ(reduction_factor(3840, 2880, 0), 1);  // 0: never reduce
   for (int side = 161; side < 5000; side += 37) {
     const int f = reduction_factor(side, 10, 160);
-    EXPECT_GE(side / f, 160) << side;       // the level keeps the working size
+    EXPECT_GE(side / f, 160) << side;        // the level keeps the working size
     EXPECT_LT(side / (f + 1), 160) << side;  // and f + 1 would not
   }
 }
