@@ -245,17 +245,6 @@ void capsule_polygon(const Vec2& a, double ra, const Vec2& b, double rb, std::ve
   }
 }
 
-/// Whether p lies inside the polygon (crossing number).
-bool inside_polygon(const std::vector<Vec2>& poly, const Vec2& p) {
-  bool in = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const Vec2 &a = poly[i], &b = poly[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
-      in = !in;
-  }
-  return in;
-}
-
 /// k1 that puts a radial distortion of `fraction` at the image corner of a model.
 double k1_for_corner(const CameraModel& m, double fraction) {
   const double rx = 0.5 * m.width / std::abs(m.fx), ry = 0.5 * m.height / std::abs(m.fy);
@@ -472,7 +461,7 @@ std::optional<cv::Mat> SimCamera::render(const CameraScene& scene) {
     const double r = radius_px(led, cfg_.led_radius_mm);
     disc_polygon(*l, r, disc_px_);
     raster.paint(disc_px_, static_cast<float>(cfg_.led_level));
-    if (!(back && poly_px_.size() >= 3 && inside_polygon(poly_px_, *l)))
+    if (!(back && poly_px_.size() >= 3 && point_in_polygon(poly_px_, *l)))
       led_px[static_cast<std::size_t>(i)] = *l, led_r[static_cast<std::size_t>(i)] = r;
   };
   // The finger links, seen from below: each a capsule's outline.

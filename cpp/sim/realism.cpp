@@ -146,26 +146,7 @@ WorldTruth draw_world_truth(const RealismConfig& r, const SimulationConfig& sim,
       for (const Vec2& b : object.outline_mm) diameter = std::max(diameter, (a - b).norm());
     Vec2 off = u_cr * r.com_offset * diameter * Vec2(std::cos(2 * kPi * u_ca), std::sin(2 * kPi * u_ca));
     // Support polygon: the hull of the outline.
-    Polygon hull = object.outline_mm;
-    {
-      std::sort(hull.begin(), hull.end(),
-                [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-      auto cr = [](const Vec2& o, const Vec2& a, const Vec2& b) {
-        return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-      };
-      Polygon h(2 * hull.size());
-      std::size_t k = 0;
-      for (std::size_t i = 0; i < hull.size(); ++i) {
-        while (k >= 2 && cr(h[k - 2], h[k - 1], hull[i]) <= 0) --k;
-        h[k++] = hull[i];
-      }
-      for (std::size_t i = hull.size() - 1, lo = k + 1; i-- > 0;) {
-        while (k >= lo && cr(h[k - 2], h[k - 1], hull[i]) <= 0) --k;
-        h[k++] = hull[i];
-      }
-      h.resize(k - 1);
-      hull = h;
-    }
+    const Polygon hull = convex_hull(object.outline_mm);
     const double margin0 = point_in_polygon(hull, Vec2::Zero()) ? distance_to_polyline(hull, Vec2::Zero()) : 0.0;
     for (int i = 0; i < 20; ++i) {
       if (point_in_polygon(hull, off) && distance_to_polyline(hull, off) >= 0.5 * margin0) break;
