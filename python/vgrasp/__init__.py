@@ -13,12 +13,16 @@ Quick start::
 
 from ._core import (  # noqa: F401  (re-exports)
     FINGER_NAMES,
+    CameraConfig,
     CameraFaults,
     CameraModel,
     Config,
     ConfigError,
     Contour,
+    ControllerResult,
+    DriverConfig,
     Error,
+    ExecutionConfig,
     ExecutionReport,
     ExhaustiveConfig,
     ExhaustiveResult,
@@ -33,13 +37,19 @@ from ._core import (  # noqa: F401  (re-exports)
     HandConfig,
     HandKinematics,
     InputError,
+    LinkCounters,
     ObjectSpec,
     Planner,
     PlanResult,
     PlanTiming,
     QualityConfig,
+    RealismConfig,
+    RealtimeGrant,
     RenderParams,
+    SceneConfig,
     Segmentation,
+    SimulationConfig,
+    TimingSummary,
     Trajectory,
     TrajectoryConfig,
     TrialOutcome,
@@ -71,7 +81,7 @@ from .config import load_config  # noqa: F401
 from .objects import render_paper_object  # noqa: F401
 from .outline import read_outline  # noqa: F401
 from .plan import Plan, plan, plan_contour  # noqa: F401
-from .run import bare_sleep_loop, executable, run  # noqa: F401
+from .run import RunResult, bare_sleep_loop, executable, run  # noqa: F401
 from .simulate import Trial, simulate  # noqa: F401
 
 __all__ = [name for name in dir() if not name.startswith("_")]

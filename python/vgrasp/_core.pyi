@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CameraConfig', 'CameraFaults', 'CameraModel', 'Config', 'ConfigError', 'Contour', 'DriverConfig', 'Error', 'ExecutionConfig', 'ExecutionReport', 'ExhaustiveConfig', 'ExhaustiveResult', 'FINGER_NAMES', 'Finger', 'FingerGeometry', 'FingerKinematics', 'FingerReport', 'GAConfig', 'GAResult', 'GeneticAlgorithm', 'GraspEvaluation', 'GraspQuality', 'Hand', 'HandConfig', 'HandGeometry', 'HandKinematics', 'InputError', 'ObjectSpec', 'PhaseReport', 'PlanResult', 'PlanTiming', 'Planner', 'QualityConfig', 'RealismConfig', 'RenderParams', 'SceneConfig', 'Segmentation', 'SimulationConfig', 'Trajectory', 'TrajectoryConfig', 'TrialOutcome', 'TrialRecording', 'TrialSpec', 'VisionConfig', 'bare_sleep_loop', 'camera_profile_toml', 'default_hand_geometry', 'detect_leds', 'exhaustive_search', 'extract_contour', 'ferrari_canny_epsilon', 'find_object_seed', 'first_camera_frame', 'frame_for_outline', 'object_names', 'object_spec', 'parse_udp_url', 'plan_trajectories', 'random_trial', 'read_image', 'render_object', 'run_controller', 'run_trial', 'segment', 'solve_forces', 'to_grey', 'write_image']
+__all__: list[str] = ['CameraConfig', 'CameraFaults', 'CameraModel', 'Config', 'ConfigError', 'Contour', 'ControllerResult', 'DriverConfig', 'Error', 'ExecutionConfig', 'ExecutionReport', 'ExhaustiveConfig', 'ExhaustiveResult', 'FINGER_NAMES', 'Finger', 'FingerGeometry', 'FingerKinematics', 'FingerReport', 'GAConfig', 'GAResult', 'GeneticAlgorithm', 'GraspEvaluation', 'GraspQuality', 'Hand', 'HandConfig', 'HandGeometry', 'HandKinematics', 'InputError', 'LinkCounters', 'ObjectSpec', 'PhaseReport', 'PlanResult', 'PlanTiming', 'Planner', 'QualityConfig', 'RealismConfig', 'RealtimeGrant', 'RenderParams', 'SceneConfig', 'Segmentation', 'SimulationConfig', 'TimingSummary', 'Trajectory', 'TrajectoryConfig', 'TrialOutcome', 'TrialRecording', 'TrialSpec', 'VisionConfig', 'bare_sleep_loop', 'camera_profile_toml', 'default_hand_geometry', 'detect_leds', 'exhaustive_search', 'extract_contour', 'ferrari_canny_epsilon', 'find_object_seed', 'first_camera_frame', 'frame_for_outline', 'object_names', 'object_spec', 'parse_udp_url', 'plan_trajectories', 'random_trial', 'read_image', 'render_object', 'run_controller', 'run_trial', 'segment', 'solve_forces', 'to_grey', 'write_image']
 class Error(RuntimeError):
     pass
 class InputError(Error):
@@ -2562,6 +2562,182 @@ class TrialRecording:
     @property
     def true_force_n(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
+class RealtimeGrant:
+    """
+    What the real-time thread was granted.
+    """
+    def missing(self) -> str:
+        """
+        What is missing, with the system's reasons (empty: nothing).
+        """
+    @property
+    def mlock_error(self) -> str:
+        ...
+    @property
+    def mlockall(self) -> bool:
+        ...
+    @property
+    def priority(self) -> int:
+        ...
+    @property
+    def sched_error(self) -> str:
+        ...
+    @property
+    def sched_fifo(self) -> bool:
+        ...
+    @property
+    def stack_prefaulted(self) -> bool:
+        ...
+class LinkCounters:
+    """
+    Per-link datagram counters: every datagram received lands in exactly one verdict.
+    """
+    @property
+    def accepted(self) -> int:
+        ...
+    @property
+    def bad_version(self) -> int:
+        ...
+    @property
+    def clock_steps(self) -> int:
+        ...
+    @property
+    def corrupt(self) -> int:
+        ...
+    @property
+    def duplicate(self) -> int:
+        ...
+    @property
+    def late(self) -> int:
+        ...
+    @property
+    def off_clock(self) -> int:
+        ...
+    @property
+    def received(self) -> int:
+        ...
+    @property
+    def reordered(self) -> int:
+        ...
+    @property
+    def seq_jump(self) -> int:
+        ...
+    @property
+    def unauthenticated(self) -> int:
+        ...
+    @property
+    def wrong_type(self) -> int:
+        ...
+class TimingSummary:
+    """
+    The real-time loop's cycle timing (microseconds).
+    """
+    @property
+    def compute_p50_us(self) -> float:
+        ...
+    @property
+    def compute_p99_us(self) -> float:
+        ...
+    @property
+    def cycles(self) -> int:
+        ...
+    @property
+    def deadline_misses(self) -> int:
+        ...
+    @property
+    def jitter_histogram(self) -> typing.Annotated[list[int], "FixedSize(17)"]:
+        ...
+    @property
+    def jitter_p50_us(self) -> float:
+        ...
+    @property
+    def jitter_p999_us(self) -> float:
+        ...
+    @property
+    def jitter_p99_us(self) -> float:
+        ...
+    @property
+    def jitter_worst_us(self) -> float:
+        ...
+    @property
+    def late_p50_us(self) -> float:
+        ...
+    @property
+    def late_p999_us(self) -> float:
+        ...
+    @property
+    def late_p99_us(self) -> float:
+        ...
+    @property
+    def late_worst_us(self) -> float:
+        ...
+    @property
+    def stalls(self) -> int:
+        ...
+    @property
+    def worst_cycle(self) -> int:
+        ...
+class ControllerResult:
+    """
+    The controller's result (docs/driver.md); to_json() is the line vgrasp-controller prints last.
+    """
+    def to_json(self) -> str:
+        """
+        The result as the JSON line vgrasp-controller prints.
+        """
+    @property
+    def events_dropped(self) -> int:
+        ...
+    @property
+    def exit_code(self) -> int:
+        ...
+    @property
+    def limited_cycles(self) -> int:
+        ...
+    @property
+    def link(self) -> LinkCounters:
+        ...
+    @property
+    def outcome(self) -> str:
+        ...
+    @property
+    def realtime(self) -> RealtimeGrant:
+        ...
+    @property
+    def reason(self) -> str:
+        ...
+    @property
+    def report(self) -> ExecutionReport | None:
+        """
+        The execution report (None when no grasp ran).
+        """
+    @property
+    def share_at_stop(self) -> float:
+        ...
+    @property
+    def signal_cycle(self) -> int:
+        ...
+    @property
+    def silence_at_stop_ms(self) -> float:
+        ...
+    @property
+    def since_last_valid_ms(self) -> float:
+        ...
+    @property
+    def stale_states(self) -> int:
+        ...
+    @property
+    def stop(self) -> str:
+        ...
+    @property
+    def stop_cycle(self) -> int:
+        ...
+    @property
+    def timing(self) -> TimingSummary:
+        ...
+    @property
+    def wall_s(self) -> float:
+        ...
 def bare_sleep_loop(period_ms: typing.SupportsFloat | typing.SupportsIndex = 1.0, seconds: typing.SupportsFloat | typing.SupportsIndex = 1.0, fifo: bool = False, priority: typing.SupportsInt | typing.SupportsIndex = 80) -> str:
     """
     A bare clock_nanosleep(TIMER_ABSTIME) loop on the calling thread (the machine's wake-up latency); its figures as JSON text.
@@ -2630,9 +2806,9 @@ def render_object(outline_mm: typing.Any, params: RenderParams = ...) -> tuple[n
     """
     Renders an outline (mm): returns (image uint8 H x W x 3 RGB or H x W, true outline N x 2 px, true centroid).
     """
-def run_controller(config: Config, driver: str | None = None, log: str | None = None, idle_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, handle_signals: bool = True) -> str:
+def run_controller(config: Config, driver: str | None = None, log: str | None = None, idle_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, handle_signals: bool = True) -> ControllerResult:
     """
-    Runs the embedded controller (a grasp, or idle_s seconds of holding) against the driver ("sim" or "udp://HOST:PORT"; default: the configuration's). Returns the result as JSON text.
+    Runs the embedded controller (a grasp, or idle_s seconds of holding) against the driver ("sim" or "udp://HOST:PORT"; default: the configuration's). Returns a ControllerResult.
     """
 @typing.overload
 def run_trial(spec: TrialSpec, config: Config = ...) -> TrialOutcome:

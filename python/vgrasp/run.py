@@ -4,7 +4,9 @@
 plan, the execution -- through the real-time loop against the driver (``"sim"``: the
 simulated hand in-process, in lockstep; ``"udp://HOST:PORT"``: a hand controller such as
 ``vgrasp-hand-emulator``) and returns the result as a dict (the JSON line the controller
-prints). ``result["exit_code"]`` follows the README's table: 0 success, 3 no feasible
+prints), with the typed C++ result behind it as attributes: ``r["exit_code"]`` and
+``r.exit_code``, ``r["link"]["accepted"]`` and ``r.link.accepted``, ``r.report`` (the
+ExecutionReport). The exit code follows the README's table: 0 success, 3 no feasible
 grasp, 4 execution failed, 5 safety stop, 6 refused without real-time guarantees.
 """
 
@@ -20,7 +22,7 @@ from typing import Any
 from . import _core
 from .config import ConfigLike, load_config
 
-__all__ = ["run", "bare_sleep_loop", "executable"]
+__all__ = ["run", "RunResult", "bare_sleep_loop", "executable"]
 
 
 def executable(name: str) -> str:
@@ -38,15 +40,42 @@ def executable(name: str) -> str:
     raise FileNotFoundError(f"{name}: not found beside {sys.executable} nor on PATH (is vgrasp installed?)")
 
 
+class RunResult(dict):
+    """The controller's result: a dict of the JSON line ``vgrasp-controller`` prints
+    (``r["exit_code"]``, ``json.dumps(r)``), and the typed ``_core.ControllerResult`` behind
+    it as attributes (``r.exit_code``, ``r.timing.jitter_p99_us``, ``r.report``)."""
+
+    def __init__(self, result: _core.ControllerResult):
+        super().__init__(json.loads(result.to_json()))
+        self._result = result
+
+    def __getattr__(self, name: str) -> Any:
+        if name == "_result":  # not yet set (copying, unpickling): no recursion
+            raise AttributeError(name)
+        return getattr(self._result, name)
+
+    def __dir__(self):
+        return sorted(set(super().__dir__()) | {n for n in dir(self._result) if not n.startswith("_")})
+
+    def __reduce__(self):  # pickles (and copies) as the plain dict: the C++ object stays here
+        return (dict, (dict(self),))
+
+    def to_dict(self) -> dict[str, Any]:
+        return dict(self)
+
+    def to_json(self) -> str:
+        """The JSON line vgrasp-controller prints, byte for byte."""
+        return self._result.to_json()
+
+
 def run(driver: str | None = None, config: ConfigLike = None, log: str | None = None,
-        idle_s: float = 0.0) -> dict[str, Any]:
+        idle_s: float = 0.0) -> RunResult:
     """Runs the controller; ``driver`` and ``log`` override the configuration's [driver]."""
     cfg = load_config(config)
     # Signal handlers can only be installed from the main thread; elsewhere the caller's
     # own handling stays in place.
     main = threading.current_thread() is threading.main_thread()
-    text = _core.run_controller(cfg, driver, log, float(idle_s), main)
-    return json.loads(text)
+    return RunResult(_core.run_controller(cfg, driver, log, float(idle_s), main))
 
 
 def bare_sleep_loop(period_ms: float = 1.0, seconds: float = 1.0, fifo: bool = False) -> dict[str, Any]:

@@ -9,8 +9,10 @@ on-time silence it counted, how many cycles after a signal the safe command went
 and that the hand (the emulator) received it.
 """
 
+import copy
 import json
 import os
+import pickle
 import signal
 import subprocess
 import time
@@ -244,6 +246,17 @@ def test_python_run_sim_matches_the_binary():
     r = vgrasp.run(driver="sim")
     assert r["exit_code"] == 0 and r["outcome"] == "success"
     assert r["execution"]["grasped"] and r["execution"]["manipulated"]
+    # The same result typed: attributes of the C++ ControllerResult, and the dict is its JSON line.
+    assert isinstance(r, dict) and isinstance(r, vgrasp.RunResult)
+    assert r.exit_code == 0 and r.outcome == "success" and r.stop == r["stop"]
+    assert r.link.accepted == r["link"]["accepted"] and r.timing.cycles == r["timing"]["cycles"] > 0
+    assert r.realtime.priority == r["realtime"]["priority"]
+    assert r.report.grasped and r.report.manipulated and len(r.report.phases) == len(r["execution"]["phases"])
+    assert json.loads(r.to_json()) == r.to_dict() == dict(r)
+    assert json.loads(json.dumps(r)) == dict(r)  # still a plain JSON-able mapping
+    assert pickle.loads(pickle.dumps(r)) == dict(r) and copy.deepcopy(r) == dict(r)
+    with pytest.raises(AttributeError):
+        _ = r.no_such_field
 
 
 @pytest.mark.slow
