@@ -339,6 +339,11 @@ void GraspExecutor::identify_and_calibrate(ExecutionReport& rep) {
 }
 
 void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px) {
+  const cv::Mat frame = frame_for_planning(capture_planning_frame(rep), rep, seed_px);
+  set_approach_and_grip(rep, plan_with_retries(frame, rep));
+}
+
+cv::Mat GraspExecutor::capture_planning_frame(ExecutionReport& rep) {
   const ExecutionConfig& e = cfg_.execution;
   std::optional<cv::Mat> frame;
   for (int tries = 0; tries < kLostFramesMax && !frame; ++tries) {
@@ -349,6 +354,13 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
   }
   if (!frame) fail("no camera frame for planning");
   if (keep_frames_) rep.frame_initial = *frame;  // shared: planning only reads it
+  return *frame;
+}
+
+// The planning frame: the fingers painted out, the segmentation seed found (or given).
+cv::Mat GraspExecutor::frame_for_planning(const cv::Mat& frame_in, ExecutionReport& rep, std::optional<Vec2> seed_px) {
+  const ExecutionConfig& e = cfg_.execution;
+  const cv::Mat* frame = &frame_in;
   // The fingers, where the controller expects them (its model, joint readings and the
   // image Jacobians, anchored at the tracked LEDs), are painted out of the frames used to
   // find and to segment the object, so a finger whose silhouette
@@ -385,6 +397,7 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
   cv::Mat no_fingers = frame->clone();
   erase_fingers(no_fingers, chains, finger_r, table_grey);
 
+  cv::Mat planned;
   // Where to seed the segmentation: the experiment's click, or found in the image.
   if (e.seed == "given" && seed_px) {
     rep.seed_px = seed_px;
@@ -413,21 +426,31 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
     for (int k = 0; k < 25; ++k)
       patch[static_cast<std::size_t>(k)] = no_fingers.at<uchar>(sy - 2 + k / 5, sx - 2 + k % 5);
     std::nth_element(patch.begin(), patch.begin() + 12, patch.end());
-    cv::Mat planning = frame->clone();
-    erase_fingers(planning, chains, finger_r, table_grey, patch[12] + cfg_.vision.flood_tolerance / 2);
-    frame = planning;
+    planned = frame->clone();
+    erase_fingers(planned, chains, finger_r, table_grey, patch[12] + cfg_.vision.flood_tolerance / 2);
   }
+  return planned;
+}
 
+std::pair<double, double> GraspExecutor::mean_image_scale() const {
+  double scale = 0, det = 0;
+  for (std::size_t f = 0; f < 4; ++f) {
+    const double d = std::abs(J_[f].determinant());
+    scale += std::sqrt(d) / 4;
+    det += d / 4;
+  }
+  return {scale, det};
+}
+
+// The grasp: planned on the frame with the hand mapped into the image, again from other
+// seeds (and in the full ranges) until the routes are clear and reachable.
+PlanResult GraspExecutor::plan_with_retries(const cv::Mat& frame, ExecutionReport& rep) {
+  const ExecutionConfig& e = cfg_.execution;
   // The hand in the image: each finger's range and tip mapped through its Jacobian,
   // anchored at its LED's observed start. The ranges are kept `inset` mm inside the
   // model's: the real finger's reach differs from its model's by the model's error, and a
   // plan at the model's boundary may lie beyond it.
-  double scale = 0, det_sum = 0;
-  for (std::size_t f = 0; f < 4; ++f) {
-    const double det = std::abs(J_[f].determinant());
-    scale += std::sqrt(det) / 4;
-    det_sum += det / 4;
-  }
+  const double scale = mean_image_scale().first;
   auto hand_in_image = [&](double inset) {
     Hand hand;
     hand.force_limit = cfg_.hand.force_limit;
@@ -488,7 +511,7 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
       Planner planner(pc);
       PlanResult r;
       try {
-        r = planner.plan_image(*frame, *rep.seed_px, hand);
+        r = planner.plan_image(frame, *rep.seed_px, hand);
       } catch (const Error& err) {
         fail(err.what());
       }
@@ -505,6 +528,13 @@ void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px
     rep.plan = plan;
     fail("no feasible grasp (Q = 0 everywhere the GA searched)");
   }
+  return plan;
+}
+
+// Approach directions, expected approach lengths and the grip forces of the plan.
+void GraspExecutor::set_approach_and_grip(ExecutionReport& rep, PlanResult plan) {
+  const ExecutionConfig& e = cfg_.execution;
+  const double det_sum = mean_image_scale().second;
   // Approach directions and expected approach lengths, in the hand frame.
   for (std::size_t f = 0; f < 4; ++f) {
     const Trajectory& t = plan.trajectories[f];

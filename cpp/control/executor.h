@@ -114,6 +114,12 @@ class GraspExecutor {
   // vision phases
   void identify_and_calibrate(ExecutionReport& rep);
   void plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px);
+  cv::Mat capture_planning_frame(ExecutionReport& rep);
+  cv::Mat frame_for_planning(const cv::Mat& frame, ExecutionReport& rep, std::optional<Vec2> seed_px);
+  PlanResult plan_with_retries(const cv::Mat& frame, ExecutionReport& rep);
+  void set_approach_and_grip(ExecutionReport& rep, PlanResult plan);
+  /// The image's scale from the calibrated Jacobians: {mean sqrt|det J| (px per mm), mean |det J|}.
+  std::pair<double, double> mean_image_scale() const;
   void servo_to_preshape(ExecutionReport& rep);
   void guarded_approach(ExecutionReport& rep, const std::array<Vec2, 4>& dirs_mm,
                         const std::array<double, 4>& expected_mm, double speed_mm_s);
