@@ -2,6 +2,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+#include <type_traits>
+
 #include "core/config.h"
 #include "core/config_table.h"
 #include "core/errors.h"
@@ -83,12 +86,21 @@ std::string field_doc(const FieldInfo& f) {
     case FieldInfo::Text:
       if (f.choices == "**") return "text";
       if (f.choices == "*") return "non-empty text";
-      std::string list = f.choices;
-      for (char& ch : list)
-        if (ch == '|') ch = '/';
-      return "one of " + list;
+      return "one of " + choices_display(f.choices);
   }
   return "";
+}
+
+// A getter of one key that returns its value as T (an unset optional as an empty one).
+template <class S, class T>
+auto typed_getter(const std::string& name) {
+  return [name](const S& s) -> T {
+    const FieldValue v = get_field(s, name);
+    if constexpr (std::is_same_v<T, std::optional<double>>)
+      return v.index() == 0 ? T() : T(std::get<double>(v));
+    else
+      return std::get<T>(v);
+  };
 }
 
 // A section described by its table of fields: one property per key, read and written
@@ -103,32 +115,22 @@ void bind_field_section(py::module_& m, const char* cls) {
     const std::string doc = "`" + key + "`: " + field_doc(f);
     auto setter = [name, key](S& s, const py::handle& v) { set_field(s, name, py_to_field(v, key)); };
     // The getter returns the key's own type, so that the stubs and help() show it.
+    auto def = [&](auto getter) { c.def_property(name.c_str(), getter, setter, doc.c_str()); };
     switch (f.kind) {
       case FieldInfo::Real:
-        c.def_property(
-            name.c_str(), [name](const S& s) { return std::get<double>(get_field(s, name)); }, setter, doc.c_str());
+        def(typed_getter<S, double>(name));
         break;
       case FieldInfo::OptionalReal:
-        c.def_property(
-            name.c_str(),
-            [name](const S& s) {
-              const FieldValue v = get_field(s, name);
-              return v.index() == 0 ? std::optional<double>() : std::optional<double>(std::get<double>(v));
-            },
-            setter, doc.c_str());
+        def(typed_getter<S, std::optional<double>>(name));
         break;
       case FieldInfo::Integer:
-        c.def_property(
-            name.c_str(), [name](const S& s) { return std::get<int>(get_field(s, name)); }, setter, doc.c_str());
+        def(typed_getter<S, int>(name));
         break;
       case FieldInfo::Boolean:
-        c.def_property(
-            name.c_str(), [name](const S& s) { return std::get<bool>(get_field(s, name)); }, setter, doc.c_str());
+        def(typed_getter<S, bool>(name));
         break;
       case FieldInfo::Text:
-        c.def_property(
-            name.c_str(), [name](const S& s) { return std::get<std::string>(get_field(s, name)); }, setter,
-            doc.c_str());
+        def(typed_getter<S, std::string>(name));
         break;
     }
   }

@@ -500,9 +500,9 @@ PlanResult GraspExecutor::plan_with_retries(const cv::Mat& frame, ExecutionRepor
   // An object that no grasp reaches within the inset ranges (one at the edge of what the
   // hand can span) is planned again in the model's full ranges: a grasp at the boundary may
   // miss, none certainly does.
-  std::vector<double> insets{e.range_inset_mm};
-  if (e.range_inset_mm > 0) insets.push_back(0.0);
-  for (const double inset : insets) {
+  const std::array<double, 2> insets{e.range_inset_mm, 0.0};
+  for (std::size_t k = 0; k < (e.range_inset_mm > 0 ? 2u : 1u); ++k) {
+    const double inset = insets[k];
     const Hand hand = hand_in_image(inset);
     rep.range_inset_mm = inset;
     bool have_good = false;

@@ -4,6 +4,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -510,12 +511,8 @@ void validate_fields(const std::string& section, const std::vector<Field>& field
           break;
         }
         const std::string choices = std::string("|") + f.choices + "|";
-        if (choices.find("|" + v + "|") == std::string::npos || v.empty()) {
-          std::string list = f.choices;
-          for (char& ch : list)
-            if (ch == '|') ch = '/';
-          fail(key, "expected one of " + list + ", got \"" + v + "\"");
-        }
+        if (choices.find("|" + v + "|") == std::string::npos || v.empty())
+          fail(key, "expected one of " + choices_display(f.choices) + ", got \"" + v + "\"");
         break;
       }
     }
@@ -568,6 +565,12 @@ std::string value_type_name(const FieldValue& v) {
 }
 
 }  // namespace
+
+std::string choices_display(const std::string& choices) {
+  std::string list = choices;
+  std::replace(list.begin(), list.end(), '|', '/');
+  return list;
+}
 
 template <>
 const char* section_name<SimulationConfig>() {

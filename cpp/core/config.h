@@ -356,6 +356,9 @@ struct FieldInfo {
   std::string choices;    ///< text: allowed values separated by '|' ("*" any non-empty, "**" any)
 };
 
+/// A text key's choices as messages and docs show them: "auto|given" -> "auto/given".
+std::string choices_display(const std::string& choices);
+
 /// The section's name in the TOML file ("simulation", ...).
 template <class Section>
 const char* section_name();
