@@ -2,8 +2,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <optional>
+#include <tuple>
 #include <type_traits>
+#include <vector>
 
 #include "core/config.h"
 #include "core/config_table.h"
@@ -41,30 +44,61 @@ py::object toml_to_py(const toml::node& n) {
   throw Error("configuration: a value of a type the dict form does not have");
 }
 
-py::object field_to_py(const FieldValue& v) {
+py::object field_to_py(const FieldValue& v, FieldInfo::Kind kind) {
   switch (v.index()) {
     case 1:
       return py::bool_(std::get<bool>(v));
     case 2:
       return py::int_(std::get<int>(v));
+    case 6:
+      return py::int_(std::get<long long>(v));
     case 3:
       return py::float_(std::get<double>(v));
     case 4:
       return py::str(std::get<std::string>(v));
+    case 5: {
+      const Polygon& poly = std::get<Polygon>(v);
+      if (kind == FieldInfo::OptionalPoint) return py::make_tuple(poly.front().x(), poly.front().y());
+      py::list l;
+      for (const Vec2& p : poly) l.append(py::make_tuple(p.x(), p.y()));
+      return std::move(l);
+    }
     default:
       return py::none();
   }
 }
 
+Vec2 py_to_point(const py::handle& v, const std::string& key) {
+  if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v) || py::len(v) != 2)
+    throw ConfigError(key + ": expected a point [x, y], got " + std::string(py::repr(v)));
+  const py::sequence seq = py::reinterpret_borrow<py::sequence>(v);
+  try {
+    return Vec2(seq[0].cast<double>(), seq[1].cast<double>());
+  } catch (const py::cast_error&) {
+    throw ConfigError(key + ": expected a point [x, y] of numbers, got " + std::string(py::repr(v)));
+  }
+}
+
 // A Python value as the key's value would be read from a file (bool before int: Python's
 // True is an int). Anything else is refused with the key's name.
-FieldValue py_to_field(const py::handle& v, const std::string& key) {
+FieldValue py_to_field(const py::handle& v, const FieldInfo& f, const std::string& key) {
   if (v.is_none()) return std::monostate{};
+  if (f.kind == FieldInfo::OptionalPoint) return Polygon{py_to_point(v, key)};
+  if (f.kind == FieldInfo::OptionalPolygon) {
+    if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v))
+      throw ConfigError(key + ": expected a list of points [[x, y], ...], got " + std::string(py::repr(v)));
+    Polygon poly;
+    for (const py::handle p : v) poly.push_back(py_to_point(p, key));
+    return poly;
+  }
   if (PyBool_Check(v.ptr())) return v.cast<bool>();
   if (PyLong_Check(v.ptr()) || (!PyFloat_Check(v.ptr()) && PyIndex_Check(v.ptr()))) {
-    const long long i = v.cast<long long>();
-    if (i < -2147483647LL || i > 2147483647LL) throw ConfigError(key + ": value out of range");
-    return static_cast<int>(i);
+    int overflow = 0;
+    const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(v.ptr()));
+    const long long i = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+    if (overflow != 0) throw ConfigError(key + ": value out of range");
+    if (i >= -2147483647LL && i <= 2147483647LL) return static_cast<int>(i);
+    return i;
   }
   if (PyFloat_Check(v.ptr())) return v.cast<double>();
   if (PyUnicode_Check(v.ptr())) return v.cast<std::string>();
@@ -72,85 +106,181 @@ FieldValue py_to_field(const py::handle& v, const std::string& key) {
                     std::string(py::str(py::type::handle_of(v).attr("__name__"))));
 }
 
+// "number from 0 to 20 (mm): the planner keeps ..." for help() and the stubs.
 std::string field_doc(const FieldInfo& f) {
   auto num = [](double x) { return std::string(py::str(py::float_(x))); };
+  const std::string lo = (f.lo_open ? "more than " : "") + num(f.lo);
+  const std::string range = std::isfinite(f.hi) ? " from " + lo + " to " + num(f.hi) : " of at least " + lo;
+  std::string type;
   switch (f.kind) {
     case FieldInfo::Real:
-      return "number from " + num(f.lo) + " to " + num(f.hi);
+      type = "number" + range;
+      break;
     case FieldInfo::OptionalReal:
-      return "number from " + num(f.lo) + " to " + num(f.hi) + ", or None (unset)";
+      type = "number" + range + ", or None (unset)";
+      break;
     case FieldInfo::Integer:
-      return "integer from " + num(f.lo) + " to " + num(f.hi);
+      type = !f.choices.empty()
+                 ? "one of " + choices_display(f.choices)
+                 : std::string(f.odd ? "odd " : "") + "integer" + range + (f.zero_off ? ", or 0 (off)" : "");
+      break;
+    case FieldInfo::UInteger:
+      type = "integer from 0 to 2**63 - 1";
+      break;
     case FieldInfo::Boolean:
-      return "True or False";
+      type = "True or False";
+      break;
     case FieldInfo::Text:
-      if (f.choices == "**") return "text";
-      if (f.choices == "*") return "non-empty text";
-      return "one of " + choices_display(f.choices);
+      type = f.choices == "**" ? "text" : f.choices == "*" ? "non-empty text" : "one of " + choices_display(f.choices);
+      break;
+    case FieldInfo::OptionalPoint:
+      type = "point (x, y), or None (unset)";
+      break;
+    case FieldInfo::OptionalPolygon:
+      type = "list of points [(x, y), ...], or None (unset)";
+      break;
   }
-  return "";
+  return type + (f.unit.empty() ? "" : " (" + f.unit + ")") + ": " + f.doc;
 }
 
-// A getter of one key that returns its value as T (an unset optional as an empty one).
-template <class S, class T>
-auto typed_getter(const std::string& name) {
-  return [name](const S& s) -> T {
-    const FieldValue v = get_field(s, name);
-    if constexpr (std::is_same_v<T, std::optional<double>>)
+using Point = std::tuple<double, double>;
+
+// One finger's table inside [hand] ([hand.thumb], ...), seen through the hand that holds it.
+struct FingerView {
+  HandConfig* hand;
+  std::size_t index;
+};
+
+// How a bound class reaches its section and the section's name in messages: the object
+// itself, or a finger through its hand.
+template <class S>
+struct SectionItself {
+  using Section = S;
+  static S& section(S& s) { return s; }
+  static std::string name(const S&) { return section_name<S>(); }
+};
+struct FingerOfHand {
+  using Section = FingerConfig;
+  static FingerConfig& section(FingerView& v) { return v.hand->fingers[v.index]; }
+  static std::string name(const FingerView& v) { return std::string("hand.") + kFingerNames[v.index]; }
+};
+
+// A getter of one key that returns its value as T (an unset optional as an empty one), so
+// that the stubs and help() show the key's own type.
+template <class Access, class T, class Py>
+auto typed_getter(const std::string& field) {
+  return [field](Py& owner) -> T {
+    const FieldValue v = get_field(Access::section(owner), field, Access::name(owner).c_str());
+    if constexpr (std::is_same_v<T, std::optional<double>>) {
       return v.index() == 0 ? T() : T(std::get<double>(v));
-    else
+    } else if constexpr (std::is_same_v<T, std::optional<Point>>) {
+      if (v.index() == 0) return T();
+      const Vec2& p = std::get<Polygon>(v).front();
+      return Point(p.x(), p.y());
+    } else if constexpr (std::is_same_v<T, std::optional<std::vector<Point>>>) {
+      if (v.index() == 0) return T();
+      std::vector<Point> out;
+      for (const Vec2& p : std::get<Polygon>(v)) out.emplace_back(p.x(), p.y());
+      return out;
+    } else {
       return std::get<T>(v);
+    }
   };
 }
 
-// A section described by its table of fields: one property per key, read and written
-// through the same table as the file, each assignment checked as the file's value is.
-template <class S>
-void bind_field_section(py::module_& m, const char* cls) {
-  const std::string section = section_name<S>();
-  py::class_<S> c(m, cls, ("[" + section + "] section: one attribute per key (docs/configuration.md).").c_str());
-  c.def(py::init<>());
+// The Python attributes of one section, from its table of fields: each read and written
+// through the same table as the file, each assignment checked as the file's value is; and
+// to_dict() and repr(). `doc_section` names the section in the docstrings.
+template <class Access, class Py>
+void bind_fields(py::class_<Py>& c, const std::string& cls, const std::string& doc_section) {
+  using S = typename Access::Section;
   for (const FieldInfo& f : section_fields<S>()) {
-    const std::string name = f.name, key = section + "." + f.name;
-    const std::string doc = "`" + key + "`: " + field_doc(f);
-    auto setter = [name, key](S& s, const py::handle& v) { set_field(s, name, py_to_field(v, key)); };
-    // The getter returns the key's own type, so that the stubs and help() show it.
-    auto def = [&](auto getter) { c.def_property(name.c_str(), getter, setter, doc.c_str()); };
+    const std::string name = f.name;
+    const std::string doc = "`" + doc_section + "." + name + "`: " + field_doc(f);
+    auto setter = [name, f](Py& owner, const py::handle& v) {
+      const std::string sec = Access::name(owner);
+      set_field(Access::section(owner), name, py_to_field(v, f, sec + "." + name), sec.c_str());
+    };
+    auto def = [&](auto getter) {
+      if (f.preset)
+        c.def_property_readonly(name.c_str(), getter, (doc + " Read-only: apply_preset() sets it.").c_str());
+      else
+        c.def_property(name.c_str(), getter, setter, doc.c_str());
+    };
     switch (f.kind) {
       case FieldInfo::Real:
-        def(typed_getter<S, double>(name));
+        def(typed_getter<Access, double, Py>(name));
         break;
       case FieldInfo::OptionalReal:
-        def(typed_getter<S, std::optional<double>>(name));
+        def(typed_getter<Access, std::optional<double>, Py>(name));
         break;
       case FieldInfo::Integer:
-        def(typed_getter<S, int>(name));
+        def(typed_getter<Access, int, Py>(name));
+        break;
+      case FieldInfo::UInteger:
+        def(typed_getter<Access, long long, Py>(name));
         break;
       case FieldInfo::Boolean:
-        def(typed_getter<S, bool>(name));
+        def(typed_getter<Access, bool, Py>(name));
         break;
       case FieldInfo::Text:
-        def(typed_getter<S, std::string>(name));
+        def(typed_getter<Access, std::string, Py>(name));
+        break;
+      case FieldInfo::OptionalPoint:
+        def(typed_getter<Access, std::optional<Point>, Py>(name));
+        break;
+      case FieldInfo::OptionalPolygon:
+        def(typed_getter<Access, std::optional<std::vector<Point>>, Py>(name));
         break;
     }
   }
   c.def(
       "to_dict",
-      [](const S& s) {
+      [](Py& owner) {
+        const std::string sec = Access::name(owner);
         py::dict d;
-        for (const FieldInfo& f : section_fields<S>()) d[py::str(f.name)] = field_to_py(get_field(s, f.name));
+        for (const FieldInfo& f : section_fields<S>())
+          d[py::str(f.name)] = field_to_py(get_field(Access::section(owner), f.name, sec.c_str()), f.kind);
         return d;
       },
       "The section's keys and values (an unset optional is None).");
-  c.def("__repr__", [cls](const S& s) {
-    std::string r = std::string(cls) + "(";
+  c.def("__repr__", [cls](Py& owner) {
+    const std::string sec = Access::name(owner);
+    std::string r = cls + "(";
     bool first = true;
     for (const FieldInfo& f : section_fields<S>()) {
-      r += (first ? "" : ", ") + f.name + "=" + std::string(py::repr(field_to_py(get_field(s, f.name))));
+      const FieldValue v = get_field(Access::section(owner), f.name, sec.c_str());
+      r += (first ? "" : ", ") + f.name + "=" + std::string(py::repr(field_to_py(v, f.kind)));
       first = false;
     }
     return r + ")";
   });
+}
+
+// A section described by its table of fields, as a Python class of that name.
+template <class S>
+py::class_<S> bind_field_section(py::module_& m, const char* cls) {
+  const std::string section = section_name<S>();
+  py::class_<S> c(m, cls, ("[" + section + "] section: one attribute per key (docs/configuration.md).").c_str());
+  c.def(py::init<>());
+  bind_fields<SectionItself<S>>(c, cls, section);
+  return c;
+}
+
+// [hand], with its four finger tables as attributes (cfg.hand.thumb.start_px = (320, 400)).
+void bind_hand(py::module_& m) {
+  py::class_<FingerView> finger(m, "FingerConfig",
+                                "[hand.thumb], [hand.index], [hand.middle], [hand.ring]: one finger's overrides of "
+                                "the default hand (docs/configuration.md); HandConfig's attributes of those names.");
+  bind_fields<FingerOfHand>(finger, "FingerConfig", "hand.<finger>");
+  py::class_<HandConfig> hand = bind_field_section<HandConfig>(m, "HandConfig");
+  for (std::size_t i = 0; i < 4; ++i)
+    hand.def_property_readonly(
+        kFingerNames[i],
+        [i](HandConfig& h) {
+          return FingerView{&h, i};
+        },
+        py::keep_alive<0, 1>(), ("[hand." + std::string(kFingerNames[i]) + "]: this finger's overrides.").c_str());
 }
 }  // namespace
 
@@ -160,70 +290,18 @@ void bind_core(py::module_& m) {
   py::register_exception<InputError>(m, "InputError", error.ptr());
   py::register_exception<ConfigError>(m, "ConfigError", error.ptr());
 
-  py::class_<VisionConfig>(m, "VisionConfig", "[vision] section: segmentation and contour (pixels).")
-      .def(py::init<>())
-      .def_readwrite("flood_tolerance", &VisionConfig::flood_tolerance)
-      .def_readwrite("flood_range", &VisionConfig::flood_range)
-      .def_readwrite("connectivity", &VisionConfig::connectivity)
-      .def_readwrite("median_size", &VisionConfig::median_size)
-      .def_readwrite("min_area_px", &VisionConfig::min_area_px)
-      .def_readwrite("smoothing_sigma_px", &VisionConfig::smoothing_sigma_px)
-      .def_readwrite("band_px", &VisionConfig::band_px)
-      .def_readwrite("sample_spacing_px", &VisionConfig::sample_spacing_px)
-      .def_readwrite("normal_width_px", &VisionConfig::normal_width_px)
-      .def_readwrite("fill_holes", &VisionConfig::fill_holes)
-      .def_readwrite("seed_window_px", &VisionConfig::seed_window_px)
-      .def_readwrite("edge_reach_px", &VisionConfig::edge_reach_px)
-      .def_readwrite("working_size_px", &VisionConfig::working_size_px);
-  py::class_<HandConfig>(m, "HandConfig", "[hand] section (per-finger overrides only through TOML or a dict).")
-      .def(py::init<>())
-      .def_readwrite("force_limit", &HandConfig::force_limit)
-      .def_readwrite("range_scale", &HandConfig::range_scale)
-      .def_readwrite("tip_radius_px", &HandConfig::tip_radius_px);
-  py::class_<QualityConfig>(m, "QualityConfig", "[quality] section.")
-      .def(py::init<>())
-      .def_readwrite("eps", &QualityConfig::eps)
-      .def_readwrite("force_model", &QualityConfig::force_model)
-      .def_readwrite("fingertip_fit", &QualityConfig::fingertip_fit)
-      .def_readwrite("fingertip_fit_tolerance_px", &QualityConfig::fingertip_fit_tolerance_px)
-      .def_readwrite("friction", &QualityConfig::friction)
-      .def_readwrite("require_force_closure", &QualityConfig::require_force_closure)
-      .def_readonly("preset", &QualityConfig::preset)
+  bind_field_section<VisionConfig>(m, "VisionConfig");
+  bind_hand(m);
+  bind_field_section<QualityConfig>(m, "QualityConfig")
       .def(
           "apply_preset", [](QualityConfig& q, const std::string& name) { apply_quality_preset(q, name); },
           py::arg("name"), "Resets the section to the preset \"default\" or \"paper\".");
-  py::class_<GAConfig>(m, "GAConfig", "[ga] section.")
-      .def(py::init<>())
-      .def_readwrite("population", &GAConfig::population)
-      .def_readwrite("generations", &GAConfig::generations)
-      .def_readwrite("random_seed", &GAConfig::random_seed)
-      .def_readwrite("rate_replication", &GAConfig::rate_replication)
-      .def_readwrite("rate_crossover", &GAConfig::rate_crossover)
-      .def_readwrite("rate_mutation", &GAConfig::rate_mutation)
-      .def_readwrite("rate_interpolation", &GAConfig::rate_interpolation)
-      .def_readwrite("rate_extrapolation", &GAConfig::rate_extrapolation)
-      .def_readwrite("mutation_sigma", &GAConfig::mutation_sigma)
-      .def_readwrite("mutation_sigma_final", &GAConfig::mutation_sigma_final)
-      .def_readwrite("extrapolation_beta", &GAConfig::extrapolation_beta)
-      .def_readwrite("elitism", &GAConfig::elitism)
-      .def_readwrite("polish", &GAConfig::polish)
-      .def_readwrite("init", &GAConfig::init)
-      .def_readwrite("islands", &GAConfig::islands)
-      .def_readwrite("migration_interval", &GAConfig::migration_interval)
-      .def_readwrite("polish_elites", &GAConfig::polish_elites)
-      .def_readwrite("elite_separation", &GAConfig::elite_separation)
-      .def_readonly("preset", &GAConfig::preset)
+  bind_field_section<GAConfig>(m, "GAConfig")
       .def(
           "apply_preset", [](GAConfig& g, const std::string& name) { apply_ga_preset(g, name); }, py::arg("name"),
           "Resets the section to the preset \"default\" or \"paper\".");
-  py::class_<ExhaustiveConfig>(m, "ExhaustiveConfig", "[exhaustive] section.")
-      .def(py::init<>())
-      .def_readwrite("samples", &ExhaustiveConfig::samples);
-  py::class_<TrajectoryConfig>(m, "TrajectoryConfig", "[trajectory] section (pixels).")
-      .def(py::init<>())
-      .def_readwrite("approach_distance_px", &TrajectoryConfig::approach_distance_px)
-      .def_readwrite("clearance_px", &TrajectoryConfig::clearance_px)
-      .def_readwrite("points", &TrajectoryConfig::points);
+  bind_field_section<ExhaustiveConfig>(m, "ExhaustiveConfig");
+  bind_field_section<TrajectoryConfig>(m, "TrajectoryConfig");
   bind_field_section<SimulationConfig>(m, "SimulationConfig");
   bind_field_section<CameraConfig>(m, "CameraConfig");
   bind_field_section<ExecutionConfig>(m, "ExecutionConfig");
@@ -258,6 +336,44 @@ void bind_core(py::module_& m) {
       .def("copy", [](const Config& c) { return Config(c); })
       .def("apply_profile", &apply_profile, py::arg("profile"),
            "Sets every realism-profile value ([realism], the camera's share) to the named profile's.");
+  m.def(
+      "config_sections",
+      [] {
+        std::vector<std::string> names;
+        for (const char* n : kSectionNames) {
+          names.push_back(n);
+          if (std::string(n) == "hand") names.push_back("hand.finger");
+        }
+        return names;
+      },
+      "The configuration's sections in the file's order; \"hand.finger\" stands for [hand.thumb] ... [hand.ring].");
+  m.def(
+      "config_fields",
+      [](const std::string& section) {
+        static const char* kKinds[] = {"number", "optional number", "integer",         "integer", "boolean",
+                                       "text",   "optional point",  "optional polygon"};
+        py::list out;
+        for (const FieldInfo& f : section_fields(section)) {
+          py::dict d;
+          d["name"] = f.name;
+          d["kind"] = kKinds[f.kind];
+          d["unit"] = f.unit;
+          d["lo"] = f.lo;
+          d["hi"] = f.hi;
+          d["lo_open"] = f.lo_open;
+          d["odd"] = f.odd;
+          d["zero_off"] = f.zero_off;
+          d["choices"] = f.choices.empty() ? py::list() : py::list(py::str(f.choices).attr("split")("|"));
+          d["preset"] = f.preset;
+          d["doc"] = f.doc;
+          d["source"] = f.source;
+          out.append(d);
+        }
+        return out;
+      },
+      py::arg("section"),
+      "The description of every key of a section, in the file's order: name, kind, unit, bounds (lo, hi, "
+      "lo_open), odd, zero_off, choices, preset, doc and source (docs/configuration.md is made from it).");
   m.attr("FINGER_NAMES") = py::make_tuple(kFingerNames[0], kFingerNames[1], kFingerNames[2], kFingerNames[3]);
 }
 

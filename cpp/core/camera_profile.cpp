@@ -1,7 +1,7 @@
 // The camera's share of the realism profiles (profiles.h): the bounds within which each
-// trial's camera, lens and light are drawn. docs/camera.md ("Realism profiles") lists every
-// value with its source; the sources are noted here too. "ideal" is today's world: the
-// defaults of CameraConfig, a nearly exact camera, uniform light, no hand but the fingertips.
+// trial's camera, lens and light are drawn. docs/configuration.md ([camera]) lists every
+// value with its source (the sources live in cpp/core/config_fields.cpp); they are noted here too. "ideal" is today's
+// world: the defaults of CameraConfig, a nearly exact camera, uniform light, no hand but the fingertips.
 #include "core/config.h"
 #include "core/profiles.h"
 

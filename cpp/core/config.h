@@ -342,37 +342,58 @@ struct Config {
 
 extern const std::array<const char*, 4> kFingerNames;  ///< "thumb", "index", "middle", "ring"
 
-// Generic access to the sections that one table of fields describes (simulation, camera,
-// execution, scene, driver, realism): the same table that parses, validates and writes them
-// gives the Python bindings their attributes. Section is one of those six structs.
+// Every section is described once, by a table of fields (cpp/core/config_fields.cpp): each
+// key's name, type, unit, bounds and one-line doc. The same table parses the TOML, checks
+// every value, writes Config::to_toml, gives the Python bindings their attributes and
+// docs/configuration.md its tables (scripts/generate_config_doc.py). The struct's member
+// initialisers above are the base defaults; profiles and presets are named sets of values
+// applied before the file's keys (core/profiles.h, apply_*_preset).
 
-/// A key's value: an unset optional number is std::monostate.
-using FieldValue = std::variant<std::monostate, bool, int, double, std::string>;
+/// A key's value: an unset optional is std::monostate; a point is a Polygon of one vertex;
+/// an integer is an int, but ga.random_seed (UInteger, up to 2^63 - 1) a long long.
+using FieldValue = std::variant<std::monostate, bool, int, double, std::string, Polygon, long long>;
 
 struct FieldInfo {
-  enum Kind { Real, OptionalReal, Integer, Boolean, Text } kind;
+  enum Kind { Real, OptionalReal, Integer, UInteger, Boolean, Text, OptionalPoint, OptionalPolygon } kind;
   std::string name;
-  double lo = 0, hi = 0;  ///< closed bounds for numbers
+  double lo = 0, hi = 0;  ///< closed bounds for numbers (and for each coordinate of a point)
   std::string choices;    ///< text: allowed values separated by '|' ("*" any non-empty, "**" any)
+  std::string unit;       ///< "mm", "px", "N", ... ("" for counts, ratios and text)
+  std::string doc;        ///< one line, Markdown
+  std::string source;     ///< for the values a realism profile sets: where they come from
+  bool lo_open = false;   ///< lo itself is excluded ("more than lo")
+  bool odd = false;       ///< integers: odd values only
+  bool zero_off = false;  ///< 0 is also allowed and means "off"
+  bool preset = false;    ///< the name of a preset, applied before the section's other keys
 };
 
 /// A text key's choices as messages and docs show them: "auto|given" -> "auto/given".
 std::string choices_display(const std::string& choices);
 
-/// The section's name in the TOML file ("simulation", ...).
+/// The sections in the file's order, with the struct that holds each. [hand]'s four finger
+/// tables ("hand.thumb", ...) are FingerConfig sections inside it.
+extern const std::array<const char*, 12> kSectionNames;
+
+/// The section's name in the TOML file ("simulation", ...; "hand.finger" for FingerConfig,
+/// whose tables are named after the finger).
 template <class Section>
 const char* section_name();
 /// Its keys, in the file's order.
 template <class Section>
 std::vector<FieldInfo> section_fields();
+/// The keys of the section named `section` (one of kSectionNames or "hand.finger").
+/// Throws ConfigError for another name.
+std::vector<FieldInfo> section_fields(const std::string& section);
 /// Throws ConfigError ("section.key: unknown key") for a name the section does not have.
+/// `section` names the section in messages (nullptr: section_name<Section>()).
 template <class Section>
-FieldValue get_field(const Section& s, const std::string& name);
+FieldValue get_field(const Section& s, const std::string& name, const char* section = nullptr);
 /// Sets one key, checked as a file's value would be: a number for a number (an integer is
-/// one), an integer for an integer, true/false, text, or monostate to unset an optional;
-/// the bounds and choices as Config::validate checks them. Throws ConfigError naming
-/// "section.key"; the section is unchanged then.
+/// one), an integer for an integer, true/false, text, a polygon of one vertex for a point,
+/// or monostate to unset an optional; the bounds and choices as Config::validate checks
+/// them. Throws ConfigError naming "section.key"; the section is unchanged then. A preset
+/// key cannot be set this way (apply_*_preset).
 template <class Section>
-void set_field(Section& s, const std::string& name, const FieldValue& v);
+void set_field(Section& s, const std::string& name, const FieldValue& v, const char* section = nullptr);
 
 }  // namespace vgrasp

@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "../test_support.h"
 #include "core/config.h"
@@ -468,4 +471,62 @@ TEST(ConfigFieldAccess, ReadsWritesAndRejectsAsTheFileDoes) {
 }
 
 }  // namespace
+
+// Every section, the older six and [hand]'s fingers included, comes from one table: its keys
+// are listed once with a doc, read and written through the same access, and checked as the
+// file's values are.
+TEST(ConfigFieldAccess, EverySectionIsDescribedOnce) {
+  for (const char* name : kSectionNames) {
+    const std::vector<FieldInfo> fields = section_fields(name);
+    ASSERT_FALSE(fields.empty()) << name;
+    std::set<std::string> names;
+    for (const FieldInfo& f : fields) {
+      EXPECT_FALSE(f.doc.empty()) << name << "." << f.name;
+      EXPECT_TRUE(names.insert(f.name).second) << name << "." << f.name << " twice";
+    }
+  }
+  EXPECT_EQ(section_fields("hand.finger").size(), 4u);
+  VG_EXPECT_THROW_MSG(section_fields("nosuch"), ConfigError, "nosuch: unknown section");
+
+  const Config c = Config::from_toml_string(
+      "[hand.index]\nstart_px = [1.0, 2.0]\nrange_polygon_px = [[0, 0], [10, 0], [0, 10]]\n"
+      "[ga]\nrandom_seed = 1099511627776\n");
+  EXPECT_EQ(std::get<Polygon>(get_field(c.hand.fingers[1], "start_px", "hand.index")), Polygon{Vec2(1, 2)});
+  EXPECT_EQ(std::get<Polygon>(get_field(c.hand.fingers[1], "range_polygon_px", "hand.index")).size(), 3u);
+  EXPECT_TRUE(std::holds_alternative<std::monostate>(get_field(c.hand.fingers[0], "start_px", "hand.thumb")));
+  EXPECT_EQ(std::get<long long>(get_field(c.ga, "random_seed")), 1099511627776LL);
+  EXPECT_EQ(Config::from_toml_string(c.to_toml()).hand.fingers[1].range_polygon_px, c.hand.fingers[1].range_polygon_px);
+
+  auto expect_error = [](auto& sec, const std::string& key, const FieldValue& v, const char* section,
+                         const std::string& msg) {
+    const auto before = sec;
+    try {
+      set_field(sec, key, v, section);
+      ADD_FAILURE() << "no ConfigError for " << key;
+    } catch (const ConfigError& err) {
+      EXPECT_EQ(std::string(err.what()), msg);
+    }
+    EXPECT_EQ(get_field(sec, key, section), get_field(before, key, section)) << key;
+  };
+  FingerConfig f = c.hand.fingers[1];
+  expect_error(f, "range_polygon_px", FieldValue(Polygon{Vec2(0, 0), Vec2(1, 1)}), "hand.index",
+               "hand.index.range_polygon_px: expected at least 3 points, got 2");
+  expect_error(f, "start_px", FieldValue(2.0), "hand.index",
+               "hand.index.start_px: expected a point [x, y] or None, got a number");
+  VisionConfig v;
+  expect_error(v, "median_size", FieldValue(4), nullptr,
+               "vision.median_size: expected an odd integer from 1 to 31, got 4");
+  expect_error(v, "connectivity", FieldValue(6), nullptr, "vision.connectivity: expected one of 4/8, got 6");
+  expect_error(v, "working_size_px", FieldValue(100), nullptr,
+               "vision.working_size_px: expected 0 (off) or 160..100000 px, got 100");
+  GAConfig g;
+  expect_error(g, "mutation_sigma", FieldValue(0.0), nullptr,
+               "ga.mutation_sigma: expected a number more than 0 and at most 1, got 0");
+  expect_error(g, "random_seed", FieldValue(-1), nullptr, "ga.random_seed: expected a non-negative integer, got -1");
+  expect_error(g, "preset", FieldValue(std::string("paper")), nullptr,
+               "ga.preset: a preset's name: apply the preset instead (apply_preset)");
+  set_field(g, "random_seed", FieldValue(1LL << 40));
+  EXPECT_EQ(g.random_seed, 1ULL << 40);
+}
+
 }  // namespace vgrasp
