@@ -46,6 +46,7 @@ import numpy as np  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy_ga  # noqa: E402
 import python_ga  # noqa: E402
+from machine import cpu_name  # noqa: E402
 
 EXHAUSTIVE_N = 128
 TARGET_PLAN_MS = 5.0
@@ -68,16 +69,6 @@ def timed(fn, runs):
             gc.enable()
     return statistics.median(times), times, out
 
-
-def cpu_name():
-    try:
-        with open("/proc/cpuinfo", encoding="utf-8") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
 
 
 def build_info(vgrasp):

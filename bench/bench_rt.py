@@ -56,6 +56,9 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from machine import cpu_name  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CONDITIONS = ("idle-fifo", "idle-other", "loaded-fifo", "loaded-other")
 PERCENTILES = ("p50", "p99", "p999", "worst")
@@ -104,16 +107,6 @@ def git_source() -> str:
         return "commit unknown"
     return f"commit {head or 'unknown'}" + (" + uncommitted cpp/ changes" if dirty else "")
 
-
-def cpu_name() -> str:
-    try:
-        with open("/proc/cpuinfo", encoding="utf-8") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
 
 
 def load_average() -> str:

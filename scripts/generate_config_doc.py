@@ -78,7 +78,7 @@ def _bounds(f: dict) -> str:
     lo, hi = _num(f["lo"]), f["hi"]
     if f["name"] == "random_seed":
         return "0 – 2⁶³ − 1"
-    if math.isinf(hi):
+    if math.isinf(hi) or hi >= 2147483647:
         text = f"> {lo}" if f["lo_open"] else f"≥ {lo}"
     elif f["lo_open"]:
         text = f"> {lo}, ≤ {_num(hi)}"

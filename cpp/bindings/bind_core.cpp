@@ -108,38 +108,22 @@ FieldValue py_to_field(const py::handle& v, const FieldInfo& f, const std::strin
 
 // "number from 0 to 20 (mm): the planner keeps ..." for help() and the stubs.
 std::string field_doc(const FieldInfo& f) {
+  static const char* const kTypes[] = {"number",        "number", "integer",      "integer",
+                                       "True or False", "text",   "point (x, y)", "list of points [(x, y), ...]"};
   auto num = [](double x) { return std::string(py::str(py::float_(x))); };
-  const std::string lo = (f.lo_open ? "more than " : "") + num(f.lo);
-  const std::string range = std::isfinite(f.hi) ? " from " + lo + " to " + num(f.hi) : " of at least " + lo;
-  std::string type;
-  switch (f.kind) {
-    case FieldInfo::Real:
-      type = "number" + range;
-      break;
-    case FieldInfo::OptionalReal:
-      type = "number" + range + ", or None (unset)";
-      break;
-    case FieldInfo::Integer:
-      type = !f.choices.empty()
-                 ? "one of " + choices_display(f.choices)
-                 : std::string(f.odd ? "odd " : "") + "integer" + range + (f.zero_off ? ", or 0 (off)" : "");
-      break;
-    case FieldInfo::UInteger:
-      type = "integer from 0 to 2**63 - 1";
-      break;
-    case FieldInfo::Boolean:
-      type = "True or False";
-      break;
-    case FieldInfo::Text:
-      type = f.choices == "**" ? "text" : f.choices == "*" ? "non-empty text" : "one of " + choices_display(f.choices);
-      break;
-    case FieldInfo::OptionalPoint:
-      type = "point (x, y), or None (unset)";
-      break;
-    case FieldInfo::OptionalPolygon:
-      type = "list of points [(x, y), ...], or None (unset)";
-      break;
+  const bool numeric = f.kind == FieldInfo::Real || f.kind == FieldInfo::OptionalReal || f.kind == FieldInfo::Integer;
+  std::string type = std::string(f.odd ? "odd " : "") + kTypes[f.kind];
+  if (numeric) {
+    const std::string lo = (f.lo_open ? "more than " : "") + num(f.lo);
+    type += std::isfinite(f.hi) ? " from " + lo + " to " + num(f.hi) : " of at least " + lo;
   }
+  if (f.zero_off) type += ", or 0 (off)";
+  if (f.kind == FieldInfo::UInteger) type += " from 0 to 2**63 - 1";
+  if (f.choices == "*") type = "non-empty text";
+  if (!f.choices.empty() && f.choices != "*" && f.choices != "**") type = "one of " + choices_display(f.choices);
+  const bool optional =
+      f.kind == FieldInfo::OptionalReal || f.kind == FieldInfo::OptionalPoint || f.kind == FieldInfo::OptionalPolygon;
+  if (optional) type += ", or None (unset)";
   return type + (f.unit.empty() ? "" : " (" + f.unit + ")") + ": " + f.doc;
 }
 
@@ -275,12 +259,13 @@ void bind_hand(py::module_& m) {
   bind_fields<FingerOfHand>(finger, "FingerConfig", "hand.<finger>");
   py::class_<HandConfig> hand = bind_field_section<HandConfig>(m, "HandConfig");
   for (std::size_t i = 0; i < 4; ++i)
-    hand.def_property_readonly(
-        kFingerNames[i],
-        [i](HandConfig& h) {
-          return FingerView{&h, i};
-        },
-        py::keep_alive<0, 1>(), ("[hand." + std::string(kFingerNames[i]) + "]: this finger's overrides.").c_str());
+    hand.def_property_readonly(kFingerNames[i],
+                               py::cpp_function(
+                                   [i](HandConfig& h) {
+                                     return FingerView{&h, i};
+                                   },
+                                   py::keep_alive<0, 1>()),
+                               ("[hand." + std::string(kFingerNames[i]) + "]: this finger's overrides.").c_str());
 }
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -28,22 +29,12 @@ namespace {
 [[noreturn]] void fail(const std::string& key, const std::string& what) { throw ConfigError(key + ": " + what); }
 
 std::string type_name(const toml::node& n) {
-  switch (n.type()) {
-    case toml::node_type::table:
-      return "a table";
-    case toml::node_type::array:
-      return "an array";
-    case toml::node_type::string:
-      return "a string";
-    case toml::node_type::integer:
-      return "an integer";
-    case toml::node_type::floating_point:
-      return "a float";
-    case toml::node_type::boolean:
-      return "a boolean";
-    default:
-      return "a date or time";
-  }
+  // Indexed by toml::node_type: none, table, array, string, integer, floating_point, boolean,
+  // date, time, date_time.
+  static const char* const kNames[] = {"nothing", "a table",   "an array",       "a string",       "an integer",
+                                       "a float", "a boolean", "a date or time", "a date or time", "a date or time"};
+  const auto i = static_cast<std::size_t>(n.type());
+  return i < std::size(kNames) ? kNames[i] : "a date or time";
 }
 
 double as_number(const toml::node& n, const std::string& key) {

@@ -27,24 +27,16 @@ struct Field {
     f.source = s;
     return f;
   }
-  /// The lower bound itself is not allowed.
-  Field above() const {
+  /// The same field with one flag set: `above()` the lower bound itself is not allowed,
+  /// `odd_only()` odd integers only, `or_off()` 0 is allowed besides [lo, hi] ("off").
+  Field with(bool Field::*flag) const {
     Field f = *this;
-    f.lo_open = true;
+    f.*flag = true;
     return f;
   }
-  /// Odd integers only.
-  Field odd_only() const {
-    Field f = *this;
-    f.odd = true;
-    return f;
-  }
-  /// 0 is allowed besides [lo, hi] and means "off".
-  Field or_off() const {
-    Field f = *this;
-    f.zero_off = true;
-    return f;
-  }
+  Field above() const { return with(&Field::lo_open); }
+  Field odd_only() const { return with(&Field::odd); }
+  Field or_off() const { return with(&Field::zero_off); }
 };
 
 std::vector<Field> fields_of(VisionConfig& s);

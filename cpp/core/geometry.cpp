@@ -68,15 +68,7 @@ bool point_in_polygon(const Polygon& poly, const Vec2& p) {
 double distance_to_polyline(const Polygon& poly, const Vec2& p) {
   double best = std::numeric_limits<double>::infinity();
   const std::size_t n = poly.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2& a = poly[i];
-    const Vec2& b = poly[(i + 1) % n];
-    const Vec2 ab = b - a;
-    const double len2 = ab.squaredNorm();
-    double t = len2 > 0.0 ? (p - a).dot(ab) / len2 : 0.0;
-    t = std::clamp(t, 0.0, 1.0);
-    best = std::min(best, (a + t * ab - p).squaredNorm());
-  }
+  for (std::size_t i = 0; i < n; ++i) best = std::min(best, segment_distance2(poly[i], poly[(i + 1) % n], p));
   return std::sqrt(best);
 }
 

@@ -40,6 +40,15 @@ Vec2 area_centroid(const Polygon& poly);
 /// Even-odd point-in-polygon test.
 bool point_in_polygon(const Polygon& poly, const Vec2& p);
 
+/// Squared distance from p to the segment ab (a degenerate segment is the point a).
+inline double segment_distance2(const Vec2& a, const Vec2& b, const Vec2& p) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  double t = len2 > 0.0 ? (p - a).dot(ab) / len2 : 0.0;
+  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  return (a + t * ab - p).squaredNorm();
+}
+
 /// Euclidean distance from p to the closed polyline through poly's vertices.
 double distance_to_polyline(const Polygon& poly, const Vec2& p);
 

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <mutex>
 #include <thread>
@@ -45,15 +46,9 @@ std::string num(double v) {
 // --- JSON lines -------------------------------------------------------------------------
 
 const char* mode_name(wire::Mode m) {
-  switch (m) {
-    case wire::Mode::Run:
-      return "run";
-    case wire::Mode::Hold:
-      return "hold";
-    case wire::Mode::Open:
-      return "open";
-  }
-  return "unknown";
+  static const char* const kNames[] = {"unknown", "run", "hold", "open"};  // by the Mode's wire value
+  const auto i = static_cast<std::size_t>(m);
+  return i < std::size(kNames) ? kNames[i] : "unknown";
 }
 
 std::string faults_json(const FaultCounters& c) {

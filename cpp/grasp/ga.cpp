@@ -24,18 +24,8 @@ GeneticAlgorithm::GeneticAlgorithm(const GAConfig& cfg) : cfg_(cfg) {
   for (int i = 0; i < 5; ++i) op_cum_[static_cast<std::size_t>(i)] = (acc += r[i] / total);
   op_cum_[4] = 1.0;
   const std::size_t P = static_cast<std::size_t>(cfg_.population);
-  pop_.reserve(P + 1);
-  next_.reserve(P + 1);
-  fit_.reserve(P + 1);
-  next_fit_.reserve(P + 1);
-  alias_prob_.reserve(P + 1);
-  alias_.reserve(P + 1);
-  small_.reserve(P + 1);
-  large_.reserve(P + 1);
-  pending_.reserve(P + 1);
-  batch_s_.reserve(P + 1);
-  batch_f_.reserve(P + 1);
-  batch_fc_.reserve(P + 1);
+  auto reserve = [P](auto&... buffers) { (buffers.reserve(P + 1), ...); };
+  reserve(pop_, next_, fit_, next_fit_, alias_prob_, alias_, small_, large_, pending_, batch_s_, batch_f_, batch_fc_);
   result_.history_best.reserve(static_cast<std::size_t>(cfg_.generations) + 1);
   result_.history_mean.reserve(static_cast<std::size_t>(cfg_.generations) + 1);
 }

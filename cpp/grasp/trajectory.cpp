@@ -70,15 +70,8 @@ class Clearance {
       // Every segment of the block is at least that far (the margin covers the rounding of
       // the per-segment arithmetic, so the skipped ones could not have been the nearest).
       if (dx * dx + dy * dy > best * (1.0 + 1e-9) + 1e-12) continue;
-      for (std::size_t i = blk.begin; i < blk.end; ++i) {
-        const Vec2& a = poly_[i];
-        const Vec2& b = poly_[i + 1 == n ? 0 : i + 1];
-        const Vec2 ab = b - a;
-        const double len2 = ab.squaredNorm();
-        double t = len2 > 0.0 ? (p - a).dot(ab) / len2 : 0.0;
-        t = std::clamp(t, 0.0, 1.0);
-        best = std::min(best, (a + t * ab - p).squaredNorm());
-      }
+      for (std::size_t i = blk.begin; i < blk.end; ++i)
+        best = std::min(best, segment_distance2(poly_[i], poly_[i + 1 == n ? 0 : i + 1], p));
     }
     return std::sqrt(best);
   }

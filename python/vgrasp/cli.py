@@ -363,6 +363,24 @@ def cmd_serve(args) -> int:
     return EXIT_OK
 
 
+def _sweep(args, name: str, run, text, write) -> int:
+    """Runs one sweep of trials (table1, robustness) into --out: the trials stream to
+    NAME_trials.jsonl (resumable), the summary is printed and written beside it."""
+    engine = _engine_from_args(args)
+    out = args.out or f"{name}_out"
+    _make_out(out)
+    path = _trials_file(out, f"{name}_trials.jsonl", args.resume)
+    try:
+        res = run(random_seed=args.random_seed, config=args.config, profile=args.profile, engine=engine,
+                  out_jsonl=path, resume=args.resume, progress=True)
+    except KeyboardInterrupt:
+        return _interrupted(path)
+    print(text(res))
+    paths = write(res, out)
+    print(f"wrote {', '.join(paths)} and {path} ({res['wall_s']:.0f} s)")
+    return EXIT_OK
+
+
 def cmd_experiment(args) -> int:
     from .experiments import run_figures, run_table1, table1_text, write_table1
 
@@ -377,19 +395,8 @@ def cmd_experiment(args) -> int:
         if args.objects:
             raise UsageError("experiment table1: --objects goes with 'experiment figures' "
                              "(table 1 is the hexagon and the triangle)")
-        engine = _engine_from_args(args)
-        out = args.out or "table1_out"
-        _make_out(out)
-        path = _trials_file(out, "table1_trials.jsonl", args.resume)
-        try:
-            res = run_table1(trials=args.trials or 10, random_seed=args.random_seed, config=args.config,
-                             profile=args.profile, engine=engine, out_jsonl=path, resume=args.resume, progress=True)
-        except KeyboardInterrupt:
-            return _interrupted(path)
-        print(table1_text(res))
-        paths = write_table1(res, out)
-        print(f"wrote {', '.join(paths)} and {path} ({res['wall_s']:.0f} s)")
-        return EXIT_OK
+        return _sweep(args, "table1", lambda **kw: run_table1(trials=args.trials or 10, **kw), table1_text,
+                      write_table1)
     if args.which == "robustness":
         from .experiments import (
             ROBUSTNESS_OBJECTS,
@@ -404,20 +411,10 @@ def cmd_experiment(args) -> int:
                              f"'vgrasp experiment robustness --out {args.outdir}'")
         axes = _names(args.axes, "--axes") if args.axes is not None else None
         objects = _objects(args.objects) if args.objects is not None else list(ROBUSTNESS_OBJECTS)
-        engine = _engine_from_args(args)
-        out = args.out or "robustness_out"
-        _make_out(out)
-        path = _trials_file(out, "robustness_trials.jsonl", args.resume)
-        try:
-            res = run_robustness(axes=axes, trials=args.trials or ROBUSTNESS_TRIALS, random_seed=args.random_seed,
-                                 config=args.config, profile=args.profile, engine=engine, out_jsonl=path,
-                                 resume=args.resume, progress=True, objects=objects)
-        except KeyboardInterrupt:
-            return _interrupted(path)
-        print(robustness_text(res))
-        paths = write_robustness(res, out)
-        print(f"wrote {', '.join(paths)} and {path} ({res['wall_s']:.0f} s)")
-        return EXIT_OK
+        return _sweep(args, "robustness",
+                      lambda **kw: run_robustness(axes=axes, trials=args.trials or ROBUSTNESS_TRIALS, objects=objects,
+                                                  **kw),
+                      robustness_text, write_robustness)
     if not args.outdir:
         raise UsageError("experiment figures: give the output folder, e.g. 'vgrasp experiment figures figs'")
     objects = _objects(args.objects) if args.objects is not None else None

@@ -8,7 +8,6 @@ import re
 from pathlib import Path
 
 import pytest
-
 import vgrasp
 
 ROOT = Path(__file__).resolve().parents[2]

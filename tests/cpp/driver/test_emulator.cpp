@@ -270,16 +270,20 @@ TEST(Emulator, OpenTracksTheOpenPostureItCarries) {
   EXPECT_TRUE(opened) << c.last.joints[1] << " vs " << q[1];
 }
 
+/// Commands the start posture for 0.6 s, stops the emulator and reads what is still pending.
+void hold_start_posture_and_stop(Running& r, Client& c) {
+  c.drive(0.6, true, wire::Mode::Run, start_posture());
+  r.finish();
+  c.receive();
+}
+
 TEST(Emulator, StateLossOfHalfLosesAboutHalf) {
   EmulatorOptions o = quiet_options();
   o.faults.loss = 0.5;
   o.faults_both_ways = false;
   Running r(o);
   Client c(r.emu.control_port());
-  const Joints16 q = start_posture();
-  c.drive(0.6, true, wire::Mode::Run, q);
-  r.finish();
-  c.receive();
+  hold_start_posture_and_stop(r, c);
   const EmulatorStats st = r.emu.stats();
   ASSERT_GT(st.state_faults.offered, 200u);
   const double share = static_cast<double>(c.filter.counters().accepted) / static_cast<double>(st.state_faults.offered);
@@ -316,10 +320,7 @@ TEST(Emulator, CorruptAndDuplicatedStatesAreCountedNotAccepted) {
   o.faults_both_ways = false;
   Running r(o);
   Client c(r.emu.control_port());
-  const Joints16 q = start_posture();
-  c.drive(0.6, true, wire::Mode::Run, q);
-  r.finish();
-  c.receive();
+  hold_start_posture_and_stop(r, c);
   const wire::LinkCounters& k = c.filter.counters();
   ASSERT_GT(k.received, 200u);
   const double n = static_cast<double>(k.received);

@@ -32,6 +32,22 @@ Polygon project_polygon(const CameraModel& m, const std::vector<Eigen::Vector3d>
   return out;
 }
 
+// The least distance from any start LED's disc to the image's edge (pixel centres 0 .. w - 1),
+// also after the calibration moves of +-d mm in x and y; negative: a disc leaves the image.
+double start_led_margin(const CameraModel& m, const CameraConfig& cfg, double d) {
+  double worst = 1e9;
+  for (const Eigen::Vector3d& tip : kStartTips)
+    for (const double dx : {-d, 0.0, d})
+      for (const double dy : {-d, 0.0, d}) {
+        const Eigen::Vector3d led = led_point(tip + Eigen::Vector3d(dx, dy, 0), 6.0);
+        const Vec2 p = *m.project(led);
+        const double r = m.fx * cfg.led_radius_mm / (m.R * led + m.t).z();
+        worst = std::min(
+            {worst, p.x() - r + 0.5, p.y() - r + 0.5, m.width - 0.5 - (p.x() + r), m.height - 0.5 - (p.y() + r)});
+      }
+  return worst;
+}
+
 std::array<Vec2, 4> projected_leds(const CameraModel& m, const CameraScene& s) {
   std::array<Vec2, 4> out;
   for (std::size_t i = 0; i < 4; ++i) out[i] = *m.project(led_point(s.fingertips[i], s.tip_radius_mm));
@@ -175,19 +191,8 @@ TEST(CameraModel, DefaultBoundsKeepTheStartLedsInView) {
   const CameraConfig cfg;
   const double d = ExecutionConfig{}.calibration_move_mm;
   double worst = 1e9;
-  for (std::uint64_t seed = 1; seed <= 2000; ++seed) {
-    const CameraModel m = CameraModel::random(cfg, seed);
-    for (const Eigen::Vector3d& tip : kStartTips)
-      for (const double dx : {-d, 0.0, d})
-        for (const double dy : {-d, 0.0, d}) {
-          const Eigen::Vector3d led = led_point(tip + Eigen::Vector3d(dx, dy, 0), 6.0);
-          const Vec2 p = *m.project(led);
-          const double r = m.fx * cfg.led_radius_mm / (m.R * led + m.t).z();
-          // Distance from the LED disc to the image's edge (pixel centres 0 .. w - 1).
-          worst = std::min(
-              {worst, p.x() - r + 0.5, p.y() - r + 0.5, m.width - 0.5 - (p.x() + r), m.height - 0.5 - (p.y() + r)});
-        }
-  }
+  for (std::uint64_t seed = 1; seed <= 2000; ++seed)
+    worst = std::min(worst, start_led_margin(CameraModel::random(cfg, seed), cfg, d));
   std::printf("start LEDs: at least %.1f px inside the image over 2000 random cameras\n", worst);
   EXPECT_GT(worst, 5.0);
 }
@@ -585,17 +590,7 @@ TEST(CameraMount, RealisticBoundsKeepTheStartLedsInView) {
     int cameras_losing_one = 0;
     const int n = 2000;
     for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(n); ++seed) {
-      const CameraModel m = CameraModel::random(cfg, seed);
-      double cam_worst = 1e9;
-      for (const Eigen::Vector3d& tip : kStartTips)
-        for (const double dx : {-d, 0.0, d})
-          for (const double dy : {-d, 0.0, d}) {
-            const Eigen::Vector3d led = led_point(tip + Eigen::Vector3d(dx, dy, 0), 6.0);
-            const Vec2 p = *m.project(led);
-            const double r = m.fx * cfg.led_radius_mm / (m.R * led + m.t).z();
-            cam_worst = std::min({cam_worst, p.x() - r + 0.5, p.y() - r + 0.5, m.width - 0.5 - (p.x() + r),
-                                  m.height - 0.5 - (p.y() + r)});
-          }
+      const double cam_worst = start_led_margin(CameraModel::random(cfg, seed), cfg, d);
       worst = std::min(worst, cam_worst);
       cameras_losing_one += cam_worst < 0;
     }
