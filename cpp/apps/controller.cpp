@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (f.bare > 0) {
-      std::printf("%s\n", run_bare_loop(f.period_ms, f.bare, !f.no_fifo).c_str());
+      std::printf("%s\n", run_bare_loop(f.period_ms, f.bare, !f.no_fifo).to_json().c_str());
       return kExitOk;
     }
     // The realism profile of the sim driver's world (default: the configuration's, realistic).

@@ -1,6 +1,7 @@
 // The embedded controller from Python: run_controller with the GIL released (the
 // real-time thread and the vision/servo thread never touch Python), its result as a typed
-// object whose to_json() is the JSON line vgrasp-controller prints, byte for byte.
+// object whose to_json() is the JSON line vgrasp-controller prints, byte for byte; the
+// same for the bare loop's result (BareLoopResult, the line of --bare-loop).
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -101,6 +102,16 @@ void bind_driver(py::module_& m) {
       py::arg("handle_signals") = true,
       "Runs the embedded controller (a grasp, or idle_s seconds of holding) against the driver "
       "(\"sim\" or \"udp://HOST:PORT\"; default: the configuration's). Returns a ControllerResult.");
+  py::class_<BareLoopResult>(m, "BareLoopResult",
+                             "A bare loop's result (docs/driver.md); to_json() is the line vgrasp-controller "
+                             "--bare-loop prints.")
+      .def_readonly("sched_fifo", &BareLoopResult::sched_fifo)
+      .def_readonly("mlockall", &BareLoopResult::mlockall)
+      .def_readonly("timing", &BareLoopResult::timing)
+      .def("to_json", &BareLoopResult::to_json, "The result as the JSON line vgrasp-controller --bare-loop prints.")
+      .def(
+          "to_dict", [](const BareLoopResult& r) { return py::module_::import("json").attr("loads")(r.to_json()); },
+          "The JSON line as a dict.");
   m.def(
       "bare_sleep_loop",
       [](double period_ms, double seconds, bool fifo, int priority) {
@@ -109,7 +120,7 @@ void bind_driver(py::module_& m) {
       },
       py::arg("period_ms") = 1.0, py::arg("seconds") = 1.0, py::arg("fifo") = false, py::arg("priority") = 80,
       "A bare clock_nanosleep(TIMER_ABSTIME) loop on the calling thread (the machine's wake-up latency); "
-      "its figures as JSON text.");
+      "returns a BareLoopResult.");
   m.def(
       "parse_udp_url",
       [](const std::string& url) {

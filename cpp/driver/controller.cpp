@@ -221,7 +221,7 @@ TimingSummary summarize(const CycleTiming& t) {
   return s;
 }
 
-std::string run_bare_loop(double period_ms, double seconds, bool fifo, int priority) {
+BareLoopResult run_bare_loop(double period_ms, double seconds, bool fifo, int priority) {
   if (!(period_ms >= 0.1 && period_ms <= 100)) throw InputError("bare loop: the period must be 0.1..100 ms");
   if (!(seconds > 0 && seconds <= 3600)) throw InputError("bare loop: the duration must be 0 < seconds <= 3600");
   if (priority < 1 || priority > 99) throw InputError("bare loop: the SCHED_FIFO priority must be 1..99");
@@ -238,11 +238,18 @@ std::string run_bare_loop(double period_ms, double seconds, bool fifo, int prior
   prefault_stack();
   const auto period_ns = static_cast<std::int64_t>(std::llround(period_ms * 1e6));
   const auto cycles = static_cast<std::uint64_t>(seconds * 1e3 / period_ms);
-  const TimingSummary t = summarize(bare_sleep_loop(period_ns, cycles, 2'000'000));
+  BareLoopResult r;
+  r.timing = summarize(bare_sleep_loop(period_ns, cycles, 2'000'000));
   if (g.sched_fifo) pthread_setschedparam(pthread_self(), old_policy, &old_param);
+  r.sched_fifo = g.sched_fifo;
+  r.mlockall = g.mlockall;
+  return r;
+}
+
+std::string BareLoopResult::to_json() const {
   JsonLine j("bare_loop");
-  j.add("sched_fifo", g.sched_fifo).add("mlockall", g.mlockall);
-  add_timing(j, t);
+  j.add("sched_fifo", sched_fifo).add("mlockall", mlockall);
+  add_timing(j, timing);
   return j.str();
 }
 

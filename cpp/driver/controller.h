@@ -53,12 +53,21 @@ TimingSummary summarize(const CycleTiming& t);
 /// Adds a summary's fields (counts, percentiles, worst cycle, histogram) to `j`.
 void add_timing(JsonObject& j, const TimingSummary& t);
 
+/// What a bare loop measured: the grants it ran with and its cycle timing.
+struct BareLoopResult {
+  bool sched_fifo = false;  ///< SCHED_FIFO was granted (asked for with `fifo`)
+  bool mlockall = false;    ///< memory was locked (asked for with `fifo`)
+  TimingSummary timing;
+  /// The result as the JSON line vgrasp-controller --bare-loop prints:
+  /// {"event": "bare_loop", "sched_fifo", "mlockall", and add_timing's fields}.
+  std::string to_json() const;
+};
+
 /// A bare clock_nanosleep(TIMER_ABSTIME) loop on the calling thread, with the grants of
 /// the real-time thread when `fifo` (SCHED_FIFO at `priority`, mlockall, prefaulted
-/// stack; all undone after): the machine's own wake-up latency, as one JSON line
-/// {"event": "bare_loop", "sched_fifo", "mlockall", and add_timing's fields}. Throws
-/// InputError for a period outside 0.1..100 ms or a duration outside (0, 3600] s.
-std::string run_bare_loop(double period_ms, double seconds, bool fifo, int priority = 80);
+/// stack; all undone after): the machine's own wake-up latency. Throws InputError for a
+/// period outside 0.1..100 ms or a duration outside (0, 3600] s.
+BareLoopResult run_bare_loop(double period_ms, double seconds, bool fifo, int priority = 80);
 
 struct ControllerResult {
   int exit_code = kExitInternal;

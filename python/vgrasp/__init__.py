@@ -13,6 +13,7 @@ Quick start::
 
 from ._core import (  # noqa: F401  (re-exports)
     FINGER_NAMES,
+    BareLoopResult,
     CameraConfig,
     CameraFaults,
     CameraModel,
@@ -81,7 +82,7 @@ from .config import load_config  # noqa: F401
 from .objects import render_paper_object  # noqa: F401
 from .outline import read_outline  # noqa: F401
 from .plan import Plan, plan, plan_contour  # noqa: F401
-from .run import RunResult, bare_sleep_loop, executable, run  # noqa: F401
+from .run import BareRunResult, RunResult, bare_sleep_loop, executable, run  # noqa: F401
 from .simulate import Trial, simulate  # noqa: F401
 
 __all__ = [name for name in dir() if not name.startswith("_")]

@@ -8,6 +8,8 @@ prints), with the typed C++ result behind it as attributes: ``r["exit_code"]`` a
 ``r.exit_code``, ``r["link"]["accepted"]`` and ``r.link.accepted``, ``r.report`` (the
 ExecutionReport). The exit code follows the README's table: 0 success, 3 no feasible
 grasp, 4 execution failed, 5 safety stop, 6 refused without real-time guarantees.
+``vgrasp.bare_sleep_loop()`` returns its result the same way: a BareRunResult, a dict of the
+``--bare-loop`` line with the typed ``BareLoopResult`` behind it.
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ from typing import Any
 from . import _core
 from .config import ConfigLike, load_config
 
-__all__ = ["run", "RunResult", "bare_sleep_loop", "executable"]
+__all__ = ["run", "RunResult", "BareRunResult", "bare_sleep_loop", "executable"]
 
 
 def executable(name: str) -> str:
@@ -40,12 +42,11 @@ def executable(name: str) -> str:
     raise FileNotFoundError(f"{name}: not found beside {sys.executable} nor on PATH (is vgrasp installed?)")
 
 
-class RunResult(dict):
-    """The controller's result: a dict of the JSON line ``vgrasp-controller`` prints
-    (``r["exit_code"]``, ``json.dumps(r)``), and the typed ``_core.ControllerResult`` behind
-    it as attributes (``r.exit_code``, ``r.timing.jitter_p99_us``, ``r.report``)."""
+class _TypedResult(dict):
+    """A dict of a JSON line the C++ side prints, with the typed C++ result behind it as
+    attributes. Subclasses name the result they wrap."""
 
-    def __init__(self, result: _core.ControllerResult):
+    def __init__(self, result: Any):
         super().__init__(json.loads(result.to_json()))
         self._result = result
 
@@ -64,8 +65,26 @@ class RunResult(dict):
         return dict(self)
 
     def to_json(self) -> str:
-        """The JSON line vgrasp-controller prints, byte for byte."""
+        """The JSON line the C++ side prints, byte for byte."""
         return self._result.to_json()
+
+
+class RunResult(_TypedResult):
+    """The controller's result: a dict of the JSON line ``vgrasp-controller`` prints
+    (``r["exit_code"]``, ``json.dumps(r)``), and the typed ``_core.ControllerResult`` behind
+    it as attributes (``r.exit_code``, ``r.timing.jitter_p99_us``, ``r.report``)."""
+
+    def __init__(self, result: _core.ControllerResult):
+        super().__init__(result)
+
+
+class BareRunResult(_TypedResult):
+    """A bare loop's result: a dict of the JSON line ``vgrasp-controller --bare-loop`` prints
+    (``r["event"]``, ``r["cycles"]``), and the typed ``_core.BareLoopResult`` behind it as
+    attributes (``r.sched_fifo``, ``r.mlockall``, ``r.timing.cycles``)."""
+
+    def __init__(self, result: _core.BareLoopResult):
+        super().__init__(result)
 
 
 def run(driver: str | None = None, config: ConfigLike = None, log: str | None = None,
@@ -78,8 +97,8 @@ def run(driver: str | None = None, config: ConfigLike = None, log: str | None = 
     return RunResult(_core.run_controller(cfg, driver, log, float(idle_s), main))
 
 
-def bare_sleep_loop(period_ms: float = 1.0, seconds: float = 1.0, fifo: bool = False) -> dict[str, Any]:
+def bare_sleep_loop(period_ms: float = 1.0, seconds: float = 1.0, fifo: bool = False) -> BareRunResult:
     """The machine's bare wake-up latency: a clock_nanosleep loop with nothing in it (with fifo: under
     SCHED_FIFO with locked memory, as the controller's real-time thread). The figures of vgrasp-controller
-    --bare-loop, as a dict."""
-    return json.loads(_core.bare_sleep_loop(period_ms, seconds, fifo))
+    --bare-loop, as a BareRunResult (a dict of that line, the typed result as attributes)."""
+    return BareRunResult(_core.bare_sleep_loop(period_ms, seconds, fifo))

@@ -16,6 +16,7 @@ import pickle
 import signal
 import subprocess
 import time
+from pathlib import Path
 
 import pytest
 import vgrasp
@@ -404,3 +405,20 @@ def test_bare_sleep_loop_counts_its_cycles():
     assert sum(n for _, n in r["jitter_histogram_us"]) == 50
     with pytest.raises(vgrasp.InputError, match="period"):
         vgrasp.bare_sleep_loop(period_ms=0.01, seconds=0.05)
+
+
+def test_bare_sleep_loop_result_is_typed():
+    r = vgrasp.bare_sleep_loop(period_ms=1.0, seconds=0.02)
+    # A dict of the --bare-loop line, the typed C++ BareLoopResult behind it as attributes.
+    assert isinstance(r, dict) and isinstance(r, vgrasp.BareRunResult)
+    assert isinstance(r._result, vgrasp.BareLoopResult)
+    assert r.sched_fifo is r["sched_fifo"] is False and r.mlockall is r["mlockall"]
+    assert r.timing.cycles == r["cycles"] == 20
+    assert r.timing.jitter_histogram == [n for _, n in r["jitter_histogram_us"]]
+    assert json.loads(r.to_json()) == r._result.to_dict() == r.to_dict() == dict(r)
+    assert pickle.loads(pickle.dumps(r)) == dict(r)
+    with pytest.raises(AttributeError):
+        r._result.sched_fifo = True  # read-only
+    # The same line as vgrasp-controller --bare-loop prints: the golden's keys, in order.
+    golden = (Path(__file__).parents[1] / "data" / "bare_loop_result.json").read_text()
+    assert list(json.loads(golden)) == list(json.loads(r.to_json()))
