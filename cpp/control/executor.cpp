@@ -56,6 +56,22 @@ bool polylines_cross(const std::vector<Vec2>& p, const std::vector<Vec2>& q) {
   return false;
 }
 
+/// The distance from `p` to the nearest point of `set` (1e300 for an empty set).
+double nearest_distance(const Vec2& p, const std::vector<Vec2>& set) {
+  double best = 1e300;
+  for (const Vec2& q : set) best = std::min(best, (p - q).norm());
+  return best;
+}
+
+/// The blob of `blobs` nearest to `near` and closer than `gate`, if any.
+std::optional<Vec2> nearest_within(const std::vector<Vec2>& blobs, const Vec2& near, double gate) {
+  double best = gate;
+  std::optional<Vec2> hit;
+  for (const Vec2& b : blobs)
+    if ((b - near).norm() < best) best = (b - near).norm(), hit = b;
+  return hit;
+}
+
 }  // namespace
 
 const char* strategy_name(Strategy s) { return s == Strategy::Vision ? "vision" : "tactile"; }
@@ -158,43 +174,46 @@ void GraspExecutor::start_report(ExecutionReport& rep, Strategy s) {
 // ---------------------------------------------------------------- vision phases
 
 void GraspExecutor::identify_and_calibrate(ExecutionReport& rep) {
+  const double d = cfg_.execution.calibration_move_mm;
+  const double gate = 10.0 + 12.0 * d;  // no camera images a millimetre as more than 12 px here
+  wait(0.2);                            // let the hand settle at its start posture
+  std::vector<Vec2> rest = find_leds_at_start(rep);
+  std::array<Vec2, 4> p0{};
+  for (int f = 0; f < 4; ++f) calibrate_finger(rep, f, gate, rest, p0);
+  tracker_ = LedTracker(p0, 25.0);
+}
+
+// The blob nearest to `near` within `gate`, waiting out drops and hidden LEDs.
+Vec2 GraspExecutor::wait_for_led_near(ExecutionReport& rep, int f, const Vec2& near, double gate) {
+  bool any_frame = false;
+  for (int tries = 0; tries < kLostFramesMax; ++tries) {
+    wait(cfg_.execution.frame_period_s);
+    auto blobs = observe_blobs();
+    if (!blobs) continue;
+    any_frame = true;
+    if (const std::optional<Vec2> hit = nearest_within(*blobs, near, gate)) return *hit;
+    ++rep.fingers[static_cast<std::size_t>(f)].led_lost_frames;
+  }
+  if (!any_frame) fail("the camera delivered no frame for " + std::to_string(kLostFramesMax) + " frames");
+  fail("LED lost: the " + std::string(kFingerNames[static_cast<std::size_t>(f)]) + "'s LED was not seen for " +
+       std::to_string(kLostFramesMax) + " frames during calibration");
+}
+
+// The four LEDs at the start. Fingertips out of view at the start (a camera that does not
+// see the whole hand): the fingertips move toward the hand's centre in steps until all
+// four LEDs are seen (docs/camera.md); a touch on the way, or no luck after the last step,
+// fails the trial.
+std::vector<Vec2> GraspExecutor::find_leds_at_start(ExecutionReport& rep) {
   const ExecutionConfig& e = cfg_.execution;
-  const int led_timeout = kLostFramesMax;
-  const double frame_s = e.frame_period_s;
-
-  // The blob nearest to `near` within `gate`, waiting out drops and hidden LEDs.
-  auto blob_near = [&](int f, const Vec2& near, double gate) {
-    bool any_frame = false;
-    for (int tries = 0; tries < led_timeout; ++tries) {
-      wait(frame_s);
-      auto blobs = observe_blobs();
-      if (!blobs) continue;
-      any_frame = true;
-      double best = gate;
-      std::optional<Vec2> hit;
-      for (const Vec2& b : *blobs)
-        if ((b - near).norm() < best) best = (b - near).norm(), hit = b;
-      if (hit) return *hit;
-      ++rep.fingers[static_cast<std::size_t>(f)].led_lost_frames;
-    }
-    if (!any_frame) fail("the camera delivered no frame for " + std::to_string(led_timeout) + " frames");
-    fail("LED lost: the " + std::string(kFingerNames[static_cast<std::size_t>(f)]) + "'s LED was not seen for " +
-         std::to_string(led_timeout) + " frames during calibration");
-  };
-
-  wait(0.2);  // let the hand settle at its start posture
-  // Fingertips out of view at the start (a camera that does not see the whole hand): the
-  // fingertips move toward the hand's centre in steps until all four LEDs are seen
-  // (docs/camera.md); a touch on the way, or no luck after the last step, fails the trial.
   std::vector<Vec2> rest;
   constexpr int kInwardSteps = 4;
   constexpr double kInwardStep_mm = 3.0;
   std::size_t seen = 0;
   for (int step = 0; rest.empty(); ++step) {
-    const int tries = step == 0 ? led_timeout : 5;
+    const int tries = step == 0 ? kLostFramesMax : 5;
     bool any_frame = false;
     for (int t = 0; t < tries && rest.empty(); ++t) {
-      wait(frame_s);
+      wait(e.frame_period_s);
       auto blobs = observe_blobs();
       any_frame = any_frame || blobs.has_value();
       if (blobs) seen = blobs->size();
@@ -221,121 +240,127 @@ void GraspExecutor::identify_and_calibrate(ExecutionReport& rep) {
              " touched something while the fingertips moved toward the hand's centre to bring their LEDs into view");
     ++rep.led_search_steps;
   }
-  const double d = e.calibration_move_mm;
-  const double gate = 10.0 + 12.0 * d;  // no camera images a millimetre as more than 12 px here
-  std::array<Vec2, 4> p0{};
-  const double speed = 40.0;
-  // Waits until the LEDs stand still after a move (a compliant, lagging finger is still
-  // creeping toward its set-point when the command stops): at least `kSettleMin_s`, then
-  // until every blob lies within `kStill_px` of one of the blobs seen `kStillSpan` frames
-  // earlier, two frames in a row, or `kSettleMax_s` at most (a slow creep moves little per
-  // frame, so the comparison spans several). Returns the last blob set seen (empty if none).
+  return rest;
+}
+
+// Waits until the LEDs stand still after a move (a compliant, lagging finger is still
+// creeping toward its set-point when the command stops): at least `kSettleMin_s`, then
+// until every blob lies within `kStill_px` of one of the blobs seen `kStillSpan` frames
+// earlier, two frames in a row, or `kSettleMax_s` at most (a slow creep moves little per
+// frame, so the comparison spans several). Returns the last blob set seen (empty if none).
+std::vector<Vec2> GraspExecutor::settle_leds() {
   constexpr double kSettleMin_s = 0.12, kSettleMax_s = 1.0, kStill_px = 0.25;
   constexpr std::size_t kStillSpan = 4;
-  auto settle = [&]() {
-    wait(kSettleMin_s);
-    std::vector<std::vector<Vec2>> seen;
-    int still = 0;
-    const int max_frames = std::max(1, static_cast<int>(std::lround((kSettleMax_s - kSettleMin_s) / frame_s)));
-    for (int k = 0; k < max_frames && still < 2; ++k) {
-      wait(frame_s);
-      auto b = observe_blobs();
-      if (!b) continue;
-      const std::vector<Vec2>* then = seen.size() >= kStillSpan ? &seen[seen.size() - kStillSpan] : nullptr;
-      bool same = then != nullptr && b->size() == then->size();
-      for (std::size_t i = 0; same && i < b->size(); ++i) {
-        double best = 1e300;
-        for (const Vec2& q : *then) best = std::min(best, ((*b)[i] - q).norm());
-        same = best < kStill_px;
-      }
-      still = same ? still + 1 : 0;
-      seen.push_back(*b);
-    }
-    return seen.empty() ? std::vector<Vec2>{} : seen.back();
-  };
-  for (int f = 0; f < 4; ++f) {
-    const auto fi = static_cast<std::size_t>(f);
-    const Vec2 home = tip_cmd_[fi];
-    std::array<Vec2, 4> goal = tip_cmd_;
-    std::array<bool, 4> only{};
-    only[fi] = true;
-    auto move_to = [&](const Vec2& p) {
-      const int clamps = clamp_count_[fi];
-      goal[fi] = p;
-      move_tips(goal, speed, only);
-      // A calibration move the finger cannot make would give a wrong Jacobian.
-      if (clamp_count_[fi] > clamps)
-        fail("finger out of range: the " + std::string(kFingerNames[fi]) + " cannot move " + fmt(d, 1) +
-             " mm from its start (execution.calibration_move_mm)");
-      return settle();
-    };
-    // The finger's LED after a move: the settled blob nearest to `near`, else waited for.
-    auto led_at = [&](const Vec2& p, const Vec2& near) {
-      const std::vector<Vec2> b = move_to(p);
-      double best = gate;
-      std::optional<Vec2> hit;
-      for (const Vec2& q : b)
-        if ((q - near).norm() < best) best = (q - near).norm(), hit = q;
-      return hit ? *hit : blob_near(f, near, gate);
-    };
-    // Identification: the one LED that moved when this finger moved. With both signs the
-    // finger first moves -x: every point measured after it is then reached moving +x (or
-    // +y), so a drive's play (backlash), which shortens the travel after each reversal,
-    // cancels out of the differences instead of shrinking the Jacobian.
-    const Vec2 ident_move = e.calibration_both_signs ? Vec2(-d, 0) : Vec2(d, 0);
-    std::vector<Vec2> moved = move_to(home + ident_move);
-    for (int tries = 0; tries < led_timeout && moved.size() != 4; ++tries) {
-      auto b = observe_blobs();
-      if (b) moved = *b;
-      if (moved.size() != 4) wait(frame_s);
-    }
-    if (moved.size() != 4)
-      fail("LED lost: four fingertip LEDs not seen while identifying the " + std::string(kFingerNames[fi]));
-    auto nearest_dist = [](const Vec2& p, const std::vector<Vec2>& set) {
-      double best = 1e300;
-      for (const Vec2& q : set) best = std::min(best, (p - q).norm());
-      return best;
-    };
-    std::size_t k_rest = 0, k_moved = 0;
-    for (std::size_t k = 0; k < 4; ++k) {
-      if (nearest_dist(rest[k], moved) > nearest_dist(rest[k_rest], moved)) k_rest = k;
-      if (nearest_dist(moved[k], rest) > nearest_dist(moved[k_moved], rest)) k_moved = k;
-    }
-    if (nearest_dist(rest[k_rest], moved) < 1.0)
-      fail("no LED moved when the " + std::string(kFingerNames[fi]) + " moved " + fmt(d, 1) + " mm");
-    p0[fi] = rest[k_rest];
-    const Vec2 px_ident = moved[k_moved];
-    rest[k_rest] = px_ident;  // this LED now sits there
-    Eigen::Matrix2d J;
-    if (e.calibration_both_signs) {
-      // x: from -d to 0 to +d; y: from -d to 0 to +d; the columns are the differences over
-      // the last step of each (both ends reached moving the same way).
-      const Vec2 step_px = p0[fi] - px_ident;  // about J d e_x
-      const Vec2 x0 = led_at(home, p0[fi]);
-      const Vec2 x1 = led_at(home + Vec2(d, 0), x0 + step_px);
-      const Vec2 ym = led_at(home - Vec2(0, d), p0[fi]);
-      const Vec2 y0 = led_at(home, p0[fi]);
-      const Vec2 y1 = led_at(home + Vec2(0, d), y0 + (y0 - ym));
-      J.col(0) = (x1 - x0) / d;
-      J.col(1) = (y1 - y0) / d;
-    } else {
-      const Vec2 py_plus = led_at(home + Vec2(0, d), p0[fi]);
-      J.col(0) = (px_ident - p0[fi]) / d;
-      J.col(1) = (py_plus - p0[fi]) / d;
-    }
-    const Vec2 back = led_at(home, p0[fi]);
-    rest[k_rest] = back;
-    // The Jacobian must be invertible and not absurdly anisotropic.
-    Eigen::JacobiSVD<Eigen::Matrix2d> svd(J);
-    const double smin = svd.singularValues()(1), smax = svd.singularValues()(0);
-    if (!(smin > 0.05) || smax / smin > 20)
-      fail("the " + std::string(kFingerNames[fi]) + "'s image Jacobian is near singular (singular values " +
-           fmt(smax, 3) + ", " + fmt(smin, 3) + " px/mm)");
-    J_[fi] = J;
-    rep.fingers[fi].jacobian = J;
-    p0[fi] = back;
+  const double frame_s = cfg_.execution.frame_period_s;
+  wait(kSettleMin_s);
+  std::vector<std::vector<Vec2>> seen;
+  int still = 0;
+  const int max_frames = std::max(1, static_cast<int>(std::lround((kSettleMax_s - kSettleMin_s) / frame_s)));
+  for (int k = 0; k < max_frames && still < 2; ++k) {
+    wait(frame_s);
+    auto b = observe_blobs();
+    if (!b) continue;
+    const std::vector<Vec2>* then = seen.size() >= kStillSpan ? &seen[seen.size() - kStillSpan] : nullptr;
+    bool same = then != nullptr && b->size() == then->size();
+    for (std::size_t i = 0; same && i < b->size(); ++i) same = nearest_distance((*b)[i], *then) < kStill_px;
+    still = same ? still + 1 : 0;
+    seen.push_back(*b);
   }
-  tracker_ = LedTracker(p0, 25.0);
+  return seen.empty() ? std::vector<Vec2>{} : seen.back();
+}
+
+// Moves finger `f` alone to `p` and waits for the LEDs to settle; fails if the finger cannot get there.
+std::vector<Vec2> GraspExecutor::move_finger_and_settle(int f, const Vec2& p) {
+  constexpr double kSpeed_mm_s = 40.0;
+  const auto fi = static_cast<std::size_t>(f);
+  std::array<Vec2, 4> goal = tip_cmd_;
+  std::array<bool, 4> only{};
+  only[fi] = true;
+  const int clamps = clamp_count_[fi];
+  goal[fi] = p;
+  move_tips(goal, kSpeed_mm_s, only);
+  // A calibration move the finger cannot make would give a wrong Jacobian.
+  if (clamp_count_[fi] > clamps)
+    fail("finger out of range: the " + std::string(kFingerNames[fi]) + " cannot move " +
+         fmt(cfg_.execution.calibration_move_mm, 1) + " mm from its start (execution.calibration_move_mm)");
+  return settle_leds();
+}
+
+// The finger's LED after a move to `p`: the settled blob nearest to `near`, else waited for.
+Vec2 GraspExecutor::led_after_move(ExecutionReport& rep, int f, const Vec2& p, const Vec2& near, double gate) {
+  const std::vector<Vec2> b = move_finger_and_settle(f, p);
+  const std::optional<Vec2> hit = nearest_within(b, near, gate);
+  return hit ? *hit : wait_for_led_near(rep, f, near, gate);
+}
+
+// Identification: the one LED that moved when finger `f` moved by `move` from `home`.
+// Returns {index in `rest` of its LED before the move, its LED after the move}.
+std::pair<std::size_t, Vec2> GraspExecutor::identify_finger_led(int f, const Vec2& home, const Vec2& move,
+                                                                const std::vector<Vec2>& rest) {
+  const auto fi = static_cast<std::size_t>(f);
+  std::vector<Vec2> moved = move_finger_and_settle(f, home + move);
+  for (int tries = 0; tries < kLostFramesMax && moved.size() != 4; ++tries) {
+    auto b = observe_blobs();
+    if (b) moved = *b;
+    if (moved.size() != 4) wait(cfg_.execution.frame_period_s);
+  }
+  if (moved.size() != 4)
+    fail("LED lost: four fingertip LEDs not seen while identifying the " + std::string(kFingerNames[fi]));
+  std::size_t k_rest = 0, k_moved = 0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (nearest_distance(rest[k], moved) > nearest_distance(rest[k_rest], moved)) k_rest = k;
+    if (nearest_distance(moved[k], rest) > nearest_distance(moved[k_moved], rest)) k_moved = k;
+  }
+  if (nearest_distance(rest[k_rest], moved) < 1.0)
+    fail("no LED moved when the " + std::string(kFingerNames[fi]) + " moved " +
+         fmt(cfg_.execution.calibration_move_mm, 1) + " mm");
+  return {k_rest, moved[k_moved]};
+}
+
+// Finger `f`'s image Jacobian: identifies its LED, measures the columns from moves along
+// the hand frame's axes, checks it and brings the finger back; `rest` and `p0` follow its LED.
+void GraspExecutor::calibrate_finger(ExecutionReport& rep, int f, double gate, std::vector<Vec2>& rest,
+                                     std::array<Vec2, 4>& p0) {
+  const ExecutionConfig& e = cfg_.execution;
+  const double d = e.calibration_move_mm;
+  const auto fi = static_cast<std::size_t>(f);
+  const Vec2 home = tip_cmd_[fi];
+  auto led_at = [&](const Vec2& p, const Vec2& near) { return led_after_move(rep, f, p, near, gate); };
+  // With both signs the finger first moves -x: every point measured after it is then
+  // reached moving +x (or +y), so a drive's play (backlash), which shortens the travel
+  // after each reversal, cancels out of the differences instead of shrinking the Jacobian.
+  const Vec2 ident_move = e.calibration_both_signs ? Vec2(-d, 0) : Vec2(d, 0);
+  const auto [k_rest, px_ident] = identify_finger_led(f, home, ident_move, rest);
+  p0[fi] = rest[k_rest];
+  rest[k_rest] = px_ident;  // this LED now sits there
+  Eigen::Matrix2d J;
+  if (e.calibration_both_signs) {
+    // x: from -d to 0 to +d; y: from -d to 0 to +d; the columns are the differences over
+    // the last step of each (both ends reached moving the same way).
+    const Vec2 step_px = p0[fi] - px_ident;  // about J d e_x
+    const Vec2 x0 = led_at(home, p0[fi]);
+    const Vec2 x1 = led_at(home + Vec2(d, 0), x0 + step_px);
+    const Vec2 ym = led_at(home - Vec2(0, d), p0[fi]);
+    const Vec2 y0 = led_at(home, p0[fi]);
+    const Vec2 y1 = led_at(home + Vec2(0, d), y0 + (y0 - ym));
+    J.col(0) = (x1 - x0) / d;
+    J.col(1) = (y1 - y0) / d;
+  } else {
+    const Vec2 py_plus = led_at(home + Vec2(0, d), p0[fi]);
+    J.col(0) = (px_ident - p0[fi]) / d;
+    J.col(1) = (py_plus - p0[fi]) / d;
+  }
+  const Vec2 back = led_at(home, p0[fi]);
+  rest[k_rest] = back;
+  // The Jacobian must be invertible and not absurdly anisotropic.
+  Eigen::JacobiSVD<Eigen::Matrix2d> svd(J);
+  const double smin = svd.singularValues()(1), smax = svd.singularValues()(0);
+  if (!(smin > 0.05) || smax / smin > 20)
+    fail("the " + std::string(kFingerNames[fi]) + "'s image Jacobian is near singular (singular values " +
+         fmt(smax, 3) + ", " + fmt(smin, 3) + " px/mm)");
+  J_[fi] = J;
+  rep.fingers[fi].jacobian = J;
+  p0[fi] = back;
 }
 
 void GraspExecutor::plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px) {
@@ -564,137 +589,166 @@ void GraspExecutor::set_approach_and_grip(ExecutionReport& rep, PlanResult plan)
   if (plan_hook_) plan_hook_(*rep.plan);
 }
 
-void GraspExecutor::servo_to_preshape(ExecutionReport& rep) {
-  const ExecutionConfig& e = cfg_.execution;
-  const PlanResult& plan = *rep.plan;
-  const int led_timeout = kLostFramesMax;
-  const double lookahead_px = 6.0;  // the carrot: how far along the path each frame aims
+// The visual servo's state across frames, per finger.
+struct GraspExecutor::ServoState {
+  explicit ServoState(const GraspExecutor& x)
+      : cmd_at_obs(x.tip_cmd_), goal(x.tip_cmd_), prev_cmd(x.tip_cmd_), clamps_seen(x.clamp_count_) {
+    const ExecutionConfig& e = x.cfg_.execution;
+    cycles_per_frame = std::max(1, static_cast<int>(std::lround(e.frame_period_s / x.io_.period_s())));
+    step_per_frame = e.servo_speed_mm_s * e.frame_period_s;  // the servo's largest move per frame
+    step_per_cycle = step_per_frame / cycles_per_frame;
+  }
   std::array<std::size_t, 4> wp{};  // current waypoint per finger
   std::array<bool, 4> done{};
-  std::array<Vec2, 4> cmd_at_obs = tip_cmd_;  // commanded position when last observed
-  std::array<Vec2, 4> goal = tip_cmd_;
+  std::array<Vec2, 4> cmd_at_obs;  // commanded position when last observed
+  std::array<Vec2, 4> goal;
   std::array<std::optional<Vec2>, 4> prev_obs{};
-  std::array<Vec2, 4> prev_cmd = tip_cmd_;
+  std::array<Vec2, 4> prev_cmd;
   std::array<double, 4> err{};
-  std::array<int, 4> clamps_seen = clamp_count_;
+  std::array<int, 4> clamps_seen;
   std::array<int, 4> held_at_edge{};  // frames at the last waypoint with the set-point clamped
   std::array<int, 4> settled{};       // frames in a row within tolerance at the goal, command held
   std::array<bool, 4> looking{};      // a correction sent at the goal: wait for the LED to stand still
   std::array<std::optional<Vec2>, 4> last_p{};
-  constexpr int kSettleFrames = 3;
-  constexpr double kStill_px = 0.25;  // an LED that moved less than this in a frame stands still
-  const int cycles_per_frame = std::max(1, static_cast<int>(std::lround(e.frame_period_s / io_.period_s())));
-  const double step_per_frame = e.servo_speed_mm_s * e.frame_period_s;  // the servo's largest move per frame
-  const double step_per_cycle = step_per_frame / cycles_per_frame;
-  int dropped_in_a_row = 0;
+  int cycles_per_frame = 1;
+  double step_per_frame = 0, step_per_cycle = 0;
+};
 
+void GraspExecutor::servo_to_preshape(ExecutionReport& rep) {
+  const ExecutionConfig& e = cfg_.execution;
+  ServoState s(*this);
+  int dropped_in_a_row = 0;
   for (int it = 0; it < e.servo_max_iterations; ++it) {
-    // Let one frame period pass, the fingertip commands moving toward their goals.
-    for (int c = 0; c < cycles_per_frame; ++c) {
-      for (int f = 0; f < 4; ++f) {
-        const auto fi = static_cast<std::size_t>(f);
-        const Vec2 d = goal[fi] - tip_cmd_[fi];
-        if (d.norm() > 1e-9) command_tip(f, tip_cmd_[fi] + clamp_norm(d, step_per_cycle));
-      }
-      cycle();
-    }
+    drive_toward_goals(s);
     auto blobs = observe_blobs();
     if (!blobs) {  // a dropped frame: hold the goals, try the next
-      if (++dropped_in_a_row > led_timeout)
+      if (++dropped_in_a_row > kLostFramesMax)
         fail("the camera delivered no frame for " + std::to_string(dropped_in_a_row) + " frames");
       continue;
     }
     dropped_in_a_row = 0;
     std::array<Vec2, 4> predicted{};
-    for (std::size_t f = 0; f < 4; ++f) predicted[f] = tracker_.last()[f] + J_[f] * (tip_cmd_[f] - cmd_at_obs[f]);
+    for (std::size_t f = 0; f < 4; ++f) predicted[f] = tracker_.last()[f] + J_[f] * (tip_cmd_[f] - s.cmd_at_obs[f]);
     const auto obs = tracker_.update(*blobs, predicted);
-    // The tactile sensors are watched on the way: a touch before the approach is a collision.
-    const auto touch = io_.touch();
-    for (std::size_t f = 0; f < 4; ++f)
-      if (!done[f] && touch[f] > 4 * e.contact_threshold_n)
-        fail("collision: the " + std::string(kFingerNames[f]) + " touched something on its way to the preshape (" +
-             fmt(touch[f]) + " N)");
+    check_touch_before_preshape(s);
     for (int f = 0; f < 4; ++f) {
       const auto fi = static_cast<std::size_t>(f);
-      if (done[fi]) continue;
-      if (!obs[fi]) {
-        ++rep.fingers[fi].led_lost_frames;
-        goal[fi] = tip_cmd_[fi];  // hold still until it is seen again
-        if (tracker_.lost_frames()[fi] > led_timeout)
-          fail("LED lost: the " + std::string(kFingerNames[fi]) + "'s LED was not seen for more than " +
-               std::to_string(led_timeout) + " frames");
-        continue;
-      }
-      const Vec2 p = *obs[fi];
-      cmd_at_obs[fi] = tip_cmd_[fi];
-      ++rep.fingers[fi].servo_iterations;
-      // Broyden's rank-one update from the last observed motion.
-      if (e.broyden && prev_obs[fi]) {
-        const Vec2 dx = tip_cmd_[fi] - prev_cmd[fi];
-        if (dx.squaredNorm() > 0.04) {
-          const Vec2 dp = p - *prev_obs[fi];
-          J_[fi] += (dp - J_[fi] * dx) * dx.transpose() / dx.squaredNorm();
-        }
-      }
-      prev_obs[fi] = p;
-      prev_cmd[fi] = tip_cmd_[fi];
-      const bool still = last_p[fi] && (p - *last_p[fi]).norm() < kStill_px;
-      last_p[fi] = p;
-      const Trajectory& t = plan.trajectories[fi];
-      const std::size_t last = static_cast<std::size_t>(t.precontact_index);
-      while (wp[fi] < last && (t.points[wp[fi]] - p).norm() < lookahead_px) ++wp[fi];
-      // A waypoint the finger cannot reach (its set-point was clamped to the range): skip on.
-      const bool clamped = clamp_count_[fi] > clamps_seen[fi];
-      if (clamped && wp[fi] < last) ++wp[fi];
-      clamps_seen[fi] = clamp_count_[fi];
-      held_at_edge[fi] = clamped && wp[fi] == last ? held_at_edge[fi] + 1 : 0;
-      const Vec2 e_px = t.points[wp[fi]] - p;
-      err[fi] = e_px.norm();
-      // A preshape just beyond the finger's range: held at the range's edge for ten frames,
-      // it is taken from there if it is close (the approach starts a little off its line),
-      // else the grasp is out of reach.
-      if (held_at_edge[fi] >= 10 && err[fi] >= e.servo_tolerance_px) {
-        if (err[fi] > 4 * e.servo_tolerance_px)
-          fail("finger out of range: the " + std::string(kFingerNames[fi]) + "'s preshape lies " + fmt(err[fi], 1) +
-               " px beyond its range");
-        rep.fingers[fi].final_image_error_px = err[fi];
-        done[fi] = true;
-        goal[fi] = tip_cmd_[fi];
-        continue;
-      }
-      // At the goal the servo looks, then moves: a correction is sent whole (servo_gain of
-      // the error), and the next look waits until the command has arrived and the LED stands
-      // still. A lagging or compliant finger (or one whose drive has play) is still moving
-      // for some frames after its command stops; correcting it every frame from where it
-      // momentarily is would overshoot and circle the goal.
-      if (wp[fi] == last && looking[fi]) {
-        if ((goal[fi] - tip_cmd_[fi]).norm() > 1e-9 || !still) continue;
-        looking[fi] = false;
-      }
-      if (wp[fi] == last && err[fi] < e.servo_tolerance_px) {
-        // Within tolerance: hold still and look again; a lagging or compliant servo (or its
-        // play) may still be moving the fingertip. Done once it has stayed within tolerance
-        // for kSettleFrames frames with the command held.
-        goal[fi] = tip_cmd_[fi];
-        if (++settled[fi] >= kSettleFrames) {
-          done[fi] = true;
-          rep.fingers[fi].final_image_error_px = err[fi];
-        }
-        continue;
-      }
-      settled[fi] = 0;
-      const double gain = wp[fi] == last ? e.servo_gain : 1.0;  // follow the path, then settle on the goal
-      goal[fi] = tip_cmd_[fi] + clamp_norm(gain * (J_[fi].inverse() * e_px), step_per_frame);
-      looking[fi] = wp[fi] == last;
+      if (!s.done[fi]) servo_finger(rep, f, obs[fi], *rep.plan, s);
     }
-    if (std::all_of(done.begin(), done.end(), [](bool b) { return b; })) return;
+    if (std::all_of(s.done.begin(), s.done.end(), [](bool b) { return b; })) return;
   }
   std::string which;
   for (std::size_t f = 0; f < 4; ++f)
-    if (!done[f])
+    if (!s.done[f])
       which += std::string(which.empty() ? "" : ", ") + kFingerNames[f] +
-               (rep.fingers[f].servo_iterations > 0 ? " (" + fmt(err[f], 1) + " px off)" : " (never observed)");
+               (rep.fingers[f].servo_iterations > 0 ? " (" + fmt(s.err[f], 1) + " px off)" : " (never observed)");
   fail("visual servo did not converge within " + std::to_string(e.servo_max_iterations) + " frames: " + which);
+}
+
+// Lets one frame period pass, the fingertip commands moving toward their goals.
+void GraspExecutor::drive_toward_goals(const ServoState& s) {
+  for (int c = 0; c < s.cycles_per_frame; ++c) {
+    for (int f = 0; f < 4; ++f) {
+      const auto fi = static_cast<std::size_t>(f);
+      const Vec2 d = s.goal[fi] - tip_cmd_[fi];
+      if (d.norm() > 1e-9) command_tip(f, tip_cmd_[fi] + clamp_norm(d, s.step_per_cycle));
+    }
+    cycle();
+  }
+}
+
+// The tactile sensors are watched on the way: a touch before the approach is a collision.
+void GraspExecutor::check_touch_before_preshape(const ServoState& s) {
+  const auto touch = io_.touch();
+  for (std::size_t f = 0; f < 4; ++f)
+    if (!s.done[f] && touch[f] > 4 * cfg_.execution.contact_threshold_n)
+      fail("collision: the " + std::string(kFingerNames[f]) + " touched something on its way to the preshape (" +
+           fmt(touch[f]) + " N)");
+}
+
+// One frame of finger `f`'s servo along its trajectory from its observed LED `obs`: the
+// next goal, or done at the preshape.
+void GraspExecutor::servo_finger(ExecutionReport& rep, int f, const std::optional<Vec2>& obs, const PlanResult& plan,
+                                 ServoState& s) {
+  const ExecutionConfig& e = cfg_.execution;
+  constexpr double kLookahead_px = 6.0;  // the carrot: how far along the path each frame aims
+  constexpr int kSettleFrames = 3;
+  constexpr double kStill_px = 0.25;  // an LED that moved less than this in a frame stands still
+  const auto fi = static_cast<std::size_t>(f);
+  if (!obs) {
+    ++rep.fingers[fi].led_lost_frames;
+    s.goal[fi] = tip_cmd_[fi];  // hold still until it is seen again
+    if (tracker_.lost_frames()[fi] > kLostFramesMax)
+      fail("LED lost: the " + std::string(kFingerNames[fi]) + "'s LED was not seen for more than " +
+           std::to_string(kLostFramesMax) + " frames");
+    return;
+  }
+  const Vec2 p = *obs;
+  s.cmd_at_obs[fi] = tip_cmd_[fi];
+  ++rep.fingers[fi].servo_iterations;
+  update_jacobian(fi, p, s);
+  const bool still = s.last_p[fi] && (p - *s.last_p[fi]).norm() < kStill_px;
+  s.last_p[fi] = p;
+  const Trajectory& t = plan.trajectories[fi];
+  const std::size_t last = static_cast<std::size_t>(t.precontact_index);
+  while (s.wp[fi] < last && (t.points[s.wp[fi]] - p).norm() < kLookahead_px) ++s.wp[fi];
+  // A waypoint the finger cannot reach (its set-point was clamped to the range): skip on.
+  const bool clamped = clamp_count_[fi] > s.clamps_seen[fi];
+  if (clamped && s.wp[fi] < last) ++s.wp[fi];
+  s.clamps_seen[fi] = clamp_count_[fi];
+  s.held_at_edge[fi] = clamped && s.wp[fi] == last ? s.held_at_edge[fi] + 1 : 0;
+  const Vec2 e_px = t.points[s.wp[fi]] - p;
+  s.err[fi] = e_px.norm();
+  // A preshape just beyond the finger's range: held at the range's edge for ten frames,
+  // it is taken from there if it is close (the approach starts a little off its line),
+  // else the grasp is out of reach.
+  if (s.held_at_edge[fi] >= 10 && s.err[fi] >= e.servo_tolerance_px) {
+    if (s.err[fi] > 4 * e.servo_tolerance_px)
+      fail("finger out of range: the " + std::string(kFingerNames[fi]) + "'s preshape lies " + fmt(s.err[fi], 1) +
+           " px beyond its range");
+    rep.fingers[fi].final_image_error_px = s.err[fi];
+    s.done[fi] = true;
+    s.goal[fi] = tip_cmd_[fi];
+    return;
+  }
+  // At the goal the servo looks, then moves: a correction is sent whole (servo_gain of
+  // the error), and the next look waits until the command has arrived and the LED stands
+  // still. A lagging or compliant finger (or one whose drive has play) is still moving
+  // for some frames after its command stops; correcting it every frame from where it
+  // momentarily is would overshoot and circle the goal.
+  if (s.wp[fi] == last && s.looking[fi]) {
+    if ((s.goal[fi] - tip_cmd_[fi]).norm() > 1e-9 || !still) return;
+    s.looking[fi] = false;
+  }
+  if (s.wp[fi] == last && s.err[fi] < e.servo_tolerance_px) {
+    // Within tolerance: hold still and look again; a lagging or compliant servo (or its
+    // play) may still be moving the fingertip. Done once it has stayed within tolerance
+    // for kSettleFrames frames with the command held.
+    s.goal[fi] = tip_cmd_[fi];
+    if (++s.settled[fi] >= kSettleFrames) {
+      s.done[fi] = true;
+      rep.fingers[fi].final_image_error_px = s.err[fi];
+    }
+    return;
+  }
+  s.settled[fi] = 0;
+  const double gain = s.wp[fi] == last ? e.servo_gain : 1.0;  // follow the path, then settle on the goal
+  s.goal[fi] = tip_cmd_[fi] + clamp_norm(gain * (J_[fi].inverse() * e_px), s.step_per_frame);
+  s.looking[fi] = s.wp[fi] == last;
+}
+
+// Broyden's rank-one update of finger `fi`'s Jacobian from the last observed motion (if
+// execution.broyden), and the observation kept for the next.
+void GraspExecutor::update_jacobian(std::size_t fi, const Vec2& p, ServoState& s) {
+  if (cfg_.execution.broyden && s.prev_obs[fi]) {
+    const Vec2 dx = tip_cmd_[fi] - s.prev_cmd[fi];
+    if (dx.squaredNorm() > 0.04) {
+      const Vec2 dp = p - *s.prev_obs[fi];
+      J_[fi] += (dp - J_[fi] * dx) * dx.transpose() / dx.squaredNorm();
+    }
+  }
+  s.prev_obs[fi] = p;
+  s.prev_cmd[fi] = tip_cmd_[fi];
 }
 
 void GraspExecutor::guarded_approach(ExecutionReport& rep, const std::array<Vec2, 4>& dirs_mm,

@@ -113,6 +113,15 @@ class GraspExecutor {
   std::optional<std::vector<Vec2>> observe_blobs();
   // vision phases
   void identify_and_calibrate(ExecutionReport& rep);
+  // identify_and_calibrate's steps
+  Vec2 wait_for_led_near(ExecutionReport& rep, int f, const Vec2& near, double gate);
+  std::vector<Vec2> find_leds_at_start(ExecutionReport& rep);
+  std::vector<Vec2> settle_leds();
+  std::vector<Vec2> move_finger_and_settle(int f, const Vec2& p);
+  Vec2 led_after_move(ExecutionReport& rep, int f, const Vec2& p, const Vec2& near, double gate);
+  std::pair<std::size_t, Vec2> identify_finger_led(int f, const Vec2& home, const Vec2& move,
+                                                   const std::vector<Vec2>& rest);
+  void calibrate_finger(ExecutionReport& rep, int f, double gate, std::vector<Vec2>& rest, std::array<Vec2, 4>& p0);
   void plan_grasp(ExecutionReport& rep, std::optional<Vec2> seed_px);
   cv::Mat capture_planning_frame(ExecutionReport& rep);
   cv::Mat frame_for_planning(const cv::Mat& frame, ExecutionReport& rep, std::optional<Vec2> seed_px);
@@ -121,6 +130,12 @@ class GraspExecutor {
   /// The image's scale from the calibrated Jacobians: {mean sqrt|det J| (px per mm), mean |det J|}.
   std::pair<double, double> mean_image_scale() const;
   void servo_to_preshape(ExecutionReport& rep);
+  // servo_to_preshape's steps
+  struct ServoState;
+  void drive_toward_goals(const ServoState& s);
+  void check_touch_before_preshape(const ServoState& s);
+  void servo_finger(ExecutionReport& rep, int f, const std::optional<Vec2>& obs, const PlanResult& plan, ServoState& s);
+  void update_jacobian(std::size_t fi, const Vec2& p, ServoState& s);
   void guarded_approach(ExecutionReport& rep, const std::array<Vec2, 4>& dirs_mm,
                         const std::array<double, 4>& expected_mm, double speed_mm_s);
   void force_control(ExecutionReport& rep);

@@ -382,18 +382,179 @@ SimCamera::SimCamera(const CameraModel& model, const CameraConfig& cfg, std::uin
   }
 }
 
+namespace {
+
+// This frame's light: the flicker scales the table and every shape alike.
+float frame_flicker(const CameraConfig& cfg, std::uint64_t seed, int frame) {
+  if (!(cfg.flicker > 0)) return 1.0f;
+  Rng rng(mix(seed ^ 0xF11CE5ULL, static_cast<std::uint64_t>(frame)));
+  return static_cast<float>(1.0 + cfg.flicker * (2.0 * rng.uniform() - 1.0));
+}
+
+// The footprint, projected vertex by vertex into `out` (vertices behind the camera are
+// skipped). Under a distorting lens straight edges image as curves: they are cut into
+// pieces of at most 2 mm first. Returns the bottom face's mean height (+inf: no object).
+double project_footprint(const CameraModel& model, const std::vector<Eigen::Vector3d>& bottom, std::vector<Vec2>& out) {
+  out.clear();
+  if (bottom.empty()) return std::numeric_limits<double>::infinity();
+  double z_bottom = 0.0;
+  for (const Eigen::Vector3d& p : bottom) z_bottom += p.z();
+  z_bottom /= static_cast<double>(bottom.size());
+  const std::size_t n = bottom.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d& a = bottom[i];
+    if (model.k1 == 0.0) {
+      if (const auto q = model.project(a)) out.push_back(*q);
+      continue;
+    }
+    const Eigen::Vector3d& b = bottom[i + 1 == n ? 0 : i + 1];
+    const int pieces = std::clamp(static_cast<int>(std::ceil((b - a).norm() / 2.0)), 1, 256);
+    for (int k = 0; k < pieces; ++k)
+      if (const auto q = model.project(a + (b - a) * (static_cast<double>(k) / pieces))) out.push_back(*q);
+  }
+  return z_bottom;
+}
+
+// Paints a scene's shapes in depth order (the fingertips, their LEDs and links, the
+// footprint) and keeps where the LEDs it drew without the footprint hiding them are.
+class ScenePainter {
+ public:
+  ScenePainter(Rasteriser& raster, const CameraModel& model, const CameraConfig& cfg, const CameraScene& scene,
+               const cv::Mat* light, float flick, const std::vector<Vec2>& footprint, double z_bottom,
+               std::vector<Vec2>& scratch)
+      : raster_(raster),
+        model_(model),
+        cfg_(cfg),
+        scene_(scene),
+        light_(light),
+        flick_(flick),
+        footprint_(footprint),
+        z_bottom_(z_bottom),
+        disc_px_(scratch),
+        f_mean_(0.5 * (std::abs(model.fx) + std::abs(model.fy))) {}
+
+  // Painter's order by depth (the camera looks up, so lower is nearer): fingertips whose
+  // lowest point is above the object's bottom face are behind the footprint. Within a
+  // layer, the links come first (they are above their tips), and the LEDs after every
+  // disc: an LED is its sphere's lowest point, which no other fingertip at the same height
+  // can hide from below. `hidden_led`: the finger whose LED is not drawn (-1: none).
+  void paint(int hidden_led) {
+    const bool links = cfg_.hand_silhouette && scene_.link_radius_mm > 0;
+    for (const bool back : {true, false}) {
+      if (links)
+        for (int i = 0; i < 4; ++i) draw_links(i, back);
+      for (int i = 0; i < 4; ++i)
+        if (behind(i) == back) draw_disc(i);
+      for (int i = 0; i < 4; ++i)
+        if (behind(i) == back && i != hidden_led) draw_led(i, back);
+      if (back) paint_lit(footprint_, cfg_.object_level);
+    }
+  }
+
+  std::array<std::optional<Vec2>, 4> led_px{};  ///< LEDs drawn and not hidden by the footprint
+  std::array<double, 4> led_r{};                ///< their radii (px)
+
+ private:
+  // A shape under the frame's light (the gradient and the flicker).
+  void paint_lit(const std::vector<Vec2>& poly, double level) {
+    if (light_ || flick_ != 1.0f) {
+      if (light_) {
+        raster_.paint(poly, static_cast<float>(level), light_, flick_);
+      } else {
+        raster_.paint(poly, static_cast<float>(level * flick_));
+      }
+    } else {
+      raster_.paint(poly, static_cast<float>(level));
+    }
+  }
+  // The size in pixels of a length r at a point (the lens's local magnification).
+  double radius_px(const Eigen::Vector3d& p, double r) const {
+    const Eigen::Vector3d c = model_.R * p + model_.t;
+    const double r2 = (c.x() * c.x() + c.y() * c.y()) / (c.z() * c.z());
+    return f_mean_ * (1.0 + model_.k1 * r2) * r / c.z();
+  }
+  // Fingertip i's disc.
+  void draw_disc(int i) {
+    const Eigen::Vector3d& centre = scene_.fingertips[static_cast<std::size_t>(i)];
+    const auto c = model_.project(centre);
+    if (!c) return;
+    disc_polygon(*c, radius_px(centre, scene_.tip_radius_mm), disc_px_);
+    paint_lit(disc_px_, cfg_.fingertip_level);
+  }
+  // Fingertip i's LED (self-lit), kept unless the footprint in front hides it.
+  void draw_led(int i, bool back) {
+    const Eigen::Vector3d led = led_point(scene_.fingertips[static_cast<std::size_t>(i)], scene_.tip_radius_mm);
+    const auto l = model_.project(led);
+    if (!l) return;
+    const double r = radius_px(led, cfg_.led_radius_mm);
+    disc_polygon(*l, r, disc_px_);
+    raster_.paint(disc_px_, static_cast<float>(cfg_.led_level));
+    if (!(back && footprint_.size() >= 3 && point_in_polygon(footprint_, *l)))
+      led_px[static_cast<std::size_t>(i)] = *l, led_r[static_cast<std::size_t>(i)] = r;
+  }
+  // Finger i's links in the layer `back`, seen from below: each a capsule's outline.
+  void draw_links(int i, bool back) {
+    const auto& chain = scene_.finger_chains[static_cast<std::size_t>(i)];
+    const double rl = scene_.link_radius_mm;
+    for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+      const bool is_back = std::min(chain[k].z(), chain[k + 1].z()) - rl > z_bottom_;
+      if (is_back != back) continue;
+      const auto a = model_.project(chain[k]), b = model_.project(chain[k + 1]);
+      if (!a || !b) continue;
+      capsule_polygon(*a, radius_px(chain[k], rl), *b, radius_px(chain[k + 1], rl), disc_px_);
+      paint_lit(disc_px_, cfg_.link_level);
+    }
+  }
+  // Whether fingertip i is behind the footprint.
+  bool behind(int i) const {
+    return scene_.fingertips[static_cast<std::size_t>(i)].z() - scene_.tip_radius_mm > z_bottom_;
+  }
+
+  Rasteriser& raster_;
+  const CameraModel& model_;
+  const CameraConfig& cfg_;
+  const CameraScene& scene_;
+  const cv::Mat* light_;
+  float flick_;
+  const std::vector<Vec2>& footprint_;
+  double z_bottom_;
+  std::vector<Vec2>& disc_px_;
+  double f_mean_;
+};
+
+// Blooming: an over-exposed LED spills into a halo around its disc, flat on the disc and
+// falling off as a Gaussian of led_bloom_px beyond its rim (added light, clipped later).
+void add_led_bloom(cv::Mat& work, const CameraConfig& cfg, const std::array<std::optional<Vec2>, 4>& led_px,
+                   const std::array<double, 4>& led_r) {
+  if (!(cfg.led_bloom_px > 0 && cfg.led_bloom_gain > 0)) return;
+  const double sig = cfg.led_bloom_px, peak = cfg.led_bloom_gain * cfg.led_level;
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (!led_px[i]) continue;
+    const Vec2 c = *led_px[i];
+    const double reach = led_r[i] + 4.0 * sig;
+    const int x0 = std::max(0, static_cast<int>(std::floor(c.x() - reach)));
+    const int x1 = std::min(work.cols - 1, static_cast<int>(std::ceil(c.x() + reach)));
+    const int y0 = std::max(0, static_cast<int>(std::floor(c.y() - reach)));
+    const int y1 = std::min(work.rows - 1, static_cast<int>(std::ceil(c.y() + reach)));
+    for (int y = y0; y <= y1; ++y) {
+      float* px = work.ptr<float>(y);
+      for (int x = x0; x <= x1; ++x) {
+        const double d = std::max(0.0, std::hypot(x - c.x(), y - c.y()) - led_r[i]);
+        px[x] += static_cast<float>(peak * std::exp(-0.5 * d * d / (sig * sig)));
+      }
+    }
+  }
+}
+
+}  // namespace
+
 std::optional<cv::Mat> SimCamera::render(const CameraScene& scene) {
   const int frame = frame_++;
   if (std::find(faults_.drop_frames.begin(), faults_.drop_frames.end(), frame) != faults_.drop_frames.end())
     return std::nullopt;
   if (!(std::isfinite(scene.tip_radius_mm) && scene.tip_radius_mm > 0))
     throw InputError("camera scene: tip_radius_mm must be positive, got " + num(scene.tip_radius_mm));
-  // This frame's light: the flicker scales the table and every shape alike.
-  float flick = 1.0f;
-  if (cfg_.flicker > 0) {
-    Rng rng(mix(seed_ ^ 0xF11CE5ULL, static_cast<std::uint64_t>(frame)));
-    flick = static_cast<float>(1.0 + cfg_.flicker * (2.0 * rng.uniform() - 1.0));
-  }
+  const float flick = frame_flicker(cfg_, seed_, frame);
   if (flick != 1.0f) {
     background_.convertTo(work_, CV_32F, flick);
   } else {
@@ -401,122 +562,16 @@ std::optional<cv::Mat> SimCamera::render(const CameraScene& scene) {
   }
   const cv::Mat* light = light_.empty() ? nullptr : &light_;
   Rasteriser raster(work_, acc_);
-  const auto paint_lit = [&](const std::vector<Vec2>& poly, double level) {
-    if (light || flick != 1.0f) {
-      if (light) {
-        raster.paint(poly, static_cast<float>(level), light, flick);
-      } else {
-        raster.paint(poly, static_cast<float>(level * flick));
-      }
-    } else {
-      raster.paint(poly, static_cast<float>(level));
-    }
-  };
-  const double f_mean = 0.5 * (std::abs(model_.fx) + std::abs(model_.fy));
-
-  // The footprint, projected vertex by vertex (vertices behind the camera are skipped).
-  // Under a distorting lens straight edges image as curves: they are cut into pieces of
-  // at most 2 mm first.
-  poly_px_.clear();
-  double z_bottom = std::numeric_limits<double>::infinity();
-  if (!scene.object_bottom.empty()) {
-    z_bottom = 0.0;
-    for (const Eigen::Vector3d& p : scene.object_bottom) z_bottom += p.z();
-    z_bottom /= static_cast<double>(scene.object_bottom.size());
-    const std::size_t n = scene.object_bottom.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Vector3d& a = scene.object_bottom[i];
-      if (model_.k1 == 0.0) {
-        if (const auto q = model_.project(a)) poly_px_.push_back(*q);
-        continue;
-      }
-      const Eigen::Vector3d& b = scene.object_bottom[i + 1 == n ? 0 : i + 1];
-      const int pieces = std::clamp(static_cast<int>(std::ceil((b - a).norm() / 2.0)), 1, 256);
-      for (int k = 0; k < pieces; ++k)
-        if (const auto q = model_.project(a + (b - a) * (static_cast<double>(k) / pieces))) poly_px_.push_back(*q);
-    }
-  }
-
+  const double z_bottom = project_footprint(model_, scene.object_bottom, poly_px_);
   const bool hiding = frame >= faults_.hide_led_from && frame < faults_.hide_led_from + faults_.hide_led_frames;
-  // The size in pixels of a length r at a point (the lens's local magnification).
-  const auto radius_px = [&](const Eigen::Vector3d& p, double r) {
-    const Eigen::Vector3d c = model_.R * p + model_.t;
-    const double r2 = (c.x() * c.x() + c.y() * c.y()) / (c.z() * c.z());
-    return f_mean * (1.0 + model_.k1 * r2) * r / c.z();
-  };
-  const auto draw_disc = [&](int i) {
-    const Eigen::Vector3d& centre = scene.fingertips[static_cast<std::size_t>(i)];
-    const auto c = model_.project(centre);
-    if (!c) return;
-    disc_polygon(*c, radius_px(centre, scene.tip_radius_mm), disc_px_);
-    paint_lit(disc_px_, cfg_.fingertip_level);
-  };
-  std::array<std::optional<Vec2>, 4> led_px{};  // LEDs drawn and not hidden by the footprint
-  std::array<double, 4> led_r{};
-  const auto draw_led = [&](int i, bool back) {
-    if (hiding && i == faults_.hide_led_finger) return;
-    const Eigen::Vector3d led = led_point(scene.fingertips[static_cast<std::size_t>(i)], scene.tip_radius_mm);
-    const auto l = model_.project(led);
-    if (!l) return;
-    const double r = radius_px(led, cfg_.led_radius_mm);
-    disc_polygon(*l, r, disc_px_);
-    raster.paint(disc_px_, static_cast<float>(cfg_.led_level));
-    if (!(back && poly_px_.size() >= 3 && point_in_polygon(poly_px_, *l)))
-      led_px[static_cast<std::size_t>(i)] = *l, led_r[static_cast<std::size_t>(i)] = r;
-  };
-  // The finger links, seen from below: each a capsule's outline.
-  const bool links = cfg_.hand_silhouette && scene.link_radius_mm > 0;
-  const auto draw_links = [&](int i, bool back) {
-    const auto& chain = scene.finger_chains[static_cast<std::size_t>(i)];
-    for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
-      const bool is_back = std::min(chain[k].z(), chain[k + 1].z()) - scene.link_radius_mm > z_bottom;
-      if (is_back != back) continue;
-      const auto a = model_.project(chain[k]), b = model_.project(chain[k + 1]);
-      if (!a || !b) continue;
-      capsule_polygon(*a, radius_px(chain[k], scene.link_radius_mm), *b, radius_px(chain[k + 1], scene.link_radius_mm),
-                      disc_px_);
-      paint_lit(disc_px_, cfg_.link_level);
-    }
-  };
-  // Painter's order by depth (the camera looks up, so lower is nearer): fingertips whose
-  // lowest point is above the object's bottom face are behind the footprint. Within a
-  // layer, the links come first (they are above their tips), and the LEDs after every
-  // disc: an LED is its sphere's lowest point, which no other fingertip at the same height
-  // can hide from below.
-  const auto behind = [&](int i) {
-    return scene.fingertips[static_cast<std::size_t>(i)].z() - scene.tip_radius_mm > z_bottom;
-  };
-  for (const bool back : {true, false}) {
-    if (links)
-      for (int i = 0; i < 4; ++i) draw_links(i, back);
-    for (int i = 0; i < 4; ++i)
-      if (behind(i) == back) draw_disc(i);
-    for (int i = 0; i < 4; ++i)
-      if (behind(i) == back) draw_led(i, back);
-    if (back) paint_lit(poly_px_, cfg_.object_level);
-  }
-  // Blooming: an over-exposed LED spills into a halo around its disc, flat on the disc and
-  // falling off as a Gaussian of led_bloom_px beyond its rim (added light, clipped later).
-  if (cfg_.led_bloom_px > 0 && cfg_.led_bloom_gain > 0) {
-    const double sig = cfg_.led_bloom_px, peak = cfg_.led_bloom_gain * cfg_.led_level;
-    for (std::size_t i = 0; i < 4; ++i) {
-      if (!led_px[i]) continue;
-      const Vec2 c = *led_px[i];
-      const double reach = led_r[i] + 4.0 * sig;
-      const int x0 = std::max(0, static_cast<int>(std::floor(c.x() - reach)));
-      const int x1 = std::min(work_.cols - 1, static_cast<int>(std::ceil(c.x() + reach)));
-      const int y0 = std::max(0, static_cast<int>(std::floor(c.y() - reach)));
-      const int y1 = std::min(work_.rows - 1, static_cast<int>(std::ceil(c.y() + reach)));
-      for (int y = y0; y <= y1; ++y) {
-        float* px = work_.ptr<float>(y);
-        for (int x = x0; x <= x1; ++x) {
-          const double d = std::max(0.0, std::hypot(x - c.x(), y - c.y()) - led_r[i]);
-          px[x] += static_cast<float>(peak * std::exp(-0.5 * d * d / (sig * sig)));
-        }
-      }
-    }
-  }
+  ScenePainter painter(raster, model_, cfg_, scene, light, flick, poly_px_, z_bottom, disc_px_);
+  painter.paint(hiding ? faults_.hide_led_finger : -1);
+  add_led_bloom(work_, cfg_, painter.led_px, painter.led_r);
+  return finish_frame(frame);
+}
 
+// The optics and the sensor: blur, then noise, then 8 bits.
+cv::Mat SimCamera::finish_frame(int frame) {
   if (cfg_.blur_sigma_px > 0)
     cv::GaussianBlur(work_, work_, cv::Size(0, 0), cfg_.blur_sigma_px, cfg_.blur_sigma_px, cv::BORDER_REPLICATE);
   // Sensor noise: the extra noise of the fault is independent of the usual, so the

@@ -105,6 +105,9 @@ class SimCamera {
   const CameraModel& model() const { return model_; }
 
  private:
+  /// Blurs, adds the sensor noise to and quantises the frame drawn in work_.
+  cv::Mat finish_frame(int frame);
+
   CameraModel model_;
   CameraConfig cfg_;
   CameraFaults faults_;

@@ -17,6 +17,13 @@ constexpr double kPi = 3.14159265358979323846;
 // small outline is not made of lead nor a large one of foam.
 constexpr double kOutlineDensity_g_mm3 = 1.15e-3;
 constexpr double kOutlineHeight_mm = 25.0;
+
+// The index of the last sample at or before `t` (0 when none is): samples are in time order.
+std::size_t sample_index_at(const std::vector<TruthSample>& log, double t) {
+  std::size_t i = 0;
+  while (i + 1 < log.size() && log[i + 1].t <= t) ++i;
+  return i;
+}
 }  // namespace
 
 SimulatedHandIO::SimulatedHandIO(Plant& plant, SimCamera& camera, int steps_per_cycle)
@@ -158,17 +165,12 @@ TruthVerdict judge_truth(const std::vector<TruthSample>& log, double lift_end_s,
     v.reason = "no simulation";
     return v;
   }
-  auto index_at = [&](double t) {
-    std::size_t i = 0;
-    while (i + 1 < log.size() && log[i + 1].t <= t) ++i;
-    return i;
-  };
   if (!std::isfinite(lift_end_s)) {
     const TruthSample& fin = log.back();
     v.reason = fin.tilt >= kMaxTilt_deg ? "knocked over" : "not lifted: the controller stopped in " + phase;
     return v;
   }
-  const std::size_t i0 = index_at(lift_end_s);
+  const std::size_t i0 = sample_index_at(log, lift_end_s);
   v.picked_up = up(log[i0]);
   if (!v.picked_up) {
     v.reason = why(log[i0]);
@@ -226,6 +228,125 @@ cv::Mat first_camera_frame(const TrialSpec& spec, const Config& cfg) {
 }
 
 namespace {
+
+// The truth, sampled every cycle: the object's height, lowest point, tilt, the fingertips
+// touching it, and the true contact forces.
+struct TruthLog {
+  explicit TruthLog(Plant& p) : plant(p) {
+    samples.reserve(20000);
+    forces.reserve(20000);
+  }
+  // Takes one sample of the plant's state now.
+  void sample() {
+    int tips = 0;
+    for (bool b : plant.tips_touching_object()) tips += b ? 1 : 0;
+    const Eigen::Vector3d pos = plant.object_pose().position_mm;
+    samples.push_back({plant.time_s(), pos.z(), plant.object_lowest_mm(), plant.object_tilt_deg(), tips,
+                       plant.object_on_table(), Vec2(pos.x(), pos.y())});
+    forces.push_back(plant.contact_normal_force());
+  }
+  Plant& plant;
+  std::vector<TruthSample> samples;
+  std::vector<std::array<double, 4>> forces;
+};
+
+// Fills a TrialRecording as the trial runs: the forces every force period, and frames of
+// an observer camera of its own every frame period.
+class Recorder {
+ public:
+  Recorder(TrialRecording& rec, const SimWorld& world, const Config& cfg, const TrialSpec& spec, SimulatedHandIO& io)
+      : rec_(rec),
+        plant_(*world.plant),
+        io_(io),
+        observer_(world.camera_model, cfg.camera, spec.noise_seed ^ 0x0B5E7E4ULL) {
+    rec_.sim_time_s.store(0.0);
+  }
+  // Records what is due at the plant's time now.
+  void record() {
+    const double t = plant_.time_s();
+    rec_.sim_time_s.store(t);
+    if (t + 1e-9 >= next_force_s_) {
+      next_force_s_ += rec_.force_period_s;
+      rec_.force_t_s.push_back(t);
+      rec_.touch_n.push_back(plant_.touch());
+      rec_.true_force_n.push_back(plant_.contact_normal_force());
+    }
+    if (t + 1e-9 >= next_frame_s_ && static_cast<int>(rec_.frames.size()) < rec_.max_frames) {
+      next_frame_s_ += rec_.frame_period_s;
+      if (std::optional<cv::Mat> f = observer_.render(io_.scene())) {
+        cv::Mat small;
+        cv::resize(*f, small, cv::Size(), rec_.frame_scale, rec_.frame_scale, cv::INTER_AREA);
+        rec_.frame_t_s.push_back(t);
+        rec_.frames.push_back(small);
+      }
+    }
+  }
+
+ private:
+  TrialRecording& rec_;
+  Plant& plant_;
+  SimulatedHandIO& io_;
+  SimCamera observer_;
+  double next_frame_s_ = 0, next_force_s_ = 0;
+};
+
+// How far each LED ended from its planned preshape in the image (px), from the truth.
+void measure_preshape_errors(TrialOutcome& out, Plant& plant, const PlanResult& plan) {
+  for (std::size_t f = 0; f < 4; ++f) {
+    const Trajectory& t = plan.trajectories[f];
+    const auto led =
+        out.camera.project(led_point(plant.fingertip_world_mm(static_cast<int>(f)), plant.hand().tip_radius_mm));
+    if (led && t.precontact_index >= 0 && static_cast<std::size_t>(t.precontact_index) < t.points.size())
+      out.preshape_led_error_px[f] = (*led - t.points[static_cast<std::size_t>(t.precontact_index)]).norm();
+  }
+}
+
+// How far each true contact lies from its planned one (mm on the table), from the truth.
+void measure_contact_errors(TrialOutcome& out, Plant& plant, const PlanResult& plan) {
+  for (std::size_t f = 0; f < 4; ++f) {
+    const Eigen::Vector3d c = plant.tip_object_contact_mm(static_cast<int>(f));
+    if (!c.allFinite()) continue;
+    const auto cp = out.camera.project(Eigen::Vector3d(c.x(), c.y(), 0.0));
+    const auto cx = out.camera.project(Eigen::Vector3d(c.x() + 1.0, c.y(), 0.0));
+    if (!cp || !cx) continue;
+    const double px_per_mm = (*cx - *cp).norm();
+    out.contact_error_mm[f] = (*cp - plan.grasp.contacts[f]).norm() / px_per_mm;
+  }
+}
+
+// The outcome from the truth once the trial has run: the verdict, and the object's state
+// at the end and after the lift.
+void judge_outcome(TrialOutcome& out, const TruthLog& truth, const Config& cfg, const SceneObject& obj) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<TruthSample>& log = truth.samples;
+  const PhaseReport* lift = nullptr;
+  const PhaseReport* manip = nullptr;
+  for (const PhaseReport& p : out.report.phases) {
+    if (p.name == "lift") lift = &p;
+    if (p.name == "manipulate") manip = &p;
+    if (p.name == "force" && p.ok && !truth.forces.empty())
+      out.contact_force_n = truth.forces[sample_index_at(log, p.end_s)];
+  }
+  const double lift_end = lift ? lift->end_s : nan;
+  const double protocol_end = manip && manip->ok ? manip->end_s : nan;
+  const TruthVerdict v =
+      judge_truth(log, lift_end, protocol_end, cfg.execution.lift_mm, obj.position_mm, out.report.failed_phase);
+  out.picked_up = v.picked_up;
+  out.held = v.held;
+  out.reason = v.reason;
+  const TruthSample& fin = log.back();
+  out.final_lowest_mm = fin.lowest;
+  out.final_tilt_deg = fin.tilt;
+  out.final_tips = fin.tips;
+  if (lift) {
+    const TruthSample& at = log[sample_index_at(log, lift->end_s)];
+    out.lift_height_mm = at.z;
+    out.lift_lowest_mm = at.lowest;
+    out.lift_tilt_deg = at.tilt;
+    out.lift_tips = at.tips;
+  }
+}
+
 TrialOutcome run_trial_impl(const TrialSpec& spec, const Config& cfg_in, TrialRecording* rec) {
   const auto wall0 = std::chrono::steady_clock::now();
   const Config cfg = cfg_in;
@@ -242,50 +363,14 @@ TrialOutcome run_trial_impl(const TrialSpec& spec, const Config& cfg_in, TrialRe
   const HandKinematics kin(default_hand_geometry());
   SimulatedHandIO io(plant, *world.camera, 1);
 
-  // The truth, sampled every cycle: the object's height, lowest point, tilt, the fingertips
-  // touching it, and the true contact forces.
-  std::vector<TruthSample> log;
-  std::vector<std::array<double, 4>> f_log;
-  log.reserve(20000);
-  f_log.reserve(20000);
-  auto sample = [&]() {
-    int tips = 0;
-    for (bool b : plant.tips_touching_object()) tips += b ? 1 : 0;
-    const Eigen::Vector3d pos = plant.object_pose().position_mm;
-    log.push_back({plant.time_s(), pos.z(), plant.object_lowest_mm(), plant.object_tilt_deg(), tips,
-                   plant.object_on_table(), Vec2(pos.x(), pos.y())});
-    f_log.push_back(plant.contact_normal_force());
-  };
+  TruthLog truth(plant);
   GraspExecutor exec(cfg, kin, io);
   exec.keep_frames(spec.keep_frames);
-  std::unique_ptr<SimCamera> observer;
-  double next_frame_s = 0, next_force_s = 0;
-  if (rec) {
-    observer = std::make_unique<SimCamera>(world.camera_model, cfg.camera, spec.noise_seed ^ 0x0B5E7E4ULL);
-    rec->sim_time_s.store(0.0);
-  }
-  auto record = [&]() {
-    const double t = plant.time_s();
-    rec->sim_time_s.store(t);
-    if (t + 1e-9 >= next_force_s) {
-      next_force_s += rec->force_period_s;
-      rec->force_t_s.push_back(t);
-      rec->touch_n.push_back(plant.touch());
-      rec->true_force_n.push_back(plant.contact_normal_force());
-    }
-    if (t + 1e-9 >= next_frame_s && static_cast<int>(rec->frames.size()) < rec->max_frames) {
-      next_frame_s += rec->frame_period_s;
-      if (std::optional<cv::Mat> f = observer->render(io.scene())) {
-        cv::Mat small;
-        cv::resize(*f, small, cv::Size(), rec->frame_scale, rec->frame_scale, cv::INTER_AREA);
-        rec->frame_t_s.push_back(t);
-        rec->frames.push_back(small);
-      }
-    }
-  };
+  std::optional<Recorder> recorder;
+  if (rec) recorder.emplace(*rec, world, cfg, spec, io);
   exec.set_cycle_hook([&]() {
-    sample();
-    if (rec) record();
+    truth.sample();
+    if (recorder) recorder->record();
   });
   const double nan = std::numeric_limits<double>::quiet_NaN();
   out.preshape_led_error_px.fill(nan);
@@ -294,72 +379,24 @@ TrialOutcome run_trial_impl(const TrialSpec& spec, const Config& cfg_in, TrialRe
   exec.set_phase_hook([&](const PhaseReport& p, bool begun) {
     if (begun || !p.ok) return;
     if (!plan_seen) return;
-    if (p.name == "preshape") {
-      for (std::size_t f = 0; f < 4; ++f) {
-        const Trajectory& t = plan_seen->trajectories[f];
-        const auto led =
-            out.camera.project(led_point(plant.fingertip_world_mm(static_cast<int>(f)), plant.hand().tip_radius_mm));
-        if (led && t.precontact_index >= 0 && static_cast<std::size_t>(t.precontact_index) < t.points.size())
-          out.preshape_led_error_px[f] = (*led - t.points[static_cast<std::size_t>(t.precontact_index)]).norm();
-      }
-    }
-    if (p.name == "approach") {
-      for (std::size_t f = 0; f < 4; ++f) {
-        const Eigen::Vector3d c = plant.tip_object_contact_mm(static_cast<int>(f));
-        if (!c.allFinite()) continue;
-        const auto cp = out.camera.project(Eigen::Vector3d(c.x(), c.y(), 0.0));
-        const auto cx = out.camera.project(Eigen::Vector3d(c.x() + 1.0, c.y(), 0.0));
-        if (!cp || !cx) continue;
-        const double px_per_mm = (*cx - *cp).norm();
-        out.contact_error_mm[f] = (*cp - plan_seen->grasp.contacts[f]).norm() / px_per_mm;
-      }
-    }
+    if (p.name == "preshape") measure_preshape_errors(out, plant, *plan_seen);
+    if (p.name == "approach") measure_contact_errors(out, plant, *plan_seen);
   });
   exec.set_plan_hook([&](const PlanResult& plan) { plan_seen = plan; });
   // A user's click inside the object: its centroid as the camera images it.
   const auto click = out.camera.project(Eigen::Vector3d(obj.position_mm.x(), obj.position_mm.y(), 0.0));
   out.report = spec.strategy == Strategy::Vision ? exec.run_vision(click) : exec.run_tactile();
 
-  auto index_at = [&](double t) {
-    std::size_t i = 0;
-    while (i + 1 < log.size() && log[i + 1].t <= t) ++i;
-    return i;
-  };
   // However the executor ended, the scene runs on for half a second with the set-points
   // held, so that an object on its way down is judged where it lands.
   const int settle = static_cast<int>(std::lround(0.5 / io.period_s()));
   for (int i = 0; i < settle; ++i) {
     io.cycle();
-    sample();
-    if (rec) record();
+    truth.sample();
+    if (recorder) recorder->record();
   }
   out.final_height_mm = plant.object_pose().position_mm.z();
-
-  const PhaseReport* lift = nullptr;
-  const PhaseReport* manip = nullptr;
-  for (const PhaseReport& p : out.report.phases) {
-    if (p.name == "lift") lift = &p;
-    if (p.name == "manipulate") manip = &p;
-    if (p.name == "force" && p.ok && !f_log.empty()) out.contact_force_n = f_log[index_at(p.end_s)];
-  }
-  const double lift_end = lift ? lift->end_s : nan;
-  const double protocol_end = manip && manip->ok ? manip->end_s : nan;
-  const TruthVerdict v =
-      judge_truth(log, lift_end, protocol_end, cfg.execution.lift_mm, obj.position_mm, out.report.failed_phase);
-  out.picked_up = v.picked_up;
-  out.held = v.held;
-  out.reason = v.reason;
-  const TruthSample& fin = log.back();
-  out.final_lowest_mm = fin.lowest;
-  out.final_tilt_deg = fin.tilt;
-  out.final_tips = fin.tips;
-  if (lift) {
-    const TruthSample& at = log[index_at(lift->end_s)];
-    out.lift_height_mm = at.z;
-    out.lift_lowest_mm = at.lowest;
-    out.lift_tilt_deg = at.tilt;
-    out.lift_tips = at.tips;
-  }
+  judge_outcome(out, truth, cfg, obj);
   out.sim_time_s = plant.time_s();
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return out;
