@@ -206,47 +206,49 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
   std::vector<std::size_t>& bounds = order_;
   bounds.assign(K + 1, 0);
   for (std::size_t k = 0; k < K; ++k) bounds[k + 1] = bounds[k] + P / K + (k < P % K ? 1 : 0);
+  start_result(static_cast<int>(K));
+  resize_buffers(P);
+  for (std::size_t i = 0; i < P; ++i) {
+    batch_s_[i] = random_individual(q, rng);
+    pending_[i] = i;
+  }
+  evaluate_pending(q, P, pop_, fit_, fc_);
+  record_generation();
+
+  const double sigma_ratio = cfg_.mutation_sigma_final / cfg_.mutation_sigma;
+  for (int gen = 0; gen < cfg_.generations; ++gen) {
+    const double sigma =
+        cfg_.generations > 1
+            ? cfg_.mutation_sigma * std::pow(sigma_ratio, static_cast<double>(gen) / (cfg_.generations - 1))
+            : cfg_.mutation_sigma;
+    const std::size_t m = breed(rng, sigma, bounds);
+    evaluate_pending(q, m, next_, next_fit_, next_fc_);
+    pop_.swap(next_);
+    fit_.swap(next_fit_);
+    fc_.swap(next_fc_);
+    if (K > 1 && (gen + 1) % cfg_.migration_interval == 0 && gen + 1 < cfg_.generations) migrate(bounds);
+    record_generation();
+  }
+  finish_result(q);
+  return result_;
+}
+
+// Clears the result of the last run for a run of K islands.
+void GeneticAlgorithm::start_result(int islands) {
   GAResult& r = result_;
   r.history_best.clear();
   r.history_mean.clear();
   r.evaluations = 0;
   r.operator_counts = {};
-  r.islands = static_cast<int>(K);
+  r.islands = islands;
   r.force_closure = r.force_closure_found = false;
   r.polished_elites = 0;
-  const bool need_fc = q.requires_force_closure();
-  GraspParams best_fc_s{};
-  double best_fc_f = -1.0;
+  best_fc_s_ = GraspParams{};
+  best_fc_f_ = -1.0;
+}
 
-  auto record = [&](const std::vector<double>& f) {
-    double best = 0, sum = 0;
-    for (double x : f) {
-      best = std::max(best, x);
-      sum += x;
-    }
-    r.history_best.push_back(best);
-    r.history_mean.push_back(sum / static_cast<double>(f.size()));
-  };
-  // A generation's children do not depend on each other's fitness (selection reads the
-  // previous population's), so they are made first, in the order of the random draws, and
-  // evaluated together afterwards in that same order (GraspQuality::fitness_batch, the same
-  // values as one fitness() call each): the run is the one of evaluating each child as it is made.
-  auto evaluate_pending = [&](std::size_t m, std::vector<GraspParams>& pop, std::vector<double>& f,
-                              std::vector<unsigned char>& fc) {
-    q.fitness_batch(batch_s_.data(), m, batch_f_.data(), batch_fc_.data());
-    for (std::size_t j = 0; j < m; ++j) {
-      const std::size_t at = pending_[j];
-      pop[at] = batch_s_[j];
-      f[at] = batch_f_[j];
-      fc[at] = batch_fc_[j];
-      if (batch_fc_[j] && batch_f_[j] > best_fc_f) {
-        best_fc_f = batch_f_[j];
-        best_fc_s = batch_s_[j];
-      }
-    }
-    r.evaluations += static_cast<long long>(m);
-  };
-
+// Sizes the population's buffers for P individuals.
+void GeneticAlgorithm::resize_buffers(std::size_t P) {
   pop_.resize(P);
   fit_.resize(P);
   fc_.resize(P);
@@ -259,170 +261,203 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
   batch_s_.resize(P);
   batch_f_.resize(P);
   batch_fc_.resize(P);
-  for (std::size_t i = 0; i < P; ++i) {
-    batch_s_[i] = random_individual(q, rng);
-    pending_[i] = i;
-  }
-  evaluate_pending(P, pop_, fit_, fc_);
-  record(fit_);
+}
 
-  const double sigma_ratio = cfg_.mutation_sigma_final / cfg_.mutation_sigma;
-  for (int gen = 0; gen < cfg_.generations; ++gen) {
-    const double sigma =
-        cfg_.generations > 1
-            ? cfg_.mutation_sigma * std::pow(sigma_ratio, static_cast<double>(gen) / (cfg_.generations - 1))
-            : cfg_.mutation_sigma;
-    std::size_t w = 0;  // next_[0, w) made so far
-    std::size_t m = 0;  // new children so far: batch_s_[0, m), bound for next_[pending_[0, m)]
-    for (std::size_t k = 0; k < K; ++k) {
-      const std::size_t b = bounds[k], e = bounds[k + 1], end = e;  // island k, in pop_ and (same places) in next_
-      const bool all_zero = build_selection(b, e);
-      auto keep = [&](std::size_t a) {  // a copy with its known fitness
-        next_[w] = pop_[a];
-        next_fit_[w] = fit_[a];
-        next_fc_[w] = fc_[a];
-        ++w;
-      };
-      if (cfg_.elitism)
-        keep(static_cast<std::size_t>(
-            std::max_element(fit_.begin() + static_cast<long>(b), fit_.begin() + static_cast<long>(e)) - fit_.begin()));
-      auto add = [&]() -> GraspParams& {  // a new child's place, evaluated with the generation's others
-        pending_[m] = w++;
-        return batch_s_[m++];
-      };
-      auto sel = [&]() { return static_cast<std::size_t>(select(rng, b, e, all_zero)); };
-      while (w < end) {
-        const GAOperator op = draw_operator(rng);
-        const std::size_t before = w;
-        switch (op) {
-          case GAOperator::Replication:
-            keep(sel());
-            break;
-          case GAOperator::Crossover: {
-            const std::size_t a = sel(), bb = sel();
-            const int point = rng.below(3);
-            GraspParams& c1 = add();
-            if (w < end) {
-              crossover(pop_[a], pop_[bb], point, c1, add());
-            } else {
-              GraspParams c2;
-              crossover(pop_[a], pop_[bb], point, c1, c2);
-            }
-            break;
-          }
-          case GAOperator::Mutation: {
-            const std::size_t a = sel();
-            mutate_to(pop_[a], sigma, rng, add());
-            break;
-          }
-          case GAOperator::Interpolation: {
-            const std::size_t a = sel(), bb = sel();
-            interpolate_to(pop_[a], pop_[bb], add());
-            break;
-          }
-          case GAOperator::Extrapolation: {
-            std::size_t a = sel(), bb = sel();
-            if (fit_[a] == fit_[bb]) {
-              mutate_to(pop_[a], sigma, rng, add());
-            } else {
-              if (fit_[a] < fit_[bb]) std::swap(a, bb);
-              extrapolate_to(pop_[a], pop_[bb], cfg_.extrapolation_beta, add());
-            }
-            break;
-          }
-        }
-        r.operator_counts[static_cast<std::size_t>(op)] += static_cast<long long>(w - before);
-      }
-    }
-    evaluate_pending(m, next_, next_fit_, next_fc_);
-    pop_.swap(next_);
-    fit_.swap(next_fit_);
-    fc_.swap(next_fc_);
-    if (K > 1 && (gen + 1) % cfg_.migration_interval == 0 && gen + 1 < cfg_.generations) {
-      // Ring migration: a copy of island k's best replaces island k+1's worst.
-      std::array<std::size_t, 64> best_of{};
-      const std::size_t KK = std::min<std::size_t>(K, best_of.size());
-      for (std::size_t k = 0; k < KK; ++k)
-        best_of[k] = static_cast<std::size_t>(std::max_element(fit_.begin() + static_cast<long>(bounds[k]),
-                                                               fit_.begin() + static_cast<long>(bounds[k + 1])) -
-                                              fit_.begin());
-      std::array<GraspParams, 64> bs;
-      std::array<double, 64> bf;
-      std::array<unsigned char, 64> bc;
-      for (std::size_t k = 0; k < KK; ++k) bs[k] = pop_[best_of[k]], bf[k] = fit_[best_of[k]], bc[k] = fc_[best_of[k]];
-      for (std::size_t k = 0; k < KK; ++k) {
-        const std::size_t to = (k + 1) % KK;
-        const std::size_t worst =
-            static_cast<std::size_t>(std::min_element(fit_.begin() + static_cast<long>(bounds[to]),
-                                                      fit_.begin() + static_cast<long>(bounds[to + 1])) -
-                                     fit_.begin());
-        pop_[worst] = bs[k];
-        fit_[worst] = bf[k];
-        fc_[worst] = bc[k];
-      }
-    }
-    record(fit_);
+// The generation's best and mean fitness, into the history.
+void GeneticAlgorithm::record_generation() {
+  double best = 0, sum = 0;
+  for (double x : fit_) {
+    best = std::max(best, x);
+    sum += x;
   }
+  result_.history_best.push_back(best);
+  result_.history_mean.push_back(sum / static_cast<double>(fit_.size()));
+}
+
+// A generation's children do not depend on each other's fitness (selection reads the
+// previous population's), so they are made first, in the order of the random draws, and
+// evaluated together afterwards in that same order (GraspQuality::fitness_batch, the same
+// values as one fitness() call each): the run is the one of evaluating each child as it is
+// made. Evaluates batch_s_[0, m) into pop/f/fc at pending_[0, m), keeping the best
+// force-closure grasp seen.
+void GeneticAlgorithm::evaluate_pending(const GraspQuality& q, std::size_t m, std::vector<GraspParams>& pop,
+                                        std::vector<double>& f, std::vector<unsigned char>& fc) {
+  q.fitness_batch(batch_s_.data(), m, batch_f_.data(), batch_fc_.data());
+  for (std::size_t j = 0; j < m; ++j) {
+    const std::size_t at = pending_[j];
+    pop[at] = batch_s_[j];
+    f[at] = batch_f_[j];
+    fc[at] = batch_fc_[j];
+    if (batch_fc_[j] && batch_f_[j] > best_fc_f_) {
+      best_fc_f_ = batch_f_[j];
+      best_fc_s_ = batch_s_[j];
+    }
+  }
+  result_.evaluations += static_cast<long long>(m);
+}
+
+// The next generation into next_, island by island: the elite and the replicated kept
+// with their fitness, the new children left in batch_s_ to be evaluated. Returns their number.
+std::size_t GeneticAlgorithm::breed(Rng& rng, double sigma, const std::vector<std::size_t>& bounds) {
+  std::size_t w = 0;  // next_[0, w) made so far
+  std::size_t m = 0;  // new children so far: batch_s_[0, m), bound for next_[pending_[0, m)]
+  for (std::size_t k = 0; k + 1 < bounds.size(); ++k) {
+    const std::size_t b = bounds[k], e = bounds[k + 1], end = e;  // island k, in pop_ and (same places) in next_
+    const bool all_zero = build_selection(b, e);
+    auto keep = [&](std::size_t a) {  // a copy with its known fitness
+      next_[w] = pop_[a];
+      next_fit_[w] = fit_[a];
+      next_fc_[w] = fc_[a];
+      ++w;
+    };
+    if (cfg_.elitism)
+      keep(static_cast<std::size_t>(
+          std::max_element(fit_.begin() + static_cast<long>(b), fit_.begin() + static_cast<long>(e)) - fit_.begin()));
+    auto add = [&]() -> GraspParams& {  // a new child's place, evaluated with the generation's others
+      pending_[m] = w++;
+      return batch_s_[m++];
+    };
+    auto sel = [&]() { return static_cast<std::size_t>(select(rng, b, e, all_zero)); };
+    while (w < end) {
+      const GAOperator op = draw_operator(rng);
+      const std::size_t before = w;
+      switch (op) {
+        case GAOperator::Replication:
+          keep(sel());
+          break;
+        case GAOperator::Crossover: {
+          const std::size_t a = sel(), bb = sel();
+          const int point = rng.below(3);
+          GraspParams& c1 = add();
+          if (w < end) {
+            crossover(pop_[a], pop_[bb], point, c1, add());
+          } else {
+            GraspParams c2;
+            crossover(pop_[a], pop_[bb], point, c1, c2);
+          }
+          break;
+        }
+        case GAOperator::Mutation: {
+          const std::size_t a = sel();
+          mutate_to(pop_[a], sigma, rng, add());
+          break;
+        }
+        case GAOperator::Interpolation: {
+          const std::size_t a = sel(), bb = sel();
+          interpolate_to(pop_[a], pop_[bb], add());
+          break;
+        }
+        case GAOperator::Extrapolation: {
+          std::size_t a = sel(), bb = sel();
+          if (fit_[a] == fit_[bb]) {
+            mutate_to(pop_[a], sigma, rng, add());
+          } else {
+            if (fit_[a] < fit_[bb]) std::swap(a, bb);
+            extrapolate_to(pop_[a], pop_[bb], cfg_.extrapolation_beta, add());
+          }
+          break;
+        }
+      }
+      result_.operator_counts[static_cast<std::size_t>(op)] += static_cast<long long>(w - before);
+    }
+  }
+  return m;
+}
+
+// Ring migration: a copy of island k's best replaces island k+1's worst.
+void GeneticAlgorithm::migrate(const std::vector<std::size_t>& bounds) {
+  const std::size_t K = bounds.size() - 1;
+  std::array<std::size_t, 64> best_of{};
+  const std::size_t KK = std::min<std::size_t>(K, best_of.size());
+  for (std::size_t k = 0; k < KK; ++k)
+    best_of[k] = static_cast<std::size_t>(
+        std::max_element(fit_.begin() + static_cast<long>(bounds[k]), fit_.begin() + static_cast<long>(bounds[k + 1])) -
+        fit_.begin());
+  std::array<GraspParams, 64> bs;
+  std::array<double, 64> bf;
+  std::array<unsigned char, 64> bc;
+  for (std::size_t k = 0; k < KK; ++k) bs[k] = pop_[best_of[k]], bf[k] = fit_[best_of[k]], bc[k] = fc_[best_of[k]];
+  for (std::size_t k = 0; k < KK; ++k) {
+    const std::size_t to = (k + 1) % KK;
+    const std::size_t worst =
+        static_cast<std::size_t>(std::min_element(fit_.begin() + static_cast<long>(bounds[to]),
+                                                  fit_.begin() + static_cast<long>(bounds[to + 1])) -
+                                 fit_.begin());
+    pop_[worst] = bs[k];
+    fit_[worst] = bf[k];
+    fc_[worst] = bc[k];
+  }
+}
+
+// The answer from the final population: its best (under the requirement, a force-closure
+// grasp found anywhere in the run first), polished if asked.
+void GeneticAlgorithm::finish_result(const GraspQuality& q) {
+  GAResult& r = result_;
+  const bool need_fc = q.requires_force_closure();
   const std::size_t b = static_cast<std::size_t>(std::max_element(fit_.begin(), fit_.end()) - fit_.begin());
   r.best_s = pop_[b];
   r.best_q = fit_[b];
   bool best_fc = fc_[b] != 0;
   r.ga_q = r.best_q;
   r.polish_evaluations = 0;
-  // Under the requirement the answer is ranked by (force closure, objective): a force-closure
-  // grasp found anywhere in the run beats every grasp that is not.
-  auto better = [&](bool fa, double qa, bool fb, double qb) { return need_fc && fa != fb ? fa : qa > qb; };
-  if (need_fc && best_fc_f > 0.0 && !best_fc) {
-    r.best_s = best_fc_s;
-    r.best_q = best_fc_f;
+  if (need_fc && best_fc_f_ > 0.0 && !best_fc) {
+    r.best_s = best_fc_s_;
+    r.best_q = best_fc_f_;
     best_fc = true;
   }
-  if (cfg_.polish && r.best_q > 0.0) {
-    // Start points: the best individual, then up to polish_elites - 1 more of the final
-    // population in order of fitness, each differing from every one taken so far (some
-    // contact more than elite_separation apart in s).
-    std::array<GraspParams, 64> start;
-    std::array<double, 64> start_f;
-    std::array<bool, 64> start_fc;
-    std::size_t n_start = 0;
-    start[n_start] = r.best_s, start_f[n_start] = r.best_q, start_fc[n_start] = best_fc, ++n_start;
-    const std::size_t want = static_cast<std::size_t>(std::clamp(cfg_.polish_elites, 1, 64));
-    if (want > 1) {
-      std::vector<std::size_t>& idx = order_;  // the island bounds are no longer needed
-      idx.resize(P);
-      std::iota(idx.begin(), idx.end(), std::size_t{0});
-      std::sort(idx.begin(), idx.end(),
-                [&](std::size_t x, std::size_t y) { return fit_[x] > fit_[y] || (fit_[x] == fit_[y] && x < y); });
-      for (std::size_t j = 0; j < P && n_start < want; ++j) {
-        const std::size_t i = idx[j];
-        if (!(fit_[i] > 0.0)) break;
-        bool distinct = true;
-        for (std::size_t t = 0; distinct && t < n_start; ++t) {
-          double d = 0.0;
-          for (std::size_t g = 0; g < 4; ++g) d = std::max(d, std::abs(periodic_diff(pop_[i][g], start[t][g])));
-          distinct = d > cfg_.elite_separation;
-        }
-        if (distinct) start[n_start] = pop_[i], start_f[n_start] = fit_[i], start_fc[n_start] = fc_[i] != 0, ++n_start;
-      }
-    }
-    for (std::size_t t = 0; t < n_start; ++t) {
-      polish(q, start[t], start_f[t], start_fc[t], r.polish_evaluations);
-      if (t == 0 || better(start_fc[t], start_f[t], best_fc, r.best_q)) {
-        r.best_s = start[t];
-        r.best_q = start_f[t];
-        best_fc = start_fc[t];
-      }
-    }
-    r.polished_elites = static_cast<int>(n_start);
-    r.evaluations += r.polish_evaluations;
-  }
+  if (cfg_.polish && r.best_q > 0.0) polish_elites(q, best_fc);
   r.force_closure = best_fc;
-  r.force_closure_found = best_fc_f > 0.0 || best_fc;
+  r.force_closure_found = best_fc_f_ > 0.0 || best_fc;
   if (need_fc && !best_fc && r.best_q > 0.0) {
     r.best_q = q(r.best_s);  // the objective was the penalised Q: report Q itself
     ++r.evaluations;
   }
-  return r;
+}
+
+// Polishes the best and up to polish_elites - 1 more of the final population, in order of
+// fitness, each differing from every one taken so far (some contact more than
+// elite_separation apart in s); the best of them is the answer.
+void GeneticAlgorithm::polish_elites(const GraspQuality& q, bool& best_fc) {
+  GAResult& r = result_;
+  const bool need_fc = q.requires_force_closure();
+  const std::size_t P = pop_.size();
+  // Under the requirement the answer is ranked by (force closure, objective): a force-closure
+  // grasp found anywhere in the run beats every grasp that is not.
+  auto better = [&](bool fa, double qa, bool fb, double qb) { return need_fc && fa != fb ? fa : qa > qb; };
+  std::array<GraspParams, 64> start;
+  std::array<double, 64> start_f;
+  std::array<bool, 64> start_fc;
+  std::size_t n_start = 0;
+  start[n_start] = r.best_s, start_f[n_start] = r.best_q, start_fc[n_start] = best_fc, ++n_start;
+  const std::size_t want = static_cast<std::size_t>(std::clamp(cfg_.polish_elites, 1, 64));
+  if (want > 1) {
+    std::vector<std::size_t>& idx = order_;  // the island bounds are no longer needed
+    idx.resize(P);
+    std::iota(idx.begin(), idx.end(), std::size_t{0});
+    std::sort(idx.begin(), idx.end(),
+              [&](std::size_t x, std::size_t y) { return fit_[x] > fit_[y] || (fit_[x] == fit_[y] && x < y); });
+    for (std::size_t j = 0; j < P && n_start < want; ++j) {
+      const std::size_t i = idx[j];
+      if (!(fit_[i] > 0.0)) break;
+      bool distinct = true;
+      for (std::size_t t = 0; distinct && t < n_start; ++t) {
+        double d = 0.0;
+        for (std::size_t g = 0; g < 4; ++g) d = std::max(d, std::abs(periodic_diff(pop_[i][g], start[t][g])));
+        distinct = d > cfg_.elite_separation;
+      }
+      if (distinct) start[n_start] = pop_[i], start_f[n_start] = fit_[i], start_fc[n_start] = fc_[i] != 0, ++n_start;
+    }
+  }
+  for (std::size_t t = 0; t < n_start; ++t) {
+    polish(q, start[t], start_f[t], start_fc[t], r.polish_evaluations);
+    if (t == 0 || better(start_fc[t], start_f[t], best_fc, r.best_q)) {
+      r.best_s = start[t];
+      r.best_q = start_f[t];
+      best_fc = start_fc[t];
+    }
+  }
+  r.polished_elites = static_cast<int>(n_start);
+  r.evaluations += r.polish_evaluations;
 }
 
 }  // namespace vgrasp

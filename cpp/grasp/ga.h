@@ -67,6 +67,16 @@ class GeneticAlgorithm {
   GraspParams random_individual(const GraspQuality& q, Rng& rng) const;
   bool build_selection(std::size_t b, std::size_t e);  // returns "every fitness is zero"
   void polish(const GraspQuality& q, GraspParams& s, double& f, bool& fc, long long& evaluations) const;
+  // run's steps
+  void start_result(int islands);
+  void resize_buffers(std::size_t P);
+  void record_generation();
+  void evaluate_pending(const GraspQuality& q, std::size_t m, std::vector<GraspParams>& pop, std::vector<double>& f,
+                        std::vector<unsigned char>& fc);
+  std::size_t breed(Rng& rng, double sigma, const std::vector<std::size_t>& bounds);
+  void migrate(const std::vector<std::size_t>& bounds);
+  void finish_result(const GraspQuality& q);
+  void polish_elites(const GraspQuality& q, bool& best_fc);
 
   GAConfig cfg_;
   std::array<double, 5> op_cum_{};
@@ -84,6 +94,9 @@ class GeneticAlgorithm {
   std::vector<int> alias_, small_, large_;
   std::vector<std::size_t> order_;
   GAResult result_;
+  // The best force-closure grasp evaluated in the run (fitness -1: none yet).
+  GraspParams best_fc_s_{};
+  double best_fc_f_ = -1.0;
 };
 
 }  // namespace vgrasp

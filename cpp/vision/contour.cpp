@@ -129,6 +129,17 @@ Contour ContourExtractor::extract(const cv::Mat& grey, const Segmentation& seg) 
       (seg.bbox + cv::Size(2 * pad, 2 * pad) - cv::Point(pad, pad)) & cv::Rect(0, 0, grey.cols, grey.rows);
   if (roi.width < 3 || roi.height < 3) throw InputError("contour: the region is too small for a boundary");
 
+  const IsoLevel iso = prepare_fields(grey, seg, roi, band, sigma);
+  link_isoline(roi, iso);
+  trace_outer_boundary(roi);
+  if (raw_.size() < 3) throw InputError("contour: no closed object boundary was found");
+  return Contour::from_outline(raw_, seg.centroid, cfg_.sample_spacing_px, cfg_.normal_width_px);
+}
+
+// The smoothed grey field of the ROI, the band's masks, and the level halfway between the
+// object's grey next to its edge and the background's.
+ContourExtractor::IsoLevel ContourExtractor::prepare_fields(const cv::Mat& grey, const Segmentation& seg,
+                                                            const cv::Rect& roi, int band, double sigma) {
   grey(roi).convertTo(field_, CV_32F);
   if (sigma > 0) {
     const int k = 2 * static_cast<int>(std::ceil(3 * sigma)) + 1;
@@ -154,10 +165,17 @@ Contour ContourExtractor::extract(const cv::Mat& grey, const Segmentation& seg) 
   const double contrast = fg_ - bg_;
   if (std::abs(contrast) < 4.0)
     throw InputError("contour: the object and the background differ by less than 4 grey levels");
-  const float level = static_cast<float>(0.5 * (fg_ + bg_));
-  const float sgn = contrast > 0 ? 1.f : -1.f;
-  const float clamp = static_cast<float>(0.5 * std::abs(contrast));
+  IsoLevel iso;
+  iso.level = static_cast<float>(0.5 * (fg_ + bg_));
+  iso.sgn = contrast > 0 ? 1.f : -1.f;
+  iso.clamp = static_cast<float>(0.5 * std::abs(contrast));
+  return iso;
+}
 
+// Marching squares over the band's cells: every crossing of the isoline with a cell edge
+// (edge_t_), and each edge's successor along the isoline (next_, the edges set in set_).
+void ContourExtractor::link_isoline(const cv::Rect& roi, const IsoLevel& iso) {
+  const float level = iso.level, sgn = iso.sgn, clamp = iso.clamp;
   // Field: positive inside. Grey levels inside the band (outer and not inner), clamped
   // values elsewhere, negative on the ROI's outer ring so that every isoline closes.
   // Only cells with a band pixel at a corner can hold a crossing (an inner pixel is never
@@ -176,7 +194,6 @@ Contour ContourExtractor::extract(const cv::Mat& grey, const Segmentation& seg) 
     edge_t_.resize(n_edges);
   }
   set_.clear();
-  const double ox = roi.x, oy = roi.y;
   auto H = [w](int x, int y) { return 2 * (y * w + x); };
   auto V = [w](int x, int y) { return 2 * (y * w + x) + 1; };
   auto crossing = [](float f0, float f1) { return static_cast<double>(f0) / (static_cast<double>(f0) - f1); };
@@ -250,7 +267,12 @@ Contour ContourExtractor::extract(const cv::Mat& grey, const Segmentation& seg) 
     }
     std::swap(b0, b1);
   }
+}
 
+// Traces every loop of next_ into raw_, keeping the outer boundary.
+void ContourExtractor::trace_outer_boundary(const cv::Rect& roi) {
+  const int w = roi.width;
+  const double ox = roi.x, oy = roi.y;
   // Trace every loop (from its smallest edge id, as a scan of all edges would); keep the
   // outer boundary: the largest counter-clockwise loop. Tracing resets what it visits.
   std::sort(set_.begin(), set_.end());
@@ -284,8 +306,6 @@ Contour ContourExtractor::extract(const cv::Mat& grey, const Segmentation& seg) 
       raw_.swap(loop_);
     }
   }
-  if (raw_.size() < 3) throw InputError("contour: no closed object boundary was found");
-  return Contour::from_outline(raw_, seg.centroid, cfg_.sample_spacing_px, cfg_.normal_width_px);
 }
 
 }  // namespace vgrasp

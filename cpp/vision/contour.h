@@ -73,6 +73,15 @@ class ContourExtractor {
   double background_grey() const { return bg_; }
 
  private:
+  // The isoline's level and the field's sign and clamp (positive inside, within +-clamp).
+  struct IsoLevel {
+    float level = 0, sgn = 1, clamp = 0;
+  };
+  // extract's steps
+  IsoLevel prepare_fields(const cv::Mat& grey, const Segmentation& seg, const cv::Rect& roi, int band, double sigma);
+  void link_isoline(const cv::Rect& roi, const IsoLevel& iso);
+  void trace_outer_boundary(const cv::Rect& roi);
+
   VisionConfig cfg_;
   cv::Mat field_, smooth_, inner_, outer_, ring_, tmp_;
   EllipseMorphology morph_;

@@ -109,6 +109,45 @@ void Segmenter::reach_edge(const cv::Mat& grey_roi, cv::Mat& m, cv::Point seed) 
   if (cfg_.fill_holes) fill_holes(m);
 }
 
+namespace {
+
+// A mask's area, first moments and bounding box (the sums cv::moments and cv::boundingRect
+// give, exactly: integers).
+struct RegionMoments {
+  long long area = 0, sum_x = 0, sum_y = 0;
+  int x_lo = 0, x_hi = -1, y_lo = 0, y_hi = -1;
+};
+
+// The moments of the non-zero pixels of `m`, in one pass.
+RegionMoments region_moments(const cv::Mat& m) {
+  RegionMoments r;
+  r.x_lo = m.cols;
+  r.y_lo = m.rows;
+  for (int y = 0; y < m.rows; ++y) {
+    const uchar* row = m.ptr<uchar>(y);
+    long long n = 0, sx_row = 0;
+    int first = -1, last = -1;
+    for (int x = 0; x < m.cols; ++x)
+      if (row[x]) {
+        ++n;
+        sx_row += x;
+        if (first < 0) first = x;
+        last = x;
+      }
+    if (n == 0) continue;
+    r.area += n;
+    r.sum_x += sx_row;
+    r.sum_y += n * y;
+    r.x_lo = std::min(r.x_lo, first);
+    r.x_hi = std::max(r.x_hi, last);
+    r.y_lo = std::min(r.y_lo, y);
+    r.y_hi = y;
+  }
+  return r;
+}
+
+}  // namespace
+
 const Segmentation& Segmenter::segment(const cv::Mat& grey, const Vec2& seed) {
   if (grey.empty() || grey.type() != CV_8UC1) throw InputError("segment: expected a non-empty 8-bit grey image");
   if (!std::isfinite(seed.x()) || !std::isfinite(seed.y())) throw InputError("seed: expected finite coordinates");
@@ -193,30 +232,8 @@ const Segmentation& Segmenter::segment(const cv::Mat& grey, const Vec2& seed) {
     }
     reach_edge(grey_roi, work_, seed_roi);
   }
-  // Area, first moments and bounding box in one pass (the sums cv::moments and
-  // cv::boundingRect give, exactly: integers).
-  long long area = 0, sum_x = 0, sum_y = 0;
-  int x_lo = work_.cols, x_hi = -1, y_lo = work_.rows, y_hi = -1;
-  for (int y = 0; y < work_.rows; ++y) {
-    const uchar* row = work_.ptr<uchar>(y);
-    long long n = 0, sx_row = 0;
-    int first = -1, last = -1;
-    for (int x = 0; x < work_.cols; ++x)
-      if (row[x]) {
-        ++n;
-        sx_row += x;
-        if (first < 0) first = x;
-        last = x;
-      }
-    if (n == 0) continue;
-    area += n;
-    sum_x += sx_row;
-    sum_y += n * y;
-    x_lo = std::min(x_lo, first);
-    x_hi = std::max(x_hi, last);
-    y_lo = std::min(y_lo, y);
-    y_hi = y;
-  }
+  const RegionMoments mo = region_moments(work_);
+  const long long area = mo.area;
   r.area_px = area;
   if (r.area_px < cfg_.min_area_px || area == 0) {
     std::ostringstream os;
@@ -224,10 +241,10 @@ const Segmentation& Segmenter::segment(const cv::Mat& grey, const Vec2& seed) {
        << " px, fewer than vision.min_area_px = " << cfg_.min_area_px << ": too small to grasp";
     throw InputError(os.str());
   }
-  r.bbox = cv::Rect(x_lo, y_lo, x_hi - x_lo + 1, y_hi - y_lo + 1) + roi.tl();
+  r.bbox = cv::Rect(mo.x_lo, mo.y_lo, mo.x_hi - mo.x_lo + 1, mo.y_hi - mo.y_lo + 1) + roi.tl();
   if (reaches_border(r.bbox)) throw border_error();
-  r.centroid = Vec2(roi.x + static_cast<double>(sum_x) / static_cast<double>(area),
-                    roi.y + static_cast<double>(sum_y) / static_cast<double>(area));
+  r.centroid = Vec2(roi.x + static_cast<double>(mo.sum_x) / static_cast<double>(area),
+                    roi.y + static_cast<double>(mo.sum_y) / static_cast<double>(area));
   r.mask.create(H, W, CV_8UC1);
   r.mask.setTo(0);
   work_.copyTo(r.mask(roi));
