@@ -319,13 +319,29 @@ void RealTimeLoop::build_safe_command() noexcept {
 
 bool RealTimeLoop::cycle() noexcept {
   if (ended_.load(std::memory_order_relaxed)) return false;
+  const WakeUp w = wake_up();
+  const std::uint64_t cyc = cycle_.load(std::memory_order_relaxed) + 1;
+  cycle_.store(cyc, std::memory_order_release);
+  if (s_.cycle_mirror != nullptr) s_.cycle_mirror->store(cyc, std::memory_order_relaxed);
+  const bool fresh_in = take_state(w.now, w.credit);
+  take_setpoints(w.now, w.credit);
+  if (reason_.load(std::memory_order_relaxed) == StopReason::None) apply_safety_rules(w.now, w.lateness, fresh_in);
+  const StopReason reason = reason_.load(std::memory_order_relaxed);
+  build_command(reason);
+  send_and_publish(w, cyc, reason);
+  return reason == StopReason::None || !stop_has_ended(w.now, reason);
+}
 
-  // -- wake at the deadline
+// Sleeps until the next deadline and accounts for the wake-up: its lateness, a stall, the
+// deadlines slept through, and the watchdog credit.
+RealTimeLoop::WakeUp RealTimeLoop::wake_up() noexcept {
   deadline_ += s_.period_ns;
   clock_.sleep_until_ns(deadline_);
-  const std::int64_t now = clock_.now_ns();
-  const std::int64_t woke = steady_ns();  // the compute time's start (the real clock, whatever the loop's)
-  const std::int64_t lateness = now - deadline_;
+  WakeUp w;
+  w.now = clock_.now_ns();
+  w.woke = steady_ns();  // the compute time's start (the real clock, whatever the loop's)
+  w.lateness = w.now - deadline_;
+  const std::int64_t now = w.now, lateness = w.lateness;
   const std::int64_t since_prev = now - prev_wake_;
   prev_wake_ = now;
   timing_.record(lateness, since_prev, s_.period_ns);
@@ -348,12 +364,13 @@ bool RealTimeLoop::cycle() noexcept {
   }
   // Watchdog time of the hand's own-watchdog rule: the time since the last cycle, except
   // after the controller's own stall, which counts one period.
-  const std::int64_t credit = late ? s_.period_ns : since_prev;
-  const std::uint64_t cyc = cycle_.load(std::memory_order_relaxed) + 1;
-  cycle_.store(cyc, std::memory_order_release);
-  if (s_.cycle_mirror != nullptr) s_.cycle_mirror->store(cyc, std::memory_order_relaxed);
+  w.credit = late ? s_.period_ns : since_prev;
+  return w;
+}
 
-  // -- the hand's state: valid, its clock advanced, and young enough
+// The hand's state: valid, its clock advanced, and young enough; the link's watchdog and
+// degraded-window bookkeeping. Returns whether a fresh valid state came this cycle.
+bool RealTimeLoop::take_state(std::int64_t now, std::int64_t credit) noexcept {
   HandState in;
   bool fresh_in = false;
   if (drv_.receive(in, now)) {
@@ -398,8 +415,11 @@ bool RealTimeLoop::cycle() noexcept {
     window_pos_ = (window_pos_ + 1) % window_.size();
     window_fill_ = std::min(window_fill_ + 1, window_.size());
   }
+  return fresh_in;
+}
 
-  // -- the vision/servo thread's newest set-point
+// The vision/servo thread's newest set-point (a non-finite one is refused with an event).
+void RealTimeLoop::take_setpoints(std::int64_t now, std::int64_t credit) noexcept {
   bool new_sp = false;
   Setpoint sp;
   while (setpoints_.pop(sp)) {
@@ -421,47 +441,48 @@ bool RealTimeLoop::cycle() noexcept {
   } else if (have_sp_) {
     vision_silence_ns_ += credit;
   }
+}
 
-  // -- safety rules, in order of precedence
-  if (reason_.load(std::memory_order_relaxed) == StopReason::None) {
-    const std::int64_t link_limit = have_state_ ? s_.link_timeout_ns : s_.first_state_timeout_ns;
-    const auto echo_limit = std::max<std::int64_t>(1, s_.link_timeout_ns / s_.period_ns);
-    const std::size_t budget = static_cast<std::size_t>(s_.overrun_max_late) + 1;
-    const bool over_budget =
-        late_fill_ >= budget &&
-        now - late_times_[(late_pos_ + late_times_.size() - budget) % late_times_.size()] <= s_.overrun_window_ns;
-    if (stop_requested_.load(std::memory_order_relaxed) ||
-        (s_.stop_flag != nullptr && s_.stop_flag->load(std::memory_order_relaxed))) {
-      trip(StopReason::Signal, now);
-    } else if (internal_.load(std::memory_order_relaxed)) {
-      trip(StopReason::Internal, now);
-    } else if (drv_.faulted()) {
-      trip(StopReason::HandFault, now);
-    } else if (s_.limiter && (lateness > s_.overrun_max_stall_ns || over_budget)) {
-      trip(StopReason::Overrun, now, -1, static_cast<double>(lateness) * 1e-6);
-    } else if (!s_.limiter && have_state_ &&
-               *std::max_element(state_.touch_n.begin(), state_.touch_n.end()) > s_.force_limit_n) {
-      trip(StopReason::ForceLimit, now);  // the bare loop of benchmarks: the plain rule
-    } else if (s_.limiter &&
-               (check_monitors(now, fresh_in), reason_.load(std::memory_order_relaxed) != StopReason::None)) {
-      // a monitor tripped
-    } else if (silence_ns_ >= link_limit && (since_stall_ >= s_.stall_grace_cycles || !s_.limiter)) {
-      trip(frozen_ ? StopReason::HandClockFrozen : StopReason::LinkTimeout, now);
-    } else if (commands_lost_ns_ >= s_.link_timeout_ns || (s_.limiter && echo_stuck_ >= echo_limit)) {
-      trip(StopReason::CommandLost, now);
-    } else if (s_.limiter && send_fail_run_ >= s_.send_fail_cycles) {
-      trip(StopReason::SendFailure, now);
-    } else if (window_fill_ == window_.size() && current_share() < s_.degraded_min_share) {
-      trip(StopReason::DegradedLink, now);
-    } else if (have_sp_ && vision_silence_ns_ >= s_.vision_timeout_ns) {
-      trip(StopReason::VisionStall, now);
-    } else if (have_sp_ && sp_.finish) {
-      trip(StopReason::Finished, now);
-    }
+// The safety rules, in order of precedence: the first that applies trips the stop.
+void RealTimeLoop::apply_safety_rules(std::int64_t now, std::int64_t lateness, bool fresh_in) noexcept {
+  const std::int64_t link_limit = have_state_ ? s_.link_timeout_ns : s_.first_state_timeout_ns;
+  const auto echo_limit = std::max<std::int64_t>(1, s_.link_timeout_ns / s_.period_ns);
+  const std::size_t budget = static_cast<std::size_t>(s_.overrun_max_late) + 1;
+  const bool over_budget =
+      late_fill_ >= budget &&
+      now - late_times_[(late_pos_ + late_times_.size() - budget) % late_times_.size()] <= s_.overrun_window_ns;
+  if (stop_requested_.load(std::memory_order_relaxed) ||
+      (s_.stop_flag != nullptr && s_.stop_flag->load(std::memory_order_relaxed))) {
+    trip(StopReason::Signal, now);
+  } else if (internal_.load(std::memory_order_relaxed)) {
+    trip(StopReason::Internal, now);
+  } else if (drv_.faulted()) {
+    trip(StopReason::HandFault, now);
+  } else if (s_.limiter && (lateness > s_.overrun_max_stall_ns || over_budget)) {
+    trip(StopReason::Overrun, now, -1, static_cast<double>(lateness) * 1e-6);
+  } else if (!s_.limiter && have_state_ &&
+             *std::max_element(state_.touch_n.begin(), state_.touch_n.end()) > s_.force_limit_n) {
+    trip(StopReason::ForceLimit, now);  // the bare loop of benchmarks: the plain rule
+  } else if (s_.limiter &&
+             (check_monitors(now, fresh_in), reason_.load(std::memory_order_relaxed) != StopReason::None)) {
+    // a monitor tripped
+  } else if (silence_ns_ >= link_limit && (since_stall_ >= s_.stall_grace_cycles || !s_.limiter)) {
+    trip(frozen_ ? StopReason::HandClockFrozen : StopReason::LinkTimeout, now);
+  } else if (commands_lost_ns_ >= s_.link_timeout_ns || (s_.limiter && echo_stuck_ >= echo_limit)) {
+    trip(StopReason::CommandLost, now);
+  } else if (s_.limiter && send_fail_run_ >= s_.send_fail_cycles) {
+    trip(StopReason::SendFailure, now);
+  } else if (window_fill_ == window_.size() && current_share() < s_.degraded_min_share) {
+    trip(StopReason::DegradedLink, now);
+  } else if (have_sp_ && vision_silence_ns_ >= s_.vision_timeout_ns) {
+    trip(StopReason::VisionStall, now);
+  } else if (have_sp_ && sp_.finish) {
+    trip(StopReason::Finished, now);
   }
+}
 
-  // -- the command
-  const StopReason reason = reason_.load(std::memory_order_relaxed);
+// This cycle's command: the safe one after a stop, else the run's, else a hold.
+void RealTimeLoop::build_command(StopReason reason) noexcept {
   if (reason != StopReason::None) {
     build_safe_command();
   } else if (have_sp_ && (limiter_.initialised() || !s_.limiter)) {
@@ -478,8 +499,14 @@ bool RealTimeLoop::cycle() noexcept {
       cmd_.lift_mm = state_.lift_mm;
     }
   }
+}
+
+// Sends the command, then publishes the state for the vision/servo thread and checks the
+// cycle's own deadline.
+void RealTimeLoop::send_and_publish(const WakeUp& w, std::uint64_t cyc, StopReason reason) noexcept {
+  const std::int64_t now = w.now;
   cmd_.heartbeat = static_cast<std::uint32_t>(cyc);
-  timing_.record_compute(steady_ns() - woke);
+  timing_.record_compute(steady_ns() - w.woke);
   drv_.send(cmd_, now);
   const std::uint64_t failures = drv_.send_failures();
   send_fail_run_ = failures > send_fail_before_ ? send_fail_run_ + 1 : 0;
@@ -499,20 +526,21 @@ bool RealTimeLoop::cycle() noexcept {
     timing_.count_miss();
     emit(RtEvent::Deadline, done, static_cast<double>(done - deadline_ - s_.period_ns) * 1e-6, 0);
   }
+}
 
-  if (reason != StopReason::None) {
-    // The safe command is repeated for safe_linger_cycles, and until the safe state's
-    // motion (braking, backing off, lowering) has come to rest -- at most safe_settle_max_cycles.
-    const bool settled = !safe_moving_ || --settle_left_ <= 0;
-    if (linger_left_ > 0) {
-      --linger_left_;
-    } else if (settled) {
-      emit(RtEvent::Stopped, now, static_cast<double>(reason), 0);
-      ended_.store(true, std::memory_order_release);
-      return false;
-    }
+// After a stop: the safe command is repeated for safe_linger_cycles, and until the safe
+// state's motion (braking, backing off, lowering) has come to rest -- at most
+// safe_settle_max_cycles. Returns true when the loop has ended.
+bool RealTimeLoop::stop_has_ended(std::int64_t now, StopReason reason) noexcept {
+  const bool settled = !safe_moving_ || --settle_left_ <= 0;
+  if (linger_left_ > 0) {
+    --linger_left_;
+  } else if (settled) {
+    emit(RtEvent::Stopped, now, static_cast<double>(reason), 0);
+    ended_.store(true, std::memory_order_release);
+    return true;
   }
-  return true;
+  return false;
 }
 
 }  // namespace vgrasp

@@ -240,6 +240,19 @@ class RealTimeLoop {
   std::uint64_t events_dropped() const noexcept { return dropped_.load(std::memory_order_relaxed); }
 
  private:
+  /// A cycle's wake-up: loop time, real time (the compute time's start), lateness, and the
+  /// watchdog credit (the time since the last cycle; one period after an own stall).
+  struct WakeUp {
+    std::int64_t now = 0, woke = 0, lateness = 0, credit = 0;
+  };
+  // cycle's steps, in order
+  WakeUp wake_up() noexcept;
+  bool take_state(std::int64_t now, std::int64_t credit) noexcept;
+  void take_setpoints(std::int64_t now, std::int64_t credit) noexcept;
+  void apply_safety_rules(std::int64_t now, std::int64_t lateness, bool fresh_in) noexcept;
+  void build_command(StopReason reason) noexcept;
+  void send_and_publish(const WakeUp& w, std::uint64_t cyc, StopReason reason) noexcept;
+  bool stop_has_ended(std::int64_t now, StopReason reason) noexcept;
   void trip(StopReason r, std::int64_t now, double what = -1, double value = 0) noexcept;
   void check_monitors(std::int64_t now, bool fresh_state) noexcept;
   void build_run_command() noexcept;
