@@ -270,6 +270,24 @@ VGRASP_AVX2_INLINE void transpose4(__m256d r0, __m256d r1, __m256d r2, __m256d r
   out[3] = _mm256_permute2f128_pd(b, d, 0x31);
 }
 VGRASP_AVX2_INLINE bool all_lanes(__m256d mask) { return _mm256_movemask_pd(mask) == 0xF; }
+// One contact per lane from the table `tp` of (x, y, nx, ny) rows: each lane's rows k and
+// k + 1, turned into one vector per quantity, interpolated ((1 - t) row k + t row k + 1);
+// also row k's normal (nkx, nky).
+VGRASP_AVX2_INLINE void lerp_rows(const double* tp, __m128i k, __m256d t, __m256d omt, __m256d& px, __m256d& py,
+                                  __m256d& nx, __m256d& ny, __m256d& nkx, __m256d& nky) {
+  alignas(16) int kk[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(kk), k);
+  const double* row[4] = {&tp[4 * static_cast<std::size_t>(kk[0])], &tp[4 * static_cast<std::size_t>(kk[1])],
+                          &tp[4 * static_cast<std::size_t>(kk[2])], &tp[4 * static_cast<std::size_t>(kk[3])]};
+  __m256d at_k[4], at_k1[4];
+  transpose4(_mm256_loadu_pd(row[0]), _mm256_loadu_pd(row[1]), _mm256_loadu_pd(row[2]), _mm256_loadu_pd(row[3]), at_k);
+  transpose4(_mm256_loadu_pd(row[0] + 4), _mm256_loadu_pd(row[1] + 4), _mm256_loadu_pd(row[2] + 4),
+             _mm256_loadu_pd(row[3] + 4), at_k1);
+  __m256d* dst[4] = {&px, &py, &nx, &ny};
+  for (std::size_t c = 0; c < 4; ++c) *dst[c] = _mm256_add_pd(_mm256_mul_pd(omt, at_k[c]), _mm256_mul_pd(t, at_k1[c]));
+  nkx = at_k[2];
+  nky = at_k[3];
+}
 #undef VGRASP_AVX2_INLINE
 }  // namespace
 
@@ -307,22 +325,8 @@ __attribute__((target("avx2"))) void GraspQuality::q_avx2(const GraspParams* s, 
   // Contacts and normals: each lane's rows k and k + 1 of (x, y, nx, ny), turned into one
   // vector per quantity, then interpolated.
   __m256d px[4], py[4], nx[4], ny[4], nkx[4], nky[4];
-  for (std::size_t i = 0; i < 4; ++i) {
-    alignas(16) int kk[4];
-    _mm_store_si128(reinterpret_cast<__m128i*>(kk), k[i]);
-    const double* row[4] = {&tp_[4 * static_cast<std::size_t>(kk[0])], &tp_[4 * static_cast<std::size_t>(kk[1])],
-                            &tp_[4 * static_cast<std::size_t>(kk[2])], &tp_[4 * static_cast<std::size_t>(kk[3])]};
-    __m256d at_k[4], at_k1[4];
-    transpose4(_mm256_loadu_pd(row[0]), _mm256_loadu_pd(row[1]), _mm256_loadu_pd(row[2]), _mm256_loadu_pd(row[3]),
-               at_k);
-    transpose4(_mm256_loadu_pd(row[0] + 4), _mm256_loadu_pd(row[1] + 4), _mm256_loadu_pd(row[2] + 4),
-               _mm256_loadu_pd(row[3] + 4), at_k1);
-    __m256d* dst[4] = {&px[i], &py[i], &nx[i], &ny[i]};
-    for (std::size_t c = 0; c < 4; ++c)
-      *dst[c] = _mm256_add_pd(_mm256_mul_pd(omt[i], at_k[c]), _mm256_mul_pd(t[i], at_k1[c]));
-    nkx[i] = at_k[2];
-    nky[i] = at_k[3];
-  }
+  for (std::size_t i = 0; i < 4; ++i)
+    lerp_rows(tp_.data(), k[i], t[i], omt[i], px[i], py[i], nx[i], ny[i], nkx[i], nky[i]);
   // g5: fingertips must not overlap.
   for (std::size_t i = 0; i < 4; ++i)
     for (std::size_t j = i + 1; j < 4; ++j) {
