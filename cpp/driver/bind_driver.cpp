@@ -110,7 +110,8 @@ void bind_driver(py::module_& m) {
       .def_readonly("timing", &BareLoopResult::timing)
       .def("to_json", &BareLoopResult::to_json, "The result as the JSON line vgrasp-controller --bare-loop prints.")
       .def(
-          "to_dict", [](const BareLoopResult& r) { return py::module_::import("json").attr("loads")(r.to_json()); },
+          "to_dict",
+          [](const BareLoopResult& r) -> py::dict { return py::module_::import("json").attr("loads")(r.to_json()); },
           "The JSON line as a dict.");
   m.def(
       "bare_sleep_loop",

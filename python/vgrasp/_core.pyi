@@ -2742,7 +2742,7 @@ class BareLoopResult:
     """
     A bare loop's result (docs/driver.md); to_json() is the line vgrasp-controller --bare-loop prints.
     """
-    def to_dict(self) -> typing.Any:
+    def to_dict(self) -> dict:
         """
         The JSON line as a dict.
         """
