@@ -113,7 +113,8 @@ def keys_table(vgrasp: Any, section: str, profiles: dict[str, dict], default: di
     )
     values = _section_values(default, section)
     if varies:
-        head = "| key | type | ideal | realistic | harsh | bounds | meaning | source |\n|---|---|---|---|---|---|---|---|"
+        head = ("| key | type | ideal | realistic | harsh | bounds | meaning | source |\n"
+                "|---|---|---|---|---|---|---|---|")
     else:
         head = "| key | type | default | bounds | meaning |\n|---|---|---|---|---|"
     rows = [head]
