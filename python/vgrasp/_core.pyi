@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BareLoopResult', 'CameraConfig', 'CameraFaults', 'CameraModel', 'Config', 'ConfigError', 'Contour', 'ControllerResult', 'DriverConfig', 'Error', 'ExecutionConfig', 'ExecutionReport', 'ExhaustiveConfig', 'ExhaustiveResult', 'FINGER_NAMES', 'Finger', 'FingerGeometry', 'FingerKinematics', 'FingerReport', 'GAConfig', 'GAResult', 'GeneticAlgorithm', 'GraspEvaluation', 'GraspQuality', 'Hand', 'HandConfig', 'HandGeometry', 'HandKinematics', 'InputError', 'LinkCounters', 'ObjectSpec', 'PhaseReport', 'PlanResult', 'PlanTiming', 'Planner', 'QualityConfig', 'RealismConfig', 'RealtimeGrant', 'RenderParams', 'SceneConfig', 'Segmentation', 'SimulationConfig', 'TimingSummary', 'Trajectory', 'TrajectoryConfig', 'TrialOutcome', 'TrialRecording', 'TrialSpec', 'VisionConfig', 'bare_sleep_loop', 'camera_profile_toml', 'default_hand_geometry', 'detect_leds', 'exhaustive_search', 'extract_contour', 'ferrari_canny_epsilon', 'find_object_seed', 'first_camera_frame', 'frame_for_outline', 'object_names', 'object_spec', 'parse_udp_url', 'plan_trajectories', 'random_trial', 'read_image', 'render_object', 'run_controller', 'run_trial', 'segment', 'solve_forces', 'to_grey', 'write_image']
+__all__: list[str] = ['BareLoopResult', 'CameraConfig', 'CameraFaults', 'CameraModel', 'Config', 'ConfigError', 'Contour', 'ControllerResult', 'DriverConfig', 'Error', 'ExecutionConfig', 'ExecutionReport', 'ExhaustiveConfig', 'ExhaustiveResult', 'FINGER_NAMES', 'Finger', 'FingerConfig', 'FingerGeometry', 'FingerKinematics', 'FingerReport', 'GAConfig', 'GAResult', 'GeneticAlgorithm', 'GraspEvaluation', 'GraspQuality', 'Hand', 'HandConfig', 'HandGeometry', 'HandKinematics', 'InputError', 'LinkCounters', 'ObjectSpec', 'PhaseReport', 'PlanResult', 'PlanTiming', 'Planner', 'QualityConfig', 'RealismConfig', 'RealtimeGrant', 'RenderParams', 'SceneConfig', 'Segmentation', 'SimulationConfig', 'TimingSummary', 'Trajectory', 'TrajectoryConfig', 'TrialOutcome', 'TrialRecording', 'TrialSpec', 'VisionConfig', 'bare_sleep_loop', 'camera_profile_toml', 'config_fields', 'config_sections', 'default_hand_geometry', 'detect_leds', 'exhaustive_search', 'extract_contour', 'ferrari_canny_epsilon', 'find_object_seed', 'first_camera_frame', 'frame_for_outline', 'object_names', 'object_spec', 'parse_udp_url', 'plan_trajectories', 'random_trial', 'read_image', 'render_object', 'run_controller', 'run_trial', 'segment', 'solve_forces', 'to_grey', 'write_image']
 class Error(RuntimeError):
     pass
 class InputError(Error):
@@ -15,277 +15,507 @@ class ConfigError(Error):
     pass
 class VisionConfig:
     """
-    [vision] section: segmentation and contour (pixels).
+    [vision] section: one attribute per key (docs/configuration.md).
     """
-    fill_holes: bool
-    flood_range: str
     def __init__(self) -> None:
         ...
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The section's keys and values (an unset optional is None).
+        """
     @property
     def band_px(self) -> float:
-        ...
+        """
+        `vision.band_px`: number from 1.0 to 10.0 (px): the sub-pixel edge is searched within this distance of the mask's edge
+        """
     @band_px.setter
-    def band_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def band_px(self, arg1: typing.Any) -> None:
         ...
     @property
     def connectivity(self) -> int:
-        ...
+        """
+        `vision.connectivity`: one of 4/8: neighbours of a pixel in the flood fill
+        """
     @connectivity.setter
-    def connectivity(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def connectivity(self, arg1: typing.Any) -> None:
         ...
     @property
     def edge_reach_px(self) -> int:
-        ...
+        """
+        `vision.edge_reach_px`: integer from 0.0 to 20.0 (px): after the flood fill the region grows by up to this many pixels into the pixels whose smoothed grey is still on the object's side of the level halfway between the object's median grey and the background's (a ring 3–6 px outside the region), so that the edge is where the object meets the background, not where its texture changes; 0 turns it off
+        """
     @edge_reach_px.setter
-    def edge_reach_px(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def edge_reach_px(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def fill_holes(self) -> bool:
+        """
+        `vision.fill_holes`: True or False: fill the region's holes (print, texture, highlights inside the object), so that the centre of mass is that of the outline's area; false keeps the paper's region with its holes
+        """
+    @fill_holes.setter
+    def fill_holes(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def flood_range(self) -> str:
+        """
+        `vision.flood_range`: one of fixed/floating: `"fixed"`: `I_ref` is the seed's grey; `"floating"`: the neighbour's (region growing may then drift along gradients)
+        """
+    @flood_range.setter
+    def flood_range(self, arg1: typing.Any) -> None:
         ...
     @property
     def flood_tolerance(self) -> int:
-        ...
+        """
+        `vision.flood_tolerance`: integer from 0.0 to 255.0 (grey levels): a pixel joins the region when `|I − I_ref| ≤ tolerance`
+        """
     @flood_tolerance.setter
-    def flood_tolerance(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def flood_tolerance(self, arg1: typing.Any) -> None:
         ...
     @property
     def median_size(self) -> int:
-        ...
+        """
+        `vision.median_size`: odd integer from 1.0 to 31.0 (px): the median filter that cleans the region's mask (holes, specks); 1 turns it off
+        """
     @median_size.setter
-    def median_size(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def median_size(self, arg1: typing.Any) -> None:
         ...
     @property
     def min_area_px(self) -> int:
-        ...
+        """
+        `vision.min_area_px`: integer from 1.0 to 2147483647.0 (px²): smaller regions are refused as too small to grasp
+        """
     @min_area_px.setter
-    def min_area_px(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def min_area_px(self, arg1: typing.Any) -> None:
         ...
     @property
     def normal_width_px(self) -> float:
-        ...
+        """
+        `vision.normal_width_px`: number from more than 0.0 to 200.0 (px): the tangent at a sample is the chord over this much arc length; the normal is it rotated outward
+        """
     @normal_width_px.setter
-    def normal_width_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def normal_width_px(self, arg1: typing.Any) -> None:
         ...
     @property
     def sample_spacing_px(self) -> float:
-        ...
+        """
+        `vision.sample_spacing_px`: number from 0.1 to 1000.0 (px): arc-length spacing of the contour samples; an outline may have at most 20000 samples
+        """
     @sample_spacing_px.setter
-    def sample_spacing_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def sample_spacing_px(self, arg1: typing.Any) -> None:
         ...
     @property
     def seed_window_px(self) -> int:
-        ...
+        """
+        `vision.seed_window_px`: odd integer from 1.0 to 31.0 (px): with `flood_range = "fixed"` the flood's reference grey `I_ref` is the median of this window at the seed, so a seed on a line of print still grows the object (1: the seed pixel's grey, as in the paper)
+        """
     @seed_window_px.setter
-    def seed_window_px(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def seed_window_px(self, arg1: typing.Any) -> None:
         ...
     @property
     def smoothing_sigma_px(self) -> float:
-        ...
+        """
+        `vision.smoothing_sigma_px`: number from 0.0 to 10.0 (px): Gaussian smoothing of the grey levels before the sub-pixel edge (0: none)
+        """
     @smoothing_sigma_px.setter
-    def smoothing_sigma_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def smoothing_sigma_px(self, arg1: typing.Any) -> None:
         ...
     @property
     def working_size_px(self) -> int:
-        ...
+        """
+        `vision.working_size_px`: integer from 160.0 to 100000.0, or 0 (off) (px): an image whose larger side is at least twice this is segmented on a level reduced by the largest integer factor `f` that keeps that side at least `working_size_px` (3840 × 2880: 6, 640 × 480; 800 × 600 and anything under 1280 px: not reduced; each level pixel the mean of an `f × f` block), and its contour is refined at full resolution along each sample's normal; the other `[vision]` lengths and `min_area_px` are then in the level's pixels (the contour keeps about the samples of a `working_size_px` image). An unreduced image is segmented as before, identically; 0 never reduces
+        """
     @working_size_px.setter
-    def working_size_px(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def working_size_px(self, arg1: typing.Any) -> None:
         ...
-class HandConfig:
+class FingerConfig:
     """
-    [hand] section (per-finger overrides only through TOML or a dict).
+    [hand.thumb], [hand.index], [hand.middle], [hand.ring]: one finger's overrides of the default hand (docs/configuration.md); HandConfig's attributes of those names.
     """
-    def __init__(self) -> None:
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The section's keys and values (an unset optional is None).
+        """
+    @property
+    def range_centre_px(self) -> tuple[float, float] | None:
+        """
+        `hand.<finger>.range_centre_px`: point (x, y), or None (unset) (px): `[x, y]` the range centre `d_i` (the default polygon moves with it)
+        """
+    @range_centre_px.setter
+    def range_centre_px(self, arg1: typing.Any) -> None:
         ...
     @property
-    def force_limit(self) -> float:
-        ...
-    @force_limit.setter
-    def force_limit(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def range_polygon_px(self) -> list[tuple[float, float]] | None:
+        """
+        `hand.<finger>.range_polygon_px`: list of points [(x, y), ...], or None (unset) (px): `[[x, y], …]` the range's boundary (at least 3 points enclosing an area; must contain the centre)
+        """
+    @range_polygon_px.setter
+    def range_polygon_px(self, arg1: typing.Any) -> None:
         ...
     @property
-    def range_scale(self) -> float:
-        ...
-    @range_scale.setter
-    def range_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def start_px(self) -> tuple[float, float] | None:
+        """
+        `hand.<finger>.start_px`: point (x, y), or None (unset) (px): `[x, y]` fingertip position before the grasp
+        """
+    @start_px.setter
+    def start_px(self, arg1: typing.Any) -> None:
         ...
     @property
     def tip_radius_px(self) -> float | None:
-        ...
+        """
+        `hand.<finger>.tip_radius_px`: number from more than 0.0 to 10000000.0, or None (unset) (px): this finger's fingertip radius
+        """
     @tip_radius_px.setter
-    def tip_radius_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+    def tip_radius_px(self, arg1: typing.Any) -> None:
+        ...
+class HandConfig:
+    """
+    [hand] section: one attribute per key (docs/configuration.md).
+    """
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The section's keys and values (an unset optional is None).
+        """
+    @property
+    def force_limit(self) -> float:
+        """
+        `hand.force_limit`: number of at least more than 0.0: largest force of fingers 1–3 as a ratio to the thumb's (`m0 = 1`); g1 is 0 above it
+        """
+    @force_limit.setter
+    def force_limit(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def index(self) -> FingerConfig:
+        """
+        [hand.index]: this finger's overrides.
+        """
+    @property
+    def middle(self) -> FingerConfig:
+        """
+        [hand.middle]: this finger's overrides.
+        """
+    @property
+    def range_scale(self) -> float:
+        """
+        `hand.range_scale`: number from more than 0.0 to 100.0: scales the default ranges' extents
+        """
+    @range_scale.setter
+    def range_scale(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def ring(self) -> FingerConfig:
+        """
+        [hand.ring]: this finger's overrides.
+        """
+    @property
+    def thumb(self) -> FingerConfig:
+        """
+        [hand.thumb]: this finger's overrides.
+        """
+    @property
+    def tip_radius_px(self) -> float | None:
+        """
+        `hand.tip_radius_px`: number from more than 0.0 to 10000000.0, or None (unset) (px): fingertip radius of all fingers (g5, trajectories); unset: 2.5 % of the frame's smaller side
+        """
+    @tip_radius_px.setter
+    def tip_radius_px(self, arg1: typing.Any) -> None:
         ...
 class QualityConfig:
     """
-    [quality] section.
+    [quality] section: one attribute per key (docs/configuration.md).
     """
-    fingertip_fit: bool
-    force_model: str
-    require_force_closure: bool
     def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
         ...
     def apply_preset(self, name: str) -> None:
         """
         Resets the section to the preset "default" or "paper".
+        """
+    def to_dict(self) -> dict:
+        """
+        The section's keys and values (an unset optional is None).
         """
     @property
     def eps(self) -> float:
-        ...
+        """
+        `quality.eps`: number of at least more than 0.0: g3's guard against division by zero
+        """
     @eps.setter
-    def eps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def eps(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def fingertip_fit(self) -> bool:
+        """
+        `quality.fingertip_fit`: True or False: g5 is also 0 when a fingertip touching at its contact would cut into the object elsewhere (a concave corner narrower than the fingertip): docs/design-decisions.md
+        """
+    @fingertip_fit.setter
+    def fingertip_fit(self, arg1: typing.Any) -> None:
         ...
     @property
     def fingertip_fit_tolerance_px(self) -> float:
-        ...
+        """
+        `quality.fingertip_fit_tolerance_px`: number of at least 0.0 (px): overlap allowed before such a contact counts as unreachable
+        """
     @fingertip_fit_tolerance_px.setter
-    def fingertip_fit_tolerance_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def fingertip_fit_tolerance_px(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def force_model(self) -> str:
+        """
+        `quality.force_model`: one of paper/relaxed: `"paper"`: `m2 = m3`, a 2×2 solve; `"relaxed"`: `m1, m2, m3 ≥ 0` minimising `Σ(m_i − ½)²` subject to equilibrium (closed form: the minimum-norm solution moved along the null space to the nearest feasible point)
+        """
+    @force_model.setter
+    def force_model(self, arg1: typing.Any) -> None:
         ...
     @property
     def friction(self) -> float:
-        ...
+        """
+        `quality.friction`: number from 0.0 to 10.0: Coulomb friction coefficient μ between fingertip and object for the Ferrari–Canny ε reported beside Q (`grasp.epsilon`; docs/design-decisions.md, "Force closure")
+        """
     @friction.setter
-    def friction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def friction(self, arg1: typing.Any) -> None:
         ...
     @property
     def preset(self) -> str:
+        """
+        `quality.preset`: one of default/paper: applied first, whatever its place in the section; the section's other keys override it. `"paper"` sets `require_force_closure = false` (Q alone, as the paper) Read-only: apply_preset() sets it.
+        """
+    @property
+    def require_force_closure(self) -> bool:
+        """
+        `quality.require_force_closure`: True or False: the search returns a force-closure grasp (ε > 0) whenever it finds one; when it finds none, the best-Q grasp with ε = 0 and a one-line warning (`warning` in the JSON, on stderr from `vgrasp plan`). `feasible` and the exit codes still mean Q > 0
+        """
+    @require_force_closure.setter
+    def require_force_closure(self, arg1: typing.Any) -> None:
         ...
 class GAConfig:
     """
-    [ga] section.
+    [ga] section: one attribute per key (docs/configuration.md).
     """
-    elitism: bool
-    init: str
-    polish: bool
     def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
         ...
     def apply_preset(self, name: str) -> None:
         """
         Resets the section to the preset "default" or "paper".
         """
+    def to_dict(self) -> dict:
+        """
+        The section's keys and values (an unset optional is None).
+        """
     @property
     def elite_separation(self) -> float:
-        ...
+        """
+        `ga.elite_separation`: number from 0.0 to 0.5 (s): s distance (0.02: 2 % of the perimeter) that makes two elites distinct
+        """
     @elite_separation.setter
-    def elite_separation(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def elite_separation(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def elitism(self) -> bool:
+        """
+        `ga.elitism`: True or False: carry the best individual over unchanged (false: the paper's best of the final population)
+        """
+    @elitism.setter
+    def elitism(self, arg1: typing.Any) -> None:
         ...
     @property
     def extrapolation_beta(self) -> float:
-        ...
+        """
+        `ga.extrapolation_beta`: number of at least more than 0.0: β of the extrapolation
+        """
     @extrapolation_beta.setter
-    def extrapolation_beta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def extrapolation_beta(self, arg1: typing.Any) -> None:
         ...
     @property
     def generations(self) -> int:
-        ...
+        """
+        `ga.generations`: integer from 0.0 to 1000000.0: generations after the initial population
+        """
     @generations.setter
-    def generations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def generations(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def init(self) -> str:
+        """
+        `ga.init`: one of range/uniform: `"range"`: each gene of the initial population is drawn from the contour samples inside that finger's range where its fingertip fits (all in-range samples when it fits nowhere); `"uniform"`: on all of [0, 1)
+        """
+    @init.setter
+    def init(self, arg1: typing.Any) -> None:
         ...
     @property
     def islands(self) -> int:
-        ...
+        """
+        `ga.islands`: integer from 1.0 to 500000.0: sub-populations (at most population / 2) that evolve apart, each with its own selection and elite: restarts within one run and the same evaluation budget; 1 is the paper's single population
+        """
     @islands.setter
-    def islands(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def islands(self, arg1: typing.Any) -> None:
         ...
     @property
     def migration_interval(self) -> int:
-        ...
+        """
+        `ga.migration_interval`: integer from 1.0 to 2147483647.0: every this many generations a copy of each island's best replaces the worst of the next island (a ring)
+        """
     @migration_interval.setter
-    def migration_interval(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def migration_interval(self, arg1: typing.Any) -> None:
         ...
     @property
     def mutation_sigma(self) -> float:
-        ...
+        """
+        `ga.mutation_sigma`: number from more than 0.0 to 1.0 (s): standard deviation of each gene's step in the first generation (0.03: 3 % of the perimeter)
+        """
     @mutation_sigma.setter
-    def mutation_sigma(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mutation_sigma(self, arg1: typing.Any) -> None:
         ...
     @property
     def mutation_sigma_final(self) -> float:
-        ...
+        """
+        `ga.mutation_sigma_final`: number from more than 0.0 to 1.0 (s): σ of the last generation; σ falls geometrically from `mutation_sigma` (equal values: a constant step)
+        """
     @mutation_sigma_final.setter
-    def mutation_sigma_final(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mutation_sigma_final(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def polish(self) -> bool:
+        """
+        `ga.polish`: True or False: refine the GA's best individual by a compass search along each gene (steps of 4 down to ¼ contour sample, improvements only, at most a few hundred evaluations); not in the paper — false returns the GA's individual untouched. The plan's JSON reports both (`ga.ga_quality`, `ga.best_quality`)
+        """
+    @polish.setter
+    def polish(self, arg1: typing.Any) -> None:
         ...
     @property
     def polish_elites(self) -> int:
-        ...
+        """
+        `ga.polish_elites`: integer from 1.0 to 64.0: the polish starts from the best individual and from up to this many − 1 more of the final population, in order of fitness, each differing from those taken (some contact more than `elite_separation` apart), and keeps the best; 1: the best alone
+        """
     @polish_elites.setter
-    def polish_elites(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def polish_elites(self, arg1: typing.Any) -> None:
         ...
     @property
     def population(self) -> int:
-        ...
+        """
+        `ga.population`: integer from 1.0 to 1000000.0: individuals: at least 2, and 2 per island (`population × (generations + 1)` at most 1e8 evaluations)
+        """
     @population.setter
-    def population(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def population(self, arg1: typing.Any) -> None:
         ...
     @property
     def preset(self) -> str:
-        ...
+        """
+        `ga.preset`: one of default/paper: applied first, the section's other keys override it. `"paper"`: `islands = 1`, `polish_elites = 1` — the paper's operators and fitness-proportional selection at the rates above, with the polish of the best alone Read-only: apply_preset() sets it.
+        """
     @property
     def random_seed(self) -> int:
-        ...
+        """
+        `ga.random_seed`: integer from 0 to 2**63 - 1: the same seed gives the same result on every run of a build (the generator is xoshiro256** with Marsaglia's polar method, written in the project)
+        """
     @random_seed.setter
-    def random_seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def random_seed(self, arg1: typing.Any) -> None:
         ...
     @property
     def rate_crossover(self) -> float:
-        ...
+        """
+        `ga.rate_crossover`: number of at least 0.0: one-point crossover, point p ∈ {0, 1, 2}, two children
+        """
     @rate_crossover.setter
-    def rate_crossover(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def rate_crossover(self, arg1: typing.Any) -> None:
         ...
     @property
     def rate_extrapolation(self) -> float:
-        ...
+        """
+        `ga.rate_extrapolation`: number of at least 0.0: `s_x + β (s_x − s_y)` along the shortest arc, `s_x` the fitter; equal fitness → mutation of `s_x`
+        """
     @rate_extrapolation.setter
-    def rate_extrapolation(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def rate_extrapolation(self, arg1: typing.Any) -> None:
         ...
     @property
     def rate_interpolation(self) -> float:
-        ...
+        """
+        `ga.rate_interpolation`: number of at least 0.0: periodic midpoint of two parents
+        """
     @rate_interpolation.setter
-    def rate_interpolation(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def rate_interpolation(self, arg1: typing.Any) -> None:
         ...
     @property
     def rate_mutation(self) -> float:
-        ...
+        """
+        `ga.rate_mutation`: number of at least 0.0: Gaussian step on all four genes, wrapped into [0, 1)
+        """
     @rate_mutation.setter
-    def rate_mutation(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def rate_mutation(self, arg1: typing.Any) -> None:
         ...
     @property
     def rate_replication(self) -> float:
-        ...
+        """
+        `ga.rate_replication`: number of at least 0.0: relative weight of each operator (the five are normalised to sum 1; at least one positive): a copy
+        """
     @rate_replication.setter
-    def rate_replication(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def rate_replication(self, arg1: typing.Any) -> None:
         ...
 class ExhaustiveConfig:
     """
-    [exhaustive] section.
+    [exhaustive] section: one attribute per key (docs/configuration.md).
     """
     def __init__(self) -> None:
         ...
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The section's keys and values (an unset optional is None).
+        """
     @property
     def samples(self) -> int:
-        ...
+        """
+        `exhaustive.samples`: integer from 4.0 to 512.0: N samples per finger, `s = k / N`, restricted to those inside the finger's range
+        """
     @samples.setter
-    def samples(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def samples(self, arg1: typing.Any) -> None:
         ...
 class TrajectoryConfig:
     """
-    [trajectory] section (pixels).
+    [trajectory] section: one attribute per key (docs/configuration.md).
     """
     def __init__(self) -> None:
         ...
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The section's keys and values (an unset optional is None).
+        """
     @property
     def approach_distance_px(self) -> float:
-        ...
+        """
+        `trajectory.approach_distance_px`: number from more than 0.0 to 10000000.0 (px): length of the straight final approach along the force direction (shortened, down to 0.7⁷ of it, where the object's shape leaves no room)
+        """
     @approach_distance_px.setter
-    def approach_distance_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def approach_distance_px(self, arg1: typing.Any) -> None:
         ...
     @property
     def clearance_px(self) -> float:
-        ...
+        """
+        `trajectory.clearance_px`: number from 0.0 to 10000000.0 (px): gap kept between the fingertip's surface and the object on the way to the pre-contact point
+        """
     @clearance_px.setter
-    def clearance_px(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def clearance_px(self, arg1: typing.Any) -> None:
         ...
     @property
     def points(self) -> int:
-        ...
+        """
+        `trajectory.points`: integer from 8.0 to 100000.0: samples of each trajectory
+        """
     @points.setter
-    def points(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def points(self, arg1: typing.Any) -> None:
         ...
 class SimulationConfig:
     """
@@ -302,7 +532,7 @@ class SimulationConfig:
     @property
     def arm_kp(self) -> float:
         """
-        `simulation.arm_kp`: number from 100.0 to 1000000.0
+        `simulation.arm_kp`: number from 100.0 to 1000000.0 (N/m): lift axis stiffness, N/m (100–1e6; the hand's weight is fed forward)
         """
     @arm_kp.setter
     def arm_kp(self, arg1: typing.Any) -> None:
@@ -310,7 +540,7 @@ class SimulationConfig:
     @property
     def contact_timeconst_s(self) -> float:
         """
-        `simulation.contact_timeconst_s`: number from 0.0002 to 0.1
+        `simulation.contact_timeconst_s`: number from 0.0002 to 0.1 (s): MuJoCo `solref` time constant of the contacts, fingertip–object and object–table (at least twice `timestep_s`)
         """
     @contact_timeconst_s.setter
     def contact_timeconst_s(self, arg1: typing.Any) -> None:
@@ -318,7 +548,7 @@ class SimulationConfig:
     @property
     def joint_damping(self) -> float:
         """
-        `simulation.joint_damping`: number from 0.0 to 1000.0
+        `simulation.joint_damping`: number from 0.0 to 1000.0 (N m s/rad): viscous damping of each finger joint
         """
     @joint_damping.setter
     def joint_damping(self, arg1: typing.Any) -> None:
@@ -326,7 +556,7 @@ class SimulationConfig:
     @property
     def link_mass_g(self) -> float:
         """
-        `simulation.link_mass_g`: number from 0.01 to 10000.0
+        `simulation.link_mass_g`: number from 0.01 to 10000.0 (g): mass of each finger link
         """
     @link_mass_g.setter
     def link_mass_g(self, arg1: typing.Any) -> None:
@@ -334,7 +564,7 @@ class SimulationConfig:
     @property
     def noslip_iterations(self) -> int:
         """
-        `simulation.noslip_iterations`: integer from 0.0 to 1000.0
+        `simulation.noslip_iterations`: integer from 0.0 to 1000.0: MuJoCo's no-slip solver passes; with the elliptic cone they keep a fingertip grasp from creeping
         """
     @noslip_iterations.setter
     def noslip_iterations(self, arg1: typing.Any) -> None:
@@ -342,7 +572,7 @@ class SimulationConfig:
     @property
     def object_friction(self) -> float | None:
         """
-        `simulation.object_friction`: number from 0.01 to 5.0, or None (unset)
+        `simulation.object_friction`: number from 0.01 to 5.0, or None (unset): overrides the object's documented fingertip friction
         """
     @object_friction.setter
     def object_friction(self, arg1: typing.Any) -> None:
@@ -350,7 +580,7 @@ class SimulationConfig:
     @property
     def object_height_mm(self) -> float | None:
         """
-        `simulation.object_height_mm`: number from 0.5 to 1000.0, or None (unset)
+        `simulation.object_height_mm`: number from 0.5 to 1000.0, or None (unset) (mm): overrides the paper object's documented height (docs/objects.md); unset: documented
         """
     @object_height_mm.setter
     def object_height_mm(self, arg1: typing.Any) -> None:
@@ -358,7 +588,7 @@ class SimulationConfig:
     @property
     def object_mass_g(self) -> float | None:
         """
-        `simulation.object_mass_g`: number from 0.1 to 100000.0, or None (unset)
+        `simulation.object_mass_g`: number from 0.1 to 100000.0, or None (unset) (g): overrides the object's documented mass
         """
     @object_mass_g.setter
     def object_mass_g(self, arg1: typing.Any) -> None:
@@ -366,7 +596,7 @@ class SimulationConfig:
     @property
     def servo_kp(self) -> float:
         """
-        `simulation.servo_kp`: number from 0.1 to 100.0
+        `simulation.servo_kp`: number from 0.1 to 100.0 (N m/rad): joint position servo stiffness
         """
     @servo_kp.setter
     def servo_kp(self, arg1: typing.Any) -> None:
@@ -374,7 +604,7 @@ class SimulationConfig:
     @property
     def table_friction(self) -> float:
         """
-        `simulation.table_friction`: number from 0.0 to 5.0
+        `simulation.table_friction`: number from 0.0 to 5.0: object–table friction
         """
     @table_friction.setter
     def table_friction(self, arg1: typing.Any) -> None:
@@ -382,7 +612,7 @@ class SimulationConfig:
     @property
     def timestep_s(self) -> float:
         """
-        `simulation.timestep_s`: number from 0.0001 to 0.01
+        `simulation.timestep_s`: number from 0.0001 to 0.01 (s): physics step; one control cycle is one step
         """
     @timestep_s.setter
     def timestep_s(self, arg1: typing.Any) -> None:
@@ -390,7 +620,7 @@ class SimulationConfig:
     @property
     def touch_noise_n(self) -> float:
         """
-        `simulation.touch_noise_n`: number from 0.0 to 1.0
+        `simulation.touch_noise_n`: number from 0.0 to 1.0 (N): Gaussian noise on each tactile reading
         """
     @touch_noise_n.setter
     def touch_noise_n(self, arg1: typing.Any) -> None:
@@ -410,7 +640,7 @@ class CameraConfig:
     @property
     def background_level(self) -> float:
         """
-        `camera.background_level`: number from 0.0 to 255.0
+        `camera.background_level`: number from 0.0 to 255.0 (grey levels): the lit table around the object
         """
     @background_level.setter
     def background_level(self, arg1: typing.Any) -> None:
@@ -418,7 +648,7 @@ class CameraConfig:
     @property
     def blur_sigma_px(self) -> float:
         """
-        `camera.blur_sigma_px`: number from 0.0 to 10.0
+        `camera.blur_sigma_px`: number from 0.0 to 10.0 (px): optical blur
         """
     @blur_sigma_px.setter
     def blur_sigma_px(self, arg1: typing.Any) -> None:
@@ -426,7 +656,7 @@ class CameraConfig:
     @property
     def distance_jitter_mm(self) -> float:
         """
-        `camera.distance_jitter_mm`: number from 0.0 to 1000.0
+        `camera.distance_jitter_mm`: number from 0.0 to 1000.0 (mm): ± uniform (less than half the distance)
         """
     @distance_jitter_mm.setter
     def distance_jitter_mm(self, arg1: typing.Any) -> None:
@@ -434,7 +664,7 @@ class CameraConfig:
     @property
     def distance_mm(self) -> float:
         """
-        `camera.distance_mm`: number from 50.0 to 10000.0
+        `camera.distance_mm`: number from 50.0 to 10000.0 (mm): nominal distance from the optical centre to the aim point on the table, along the axis
         """
     @distance_mm.setter
     def distance_mm(self, arg1: typing.Any) -> None:
@@ -442,7 +672,7 @@ class CameraConfig:
     @property
     def distortion_max(self) -> float:
         """
-        `camera.distortion_max`: number from 0.0 to 0.2
+        `camera.distortion_max`: number from 0.0 to 0.2: radial lens distortion at the image corner, ± this fraction of its radius
         """
     @distortion_max.setter
     def distortion_max(self, arg1: typing.Any) -> None:
@@ -450,7 +680,7 @@ class CameraConfig:
     @property
     def fingertip_level(self) -> float:
         """
-        `camera.fingertip_level`: number from 0.0 to 255.0
+        `camera.fingertip_level`: number from 0.0 to 255.0 (grey levels): the fingertips' silhouettes
         """
     @fingertip_level.setter
     def fingertip_level(self, arg1: typing.Any) -> None:
@@ -458,7 +688,7 @@ class CameraConfig:
     @property
     def flicker(self) -> float:
         """
-        `camera.flicker`: number from 0.0 to 0.5
+        `camera.flicker`: number from 0.0 to 0.5: frame-to-frame light change, ± this fraction
         """
     @flicker.setter
     def flicker(self, arg1: typing.Any) -> None:
@@ -466,7 +696,7 @@ class CameraConfig:
     @property
     def focal_jitter(self) -> float:
         """
-        `camera.focal_jitter`: number from 0.0 to 0.5
+        `camera.focal_jitter`: number from 0.0 to 0.5: relative ±
         """
     @focal_jitter.setter
     def focal_jitter(self, arg1: typing.Any) -> None:
@@ -474,7 +704,7 @@ class CameraConfig:
     @property
     def focal_px(self) -> float:
         """
-        `camera.focal_px`: number from 10.0 to 1000000.0
+        `camera.focal_px`: number from 10.0 to 1000000.0 (px): nominal focal length: 3.2 px/mm on the table at 500 mm
         """
     @focal_px.setter
     def focal_px(self, arg1: typing.Any) -> None:
@@ -482,7 +712,7 @@ class CameraConfig:
     @property
     def hand_silhouette(self) -> bool:
         """
-        `camera.hand_silhouette`: True or False
+        `camera.hand_silhouette`: True or False: draw the finger links as the camera sees them from below
         """
     @hand_silhouette.setter
     def hand_silhouette(self, arg1: typing.Any) -> None:
@@ -490,7 +720,7 @@ class CameraConfig:
     @property
     def height(self) -> int:
         """
-        `camera.height`: integer from 64.0 to 8192.0
+        `camera.height`: integer from 64.0 to 8192.0 (px): image height
         """
     @height.setter
     def height(self, arg1: typing.Any) -> None:
@@ -498,7 +728,7 @@ class CameraConfig:
     @property
     def led_bloom_gain(self) -> float:
         """
-        `camera.led_bloom_gain`: number from 0.0 to 4.0
+        `camera.led_bloom_gain`: number from 0.0 to 4.0: the halo's peak as a fraction of `led_level`
         """
     @led_bloom_gain.setter
     def led_bloom_gain(self, arg1: typing.Any) -> None:
@@ -506,7 +736,7 @@ class CameraConfig:
     @property
     def led_bloom_px(self) -> float:
         """
-        `camera.led_bloom_px`: number from 0.0 to 20.0
+        `camera.led_bloom_px`: number from 0.0 to 20.0 (px): an over-exposed LED's halo: Gaussian σ beyond its rim; 0: none
         """
     @led_bloom_px.setter
     def led_bloom_px(self, arg1: typing.Any) -> None:
@@ -514,7 +744,7 @@ class CameraConfig:
     @property
     def led_level(self) -> float:
         """
-        `camera.led_level`: number from 0.0 to 255.0
+        `camera.led_level`: number from 0.0 to 255.0 (grey levels): a fingertip LED's disc
         """
     @led_level.setter
     def led_level(self, arg1: typing.Any) -> None:
@@ -522,7 +752,7 @@ class CameraConfig:
     @property
     def led_radius_mm(self) -> float:
         """
-        `camera.led_radius_mm`: number from 0.1 to 20.0
+        `camera.led_radius_mm`: number from 0.1 to 20.0 (mm): fingertip LED
         """
     @led_radius_mm.setter
     def led_radius_mm(self, arg1: typing.Any) -> None:
@@ -530,7 +760,7 @@ class CameraConfig:
     @property
     def light_gradient_max(self) -> float:
         """
-        `camera.light_gradient_max`: number from 0.0 to 0.5
+        `camera.light_gradient_max`: number from 0.0 to 0.5: light gradient across the image, drawn per camera up to ± this
         """
     @light_gradient_max.setter
     def light_gradient_max(self, arg1: typing.Any) -> None:
@@ -538,7 +768,7 @@ class CameraConfig:
     @property
     def link_level(self) -> float:
         """
-        `camera.link_level`: number from 0.0 to 255.0
+        `camera.link_level`: number from 0.0 to 255.0 (grey levels): grey level of the links' silhouettes
         """
     @link_level.setter
     def link_level(self, arg1: typing.Any) -> None:
@@ -546,7 +776,7 @@ class CameraConfig:
     @property
     def mirror(self) -> bool:
         """
-        `camera.mirror`: True or False
+        `camera.mirror`: True or False: a mirror in the optical path (the image Jacobians then have negative determinants)
         """
     @mirror.setter
     def mirror(self, arg1: typing.Any) -> None:
@@ -554,7 +784,7 @@ class CameraConfig:
     @property
     def mirror_probability(self) -> float:
         """
-        `camera.mirror_probability`: number from 0.0 to 1.0
+        `camera.mirror_probability`: number from 0.0 to 1.0: chance a trial's camera is mirrored when `mirror` is false
         """
     @mirror_probability.setter
     def mirror_probability(self, arg1: typing.Any) -> None:
@@ -562,7 +792,7 @@ class CameraConfig:
     @property
     def noise_sigma(self) -> float:
         """
-        `camera.noise_sigma`: number from 0.0 to 60.0
+        `camera.noise_sigma`: number from 0.0 to 60.0 (grey levels): sensor noise, grey levels
         """
     @noise_sigma.setter
     def noise_sigma(self, arg1: typing.Any) -> None:
@@ -570,7 +800,7 @@ class CameraConfig:
     @property
     def object_level(self) -> float:
         """
-        `camera.object_level`: number from 0.0 to 255.0
+        `camera.object_level`: number from 0.0 to 255.0 (grey levels): the object's grey (dark: seen through the table)
         """
     @object_level.setter
     def object_level(self, arg1: typing.Any) -> None:
@@ -578,7 +808,7 @@ class CameraConfig:
     @property
     def principal_jitter_px(self) -> float:
         """
-        `camera.principal_jitter_px`: number from 0.0 to 1000.0
+        `camera.principal_jitter_px`: number from 0.0 to 1000.0 (px): ± on the principal point
         """
     @principal_jitter_px.setter
     def principal_jitter_px(self, arg1: typing.Any) -> None:
@@ -586,7 +816,7 @@ class CameraConfig:
     @property
     def shift_max_mm(self) -> float:
         """
-        `camera.shift_max_mm`: number from 0.0 to 200.0
+        `camera.shift_max_mm`: number from 0.0 to 200.0 (mm): aim point off the hand's centre, ± in x and y
         """
     @shift_max_mm.setter
     def shift_max_mm(self, arg1: typing.Any) -> None:
@@ -594,7 +824,7 @@ class CameraConfig:
     @property
     def tilt_max_deg(self) -> float:
         """
-        `camera.tilt_max_deg`: number from 0.0 to 30.0
+        `camera.tilt_max_deg`: number from 0.0 to 30.0 (°): optical axis off vertical, up to this
         """
     @tilt_max_deg.setter
     def tilt_max_deg(self, arg1: typing.Any) -> None:
@@ -602,7 +832,7 @@ class CameraConfig:
     @property
     def vignette(self) -> float:
         """
-        `camera.vignette`: number from 0.0 to 0.9
+        `camera.vignette`: number from 0.0 to 0.9: the table's light falls off by this fraction to the image corner
         """
     @vignette.setter
     def vignette(self, arg1: typing.Any) -> None:
@@ -610,7 +840,7 @@ class CameraConfig:
     @property
     def width(self) -> int:
         """
-        `camera.width`: integer from 64.0 to 8192.0
+        `camera.width`: integer from 64.0 to 8192.0 (px): image width
         """
     @width.setter
     def width(self, arg1: typing.Any) -> None:
@@ -618,7 +848,7 @@ class CameraConfig:
     @property
     def yaw_max_deg(self) -> float:
         """
-        `camera.yaw_max_deg`: number from 0.0 to 180.0
+        `camera.yaw_max_deg`: number from 0.0 to 180.0 (°): rotation about the optical axis, ±; 180 means any rotation
         """
     @yaw_max_deg.setter
     def yaw_max_deg(self, arg1: typing.Any) -> None:
@@ -638,7 +868,7 @@ class ExecutionConfig:
     @property
     def approach_distance_mm(self) -> float:
         """
-        `execution.approach_distance_mm`: number from 0.5 to 100.0
+        `execution.approach_distance_mm`: number from 0.5 to 100.0 (mm): the pre-contact point is this far out along the approach line (mapped to px through the Jacobians)
         """
     @approach_distance_mm.setter
     def approach_distance_mm(self, arg1: typing.Any) -> None:
@@ -646,7 +876,7 @@ class ExecutionConfig:
     @property
     def approach_overrun_mm(self) -> float:
         """
-        `execution.approach_overrun_mm`: number from 0.5 to 100.0
+        `execution.approach_overrun_mm`: number from 0.5 to 100.0 (mm): travel beyond the planned contact without a touch: "no contact"
         """
     @approach_overrun_mm.setter
     def approach_overrun_mm(self, arg1: typing.Any) -> None:
@@ -654,7 +884,7 @@ class ExecutionConfig:
     @property
     def approach_speed_mm_s(self) -> float:
         """
-        `execution.approach_speed_mm_s`: number from 0.1 to 500.0
+        `execution.approach_speed_mm_s`: number from 0.1 to 500.0 (mm/s): guarded approach speed
         """
     @approach_speed_mm_s.setter
     def approach_speed_mm_s(self, arg1: typing.Any) -> None:
@@ -662,7 +892,7 @@ class ExecutionConfig:
     @property
     def assumed_density_g_cm3(self) -> float:
         """
-        `execution.assumed_density_g_cm3`: number from 0.01 to 30.0
+        `execution.assumed_density_g_cm3`: number from 0.01 to 30.0 (g/cm³): weight estimate: footprint area × `assumed_height_mm` × density
         """
     @assumed_density_g_cm3.setter
     def assumed_density_g_cm3(self, arg1: typing.Any) -> None:
@@ -670,7 +900,7 @@ class ExecutionConfig:
     @property
     def assumed_friction(self) -> float:
         """
-        `execution.assumed_friction`: number from 0.01 to 5.0
+        `execution.assumed_friction`: number from 0.01 to 5.0: the friction the grip is sized for
         """
     @assumed_friction.setter
     def assumed_friction(self, arg1: typing.Any) -> None:
@@ -678,7 +908,7 @@ class ExecutionConfig:
     @property
     def assumed_height_mm(self) -> float:
         """
-        `execution.assumed_height_mm`: number from 0.5 to 1000.0
+        `execution.assumed_height_mm`: number from 0.5 to 1000.0 (mm): the object height the weight estimate assumes (the image shows only the footprint)
         """
     @assumed_height_mm.setter
     def assumed_height_mm(self, arg1: typing.Any) -> None:
@@ -686,7 +916,7 @@ class ExecutionConfig:
     @property
     def broyden(self) -> bool:
         """
-        `execution.broyden`: True or False
+        `execution.broyden`: True or False: update each Jacobian online (Broyden's rank-one update)
         """
     @broyden.setter
     def broyden(self, arg1: typing.Any) -> None:
@@ -694,7 +924,7 @@ class ExecutionConfig:
     @property
     def calibration_both_signs(self) -> bool:
         """
-        `execution.calibration_both_signs`: True or False
+        `execution.calibration_both_signs`: True or False: move − first, then measure from the start to + on each axis (both ends reached moving the same way: a drive's backlash cancels); false: + only, from the start
         """
     @calibration_both_signs.setter
     def calibration_both_signs(self, arg1: typing.Any) -> None:
@@ -702,7 +932,7 @@ class ExecutionConfig:
     @property
     def calibration_move_mm(self) -> float:
         """
-        `execution.calibration_move_mm`: number from 0.5 to 10.0
+        `execution.calibration_move_mm`: number from 0.5 to 10.0 (mm): size of each calibration move along the hand's x and y (0.5–10; a move the finger cannot make stops the trial)
         """
     @calibration_move_mm.setter
     def calibration_move_mm(self, arg1: typing.Any) -> None:
@@ -710,7 +940,7 @@ class ExecutionConfig:
     @property
     def contact_threshold_n(self) -> float:
         """
-        `execution.contact_threshold_n`: number from 0.001 to 10.0
+        `execution.contact_threshold_n`: number from 0.001 to 10.0 (N): a tactile reading above this, twice in a row, is contact
         """
     @contact_threshold_n.setter
     def contact_threshold_n(self, arg1: typing.Any) -> None:
@@ -718,7 +948,7 @@ class ExecutionConfig:
     @property
     def force_gain_mm_s_per_n(self) -> float:
         """
-        `execution.force_gain_mm_s_per_n`: number from 0.001 to 1000.0
+        `execution.force_gain_mm_s_per_n`: number from 0.001 to 1000.0 (mm/s per N): force servo: a fingertip's speed per newton of its share of the grip's error, (1 − s) × its target
         """
     @force_gain_mm_s_per_n.setter
     def force_gain_mm_s_per_n(self, arg1: typing.Any) -> None:
@@ -726,7 +956,7 @@ class ExecutionConfig:
     @property
     def force_timeout_s(self) -> float:
         """
-        `execution.force_timeout_s`: number from 0.01 to 120.0
+        `execution.force_timeout_s`: number from 0.01 to 120.0 (s): the grip must reach its target within this, else the trial stops
         """
     @force_timeout_s.setter
     def force_timeout_s(self, arg1: typing.Any) -> None:
@@ -734,7 +964,7 @@ class ExecutionConfig:
     @property
     def force_tolerance(self) -> float:
         """
-        `execution.force_tolerance`: number from 0.01 to 0.9
+        `execution.force_tolerance`: number from 0.01 to 0.9: the grip (sum of the normal-force readings over the sum of their targets) within this share of 1
         """
     @force_tolerance.setter
     def force_tolerance(self, arg1: typing.Any) -> None:
@@ -742,7 +972,7 @@ class ExecutionConfig:
     @property
     def frame_period_s(self) -> float:
         """
-        `execution.frame_period_s`: number from 0.001 to 1.0
+        `execution.frame_period_s`: number from 0.001 to 1.0 (s): camera frame / visual servo period (at least `simulation.timestep_s`)
         """
     @frame_period_s.setter
     def frame_period_s(self, arg1: typing.Any) -> None:
@@ -750,7 +980,7 @@ class ExecutionConfig:
     @property
     def grip_max_n(self) -> float:
         """
-        `execution.grip_max_n`: number from 0.01 to 100.0
+        `execution.grip_max_n`: number from 0.01 to 100.0 (N): largest target normal force of any one finger, N: below the tactile sensors' range (the `realistic` class saturates at 5 N) and the driver's force limit (8 N)
         """
     @grip_max_n.setter
     def grip_max_n(self, arg1: typing.Any) -> None:
@@ -758,7 +988,7 @@ class ExecutionConfig:
     @property
     def grip_min_n(self) -> float:
         """
-        `execution.grip_min_n`: number from 0.0 to 100.0
+        `execution.grip_min_n`: number from 0.0 to 100.0 (N): smallest grip scale, N
         """
     @grip_min_n.setter
     def grip_min_n(self, arg1: typing.Any) -> None:
@@ -766,7 +996,7 @@ class ExecutionConfig:
     @property
     def grip_safety(self) -> float:
         """
-        `execution.grip_safety`: number from 1.0 to 100.0
+        `execution.grip_safety`: number from 1.0 to 100.0: friction capacity over estimated weight (docs/execution.md says why 5)
         """
     @grip_safety.setter
     def grip_safety(self, arg1: typing.Any) -> None:
@@ -774,7 +1004,7 @@ class ExecutionConfig:
     @property
     def hold_s(self) -> float:
         """
-        `execution.hold_s`: number from 0.0 to 120.0
+        `execution.hold_s`: number from 0.0 to 120.0 (s): the object is held this long after the lift, before the manipulation
         """
     @hold_s.setter
     def hold_s(self, arg1: typing.Any) -> None:
@@ -782,7 +1012,7 @@ class ExecutionConfig:
     @property
     def lift_mm(self) -> float:
         """
-        `execution.lift_mm`: number from 5.0 to 200.0
+        `execution.lift_mm`: number from 5.0 to 200.0 (mm): pick-up height; picked up means the object's bottom above half of it
         """
     @lift_mm.setter
     def lift_mm(self, arg1: typing.Any) -> None:
@@ -790,7 +1020,7 @@ class ExecutionConfig:
     @property
     def lift_speed_mm_s(self) -> float:
         """
-        `execution.lift_speed_mm_s`: number from 1.0 to 1000.0
+        `execution.lift_speed_mm_s`: number from 1.0 to 1000.0 (mm/s): pick-up speed
         """
     @lift_speed_mm_s.setter
     def lift_speed_mm_s(self, arg1: typing.Any) -> None:
@@ -798,7 +1028,7 @@ class ExecutionConfig:
     @property
     def manip_move_s(self) -> float:
         """
-        `execution.manip_move_s`: number from 0.01 to 10.0
+        `execution.manip_move_s`: number from 0.01 to 10.0 (s): duration of each of the 12 moves (±x, ±y, ±rotation, each out and back)
         """
     @manip_move_s.setter
     def manip_move_s(self, arg1: typing.Any) -> None:
@@ -806,7 +1036,7 @@ class ExecutionConfig:
     @property
     def manip_pause_s(self) -> float:
         """
-        `execution.manip_pause_s`: number from 0.0 to 10.0
+        `execution.manip_pause_s`: number from 0.0 to 10.0 (s): pause after each move
         """
     @manip_pause_s.setter
     def manip_pause_s(self, arg1: typing.Any) -> None:
@@ -814,7 +1044,7 @@ class ExecutionConfig:
     @property
     def manip_rotation_deg(self) -> float:
         """
-        `execution.manip_rotation_deg`: number from 0.0 to 90.0
+        `execution.manip_rotation_deg`: number from 0.0 to 90.0 (°): manipulation amplitude of the ± rotations
         """
     @manip_rotation_deg.setter
     def manip_rotation_deg(self, arg1: typing.Any) -> None:
@@ -822,7 +1052,7 @@ class ExecutionConfig:
     @property
     def manip_translation_mm(self) -> float:
         """
-        `execution.manip_translation_mm`: number from 0.0 to 50.0
+        `execution.manip_translation_mm`: number from 0.0 to 50.0 (mm): manipulation amplitude of the ±x and ±y moves
         """
     @manip_translation_mm.setter
     def manip_translation_mm(self, arg1: typing.Any) -> None:
@@ -830,7 +1060,7 @@ class ExecutionConfig:
     @property
     def path_clearance_mm(self) -> float:
         """
-        `execution.path_clearance_mm`: number from 0.0 to 50.0
+        `execution.path_clearance_mm`: number from 0.0 to 50.0 (mm): gap kept between fingertip and object on the way to the preshape
         """
     @path_clearance_mm.setter
     def path_clearance_mm(self, arg1: typing.Any) -> None:
@@ -838,7 +1068,7 @@ class ExecutionConfig:
     @property
     def plan_attempts(self) -> int:
         """
-        `execution.plan_attempts`: integer from 1.0 to 100.0
+        `execution.plan_attempts`: integer from 1.0 to 100.0: GA runs (seeds `ga.random_seed`, +1, ...) until every route is clear and every contact reachable
         """
     @plan_attempts.setter
     def plan_attempts(self, arg1: typing.Any) -> None:
@@ -846,7 +1076,7 @@ class ExecutionConfig:
     @property
     def range_inset_mm(self) -> float:
         """
-        `execution.range_inset_mm`: number from 0.0 to 20.0
+        `execution.range_inset_mm`: number from 0.0 to 20.0 (mm): the planner is given each finger's model range shrunk by this on every side (0–20 mm; the sector's inward offset, `FingerKinematics.range_polygon_inset`), so that the model's error cannot put a plan beyond the real finger's reach (docs/execution.md); an inset that leaves no room around a range's centre stops the trial; an object that no grasp within the shrunk ranges reaches is planned again in the full ones
         """
     @range_inset_mm.setter
     def range_inset_mm(self, arg1: typing.Any) -> None:
@@ -854,7 +1084,7 @@ class ExecutionConfig:
     @property
     def seed(self) -> str:
         """
-        `execution.seed`: one of auto/given
+        `execution.seed`: one of auto/given: segmentation seed: `"auto"` finds it in the image; `"given"` takes the experiment's click (the object's centre as imaged)
         """
     @seed.setter
     def seed(self, arg1: typing.Any) -> None:
@@ -862,7 +1092,7 @@ class ExecutionConfig:
     @property
     def servo_gain(self) -> float:
         """
-        `execution.servo_gain`: number from 0.01 to 1.0
+        `execution.servo_gain`: number from 0.01 to 1.0: share of the image error corrected per look at the preshape (0.01–1; the next look waits until the LED stands still)
         """
     @servo_gain.setter
     def servo_gain(self, arg1: typing.Any) -> None:
@@ -870,7 +1100,7 @@ class ExecutionConfig:
     @property
     def servo_max_iterations(self) -> int:
         """
-        `execution.servo_max_iterations`: integer from 1.0 to 100000.0
+        `execution.servo_max_iterations`: integer from 1.0 to 100000.0: frames before the servo gives up
         """
     @servo_max_iterations.setter
     def servo_max_iterations(self, arg1: typing.Any) -> None:
@@ -878,7 +1108,7 @@ class ExecutionConfig:
     @property
     def servo_speed_mm_s(self) -> float:
         """
-        `execution.servo_speed_mm_s`: number from 1.0 to 1000.0
+        `execution.servo_speed_mm_s`: number from 1.0 to 1000.0 (mm/s): fastest fingertip motion under visual feedback (1–1000; a move per frame of this × `frame_period_s`)
         """
     @servo_speed_mm_s.setter
     def servo_speed_mm_s(self, arg1: typing.Any) -> None:
@@ -886,7 +1116,7 @@ class ExecutionConfig:
     @property
     def servo_tolerance_px(self) -> float:
         """
-        `execution.servo_tolerance_px`: number from 0.05 to 50.0
+        `execution.servo_tolerance_px`: number from 0.05 to 50.0 (px): the preshape is reached within this image distance
         """
     @servo_tolerance_px.setter
     def servo_tolerance_px(self, arg1: typing.Any) -> None:
@@ -894,7 +1124,7 @@ class ExecutionConfig:
     @property
     def strategy(self) -> str:
         """
-        `execution.strategy`: one of vision/tactile
+        `execution.strategy`: one of vision/tactile: what `vgrasp-controller` / `vgrasp run` execute: `"vision"` (§6) or `"tactile"` (§7.1). The controller always finds the seed itself (`seed = "given"` is refused there)
         """
     @strategy.setter
     def strategy(self, arg1: typing.Any) -> None:
@@ -902,7 +1132,7 @@ class ExecutionConfig:
     @property
     def tactile_close_speed_mm_s(self) -> float:
         """
-        `execution.tactile_close_speed_mm_s`: number from 0.1 to 500.0
+        `execution.tactile_close_speed_mm_s`: number from 0.1 to 500.0 (mm/s): closing speed
         """
     @tactile_close_speed_mm_s.setter
     def tactile_close_speed_mm_s(self, arg1: typing.Any) -> None:
@@ -910,7 +1140,7 @@ class ExecutionConfig:
     @property
     def tactile_further_mm(self) -> float:
         """
-        `execution.tactile_further_mm`: number from 0.0 to 50.0
+        `execution.tactile_further_mm`: number from 0.0 to 50.0 (mm): the fixed further distance after contact (1 mm squeezes about 3 N in all, near the vision strategy's planned grip; 3 mm squeezes 9 N)
         """
     @tactile_further_mm.setter
     def tactile_further_mm(self, arg1: typing.Any) -> None:
@@ -918,7 +1148,7 @@ class ExecutionConfig:
     @property
     def tactile_preshape_radius_mm(self) -> float:
         """
-        `execution.tactile_preshape_radius_mm`: number from 1.0 to 300.0
+        `execution.tactile_preshape_radius_mm`: number from 1.0 to 300.0 (mm): tactile baseline: fingertips start on this circle about the hand's centre
         """
     @tactile_preshape_radius_mm.setter
     def tactile_preshape_radius_mm(self, arg1: typing.Any) -> None:
@@ -938,7 +1168,7 @@ class SceneConfig:
     @property
     def camera_seed(self) -> int:
         """
-        `scene.camera_seed`: integer from 0.0 to 2147483647.0
+        `scene.camera_seed`: integer from 0.0 to 2147483647.0: draws the camera's pose and intrinsics within [camera]
         """
     @camera_seed.setter
     def camera_seed(self, arg1: typing.Any) -> None:
@@ -946,7 +1176,7 @@ class SceneConfig:
     @property
     def noise_seed(self) -> int:
         """
-        `scene.noise_seed`: integer from 0.0 to 2147483647.0
+        `scene.noise_seed`: integer from 0.0 to 2147483647.0: image and tactile noise
         """
     @noise_seed.setter
     def noise_seed(self, arg1: typing.Any) -> None:
@@ -954,7 +1184,7 @@ class SceneConfig:
     @property
     def object(self) -> str:
         """
-        `scene.object`: non-empty text
+        `scene.object`: non-empty text: a paper object's name (docs/objects.md)
         """
     @object.setter
     def object(self, arg1: typing.Any) -> None:
@@ -962,7 +1192,7 @@ class SceneConfig:
     @property
     def x_mm(self) -> float:
         """
-        `scene.x_mm`: number from -200.0 to 200.0
+        `scene.x_mm`: number from -200.0 to 200.0 (mm): the object's centroid on the table, hand frame (it must fit between the open hand's fingertips)
         """
     @x_mm.setter
     def x_mm(self, arg1: typing.Any) -> None:
@@ -970,7 +1200,7 @@ class SceneConfig:
     @property
     def y_mm(self) -> float:
         """
-        `scene.y_mm`: number from -200.0 to 200.0
+        `scene.y_mm`: number from -200.0 to 200.0 (mm): the object's centroid on the table, hand frame
         """
     @y_mm.setter
     def y_mm(self, arg1: typing.Any) -> None:
@@ -978,7 +1208,7 @@ class SceneConfig:
     @property
     def yaw_deg(self) -> float:
         """
-        `scene.yaw_deg`: number from -3600.0 to 3600.0
+        `scene.yaw_deg`: number from -3600.0 to 3600.0 (°): its rotation about the vertical
         """
     @yaw_deg.setter
     def yaw_deg(self, arg1: typing.Any) -> None:
@@ -998,7 +1228,7 @@ class DriverConfig:
     @property
     def backoff_speed_rad_s(self) -> float:
         """
-        `driver.backoff_speed_rad_s`: number from 0.001 to 100.0
+        `driver.backoff_speed_rad_s`: number from 0.001 to 100.0 (rad/s): a force-limit stop backs the offending finger off toward the open posture this fast
         """
     @backoff_speed_rad_s.setter
     def backoff_speed_rad_s(self, arg1: typing.Any) -> None:
@@ -1006,7 +1236,7 @@ class DriverConfig:
     @property
     def camera_timeout_ms(self) -> float:
         """
-        `driver.camera_timeout_ms`: number from 1.0 to 60000.0
+        `driver.camera_timeout_ms`: number from 1.0 to 60000.0 (ms): a frame not complete within this is dropped
         """
     @camera_timeout_ms.setter
     def camera_timeout_ms(self, arg1: typing.Any) -> None:
@@ -1014,7 +1244,7 @@ class DriverConfig:
     @property
     def degraded_min_share(self) -> float:
         """
-        `driver.degraded_min_share`: number from 0.0 to 1.0
+        `driver.degraded_min_share`: number from 0.0 to 1.0: valid states per cycle over a full window below this: safety stop (0 turns the rule off)
         """
     @degraded_min_share.setter
     def degraded_min_share(self, arg1: typing.Any) -> None:
@@ -1022,7 +1252,7 @@ class DriverConfig:
     @property
     def degraded_window_ms(self) -> float:
         """
-        `driver.degraded_window_ms`: number from 10.0 to 60000.0
+        `driver.degraded_window_ms`: number from 10.0 to 60000.0 (ms): window of the valid-state share (at least 10 periods)
         """
     @degraded_window_ms.setter
     def degraded_window_ms(self, arg1: typing.Any) -> None:
@@ -1030,7 +1260,7 @@ class DriverConfig:
     @property
     def driver(self) -> str:
         """
-        `driver.driver`: non-empty text
+        `driver.driver`: non-empty text: `"sim"`: the simulated hand in-process, in lockstep; `"udp://HOST:PORT"`: a hand controller speaking docs/protocol.md (camera on PORT+1; PORT 1–65534)
         """
     @driver.setter
     def driver(self, arg1: typing.Any) -> None:
@@ -1038,7 +1268,7 @@ class DriverConfig:
     @property
     def force_clamp_n(self) -> float:
         """
-        `driver.force_clamp_n`: number from 0.01 to 1000.0
+        `driver.force_clamp_n`: number from 0.01 to 1000.0 (N): a finger reading above stops squeezing: its set-point is held where the finger is (at most `force_limit_n`)
         """
     @force_clamp_n.setter
     def force_clamp_n(self, arg1: typing.Any) -> None:
@@ -1046,7 +1276,7 @@ class DriverConfig:
     @property
     def force_filter_m(self) -> int:
         """
-        `driver.force_filter_m`: integer from 1.0 to 32.0
+        `driver.force_filter_m`: integer from 1.0 to 32.0: M of the force filter
         """
     @force_filter_m.setter
     def force_filter_m(self, arg1: typing.Any) -> None:
@@ -1054,7 +1284,7 @@ class DriverConfig:
     @property
     def force_filter_n(self) -> int:
         """
-        `driver.force_filter_n`: integer from 1.0 to 32.0
+        `driver.force_filter_n`: integer from 1.0 to 32.0: the force limit and a negative reading stop after N of the last M states (N ≤ M)
         """
     @force_filter_n.setter
     def force_filter_n(self, arg1: typing.Any) -> None:
@@ -1062,7 +1292,7 @@ class DriverConfig:
     @property
     def force_limit_n(self) -> float:
         """
-        `driver.force_limit_n`: number from 0.01 to 1000.0
+        `driver.force_limit_n`: number from 0.01 to 1000.0 (N): any tactile reading above: safety stop
         """
     @force_limit_n.setter
     def force_limit_n(self, arg1: typing.Any) -> None:
@@ -1070,7 +1300,7 @@ class DriverConfig:
     @property
     def handshake_timeout_ms(self) -> float:
         """
-        `driver.handshake_timeout_ms`: number from 1.0 to 600000.0
+        `driver.handshake_timeout_ms`: number from 1.0 to 600000.0 (ms): UDP driver: the hand controller must answer the session handshake within this
         """
     @handshake_timeout_ms.setter
     def handshake_timeout_ms(self, arg1: typing.Any) -> None:
@@ -1078,7 +1308,7 @@ class DriverConfig:
     @property
     def holding_n(self) -> float:
         """
-        `driver.holding_n`: number from 0.0 to 1000.0
+        `driver.holding_n`: number from 0.0 to 1000.0 (N): two fingers reading at least this at a stop: an object is held (`safe_state = "open"` then holds)
         """
     @holding_n.setter
     def holding_n(self, arg1: typing.Any) -> None:
@@ -1086,7 +1316,7 @@ class DriverConfig:
     @property
     def insecure(self) -> bool:
         """
-        `driver.insecure`: True or False
+        `driver.insecure`: True or False: UDP driver: use the all-zero key everyone knows instead of a key file: lab debugging only, logged as a warning
         """
     @insecure.setter
     def insecure(self, arg1: typing.Any) -> None:
@@ -1094,7 +1324,7 @@ class DriverConfig:
     @property
     def joint_accel_max_rad_s2(self) -> float:
         """
-        `driver.joint_accel_max_rad_s2`: number from 0.1 to 1000000.0
+        `driver.joint_accel_max_rad_s2`: number from 0.1 to 1000000.0 (rad/s²): commanded joint acceleration limit, rad/s²
         """
     @joint_accel_max_rad_s2.setter
     def joint_accel_max_rad_s2(self, arg1: typing.Any) -> None:
@@ -1102,7 +1332,7 @@ class DriverConfig:
     @property
     def joint_jerk_max_rad_s3(self) -> float:
         """
-        `driver.joint_jerk_max_rad_s3`: number from 1.0 to 1000000000.0
+        `driver.joint_jerk_max_rad_s3`: number from 1.0 to 1000000000.0 (rad/s³): commanded joint jerk limit while speeding up, rad/s³
         """
     @joint_jerk_max_rad_s3.setter
     def joint_jerk_max_rad_s3(self, arg1: typing.Any) -> None:
@@ -1110,7 +1340,7 @@ class DriverConfig:
     @property
     def joint_margin_deg(self) -> float:
         """
-        `driver.joint_margin_deg`: number from 0.0 to 20.0
+        `driver.joint_margin_deg`: number from 0.0 to 20.0 (°): set-points are clamped this far inside each joint's limits
         """
     @joint_margin_deg.setter
     def joint_margin_deg(self, arg1: typing.Any) -> None:
@@ -1118,7 +1348,7 @@ class DriverConfig:
     @property
     def joint_speed_max_rad_s(self) -> float:
         """
-        `driver.joint_speed_max_rad_s`: number from 0.01 to 1000.0
+        `driver.joint_speed_max_rad_s`: number from 0.01 to 1000.0 (rad/s): commanded joint velocity limit, rad/s (the command limiter, docs/driver.md)
         """
     @joint_speed_max_rad_s.setter
     def joint_speed_max_rad_s(self, arg1: typing.Any) -> None:
@@ -1126,7 +1356,7 @@ class DriverConfig:
     @property
     def joint_speed_stop_rad_s(self) -> float:
         """
-        `driver.joint_speed_stop_rad_s`: number from 0.01 to 10000.0
+        `driver.joint_speed_stop_rad_s`: number from 0.01 to 10000.0 (rad/s): a measured joint faster than this over 10 states: safety stop (`joint speed`)
         """
     @joint_speed_stop_rad_s.setter
     def joint_speed_stop_rad_s(self, arg1: typing.Any) -> None:
@@ -1134,7 +1364,7 @@ class DriverConfig:
     @property
     def joint_stop_tolerance_deg(self) -> float:
         """
-        `driver.joint_stop_tolerance_deg`: number from 0.0 to 90.0
+        `driver.joint_stop_tolerance_deg`: number from 0.0 to 90.0 (°): a measured joint this far beyond its limit: safety stop (`joint limit`)
         """
     @joint_stop_tolerance_deg.setter
     def joint_stop_tolerance_deg(self, arg1: typing.Any) -> None:
@@ -1142,7 +1372,7 @@ class DriverConfig:
     @property
     def key_file(self) -> str:
         """
-        `driver.key_file`: text
+        `driver.key_file`: text: UDP driver: the shared key file (64 hex digits, mode 0600; `vgrasp-hand-emulator --keygen FILE` makes one); required unless `insecure` ([protocol](protocol.md#keys-and-the-session))
         """
     @key_file.setter
     def key_file(self, arg1: typing.Any) -> None:
@@ -1150,7 +1380,7 @@ class DriverConfig:
     @property
     def lift_accel_max_mm_s2(self) -> float:
         """
-        `driver.lift_accel_max_mm_s2`: number from 1.0 to 1000000.0
+        `driver.lift_accel_max_mm_s2`: number from 1.0 to 1000000.0 (mm/s²): commanded lift acceleration limit
         """
     @lift_accel_max_mm_s2.setter
     def lift_accel_max_mm_s2(self, arg1: typing.Any) -> None:
@@ -1158,7 +1388,7 @@ class DriverConfig:
     @property
     def lift_max_mm(self) -> float:
         """
-        `driver.lift_max_mm`: number from 0.0 to 500.0
+        `driver.lift_max_mm`: number from 0.0 to 500.0 (mm): commanded lift range, upper end (at least `execution.lift_mm`)
         """
     @lift_max_mm.setter
     def lift_max_mm(self, arg1: typing.Any) -> None:
@@ -1166,7 +1396,7 @@ class DriverConfig:
     @property
     def lift_min_mm(self) -> float:
         """
-        `driver.lift_min_mm`: number from 0.0 to 500.0
+        `driver.lift_min_mm`: number from 0.0 to 500.0 (mm): commanded lift range, lower end
         """
     @lift_min_mm.setter
     def lift_min_mm(self, arg1: typing.Any) -> None:
@@ -1174,7 +1404,7 @@ class DriverConfig:
     @property
     def lift_speed_max_mm_s(self) -> float:
         """
-        `driver.lift_speed_max_mm_s`: number from 0.1 to 5000.0
+        `driver.lift_speed_max_mm_s`: number from 0.1 to 5000.0 (mm/s): commanded lift velocity limit
         """
     @lift_speed_max_mm_s.setter
     def lift_speed_max_mm_s(self, arg1: typing.Any) -> None:
@@ -1182,7 +1412,7 @@ class DriverConfig:
     @property
     def link_timeout_ms(self) -> float:
         """
-        `driver.link_timeout_ms`: number from 1.0 to 60000.0
+        `driver.link_timeout_ms`: number from 1.0 to 60000.0 (ms): the newest valid state this old (judged after `stall_grace` on-time cycles following an own stall): safety stop (at least one period)
         """
     @link_timeout_ms.setter
     def link_timeout_ms(self, arg1: typing.Any) -> None:
@@ -1190,7 +1420,7 @@ class DriverConfig:
     @property
     def log(self) -> str:
         """
-        `driver.log`: text
+        `driver.log`: text: JSON-lines event log: a path, `"-"` for standard error, `""` for none
         """
     @log.setter
     def log(self, arg1: typing.Any) -> None:
@@ -1198,7 +1428,7 @@ class DriverConfig:
     @property
     def max_packet_age_ms(self) -> float:
         """
-        `driver.max_packet_age_ms`: number from 0.0 to 10000.0
+        `driver.max_packet_age_ms`: number from 0.0 to 10000.0 (ms): a state delivered this much slower than the fastest delivery seen is late: counted, not acted upon (0: off)
         """
     @max_packet_age_ms.setter
     def max_packet_age_ms(self, arg1: typing.Any) -> None:
@@ -1206,7 +1436,7 @@ class DriverConfig:
     @property
     def max_state_age_ms(self) -> float:
         """
-        `driver.max_state_age_ms`: number from 0.1 to 60000.0
+        `driver.max_state_age_ms`: number from 0.1 to 60000.0 (ms): no command is computed from a state older than this (its age at the loop's now)
         """
     @max_state_age_ms.setter
     def max_state_age_ms(self, arg1: typing.Any) -> None:
@@ -1214,7 +1444,7 @@ class DriverConfig:
     @property
     def open_releases_object(self) -> bool:
         """
-        `driver.open_releases_object`: True or False
+        `driver.open_releases_object`: True or False: `safe_state = "open"` opens even while an object is held
         """
     @open_releases_object.setter
     def open_releases_object(self, arg1: typing.Any) -> None:
@@ -1222,7 +1452,7 @@ class DriverConfig:
     @property
     def overrun_max_late(self) -> int:
         """
-        `driver.overrun_max_late`: integer from 0.0 to 63.0
+        `driver.overrun_max_late`: integer from 0.0 to 63.0: more own stalls (> `stall_threshold_ms`) than this in the window: safety stop (0–63; `--tolerate-host-stalls`: 63)
         """
     @overrun_max_late.setter
     def overrun_max_late(self, arg1: typing.Any) -> None:
@@ -1230,7 +1460,7 @@ class DriverConfig:
     @property
     def overrun_max_stall_ms(self) -> float:
         """
-        `driver.overrun_max_stall_ms`: number from 0.1 to 60000.0
+        `driver.overrun_max_stall_ms`: number from 0.1 to 60000.0 (ms): one wake-up later than this: safety stop (`overrun`); `--tolerate-host-stalls`: 1000
         """
     @overrun_max_stall_ms.setter
     def overrun_max_stall_ms(self, arg1: typing.Any) -> None:
@@ -1238,7 +1468,7 @@ class DriverConfig:
     @property
     def overrun_window_ms(self) -> float:
         """
-        `driver.overrun_window_ms`: number from 1.0 to 600000.0
+        `driver.overrun_window_ms`: number from 1.0 to 600000.0 (ms): the window of the stall budget
         """
     @overrun_window_ms.setter
     def overrun_window_ms(self, arg1: typing.Any) -> None:
@@ -1246,7 +1476,7 @@ class DriverConfig:
     @property
     def period_ms(self) -> float:
         """
-        `driver.period_ms`: number from 0.1 to 100.0
+        `driver.period_ms`: number from 0.1 to 100.0 (ms): real-time cycle; with `sim`, a whole number of `simulation.timestep_s`
         """
     @period_ms.setter
     def period_ms(self, arg1: typing.Any) -> None:
@@ -1254,7 +1484,7 @@ class DriverConfig:
     @property
     def press_error_deg(self) -> float:
         """
-        `driver.press_error_deg`: number from 0.1 to 180.0
+        `driver.press_error_deg`: number from 0.1 to 180.0 (°): ... (pressing without feeling it) ...
         """
     @press_error_deg.setter
     def press_error_deg(self, arg1: typing.Any) -> None:
@@ -1262,7 +1492,7 @@ class DriverConfig:
     @property
     def require_realtime(self) -> bool:
         """
-        `driver.require_realtime`: True or False
+        `driver.require_realtime`: True or False: refuse to run (exit 6) without `SCHED_FIFO`, `mlockall` and a prefaulted stack
         """
     @require_realtime.setter
     def require_realtime(self, arg1: typing.Any) -> None:
@@ -1270,7 +1500,7 @@ class DriverConfig:
     @property
     def rt_priority(self) -> int:
         """
-        `driver.rt_priority`: integer from 1.0 to 99.0
+        `driver.rt_priority`: integer from 1.0 to 99.0: `SCHED_FIFO` priority
         """
     @rt_priority.setter
     def rt_priority(self, arg1: typing.Any) -> None:
@@ -1278,7 +1508,7 @@ class DriverConfig:
     @property
     def safe_lift(self) -> str:
         """
-        `driver.safe_lift`: one of hold/lower
+        `driver.safe_lift`: one of hold/lower: the lift in the safe state: `"hold"`, or `"lower"` to `lift_min_mm` slowly
         """
     @safe_lift.setter
     def safe_lift(self, arg1: typing.Any) -> None:
@@ -1286,7 +1516,7 @@ class DriverConfig:
     @property
     def safe_linger_ms(self) -> float:
         """
-        `driver.safe_linger_ms`: number from 0.0 to 10000.0
+        `driver.safe_linger_ms`: number from 0.0 to 10000.0 (ms): the safe command is repeated this long before the controller exits
         """
     @safe_linger_ms.setter
     def safe_linger_ms(self, arg1: typing.Any) -> None:
@@ -1294,7 +1524,7 @@ class DriverConfig:
     @property
     def safe_lower_speed_mm_s(self) -> float:
         """
-        `driver.safe_lower_speed_mm_s`: number from 0.01 to 1000.0
+        `driver.safe_lower_speed_mm_s`: number from 0.01 to 1000.0 (mm/s): how slowly `safe_lift = "lower"` lowers
         """
     @safe_lower_speed_mm_s.setter
     def safe_lower_speed_mm_s(self, arg1: typing.Any) -> None:
@@ -1302,7 +1532,7 @@ class DriverConfig:
     @property
     def safe_state(self) -> str:
         """
-        `driver.safe_state`: one of hold/open
+        `driver.safe_state`: one of hold/open: `"hold"`: brake, then hold the last set-points (the grip stays); `"open"`: go to the open (start) posture, unless an object is held (see `open_releases_object`)
         """
     @safe_state.setter
     def safe_state(self, arg1: typing.Any) -> None:
@@ -1310,7 +1540,7 @@ class DriverConfig:
     @property
     def sched_fifo(self) -> bool:
         """
-        `driver.sched_fifo`: True or False
+        `driver.sched_fifo`: True or False: ask for `SCHED_FIFO` and locked memory for the real-time thread
         """
     @sched_fifo.setter
     def sched_fifo(self, arg1: typing.Any) -> None:
@@ -1318,7 +1548,7 @@ class DriverConfig:
     @property
     def send_fail_cycles(self) -> int:
         """
-        `driver.send_fail_cycles`: integer from 1.0 to 1000000.0
+        `driver.send_fail_cycles`: integer from 1.0 to 1000000.0: commands failing to send this many cycles in a row: safety stop
         """
     @send_fail_cycles.setter
     def send_fail_cycles(self, arg1: typing.Any) -> None:
@@ -1326,7 +1556,7 @@ class DriverConfig:
     @property
     def stall_threshold_ms(self) -> float:
         """
-        `driver.stall_threshold_ms`: number from 0.01 to 10000.0
+        `driver.stall_threshold_ms`: number from 0.01 to 10000.0 (ms): a cycle that woke later than this is counted and logged as the controller's own stall
         """
     @stall_threshold_ms.setter
     def stall_threshold_ms(self, arg1: typing.Any) -> None:
@@ -1334,7 +1564,7 @@ class DriverConfig:
     @property
     def tactile_negative_n(self) -> float:
         """
-        `driver.tactile_negative_n`: number from -1000.0 to 0.0
+        `driver.tactile_negative_n`: number from -1000.0 to 0.0 (N): a tactile reading below this is implausible
         """
     @tactile_negative_n.setter
     def tactile_negative_n(self, arg1: typing.Any) -> None:
@@ -1342,7 +1572,7 @@ class DriverConfig:
     @property
     def tactile_stuck_ms(self) -> float:
         """
-        `driver.tactile_stuck_ms`: number from 1.0 to 600000.0
+        `driver.tactile_stuck_ms`: number from 1.0 to 600000.0 (ms): ... for this long: safety stop (`sensor fault`)
         """
     @tactile_stuck_ms.setter
     def tactile_stuck_ms(self, arg1: typing.Any) -> None:
@@ -1350,7 +1580,7 @@ class DriverConfig:
     @property
     def tactile_stuck_n(self) -> float:
         """
-        `driver.tactile_stuck_n`: number from 0.0 to 1000.0
+        `driver.tactile_stuck_n`: number from 0.0 to 1000.0 (N): a reading at most this while a flexion joint trails its command by `press_error_deg` ...
         """
     @tactile_stuck_n.setter
     def tactile_stuck_n(self, arg1: typing.Any) -> None:
@@ -1358,7 +1588,7 @@ class DriverConfig:
     @property
     def vision_timeout_ms(self) -> float:
         """
-        `driver.vision_timeout_ms`: number from 10.0 to 600000.0
+        `driver.vision_timeout_ms`: number from 10.0 to 600000.0 (ms): the vision/servo thread sent no set-point for this long (once it has sent one): safety stop
         """
     @vision_timeout_ms.setter
     def vision_timeout_ms(self, arg1: typing.Any) -> None:
@@ -1378,7 +1608,7 @@ class RealismConfig:
     @property
     def backlash_deg(self) -> float:
         """
-        `realism.backlash_deg`: number from 0.0 to 10.0
+        `realism.backlash_deg`: number from 0.0 to 10.0 (°): play of each joint drive: a reversal takes this much command before the joint moves
         """
     @backlash_deg.setter
     def backlash_deg(self, arg1: typing.Any) -> None:
@@ -1386,7 +1616,7 @@ class RealismConfig:
     @property
     def com_offset(self) -> float:
         """
-        `realism.com_offset`: number from 0.0 to 0.4
+        `realism.com_offset`: number from 0.0 to 0.4: centre of mass off the area centroid (non-uniform density) by up to this × the object's diameter, kept inside the footprint's hull
         """
     @com_offset.setter
     def com_offset(self, arg1: typing.Any) -> None:
@@ -1394,7 +1624,7 @@ class RealismConfig:
     @property
     def fingertip_friction_max(self) -> float:
         """
-        `realism.fingertip_friction_max`: number from 0.0 to 5.0
+        `realism.fingertip_friction_max`: number from 0.0 to 5.0: fingertip–object friction, upper bound
         """
     @fingertip_friction_max.setter
     def fingertip_friction_max(self, arg1: typing.Any) -> None:
@@ -1402,7 +1632,7 @@ class RealismConfig:
     @property
     def fingertip_friction_min(self) -> float:
         """
-        `realism.fingertip_friction_min`: number from 0.0 to 5.0
+        `realism.fingertip_friction_min`: number from 0.0 to 5.0: fingertip–object friction drawn in [min, max] (both 0: the object's documented value)
         """
     @fingertip_friction_min.setter
     def fingertip_friction_min(self, arg1: typing.Any) -> None:
@@ -1410,7 +1640,7 @@ class RealismConfig:
     @property
     def joint_noise_deg(self) -> float:
         """
-        `realism.joint_noise_deg`: number from 0.0 to 5.0
+        `realism.joint_noise_deg`: number from 0.0 to 5.0 (°): Gaussian sigma on each joint reading
         """
     @joint_noise_deg.setter
     def joint_noise_deg(self, arg1: typing.Any) -> None:
@@ -1418,7 +1648,7 @@ class RealismConfig:
     @property
     def joint_quantum_deg(self) -> float:
         """
-        `realism.joint_quantum_deg`: number from 0.0 to 5.0
+        `realism.joint_quantum_deg`: number from 0.0 to 5.0 (°): joint reading resolution (12-bit over ~200°)
         """
     @joint_quantum_deg.setter
     def joint_quantum_deg(self, arg1: typing.Any) -> None:
@@ -1426,7 +1656,7 @@ class RealismConfig:
     @property
     def link_collisions(self) -> bool:
         """
-        `realism.link_collisions`: True or False
+        `realism.link_collisions`: True or False: finger links (capsules of 0.75 × the tip radius, at most 5 mm), fingertips and palm collide with the object, the table and the other fingers
         """
     @link_collisions.setter
     def link_collisions(self, arg1: typing.Any) -> None:
@@ -1434,7 +1664,7 @@ class RealismConfig:
     @property
     def model_base_error_mm(self) -> float:
         """
-        `realism.model_base_error_mm`: number from 0.0 to 10.0
+        `realism.model_base_error_mm`: number from 0.0 to 10.0 (mm): plant finger base = model's ± this in x and y
         """
     @model_base_error_mm.setter
     def model_base_error_mm(self, arg1: typing.Any) -> None:
@@ -1442,7 +1672,7 @@ class RealismConfig:
     @property
     def model_link_error(self) -> float:
         """
-        `realism.model_link_error`: number from 0.0 to 0.2
+        `realism.model_link_error`: number from 0.0 to 0.2: plant link length = model's × (1 ± this)
         """
     @model_link_error.setter
     def model_link_error(self, arg1: typing.Any) -> None:
@@ -1450,7 +1680,7 @@ class RealismConfig:
     @property
     def model_tip_radius_error_mm(self) -> float:
         """
-        `realism.model_tip_radius_error_mm`: number from 0.0 to 3.0
+        `realism.model_tip_radius_error_mm`: number from 0.0 to 3.0 (mm): plant fingertip radius = model's ± this
         """
     @model_tip_radius_error_mm.setter
     def model_tip_radius_error_mm(self, arg1: typing.Any) -> None:
@@ -1458,7 +1688,7 @@ class RealismConfig:
     @property
     def model_zero_error_deg(self) -> float:
         """
-        `realism.model_zero_error_deg`: number from 0.0 to 10.0
+        `realism.model_zero_error_deg`: number from 0.0 to 10.0 (°): joint reading = true angle + an offset within ± this
         """
     @model_zero_error_deg.setter
     def model_zero_error_deg(self, arg1: typing.Any) -> None:
@@ -1466,7 +1696,7 @@ class RealismConfig:
     @property
     def object_height_max_mm(self) -> float:
         """
-        `realism.object_height_max_mm`: number from 0.0 to 1000.0
+        `realism.object_height_max_mm`: number from 0.0 to 1000.0 (mm): drawn prism height, upper bound
         """
     @object_height_max_mm.setter
     def object_height_max_mm(self, arg1: typing.Any) -> None:
@@ -1474,7 +1704,7 @@ class RealismConfig:
     @property
     def object_height_min_mm(self) -> float:
         """
-        `realism.object_height_min_mm`: number from 0.0 to 1000.0
+        `realism.object_height_min_mm`: number from 0.0 to 1000.0 (mm): drawn prism height, lower bound (both 0: the documented height)
         """
     @object_height_min_mm.setter
     def object_height_min_mm(self, arg1: typing.Any) -> None:
@@ -1482,7 +1712,7 @@ class RealismConfig:
     @property
     def object_mass_error(self) -> float:
         """
-        `realism.object_mass_error`: number from 0.0 to 0.9
+        `realism.object_mass_error`: number from 0.0 to 0.9: mass = documented × (height / documented height) × (1 ± this)
         """
     @object_mass_error.setter
     def object_mass_error(self, arg1: typing.Any) -> None:
@@ -1490,7 +1720,7 @@ class RealismConfig:
     @property
     def profile(self) -> str:
         """
-        `realism.profile`: one of ideal/realistic/harsh
+        `realism.profile`: one of ideal/realistic/harsh: the named set of values applied before every key of the file (above)
         """
     @profile.setter
     def profile(self, arg1: typing.Any) -> None:
@@ -1498,7 +1728,7 @@ class RealismConfig:
     @property
     def servo_lag_s(self) -> float:
         """
-        `realism.servo_lag_s`: number from 0.0 to 1.0
+        `realism.servo_lag_s`: number from 0.0 to 1.0 (s): first-order time constant on every joint set-point
         """
     @servo_lag_s.setter
     def servo_lag_s(self, arg1: typing.Any) -> None:
@@ -1506,7 +1736,7 @@ class RealismConfig:
     @property
     def table_friction_max(self) -> float:
         """
-        `realism.table_friction_max`: number from 0.0 to 5.0
+        `realism.table_friction_max`: number from 0.0 to 5.0: object–table friction, upper bound
         """
     @table_friction_max.setter
     def table_friction_max(self, arg1: typing.Any) -> None:
@@ -1514,7 +1744,7 @@ class RealismConfig:
     @property
     def table_friction_min(self) -> float:
         """
-        `realism.table_friction_min`: number from 0.0 to 5.0
+        `realism.table_friction_min`: number from 0.0 to 5.0: object–table friction drawn in [min, max] (both 0: `simulation.table_friction`)
         """
     @table_friction_min.setter
     def table_friction_min(self, arg1: typing.Any) -> None:
@@ -1522,7 +1752,7 @@ class RealismConfig:
     @property
     def tactile_dead_zone_n(self) -> float:
         """
-        `realism.tactile_dead_zone_n`: number from 0.0 to 1.0
+        `realism.tactile_dead_zone_n`: number from 0.0 to 1.0 (N): forces below this read 0
         """
     @tactile_dead_zone_n.setter
     def tactile_dead_zone_n(self, arg1: typing.Any) -> None:
@@ -1530,7 +1760,7 @@ class RealismConfig:
     @property
     def tactile_drift_n(self) -> float:
         """
-        `realism.tactile_drift_n`: number from 0.0 to 1.0
+        `realism.tactile_drift_n`: number from 0.0 to 1.0 (N): offset drift, linear in time, reaching ± this after 10 s
         """
     @tactile_drift_n.setter
     def tactile_drift_n(self, arg1: typing.Any) -> None:
@@ -1538,7 +1768,7 @@ class RealismConfig:
     @property
     def tactile_frame_error_deg(self) -> float:
         """
-        `realism.tactile_frame_error_deg`: number from 0.0 to 45.0
+        `realism.tactile_frame_error_deg`: number from 0.0 to 45.0 (°): the sensor reads the force along its own normal, tilted from the true contact normal by up to this
         """
     @tactile_frame_error_deg.setter
     def tactile_frame_error_deg(self, arg1: typing.Any) -> None:
@@ -1546,7 +1776,7 @@ class RealismConfig:
     @property
     def tactile_gain_error(self) -> float:
         """
-        `realism.tactile_gain_error`: number from 0.0 to 0.9
+        `realism.tactile_gain_error`: number from 0.0 to 0.9: each sensor's gain 1 ± this
         """
     @tactile_gain_error.setter
     def tactile_gain_error(self, arg1: typing.Any) -> None:
@@ -1554,7 +1784,7 @@ class RealismConfig:
     @property
     def tactile_hysteresis_n(self) -> float:
         """
-        `realism.tactile_hysteresis_n`: number from 0.0 to 1.0
+        `realism.tactile_hysteresis_n`: number from 0.0 to 1.0 (N): width of the reading's play (it lags reversals of the force)
         """
     @tactile_hysteresis_n.setter
     def tactile_hysteresis_n(self, arg1: typing.Any) -> None:
@@ -1562,7 +1792,7 @@ class RealismConfig:
     @property
     def tactile_noise_n(self) -> float:
         """
-        `realism.tactile_noise_n`: number from 0.0 to 1.0
+        `realism.tactile_noise_n`: number from 0.0 to 1.0 (N): Gaussian sigma, added to `simulation.touch_noise_n` in quadrature
         """
     @tactile_noise_n.setter
     def tactile_noise_n(self, arg1: typing.Any) -> None:
@@ -1570,7 +1800,7 @@ class RealismConfig:
     @property
     def tactile_saturation_n(self) -> float:
         """
-        `realism.tactile_saturation_n`: number from 0.0 to 1000.0
+        `realism.tactile_saturation_n`: number from 0.0 to 1000.0 (N): readings clip at this
         """
     @tactile_saturation_n.setter
     def tactile_saturation_n(self, arg1: typing.Any) -> None:
@@ -1578,7 +1808,7 @@ class RealismConfig:
     @property
     def tip_compliance_mm_per_n(self) -> float:
         """
-        `realism.tip_compliance_mm_per_n`: number from 0.0 to 20.0
+        `realism.tip_compliance_mm_per_n`: number from 0.0 to 20.0 (mm/N): fingertip deflection per N along its closing direction at the start posture, realised by each finger's joint servo stiffness (0: `simulation.servo_kp`, about 2.5 mm/N)
         """
     @tip_compliance_mm_per_n.setter
     def tip_compliance_mm_per_n(self, arg1: typing.Any) -> None:
@@ -2766,6 +2996,14 @@ def bare_sleep_loop(period_ms: typing.SupportsFloat | typing.SupportsIndex = 1.0
 def camera_profile_toml(profile: str) -> str:
     """
     A configuration (TOML) whose [camera] section is the named realism profile's camera.
+    """
+def config_fields(section: str) -> list:
+    """
+    The description of every key of a section, in the file's order: name, kind, unit, bounds (lo, hi, lo_open), odd, zero_off, choices, preset, doc and source (docs/configuration.md is made from it).
+    """
+def config_sections() -> list[str]:
+    """
+    The configuration's sections in the file's order; "hand.finger" stands for [hand.thumb] ... [hand.ring].
     """
 def default_hand_geometry() -> HandGeometry:
     """
