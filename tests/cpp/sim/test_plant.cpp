@@ -241,14 +241,33 @@ TEST(Plant, LoadsEveryObjectAndItRests) {
   }
 }
 
+namespace {
+/// The plant's scene as MuJoCo reads it back from its MJCF text (nullptr and the reason in
+/// `err` when it does not load).
+mjModel* load_mjcf(const Plant& plant, std::string& err) {
+  test::TempDir dir;
+  const std::string path = dir.file("scene.xml");
+  test::write_text(path, plant.mjcf());
+  char buf[1000] = "";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, buf, sizeof buf);
+  err = buf;
+  return m;
+}
+
+/// The square parked 350 mm away, out of every finger's way.
+SceneObject parked_square() {
+  SceneObject obj = paper_object("square");
+  obj.position_mm = Vec2(350, 0);
+  return obj;
+}
+}  // namespace
+
 TEST(Plant, FingertipsMatchTheKinematics) {
   // The MJCF's chains against FingerKinematics::forward, for postures over the joint ranges
   // and with the hand lifted. The object is parked out of the way.
   const HandGeometry hand = default_hand_geometry();
   const HandKinematics kin(hand);
-  SceneObject obj = paper_object("square");
-  obj.position_mm = Vec2(350, 0);
-  Plant plant(hand, obj, SimulationConfig{});
+  Plant plant(hand, parked_square(), SimulationConfig{});
   for (int f = 0; f < 4; ++f) EXPECT_LT((plant.fingertip_world_mm(f) - kinematic_tip(plant, kin, f)).norm(), 0.3);
   const double fractions[][4] = {
       {0.5, 0.3, 0.4, 0.5}, {0.1, 0.8, 0.2, 0.9}, {0.9, 0.1, 0.9, 0.1}, {0.3, 0.6, 0.7, 0.2}};
@@ -275,9 +294,7 @@ TEST(Plant, FingertipsMatchTheKinematics) {
 TEST(Plant, ServosTrackWithoutOscillation) {
   const HandGeometry hand = default_hand_geometry();
   const HandKinematics kin(hand);
-  SceneObject obj = paper_object("square");
-  obj.position_mm = Vec2(350, 0);
-  Plant plant(hand, obj, SimulationConfig{});
+  Plant plant(hand, parked_square(), SimulationConfig{});
   constexpr double kDeg = test::kPi / 180.0;
   // Holding against gravity: the start postures, and the worst case (finger horizontal).
   for (int f = 0; f < 4; ++f) {
@@ -396,11 +413,8 @@ TEST(Plant, ObjectOnItsSideRestsOnTheTable) {
   // The table meets the object through support spheres at the corners of both faces; a
   // prism lying on a side face stands on them (loaded directly: the plant places objects upright).
   const Plant plant(default_hand_geometry(), paper_object("square"), SimulationConfig{});
-  test::TempDir dir;
-  const std::string path = dir.file("scene.xml");
-  test::write_text(path, plant.mjcf());
-  char err[1000] = "";
-  mjModel* m = mj_loadXML(path.c_str(), nullptr, err, sizeof err);
+  std::string err;
+  mjModel* m = load_mjcf(plant, err);
   ASSERT_NE(m, nullptr) << err;
   mjData* d = mj_makeData(m);
   const int body = mj_name2id(m, mjOBJ_BODY, "object");
@@ -450,11 +464,8 @@ TEST(Plant, ContactPairsGetTheIntendedParameters) {
   SceneObject obj = paper_object("square");
   obj.friction = 0.7;
   const Plant plant(hand, obj, cfg);
-  test::TempDir dir;
-  const std::string path = dir.file("scene.xml");
-  test::write_text(path, plant.mjcf());
-  char err[1000] = "";
-  mjModel* m = mj_loadXML(path.c_str(), nullptr, err, sizeof err);
+  std::string err;
+  mjModel* m = load_mjcf(plant, err);
   ASSERT_NE(m, nullptr) << err;
   mjData* d = mj_makeData(m);
   const int table = mj_name2id(m, mjOBJ_GEOM, "table"), obj_body = mj_name2id(m, mjOBJ_BODY, "object");
