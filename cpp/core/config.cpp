@@ -13,6 +13,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "core/config_fields.h"
@@ -98,10 +99,6 @@ const toml::table& as_table(const toml::node& n, const std::string& key) {
   return *t;
 }
 
-void require(bool ok, const std::string& key, const std::string& what) {
-  if (!ok) fail(key, what);
-}
-
 /// The shortest text that reads back as the same double, without an exponent below 1e17
 /// ("0.0001", "100000", not 17 digits of them).
 std::string num_str(double v) {
@@ -131,21 +128,30 @@ std::string bounds_text(const Field& f) {
   return s;
 }
 
-bool one_of(const std::string& choices, const std::string& v) {
-  return !v.empty() && ("|" + choices + "|").find("|" + v + "|") != std::string::npos;
+/// Whether `v` is one of the '|'-separated `choices` (no allocation: validate() is frequent).
+bool one_of(std::string_view choices, std::string_view v) {
+  if (v.empty()) return false;
+  for (std::size_t start = 0; start <= choices.size();) {
+    const std::size_t bar = std::min(choices.find('|', start), choices.size());
+    if (choices.substr(start, bar - start) == v) return true;
+    start = bar + 1;
+  }
+  return false;
 }
 
 void check_point(const Vec2& p, const std::string& key) {
-  require(std::isfinite(p.x()) && std::isfinite(p.y()) && std::abs(p.x()) <= 1e7 && std::abs(p.y()) <= 1e7, key,
-          "expected finite coordinates within +-1e7 px, got [" + num_str(p.x()) + ", " + num_str(p.y()) + "]");
+  if (!(std::isfinite(p.x()) && std::isfinite(p.y()) && std::abs(p.x()) <= 1e7 && std::abs(p.y()) <= 1e7))
+    fail(key, "expected finite coordinates within +-1e7 px, got [" + num_str(p.x()) + ", " + num_str(p.y()) + "]");
 }
 
 /// Checks one key's value against its description; throws ConfigError naming section.key.
 void check_field(const std::string& section, const Field& f) {
-  const std::string key = section + "." + f.name;
+  // The key and the message are made only for a value that fails: validate() runs on every
+  // Planner and trial, over every key.
+  auto key = [&] { return section + "." + f.name; };
   auto check_real = [&](double v) {
     const bool ok = std::isfinite(v) && (f.lo_open ? v > f.lo : v >= f.lo) && v <= f.hi;
-    require(ok, key, "expected a number " + bounds_text(f) + ", got " + num_str(v));
+    if (!ok) fail(key(), "expected a number " + bounds_text(f) + ", got " + num_str(v));
   };
   switch (f.kind) {
     case FieldInfo::Real:
@@ -156,44 +162,46 @@ void check_field(const std::string& section, const Field& f) {
       break;
     case FieldInfo::Integer: {
       const int v = *static_cast<const int*>(f.ptr);
-      const std::string got = ", got " + std::to_string(v);
+      auto got = [v] { return ", got " + std::to_string(v); };
       if (*f.choices) {
-        require(one_of(f.choices, std::to_string(v)), key, "expected one of " + choices_display(f.choices) + got);
+        if (!(one_of(f.choices, std::to_string(v))))
+          fail(key(), "expected one of " + choices_display(f.choices) + got());
       } else if (f.zero_off) {
-        require(v == 0 || (v >= f.lo && v <= f.hi), key,
-                "expected 0 (off) or " + num_str(f.lo) + ".." + num_str(f.hi) + " " + f.unit + got);
+        if (!(v == 0 || (v >= f.lo && v <= f.hi)))
+          fail(key(), "expected 0 (off) or " + num_str(f.lo) + ".." + num_str(f.hi) + " " + f.unit + got());
       } else {
-        require(v >= f.lo && v <= f.hi && (!f.odd || v % 2 != 0), key,
-                std::string("expected ") + (f.odd ? "an odd integer " : "an integer ") + bounds_text(f) + got);
+        if (!(v >= f.lo && v <= f.hi && (!f.odd || v % 2 != 0)))
+          fail(key(), std::string("expected ") + (f.odd ? "an odd integer " : "an integer ") + bounds_text(f) + got());
       }
       break;
     }
     case FieldInfo::UInteger: {
       const unsigned long long v = *static_cast<const unsigned long long*>(f.ptr);
-      require(v <= static_cast<unsigned long long>(std::numeric_limits<std::int64_t>::max()), key,
-              "expected at most 2^63 - 1 (a TOML integer), got " + std::to_string(v));
+      if (!(v <= static_cast<unsigned long long>(std::numeric_limits<std::int64_t>::max())))
+        fail(key(), "expected at most 2^63 - 1 (a TOML integer), got " + std::to_string(v));
       break;
     }
     case FieldInfo::Boolean:
       break;
     case FieldInfo::Text: {
       const std::string& v = *static_cast<const std::string*>(f.ptr);
-      const std::string choices = f.choices;
+      const std::string_view choices = f.choices;
       if (choices == "**") break;  // any text
-      if (choices == "*")          // any non-empty text
-        require(!v.empty(), key, "expected a non-empty string");
-      else
-        require(one_of(choices, v), key, "expected one of " + choices_display(choices) + ", got \"" + v + "\"");
+      if (choices == "*") {        // any non-empty text
+        if (v.empty()) fail(key(), "expected a non-empty string");
+      } else if (!one_of(f.choices, v)) {
+        fail(key(), "expected one of " + choices_display(f.choices) + ", got \"" + v + "\"");
+      }
       break;
     }
     case FieldInfo::OptionalPoint:
-      if (const auto& o = *static_cast<const std::optional<Vec2>*>(f.ptr)) check_point(*o, key);
+      if (const auto& o = *static_cast<const std::optional<Vec2>*>(f.ptr)) check_point(*o, key());
       break;
     case FieldInfo::OptionalPolygon:
       if (const auto& o = *static_cast<const std::optional<Polygon>*>(f.ptr)) {
-        require(o->size() >= 3, key, "expected at least 3 points, got " + std::to_string(o->size()));
-        for (const Vec2& p : *o) check_point(p, key);
-        require(std::abs(signed_area(*o)) > 1e-9, key, "the polygon encloses no area");
+        if (!(o->size() >= 3)) fail(key(), "expected at least 3 points, got " + std::to_string(o->size()));
+        for (const Vec2& p : *o) check_point(p, key());
+        if (!(std::abs(signed_area(*o)) > 1e-9)) fail(key(), "the polygon encloses no area");
       }
       break;
   }
@@ -450,32 +458,38 @@ void for_each_section(C& c, Fn fn) {
 /// The rules between keys, which no single key's description can hold.
 void validate_rules(const Config& c) {
   const GAConfig& ga = c.ga;
-  require(static_cast<double>(ga.population) * (ga.generations + 1.0) <= 1e8, "ga.population",
-          "population x (generations + 1) may be at most 1e8 evaluations, got " + std::to_string(ga.population) +
-              " x " + std::to_string(ga.generations + 1));
-  require(ga.population >= 2, "ga.population", "expected 2..1000000 individuals, got " + std::to_string(ga.population));
-  require(
-      ga.rate_replication + ga.rate_crossover + ga.rate_mutation + ga.rate_interpolation + ga.rate_extrapolation > 0,
-      "ga.rate_*", "at least one operator rate must be positive");
-  require(ga.islands <= ga.population / 2, "ga.islands",
-          "expected 1 .. population / 2 islands (each of at least 2 individuals), got " + std::to_string(ga.islands));
+  if (!(static_cast<double>(ga.population) * (ga.generations + 1.0) <= 1e8))
+    fail("ga.population", "population x (generations + 1) may be at most 1e8 evaluations, got " +
+                              std::to_string(ga.population) + " x " + std::to_string(ga.generations + 1));
+  if (!(ga.population >= 2))
+    fail("ga.population", "expected 2..1000000 individuals, got " + std::to_string(ga.population));
+  if (!(ga.rate_replication + ga.rate_crossover + ga.rate_mutation + ga.rate_interpolation + ga.rate_extrapolation > 0))
+    fail("ga.rate_*", "at least one operator rate must be positive");
+  if (!(ga.islands <= ga.population / 2))
+    fail("ga.islands",
+         "expected 1 .. population / 2 islands (each of at least 2 individuals), got " + std::to_string(ga.islands));
 
   const RealismConfig& r = c.realism;
-  require(r.object_height_min_mm <= r.object_height_max_mm, "realism.object_height_min_mm",
-          "expected at most realism.object_height_max_mm (" + num_str(r.object_height_max_mm) + "), got " +
-              num_str(r.object_height_min_mm));
-  require(r.object_height_max_mm == 0 || r.object_height_min_mm >= 1, "realism.object_height_min_mm",
-          "expected at least 1 mm when heights are drawn, got " + num_str(r.object_height_min_mm));
-  require(r.table_friction_min <= r.table_friction_max, "realism.table_friction_min",
-          "expected at most realism.table_friction_max (" + num_str(r.table_friction_max) + "), got " +
-              num_str(r.table_friction_min));
-  require(r.table_friction_max == 0 || r.table_friction_min > 0, "realism.table_friction_min",
-          "expected more than 0 when frictions are drawn, got " + num_str(r.table_friction_min));
-  require(r.fingertip_friction_min <= r.fingertip_friction_max, "realism.fingertip_friction_min",
-          "expected at most realism.fingertip_friction_max (" + num_str(r.fingertip_friction_max) + "), got " +
-              num_str(r.fingertip_friction_min));
-  require(r.fingertip_friction_max == 0 || r.fingertip_friction_min > 0, "realism.fingertip_friction_min",
-          "expected more than 0 when frictions are drawn, got " + num_str(r.fingertip_friction_min));
+  if (!(r.object_height_min_mm <= r.object_height_max_mm))
+    fail("realism.object_height_min_mm", "expected at most realism.object_height_max_mm (" +
+                                             num_str(r.object_height_max_mm) + "), got " +
+                                             num_str(r.object_height_min_mm));
+  if (!(r.object_height_max_mm == 0 || r.object_height_min_mm >= 1))
+    fail("realism.object_height_min_mm",
+         "expected at least 1 mm when heights are drawn, got " + num_str(r.object_height_min_mm));
+  if (!(r.table_friction_min <= r.table_friction_max))
+    fail("realism.table_friction_min", "expected at most realism.table_friction_max (" + num_str(r.table_friction_max) +
+                                           "), got " + num_str(r.table_friction_min));
+  if (!(r.table_friction_max == 0 || r.table_friction_min > 0))
+    fail("realism.table_friction_min",
+         "expected more than 0 when frictions are drawn, got " + num_str(r.table_friction_min));
+  if (!(r.fingertip_friction_min <= r.fingertip_friction_max))
+    fail("realism.fingertip_friction_min", "expected at most realism.fingertip_friction_max (" +
+                                               num_str(r.fingertip_friction_max) + "), got " +
+                                               num_str(r.fingertip_friction_min));
+  if (!(r.fingertip_friction_max == 0 || r.fingertip_friction_min > 0))
+    fail("realism.fingertip_friction_min",
+         "expected more than 0 when frictions are drawn, got " + num_str(r.fingertip_friction_min));
 
   const DriverConfig& driver = c.driver;
   {
@@ -490,34 +504,37 @@ void validate_rules(const Config& c) {
            port.find_first_not_of("0123456789") == std::string::npos && std::stoi(port) >= 1 &&
            std::stoi(port) <= 65534;
     }
-    require(ok, "driver.driver", "expected \"sim\" or \"udp://HOST:PORT\" (PORT 1..65534), got \"" + d + "\"");
+    if (!ok) fail("driver.driver", "expected \"sim\" or \"udp://HOST:PORT\" (PORT 1..65534), got \"" + d + "\"");
   }
-  require(driver.force_clamp_n <= driver.force_limit_n, "driver.force_clamp_n",
-          "expected at most driver.force_limit_n (" + num_str(driver.force_limit_n) + "), got " +
-              num_str(driver.force_clamp_n));
-  require(driver.force_filter_n <= driver.force_filter_m, "driver.force_filter_n",
-          "expected at most driver.force_filter_m (" + std::to_string(driver.force_filter_m) + "), got " +
-              std::to_string(driver.force_filter_n));
-  require(
-      driver.lift_min_mm <= driver.lift_max_mm, "driver.lift_min_mm",
-      "expected at most driver.lift_max_mm (" + num_str(driver.lift_max_mm) + "), got " + num_str(driver.lift_min_mm));
-  require(
-      c.execution.lift_mm <= driver.lift_max_mm, "driver.lift_max_mm",
-      "expected at least execution.lift_mm (" + num_str(c.execution.lift_mm) + "), got " + num_str(driver.lift_max_mm));
-  require(driver.link_timeout_ms >= driver.period_ms, "driver.link_timeout_ms",
-          "expected at least one period (driver.period_ms = " + num_str(driver.period_ms) + "), got " +
-              num_str(driver.link_timeout_ms));
-  require(driver.degraded_window_ms >= 10 * driver.period_ms, "driver.degraded_window_ms",
-          "expected at least 10 periods (driver.period_ms = " + num_str(driver.period_ms) + "), got " +
-              num_str(driver.degraded_window_ms));
+  if (!(driver.force_clamp_n <= driver.force_limit_n))
+    fail("driver.force_clamp_n", "expected at most driver.force_limit_n (" + num_str(driver.force_limit_n) + "), got " +
+                                     num_str(driver.force_clamp_n));
+  if (!(driver.force_filter_n <= driver.force_filter_m))
+    fail("driver.force_filter_n", "expected at most driver.force_filter_m (" + std::to_string(driver.force_filter_m) +
+                                      "), got " + std::to_string(driver.force_filter_n));
+  if (!(driver.lift_min_mm <= driver.lift_max_mm))
+    fail("driver.lift_min_mm", "expected at most driver.lift_max_mm (" + num_str(driver.lift_max_mm) + "), got " +
+                                   num_str(driver.lift_min_mm));
+  if (!(c.execution.lift_mm <= driver.lift_max_mm))
+    fail("driver.lift_max_mm", "expected at least execution.lift_mm (" + num_str(c.execution.lift_mm) + "), got " +
+                                   num_str(driver.lift_max_mm));
+  if (!(driver.link_timeout_ms >= driver.period_ms))
+    fail("driver.link_timeout_ms", "expected at least one period (driver.period_ms = " + num_str(driver.period_ms) +
+                                       "), got " + num_str(driver.link_timeout_ms));
+  if (!(driver.degraded_window_ms >= 10 * driver.period_ms))
+    fail("driver.degraded_window_ms", "expected at least 10 periods (driver.period_ms = " + num_str(driver.period_ms) +
+                                          "), got " + num_str(driver.degraded_window_ms));
 
-  require(c.simulation.contact_timeconst_s >= 2 * c.simulation.timestep_s, "simulation.contact_timeconst_s",
-          "expected at least twice simulation.timestep_s (MuJoCo's stability rule), got " +
-              num_str(c.simulation.contact_timeconst_s));
-  require(c.camera.distance_jitter_mm < 0.5 * c.camera.distance_mm, "camera.distance_jitter_mm",
-          "expected less than half of camera.distance_mm, got " + num_str(c.camera.distance_jitter_mm));
-  require(c.execution.frame_period_s >= c.simulation.timestep_s, "execution.frame_period_s",
-          "expected at least simulation.timestep_s, got " + num_str(c.execution.frame_period_s));
+  if (!(c.simulation.contact_timeconst_s >= 2 * c.simulation.timestep_s))
+    fail("simulation.contact_timeconst_s",
+         "expected at least twice simulation.timestep_s (MuJoCo's stability rule), got " +
+             num_str(c.simulation.contact_timeconst_s));
+  if (!(c.camera.distance_jitter_mm < 0.5 * c.camera.distance_mm))
+    fail("camera.distance_jitter_mm",
+         "expected less than half of camera.distance_mm, got " + num_str(c.camera.distance_jitter_mm));
+  if (!(c.execution.frame_period_s >= c.simulation.timestep_s))
+    fail("execution.frame_period_s",
+         "expected at least simulation.timestep_s, got " + num_str(c.execution.frame_period_s));
 }
 
 Config parse_table(const toml::table& root, const std::string& profile_override = "") {

@@ -1,5 +1,6 @@
 #include "vision/png_grey.h"
 
+#include <emmintrin.h>  // SSE2: part of every x86-64 processor
 #include <libdeflate.h>
 
 #include <cstdint>
@@ -72,11 +73,35 @@ Scratch& scratch() {
   return s;
 }
 
-inline unsigned char paeth(int a, int b, int c) {
-  const int p = a + b - c;
-  const int pa = p > a ? p - a : a - p, pb = p > b ? p - b : b - p, pc = p > c ? p - c : c - p;
-  if (pa <= pb && pa <= pc) return static_cast<unsigned char>(a);
-  return static_cast<unsigned char>(pb <= pc ? b : c);
+// The Paeth filter of one row of B-byte pixels (B <= 4) without branches: a pixel's bytes are
+// 16-bit lanes of one SSE2 register, the predictor is chosen by masks (noise in a photograph
+// makes a branching choice a coin toss for the branch predictor). The PNG rule: a when
+// pa = |p - a| is the smallest, else b when pb is, else c (p = a + b - c).
+template <int B>
+__m128i load_pixel(const unsigned char* p) {
+  std::uint32_t v = 0;
+  std::memcpy(&v, p, B);
+  return _mm_unpacklo_epi8(_mm_cvtsi32_si128(static_cast<int>(v)), _mm_setzero_si128());
+}
+
+template <int B>
+void paeth_row(unsigned char* row, const unsigned char* prev, std::size_t n) {
+  auto abs16 = [](__m128i x) { return _mm_max_epi16(x, _mm_sub_epi16(_mm_setzero_si128(), x)); };
+  auto select = [](__m128i mask, __m128i yes, __m128i no) {
+    return _mm_or_si128(_mm_and_si128(mask, yes), _mm_andnot_si128(mask, no));
+  };
+  __m128i a = _mm_setzero_si128(), c = _mm_setzero_si128();  // left and up-left, unfiltered
+  for (std::size_t i = 0; i < n; i += B) {
+    const __m128i b = load_pixel<B>(prev + i);
+    const __m128i b_c = _mm_sub_epi16(b, c), a_c = _mm_sub_epi16(a, c);
+    const __m128i pa = abs16(b_c), pb = abs16(a_c), pc = abs16(_mm_add_epi16(b_c, a_c));
+    const __m128i least = _mm_min_epi16(_mm_min_epi16(pa, pb), pc);
+    const __m128i pred = select(_mm_cmpeq_epi16(least, pa), a, select(_mm_cmpeq_epi16(least, pb), b, c));
+    a = _mm_and_si128(_mm_add_epi16(load_pixel<B>(row + i), pred), _mm_set1_epi16(0xff));
+    const std::uint32_t out = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_packus_epi16(a, a)));
+    std::memcpy(row + i, &out, B);
+    c = b;
+  }
 }
 
 // Reverses one row's filter in place; `prev` is the previous row, already unfiltered (zeros
@@ -84,7 +109,7 @@ inline unsigned char paeth(int a, int b, int c) {
 // so no byte waits for the store of the one before it.
 template <int B>
 void unfilter_pixels(unsigned char filter, unsigned char* row, const unsigned char* prev, std::size_t n) {
-  unsigned char left[B] = {}, up_left[B] = {};
+  unsigned char left[B] = {};
   switch (filter) {
     case 1:
       for (std::size_t i = 0; i < n; i += B)
@@ -96,12 +121,7 @@ void unfilter_pixels(unsigned char filter, unsigned char* row, const unsigned ch
           left[k] = row[i + k] = static_cast<unsigned char>(row[i + k] + ((left[k] + prev[i + k]) >> 1));
       return;
     case 4:
-      for (std::size_t i = 0; i < n; i += B)
-        for (int k = 0; k < B; ++k) {
-          const unsigned char up = prev[i + k];
-          left[k] = row[i + k] = static_cast<unsigned char>(row[i + k] + paeth(left[k], up, up_left[k]));
-          up_left[k] = up;
-        }
+      paeth_row<B>(row, prev, n);
       return;
     default:
       return;
