@@ -73,10 +73,13 @@ Scratch& scratch() {
   return s;
 }
 
-// The Paeth filter of one row of B-byte pixels (B <= 4) without branches: a pixel's bytes are
-// 16-bit lanes of one SSE2 register, the predictor is chosen by masks (noise in a photograph
-// makes a branching choice a coin toss for the branch predictor). The PNG rule: a when
-// pa = |p - a| is the smallest, else b when pb is, else c (p = a + b - c).
+// The Sub (1), Average (3) and Paeth (4) filters of one row of B-byte pixels (B <= 4): a
+// pixel's bytes are the 16-bit lanes of one SSE2 register, so each pixel is a few register
+// operations on the one before it, and Paeth's choice of predictor is made by masks, not
+// branches (noise in an image makes a branching choice a coin toss for the predictor). The
+// PNG rules: Sub adds the left pixel a, Average (a + b) / 2 with b the pixel above, Paeth a
+// when pa = |p - a| is the smallest, else b when pb is, else c, the pixel above-left
+// (p = a + b - c).
 template <int B>
 __m128i load_pixel(const unsigned char* p) {
   std::uint32_t v = 0;
@@ -84,48 +87,40 @@ __m128i load_pixel(const unsigned char* p) {
   return _mm_unpacklo_epi8(_mm_cvtsi32_si128(static_cast<int>(v)), _mm_setzero_si128());
 }
 
-template <int B>
-void paeth_row(unsigned char* row, const unsigned char* prev, std::size_t n) {
+template <int B, int Filter>
+void unfilter_pixels(unsigned char* row, const unsigned char* prev, std::size_t n) {
   auto abs16 = [](__m128i x) { return _mm_max_epi16(x, _mm_sub_epi16(_mm_setzero_si128(), x)); };
   auto select = [](__m128i mask, __m128i yes, __m128i no) {
     return _mm_or_si128(_mm_and_si128(mask, yes), _mm_andnot_si128(mask, no));
   };
   __m128i a = _mm_setzero_si128(), c = _mm_setzero_si128();  // left and up-left, unfiltered
   for (std::size_t i = 0; i < n; i += B) {
-    const __m128i b = load_pixel<B>(prev + i);
-    const __m128i b_c = _mm_sub_epi16(b, c), a_c = _mm_sub_epi16(a, c);
-    const __m128i pa = abs16(b_c), pb = abs16(a_c), pc = abs16(_mm_add_epi16(b_c, a_c));
-    const __m128i least = _mm_min_epi16(_mm_min_epi16(pa, pb), pc);
-    const __m128i pred = select(_mm_cmpeq_epi16(least, pa), a, select(_mm_cmpeq_epi16(least, pb), b, c));
+    __m128i pred;
+    if constexpr (Filter == 1) {
+      pred = a;
+    } else {
+      const __m128i b = load_pixel<B>(prev + i);
+      if constexpr (Filter == 3) {
+        pred = _mm_srli_epi16(_mm_add_epi16(a, b), 1);
+      } else {
+        const __m128i b_c = _mm_sub_epi16(b, c), a_c = _mm_sub_epi16(a, c);
+        const __m128i pa = abs16(b_c), pb = abs16(a_c), pc = abs16(_mm_add_epi16(b_c, a_c));
+        const __m128i least = _mm_min_epi16(_mm_min_epi16(pa, pb), pc);
+        pred = select(_mm_cmpeq_epi16(least, pa), a, select(_mm_cmpeq_epi16(least, pb), b, c));
+      }
+      c = b;
+    }
     a = _mm_and_si128(_mm_add_epi16(load_pixel<B>(row + i), pred), _mm_set1_epi16(0xff));
     const std::uint32_t out = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_packus_epi16(a, a)));
     std::memcpy(row + i, &out, B);
-    c = b;
   }
 }
 
-// Reverses one row's filter in place; `prev` is the previous row, already unfiltered (zeros
-// for the first). B bytes per pixel: the left neighbour's bytes are carried in registers,
-// so no byte waits for the store of the one before it.
 template <int B>
 void unfilter_pixels(unsigned char filter, unsigned char* row, const unsigned char* prev, std::size_t n) {
-  unsigned char left[B] = {};
-  switch (filter) {
-    case 1:
-      for (std::size_t i = 0; i < n; i += B)
-        for (int k = 0; k < B; ++k) left[k] = row[i + k] = static_cast<unsigned char>(row[i + k] + left[k]);
-      return;
-    case 3:
-      for (std::size_t i = 0; i < n; i += B)
-        for (int k = 0; k < B; ++k)
-          left[k] = row[i + k] = static_cast<unsigned char>(row[i + k] + ((left[k] + prev[i + k]) >> 1));
-      return;
-    case 4:
-      paeth_row<B>(row, prev, n);
-      return;
-    default:
-      return;
-  }
+  if (filter == 1) unfilter_pixels<B, 1>(row, prev, n);
+  if (filter == 3) unfilter_pixels<B, 3>(row, prev, n);
+  if (filter == 4) unfilter_pixels<B, 4>(row, prev, n);
 }
 
 bool unfilter(unsigned char filter, unsigned char* row, const unsigned char* prev, std::size_t n, int bpp) {
