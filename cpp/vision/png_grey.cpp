@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 namespace vgrasp {
@@ -80,10 +81,13 @@ Scratch& scratch() {
 // PNG rules: Sub adds the left pixel a, Average (a + b) / 2 with b the pixel above, Paeth a
 // when pa = |p - a| is the smallest, else b when pb is, else c, the pixel above-left
 // (p = a + b - c).
-template <int B>
+// A pixel's B bytes as 16-bit lanes. Read4 reads 4 bytes (for B = 3 one of the next pixel,
+// whose lane is never stored): one load the CPU forwards from nothing, where assembling 3
+// bytes would wait on a partial store each pixel. Only where 4 bytes remain in the row.
+template <int B, bool Read4>
 __m128i load_pixel(const unsigned char* p) {
   std::uint32_t v = 0;
-  std::memcpy(&v, p, B);
+  std::memcpy(&v, p, Read4 ? 4 : B);
   return _mm_unpacklo_epi8(_mm_cvtsi32_si128(static_cast<int>(v)), _mm_setzero_si128());
 }
 
@@ -94,12 +98,13 @@ void unfilter_pixels(unsigned char* row, const unsigned char* prev, std::size_t 
     return _mm_or_si128(_mm_and_si128(mask, yes), _mm_andnot_si128(mask, no));
   };
   __m128i a = _mm_setzero_si128(), c = _mm_setzero_si128();  // left and up-left, unfiltered
-  for (std::size_t i = 0; i < n; i += B) {
+  auto pixel = [&](std::size_t i, auto read4) {
+    constexpr bool kRead4 = decltype(read4)::value;
     __m128i pred;
     if constexpr (Filter == 1) {
       pred = a;
     } else {
-      const __m128i b = load_pixel<B>(prev + i);
+      const __m128i b = load_pixel<B, kRead4>(prev + i);
       if constexpr (Filter == 3) {
         pred = _mm_srli_epi16(_mm_add_epi16(a, b), 1);
       } else {
@@ -110,10 +115,13 @@ void unfilter_pixels(unsigned char* row, const unsigned char* prev, std::size_t 
       }
       c = b;
     }
-    a = _mm_and_si128(_mm_add_epi16(load_pixel<B>(row + i), pred), _mm_set1_epi16(0xff));
+    a = _mm_and_si128(_mm_add_epi16(load_pixel<B, kRead4>(row + i), pred), _mm_set1_epi16(0xff));
     const std::uint32_t out = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_packus_epi16(a, a)));
     std::memcpy(row + i, &out, B);
-  }
+  };
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += B) pixel(i, std::true_type{});
+  for (; i < n; i += B) pixel(i, std::false_type{});
 }
 
 template <int B>
