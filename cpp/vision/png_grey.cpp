@@ -170,9 +170,12 @@ void row_to_grey(const unsigned char* src, unsigned char* dst, int width, int ch
       break;
     default:
       for (int x = 0; x < width; ++x, src += channels) {
+        // Without a branch (in a noisy image "grey or not" is unpredictable): the weighted
+        // sum, or r itself where r = g = b.
         const std::uint32_t r = src[0], g = src[1], b = src[2];
-        dst[x] = (r == g && r == b) ? static_cast<unsigned char>(r)
-                                    : static_cast<unsigned char>((kRed * r + kGreen * g + kBlue * b) >> 15);
+        const std::uint32_t y = (kRed * r + kGreen * g + kBlue * b) >> 15;
+        const std::uint32_t grey = static_cast<std::uint32_t>((r == g) & (r == b));
+        dst[x] = static_cast<unsigned char>(y + ((r - y) & (0u - grey)));
       }
   }
 }
