@@ -1,5 +1,6 @@
 """Configuration: file, dict and object; errors that name the key."""
 
+import numpy as np
 import pytest
 import vgrasp
 from vgrasp.config import config_to_dict
@@ -134,3 +135,49 @@ def test_field_sections_are_settable_and_checked():
     with pytest.raises(AttributeError):
         cfg.execution.no_such_key = 1
     assert "range_inset_mm=3.0" in repr(cfg.execution)
+
+
+def test_every_section_is_settable_and_checked_from_python():
+    # The older sections and [hand]'s fingers come from the same field tables as the rest:
+    # each assignment is checked as the file's value, and the section stays as it was.
+    cfg = vgrasp.Config()
+    cfg.hand.thumb.start_px = (320, 400.5)
+    cfg.hand.index.range_polygon_px = np.array([[0, 0], [10, 0], [0, 10.0]])
+    cfg.ga.random_seed = 2**40
+    assert cfg.hand.thumb.start_px == (320.0, 400.5)
+    assert cfg.to_dict()["hand"]["index"]["range_polygon_px"] == [[0.0, 0.0], [10.0, 0.0], [0.0, 10.0]]
+    again = vgrasp.load_config(cfg.to_dict())
+    assert again.hand.thumb.start_px == (320.0, 400.5) and again.ga.random_seed == 2**40
+    for section, key, value, message in [
+        ("vision", "median_size", 4, "vision.median_size: expected an odd integer from 1 to 31, got 4"),
+        ("vision", "connectivity", 6, "vision.connectivity: expected one of 4/8, got 6"),
+        ("ga", "random_seed", -3, "ga.random_seed: expected a non-negative integer, got -3"),
+        ("ga", "random_seed", 2**70, "ga.random_seed: value out of range"),
+        ("quality", "eps", 0.0, "quality.eps: expected a number more than 0, got 0"),
+        ("trajectory", "points", 3, "trajectory.points: expected an integer from 8 to 100000, got 3"),
+    ]:
+        before = getattr(cfg, section).to_dict()
+        with pytest.raises(vgrasp.ConfigError) as e:
+            setattr(getattr(cfg, section), key, value)
+        assert str(e.value) == message
+        assert getattr(cfg, section).to_dict() == before
+    with pytest.raises(vgrasp.ConfigError, match=r"^hand\.middle\.range_polygon_px: expected at least 3 points"):
+        cfg.hand.middle.range_polygon_px = [(0, 0), (1, 1)]
+    with pytest.raises(vgrasp.ConfigError, match=r"^hand\.ring\.start_px: expected finite coordinates"):
+        cfg.hand.ring.start_px = (float("nan"), 1)
+    assert cfg.hand.middle.range_polygon_px is None and cfg.hand.ring.start_px is None
+    with pytest.raises(AttributeError):
+        cfg.ga.preset = "paper"  # a preset is applied, not assigned
+    cfg.ga.apply_preset("paper")
+    assert cfg.ga.preset == "paper" and cfg.ga.islands == 1
+
+
+def test_field_descriptions_are_public():
+    fields = {f["name"]: f for f in vgrasp.config_fields("ga")}
+    assert fields["population"]["kind"] == "integer" and fields["population"]["doc"]
+    assert fields["mutation_sigma"]["lo_open"] and fields["mutation_sigma"]["unit"] == "s"
+    assert [f["name"] for f in vgrasp.config_fields("hand.finger")] == [
+        "start_px", "range_centre_px", "range_polygon_px", "tip_radius_px"]
+    assert vgrasp.config_sections()[:3] == ["vision", "hand", "hand.finger"]
+    with pytest.raises(vgrasp.ConfigError, match="nosuch: unknown section"):
+        vgrasp.config_fields("nosuch")
