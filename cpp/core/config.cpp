@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -111,7 +112,8 @@ std::string num_str(double v) {
   if (!std::isfinite(v) || v == 0) return text(1);
   const int integer_digits = static_cast<int>(std::floor(std::log10(std::abs(v)))) + 1;
   for (int digits = 1; digits < 17; ++digits)
-    if (std::stod(text(digits)) == v) return text(std::min(17, std::max(digits, integer_digits)));
+    if (std::strtod(text(digits).c_str(), nullptr) == v)  // strtod: no exception for a subnormal
+      return text(std::min(17, std::max(digits, integer_digits)));
   return text(17);
 }
 

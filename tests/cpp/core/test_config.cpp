@@ -527,6 +527,9 @@ TEST(ConfigFieldAccess, EverySectionIsDescribedOnce) {
                "ga.preset: a preset's name: apply the preset instead (apply_preset)");
   set_field(g, "random_seed", FieldValue(1LL << 40));
   EXPECT_EQ(g.random_seed, 1ULL << 40);
+  // A subnormal value out of bounds still gets the key's message (its text reads back).
+  VG_EXPECT_THROW_MSG(Config::from_toml_string("[realism]\ntip_compliance_mm_per_n = -1e-320\n"), ConfigError,
+                      "realism.tip_compliance_mm_per_n: expected a number from 0 to 20, got -1e-320");
 }
 
 }  // namespace vgrasp
