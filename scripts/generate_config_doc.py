@@ -26,9 +26,16 @@ PROFILES = ("ideal", "realistic", "harsh")
 
 
 def _num(x: float) -> str:
-    if float(x).is_integer() and abs(x) < 1e15:
+    """A bound or default as the docs write it: 40, 0.5, 1e-09, and 1e6 for a round million."""
+    x = float(x)
+    if x.is_integer() and abs(x) >= 1e6:
+        mantissa, exponent = f"{x:e}".split("e")
+        mantissa = mantissa.rstrip("0").rstrip(".")
+        if abs(float(mantissa) * 10 ** int(exponent) - x) < 0.5:
+            return f"{mantissa}e{int(exponent)}"
+    if x.is_integer() and abs(x) < 1e15:
         return str(int(x))
-    return repr(float(x))
+    return repr(x)
 
 
 def _value(v: Any) -> str:

@@ -159,10 +159,10 @@ std::vector<Field> fields_of(GAConfig& g) {
       real("rate_interpolation", g.rate_interpolation, 0, kInf, "", "periodic midpoint of two parents"),
       real("rate_extrapolation", g.rate_extrapolation, 0, kInf, "",
            "`s_x + β (s_x − s_y)` along the shortest arc, `s_x` the fitter; equal fitness → mutation of `s_x`"),
-      real("mutation_sigma", g.mutation_sigma, 0, 1, "s",
+      real("mutation_sigma", g.mutation_sigma, 0, 1, "× perimeter",
            "standard deviation of each gene's step in the first generation (0.03: 3 % of the perimeter)")
           .above(),
-      real("mutation_sigma_final", g.mutation_sigma_final, 0, 1, "s",
+      real("mutation_sigma_final", g.mutation_sigma_final, 0, 1, "× perimeter",
            "σ of the last generation; σ falls geometrically from `mutation_sigma` (equal values: a constant step)")
           .above(),
       real("extrapolation_beta", g.extrapolation_beta, 0, kInf, "", "β of the extrapolation").above(),
@@ -186,7 +186,7 @@ std::vector<Field> fields_of(GAConfig& g) {
               "the polish starts from the best individual and from up to this many − 1 more of the final "
               "population, in order of fitness, each differing from those taken (some contact more than "
               "`elite_separation` apart), and keeps the best; 1: the best alone"),
-      real("elite_separation", g.elite_separation, 0, 0.5, "s",
+      real("elite_separation", g.elite_separation, 0, 0.5, "× perimeter",
            "s distance (0.02: 2 % of the perimeter) that makes two elites distinct"),
       preset("preset", g.preset, "default|paper",
              "applied first, the section's other keys override it. `\"paper\"`: `islands = 1`, `polish_elites = 1` — "

@@ -315,7 +315,7 @@ class GAConfig:
     @property
     def elite_separation(self) -> float:
         """
-        `ga.elite_separation`: number from 0.0 to 0.5 (s): s distance (0.02: 2 % of the perimeter) that makes two elites distinct
+        `ga.elite_separation`: number from 0.0 to 0.5 (× perimeter): s distance (0.02: 2 % of the perimeter) that makes two elites distinct
         """
     @elite_separation.setter
     def elite_separation(self, arg1: typing.Any) -> None:
@@ -371,7 +371,7 @@ class GAConfig:
     @property
     def mutation_sigma(self) -> float:
         """
-        `ga.mutation_sigma`: number from more than 0.0 to 1.0 (s): standard deviation of each gene's step in the first generation (0.03: 3 % of the perimeter)
+        `ga.mutation_sigma`: number from more than 0.0 to 1.0 (× perimeter): standard deviation of each gene's step in the first generation (0.03: 3 % of the perimeter)
         """
     @mutation_sigma.setter
     def mutation_sigma(self, arg1: typing.Any) -> None:
@@ -379,7 +379,7 @@ class GAConfig:
     @property
     def mutation_sigma_final(self) -> float:
         """
-        `ga.mutation_sigma_final`: number from more than 0.0 to 1.0 (s): σ of the last generation; σ falls geometrically from `mutation_sigma` (equal values: a constant step)
+        `ga.mutation_sigma_final`: number from more than 0.0 to 1.0 (× perimeter): σ of the last generation; σ falls geometrically from `mutation_sigma` (equal values: a constant step)
         """
     @mutation_sigma_final.setter
     def mutation_sigma_final(self, arg1: typing.Any) -> None:

@@ -175,7 +175,7 @@ def test_every_section_is_settable_and_checked_from_python():
 def test_field_descriptions_are_public():
     fields = {f["name"]: f for f in vgrasp.config_fields("ga")}
     assert fields["population"]["kind"] == "integer" and fields["population"]["doc"]
-    assert fields["mutation_sigma"]["lo_open"] and fields["mutation_sigma"]["unit"] == "s"
+    assert fields["mutation_sigma"]["lo_open"] and fields["mutation_sigma"]["unit"] == "× perimeter"
     assert [f["name"] for f in vgrasp.config_fields("hand.finger")] == [
         "start_px", "range_centre_px", "range_polygon_px", "tip_radius_px"]
     assert vgrasp.config_sections()[:3] == ["vision", "hand", "hand.finger"]
