@@ -95,7 +95,12 @@ FieldValue py_to_field(const py::handle& v, const FieldInfo& f, const std::strin
   if (PyLong_Check(v.ptr()) || (!PyFloat_Check(v.ptr()) && PyIndex_Check(v.ptr()))) {
     int overflow = 0;
     const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(v.ptr()));
-    const long long i = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+    const long long i = index ? PyLong_AsLongLongAndOverflow(index.ptr(), &overflow) : -1;
+    if (!index || (i == -1 && PyErr_Occurred())) {  // an __index__ that raises
+      PyErr_Clear();
+      throw ConfigError(key + ": expected an integer, got a " +
+                        std::string(py::str(py::type::handle_of(v).attr("__name__"))) + " whose __index__ fails");
+    }
     if (overflow != 0) throw ConfigError(key + ": value out of range");
     if (i >= -2147483647LL && i <= 2147483647LL) return static_cast<int>(i);
     return i;

@@ -181,3 +181,14 @@ def test_field_descriptions_are_public():
     assert vgrasp.config_sections()[:3] == ["vision", "hand", "hand.finger"]
     with pytest.raises(vgrasp.ConfigError, match="nosuch: unknown section"):
         vgrasp.config_fields("nosuch")
+
+
+def test_an_object_whose_index_raises_is_refused_with_the_key():
+    class Bad:
+        def __index__(self):
+            raise RuntimeError("no")
+
+    cfg = vgrasp.Config()
+    with pytest.raises(vgrasp.ConfigError, match=r"^ga\.population: expected an integer"):
+        cfg.ga.population = Bad()
+    assert cfg.ga.population == 200
