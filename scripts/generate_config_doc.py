@@ -63,6 +63,8 @@ def _type(f: dict) -> str:
         return "`[x, y]`, optional"
     if kind == "optional polygon":
         return "`[[x, y], …]`, optional"
+    if kind == "unsigned integer":
+        return "integer"
     return kind.replace("optional number", "number, optional")
 
 
@@ -82,9 +84,9 @@ def _bounds(f: dict) -> str:
         return " or ".join(f["choices"])
     if kind in ("optional point", "optional polygon"):
         return f"±{_num(f['hi'])}{unit}"
-    lo, hi = _num(f["lo"]), f["hi"]
-    if f["name"] == "random_seed":
+    if kind == "unsigned integer":  # the 64-bit seed: 0 .. 2^63 - 1, a TOML integer
         return "0 – 2⁶³ − 1"
+    lo, hi = _num(f["lo"]), f["hi"]
     if math.isinf(hi) or hi >= 2147483647:
         text = f"> {lo}" if f["lo_open"] else f"≥ {lo}"
     elif f["lo_open"]:

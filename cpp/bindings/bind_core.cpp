@@ -340,7 +340,7 @@ void bind_core(py::module_& m) {
   m.def(
       "config_fields",
       [](const std::string& section) {
-        static const char* kKinds[] = {"number", "optional number", "integer",         "integer", "boolean",
+        static const char* kKinds[] = {"number", "optional number", "integer",         "unsigned integer", "boolean",
                                        "text",   "optional point",  "optional polygon"};
         py::list out;
         for (const FieldInfo& f : section_fields(section)) {
