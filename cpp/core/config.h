@@ -307,9 +307,9 @@ struct RealismConfig {
   double fingertip_friction_min = 0.4;  ///< fingertip-object friction drawn in [min, max]; both 0: the object's own
   double fingertip_friction_max = 1.0;
   double com_offset = 0.10;  ///< centre of mass off the area centroid, up to this x the object's diameter
-  /// Finger links, fingertips and palm collide with object, table and each other. Off in
-  /// "realistic" until the controller copes (docs/configuration.md says why), on in "harsh".
-  bool link_collisions = false;
+  /// Finger links, fingertips and palm collide with object, table and each other (off only
+  /// in "ideal").
+  bool link_collisions = true;
 };
 
 struct Config {

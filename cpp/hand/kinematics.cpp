@@ -20,7 +20,13 @@ constexpr double kJointTol = 1e-12;  // rad: limit checks tolerate rounding of t
 constexpr int kBisect = 60;          // bisection steps (brackets below 2 rad shrink past 1e-17)
 constexpr int kGrid = 8;             // coarse intervals of the redundancy search
 constexpr int kGolden = 40;          // golden-section steps after the coarse grid
-constexpr int kScan = 512;           // r samples of the constructor's reachability scan
+// The redundancy's cost beside the distance to the comfortable posture: a distal link
+// leaning in past the vertical (cumulative flexion a3 = q1 + q2 + q3 above 90 degrees puts
+// the distal joint over the object a fingertip touches, where a tall object's top edge
+// meets it) costs kLeanWeight x the squared excess.
+constexpr double kLeanLimit = 0.5 * 3.14159265358979323846;
+constexpr double kLeanWeight = 20.0;  // per rad^2, against the joints' unit weights
+constexpr int kScan = 512;            // r samples of the constructor's reachability scan
 
 /// a wrapped into [-pi, pi).
 inline double wrap_pi(double a) {
@@ -125,7 +131,9 @@ struct Chain {
     const auto cost = [&](double beta) {
       double p[3];
       posture(d, gamma, beta, p);
-      return (p[0] - ref[0]) * (p[0] - ref[0]) + (p[1] - ref[1]) * (p[1] - ref[1]) + (p[2] - ref[2]) * (p[2] - ref[2]);
+      const double lean = std::max(0.0, p[0] + p[1] + p[2] - kLeanLimit);
+      return (p[0] - ref[0]) * (p[0] - ref[0]) + (p[1] - ref[1]) * (p[1] - ref[1]) + (p[2] - ref[2]) * (p[2] - ref[2]) +
+             kLeanWeight * lean * lean;
     };
     double beta = b0;
     if (b1 - b0 > 1e-15) {
@@ -201,9 +209,9 @@ HandGeometry default_hand_geometry() {
     double behind_mm;  // base behind the start, along the centre -> start line
     double abduction_deg;
   };
-  const Layout layout[4] = {{Vec2(0, 56), Vec2(0, 26), 29.0, 28.0},
+  const Layout layout[4] = {{Vec2(0, 56), Vec2(0, 26), 50.0, 24.0},
                             {Vec2(70, -50), Vec2(23, -14), 22.0, 24.0},
-                            {Vec2(0, -56), Vec2(0, -25), 29.0, 28.0},
+                            {Vec2(0, -56), Vec2(0, -25), 50.0, 24.0},
                             {Vec2(-70, -50), Vec2(-23, -14), 22.0, 24.0}};
   // Posture the comfortable one is chosen near (proximal link level with the palm, PIP
   // flexed a little more than DIP).
@@ -226,11 +234,17 @@ HandGeometry default_hand_geometry() {
     f.q_max = {l.abduction_deg * kDeg, 50.0 * kDeg, 90.0 * kDeg, 80.0 * kDeg};
     // The comfortable posture is the inverse kinematics of the chosen centre (on the
     // heading, so q0 = 0) with the redundancy resolved toward `rest`: its tip lies exactly
-    // on the tip plane.
+    // on the tip plane. Solved again toward itself until the lean cost's pull vanishes, so
+    // that the inverse kinematics of the centre is the comfortable posture itself.
     const Chain chain(f, hg.base_height_mm);
+    const double r_centre = (l.centre - f.base_mm).norm();
     double q[3];
-    if (!chain.solve((l.centre - f.base_mm).norm(), rest, q))
+    if (!chain.solve(r_centre, rest, q))
       throw InputError("default hand: the " + f.name + "'s range centre is out of reach");
+    for (int it = 0; it < 12; ++it) {
+      const double ref[3] = {q[0], q[1], q[2]};
+      chain.solve(r_centre, ref, q);
+    }
     f.q_comfort = {0.0, q[0], q[1], q[2]};
   }
   return hg;

@@ -238,20 +238,21 @@ TEST(Emulator, HoldKeepsTheJointsWhereTheyWereWhileRunWouldMoveThem) {
       c.drive(2.0, true, wire::Mode::Run, q0, [](const wire::State& s) { return s.hand_time_ns > 50'000'000; }));
   const wire::State before = c.last;
 
-  // Hold with set-points elsewhere: the set-points are ignored, the joints stay.
+  // Hold with set-points elsewhere: the set-points are ignored, the joints stay. (Opening
+  // moves, the index's MCP and the middle's PIP: the fingertips rise, clear of the table.)
   Joints16 q1 = q0;
-  q1[5] += 0.25;
-  q1[9] += 0.25;
+  q1[5] -= 0.25;
+  q1[10] -= 0.25;
   ASSERT_TRUE(c.drive(2.0, true, wire::Mode::Hold, q1, [&](const wire::State& s) {
     return (s.status & wire::kStatusSafeHold) && s.hand_time_ns > before.hand_time_ns + 300'000'000;
   }));
   EXPECT_FALSE(c.last.status & wire::kStatusRunning);
   EXPECT_NEAR(c.last.joints[5], before.joints[5], 0.02);
-  EXPECT_NEAR(c.last.joints[9], before.joints[9], 0.02);
+  EXPECT_NEAR(c.last.joints[10], before.joints[10], 0.02);
 
   // The same set-points in Run move the joints.
   const bool moved = c.drive(2.0, true, wire::Mode::Run, q1, [&](const wire::State& s) {
-    return std::abs(s.joints[5] - q1[5]) < 0.03 && std::abs(s.joints[9] - q1[9]) < 0.03;
+    return std::abs(s.joints[5] - q1[5]) < 0.03 && std::abs(s.joints[10] - q1[10]) < 0.03;
   });
   EXPECT_TRUE(moved) << c.last.joints[5] << " vs " << q1[5];
   EXPECT_TRUE(c.last.status & wire::kStatusRunning);
@@ -263,11 +264,11 @@ TEST(Emulator, OpenTracksTheOpenPostureItCarries) {
   Running r(quiet_options());
   Client c(r.emu.control_port());
   Joints16 q = start_posture();
-  q[1] -= 0.1;  // the thumb's first flexion joint a little more open
+  q[2] -= 0.1;  // the thumb's PIP a little more open (its MCP starts near its limit)
   const bool opened = c.drive(2.0, true, wire::Mode::Open, q, [&](const wire::State& s) {
-    return (s.status & wire::kStatusSafeOpen) && std::abs(s.joints[1] - q[1]) < 0.02;
+    return (s.status & wire::kStatusSafeOpen) && std::abs(s.joints[2] - q[2]) < 0.02;
   });
-  EXPECT_TRUE(opened) << c.last.joints[1] << " vs " << q[1];
+  EXPECT_TRUE(opened) << c.last.joints[2] << " vs " << q[2];
 }
 
 /// Commands the start posture for 0.6 s, stops the emulator and reads what is still pending.

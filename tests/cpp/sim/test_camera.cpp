@@ -689,16 +689,18 @@ TEST(HandMask, ChainEndsAtTheTipAndMatchesThePlantsLinks) {
 }
 
 TEST(HandMask, FingerTouchingTheObjectIsKeptOutOfItsRegion) {
-  // A 50 x 40 mm box at the origin; the index's fingertip brought against its right side
+  // A 90 x 40 mm box at the origin; the index's fingertip brought against its right side
   // (0.3 mm off it), its silhouette touching the box's in the image; fingers as dark as
   // the realistic profile draws them (within the flood fill's tolerance of the object).
+  // (With a 50 mm box the upright distal link's silhouette met the box's so little in one
+  // camera that the unmasked region grew by 1.3 % only: no test of the mask.)
   const HandGeometry g = default_hand_geometry();
   const HandKinematics kin(g);
   SceneObject obj;
-  obj.outline_mm = {Vec2(-25, -20), Vec2(25, -20), Vec2(25, 20), Vec2(-25, 20)};
+  obj.outline_mm = {Vec2(-45, -20), Vec2(45, -20), Vec2(45, 20), Vec2(-45, 20)};
   Plant plant(g, obj, SimulationConfig{});
   JointVec q = plant.joint_positions(1);
-  ASSERT_TRUE(kin.finger(1).inverse(Vec2(25 + g.tip_radius_mm + 0.3, -8), q));
+  ASSERT_TRUE(kin.finger(1).inverse(Vec2(45 + g.tip_radius_mm + 0.3, -8), q));
   plant.set_joint_targets(1, q);
   for (int i = 0; i < 800; ++i) plant.step();
   ASSERT_LT(plant.contact_normal_force()[1], 1e-6);  // not pressing on it

@@ -68,7 +68,8 @@ TEST(RealismProfiles, DefaultIsRealisticAndHarshIsHarderOnEveryKey) {
   EXPECT_LE(real.fingertip_friction_min, 0.4);
   for (const auto& [name, value] : harder_when_larger()) EXPECT_GT(value(harsh), value(real)) << name;
   EXPECT_TRUE(harsh.link_collisions);
-  EXPECT_FALSE(real.link_collisions);  // docs/configuration.md: not yet, the controller cannot cope
+  EXPECT_TRUE(real.link_collisions);  // the links' real thickness (docs/configuration.md)
+  EXPECT_FALSE(profile("ideal").realism.link_collisions);
 }
 
 TEST(RealismProfiles, FileKeysOverrideTheProfileInAnySection) {
