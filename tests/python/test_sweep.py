@@ -175,8 +175,11 @@ def test_ctrl_c_ends_the_sweep_cleanly_and_resume_completes_it(tmp_path):
     out = tmp_path / "t1"
     cmd = [sys.executable, "-m", "vgrasp.cli", "experiment", "table1", "--trials", "1", "--profile", "ideal",
            "--jobs", "2", "--out", str(out)]
+    # Ctrl-C's default action restored in the child: a test run started in the background
+    # (`cmd &` in a script) inherits SIGINT ignored, and Python then installs no handler.
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                         env={**os.environ, "MPLBACKEND": "Agg"})
+                         env={**os.environ, "MPLBACKEND": "Agg"},
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     path = out / "table1_trials.jsonl"
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and p.poll() is None:
