@@ -21,10 +21,11 @@ constexpr int kBisect = 60;          // bisection steps (brackets below 2 rad sh
 constexpr int kGrid = 8;             // coarse intervals of the redundancy search
 constexpr int kGolden = 40;          // golden-section steps after the coarse grid
 // The redundancy's cost beside the distance to the comfortable posture: a distal link
-// leaning in past the vertical (cumulative flexion a3 = q1 + q2 + q3 above 90 degrees puts
-// the distal joint over the object a fingertip touches, where a tall object's top edge
-// meets it) costs kLeanWeight x the squared excess.
-constexpr double kLeanLimit = 0.5 * 3.14159265358979323846;
+// leaning in (cumulative flexion a3 = q1 + q2 + q3 above 90 degrees puts the distal joint
+// over the object a fingertip touches, where a tall object's top edge meets the link)
+// costs kLeanWeight x the squared excess over kLeanLimit, 10 degrees short of the
+// vertical so that the link leans out where the chain allows (docs/hand.md).
+constexpr double kLeanLimit = 80.0 * 3.14159265358979323846 / 180.0;
 constexpr double kLeanWeight = 20.0;  // per rad^2, against the joints' unit weights
 constexpr int kScan = 512;            // r samples of the constructor's reachability scan
 
