@@ -260,6 +260,30 @@ TEST(FingerKinematics, CentreIsTheComfortablePosture) {
   }
 }
 
+TEST(FingerKinematics, DistalLinkStandsUprightWhereTheChainAllows) {
+  // A distal link leaning in (q1 + q2 + q3 > 90 degrees) puts the distal joint over the
+  // object its fingertip touches, where a tall object's edge meets the link. From about
+  // 68 mm out the chain can stand it upright, and the inverse kinematics then does (it
+  // leans out by up to 10 degrees); nearer the base it leans in as little as about the
+  // limits allow (at 60 mm the chain's least lean is about 102 degrees).
+  for (int f = 0; f < 4; ++f) {
+    const FingerKinematics& k = hand().finger(f);
+    const FingerGeometry& g = k.geometry();
+    for (double q0 : {-0.3, 0.0, 0.3}) {
+      const Vec2 dir(std::cos(g.heading_rad + q0), std::sin(g.heading_rad + q0));
+      for (double r = 72.0; r <= k.r_max() - 2.0; r += 2.0) {
+        JointVec q{};
+        ASSERT_TRUE(k.inverse(g.base_mm + r * dir, q)) << g.name << " r " << r;
+        const double lean_deg = (q[1] + q[2] + q[3]) * 180.0 / kPi;
+        EXPECT_LE(lean_deg, 90.5) << g.name << " r " << r << " q0 " << q0;
+      }
+      JointVec q{};
+      ASSERT_TRUE(k.inverse(g.base_mm + 60.0 * dir, q)) << g.name;
+      EXPECT_LT((q[1] + q[2] + q[3]) * 180.0 / kPi, 106.0) << g.name << " at 60 mm";
+    }
+  }
+}
+
 TEST(FingerKinematics, DefaultLayoutMatchesThePlannersHand) {
   const HandGeometry& hg = hand().geometry();
   EXPECT_DOUBLE_EQ(hg.tip_radius_mm, 6.0);
