@@ -4,6 +4,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "control/hand_mask.h"
@@ -512,14 +513,20 @@ PlanResult GraspExecutor::plan_with_retries(const cv::Mat& frame, ExecutionRepor
   // grasp of up to `plan_attempts` runs whose routes are all clear and reachable wins;
   // if none is, the first run's).
   PlanResult plan;
-  auto routes_ok = [](const PlanResult& r) {
+  auto routes_ok = [&](const PlanResult& r, const Hand& hand) {
     for (const Trajectory& t : r.trajectories)
       if (!t.clear || !t.in_range) return false;
     // Fingers moving together must not cross each other's way (their LEDs would merge,
-    // and real fingers would collide).
+    // and real fingers would collide), nor pass nearer each other than the clearance the
+    // routes keep from the object.
     for (std::size_t a = 0; a < 4; ++a)
-      for (std::size_t b = a + 1; b < 4; ++b)
-        if (polylines_cross(r.trajectories[a].points, r.trajectories[b].points)) return false;
+      for (std::size_t b = a + 1; b < 4; ++b) {
+        const std::vector<Vec2>& pa = r.trajectories[a].points;
+        const std::vector<Vec2>& pb = r.trajectories[b].points;
+        if (polylines_cross(pa, pb)) return false;
+        const double ra = hand.fingers[a].tip_radius, rb = hand.fingers[b].tip_radius;
+        if (closest_approach(pa, pb, 0.25 * std::min(ra, rb)) < ra + rb + pc.trajectory.clearance_px) return false;
+      }
     return true;
   };
   // An object that no grasp reaches within the inset ranges (one at the edge of what the
@@ -541,7 +548,7 @@ PlanResult GraspExecutor::plan_with_retries(const cv::Mat& frame, ExecutionRepor
         fail(err.what());
       }
       ++rep.plan_attempts;
-      const bool good = r.feasible && routes_ok(r);
+      const bool good = r.feasible && routes_ok(r, hand);
       if (attempt == 0 || (good && (!have_good || r.grasp.Q > plan.grasp.Q))) plan = std::move(r);
       have_good = have_good || good;
       if (!plan.feasible) break;  // Q = 0 everywhere: another seed will not help

@@ -314,7 +314,8 @@ std::vector<Field> fields_of(ExecutionConfig& e) {
       integer("servo_max_iterations", e.servo_max_iterations, 1, 100000, "", "frames before the servo gives up"),
       boolean("broyden", e.broyden, "update each Jacobian online (Broyden's rank-one update)"),
       integer("plan_attempts", e.plan_attempts, 1, 100, "",
-              "GA runs (seeds `ga.random_seed`, +1, ...) until every route is clear and every contact reachable"),
+              "GA runs (seeds `ga.random_seed`, +1, ...) until every route is clear, every contact reachable and "
+              "no two fingertips meet on the way"),
       real("approach_distance_mm", e.approach_distance_mm, 0.5, 100, "mm",
            "the pre-contact point is this far out along the approach line (mapped to px through the Jacobians)"),
       real("path_clearance_mm", e.path_clearance_mm, 0, 50, "mm",

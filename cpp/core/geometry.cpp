@@ -297,4 +297,31 @@ std::vector<Polygon> convex_decomposition(const Polygon& outline) {
   }
   return out;
 }
+double polyline_length(const std::vector<Vec2>& p) {
+  double l = 0;
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) l += (p[i + 1] - p[i]).norm();
+  return l;
+}
+
+Vec2 point_at_length(const std::vector<Vec2>& p, double s) {
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    const double l = (p[i + 1] - p[i]).norm();
+    if (s <= l) return l > 0 && s > 0 ? Vec2(p[i] + (s / l) * (p[i + 1] - p[i])) : p[i];
+    s -= l;
+  }
+  return p.back();
+}
+
+double closest_approach(const std::vector<Vec2>& p, const std::vector<Vec2>& q, double step) {
+  if (p.empty() || q.empty()) return std::numeric_limits<double>::infinity();
+  if (!(step > 0)) throw InputError("closest_approach: the step must be positive");
+  const double length = std::max(polyline_length(p), polyline_length(q));
+  double best = (p.front() - q.front()).norm();
+  for (double s = step;; s += step) {
+    const double at = std::min(s, length);
+    best = std::min(best, (point_at_length(p, at) - point_at_length(q, at)).norm());
+    if (at >= length) break;
+  }
+  return best;
+}
 }  // namespace vgrasp

@@ -59,6 +59,18 @@ std::pair<long, long> find_self_intersection(const Polygon& poly);
 /// Perimeter of the closed polyline.
 double perimeter(const Polygon& poly);
 
+/// Length of the open polyline through the points.
+double polyline_length(const std::vector<Vec2>& p);
+
+/// The point at arc length s along the open polyline (its first point for s <= 0, its
+/// last beyond its length). The polyline must not be empty.
+Vec2 point_at_length(const std::vector<Vec2>& p, double s);
+
+/// The least distance between two points that leave the starts of their open polylines
+/// together and move along them at one speed, each stopping at its end, sampled every
+/// `step` (> 0) of arc length and at both ends. Infinity when either polyline is empty.
+double closest_approach(const std::vector<Vec2>& p, const std::vector<Vec2>& q, double step);
+
 /// Convex hull by the monotone chain, with positive signed_area, starting at the lowest
 /// x (then y); collinear and repeated points are left out. Fewer than 3 points come back
 /// sorted by x, then y.

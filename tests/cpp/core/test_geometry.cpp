@@ -298,3 +298,35 @@ TEST(ConvexDecomposition, RandomStarShapedPolygonsTileIntoConvexPieces) {
     EXPECT_NEAR(area, std::abs(signed_area(outline)), 1e-9 * std::abs(signed_area(outline)));
   }
 }
+
+namespace vgrasp {
+namespace {
+
+TEST(Geometry, PointAtLengthWalksThePolyline) {
+  const std::vector<Vec2> p{Vec2(0, 0), Vec2(3, 0), Vec2(3, 4)};
+  EXPECT_DOUBLE_EQ(polyline_length(p), 7.0);
+  EXPECT_TRUE(point_at_length(p, -1).isApprox(Vec2(0, 0)));
+  EXPECT_TRUE(point_at_length(p, 1.5).isApprox(Vec2(1.5, 0)));
+  EXPECT_TRUE(point_at_length(p, 5).isApprox(Vec2(3, 2)));
+  EXPECT_TRUE(point_at_length(p, 70).isApprox(Vec2(3, 4)));
+}
+
+TEST(Geometry, ClosestApproachFollowsBothPointsInTime) {
+  // Two routes through the same point, one reaching it at arc length 5, the other at 10:
+  // moving together they never meet there (the nearer pass is 5 apart along a diagonal).
+  const std::vector<Vec2> a{Vec2(-5, 0), Vec2(5, 0)};
+  const std::vector<Vec2> b{Vec2(0, -10), Vec2(0, 10)};
+  const double d = closest_approach(a, b, 0.01);
+  // a(t) = (t - 5, 0), b(t) = (0, t - 10) for t <= 10 (a stops at (5, 0) after t = 10):
+  // |a - b|^2 = (t - 5)^2 + (t - 10)^2, least at t = 7.5: 2 * 2.5^2.
+  EXPECT_NEAR(d, std::sqrt(2 * 2.5 * 2.5), 1e-3);
+  // Head on, the same speed: they meet half-way.
+  EXPECT_NEAR(closest_approach({Vec2(0, 0), Vec2(10, 0)}, {Vec2(10, 0), Vec2(0, 0)}, 0.01), 0.0, 1e-9);
+  // One waiting at its end while the other comes to it.
+  EXPECT_NEAR(closest_approach({Vec2(0, 0)}, {Vec2(10, 0), Vec2(3, 0)}, 0.5), 3.0, 1e-9);
+  EXPECT_TRUE(std::isinf(closest_approach({}, a, 1.0)));
+  EXPECT_THROW(closest_approach(a, b, 0.0), InputError);
+}
+
+}  // namespace
+}  // namespace vgrasp
