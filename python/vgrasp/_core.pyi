@@ -1068,7 +1068,7 @@ class ExecutionConfig:
     @property
     def plan_attempts(self) -> int:
         """
-        `execution.plan_attempts`: integer from 1.0 to 100.0: GA runs (seeds `ga.random_seed`, +1, ...) until every route is clear and every contact reachable
+        `execution.plan_attempts`: integer from 1.0 to 100.0: GA runs (seeds `ga.random_seed`, +1, ...) until every route is clear, every contact reachable and no two fingertips meet on the way
         """
     @plan_attempts.setter
     def plan_attempts(self, arg1: typing.Any) -> None:
