@@ -316,11 +316,15 @@ double closest_approach(const std::vector<Vec2>& p, const std::vector<Vec2>& q, 
   if (p.empty() || q.empty()) return std::numeric_limits<double>::infinity();
   if (!(step > 0)) throw InputError("closest_approach: the step must be positive");
   const double length = std::max(polyline_length(p), polyline_length(q));
+  if (!std::isfinite(length)) throw InputError("closest_approach: the polylines must have finite points");
+  // Every `step` and at the end; a step too small for the length is widened so that the
+  // walk stays bounded (at most 1e6 samples).
+  const double n = std::ceil(length / step);
+  if (n > 1e6) step = length / 1e6;
   double best = (p.front() - q.front()).norm();
-  for (double s = step;; s += step) {
-    const double at = std::min(s, length);
+  for (long k = 1; k <= static_cast<long>(std::min(n, 1e6)); ++k) {
+    const double at = std::min(length, step * static_cast<double>(k));
     best = std::min(best, (point_at_length(p, at) - point_at_length(q, at)).norm());
-    if (at >= length) break;
   }
   return best;
 }

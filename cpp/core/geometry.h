@@ -68,7 +68,9 @@ Vec2 point_at_length(const std::vector<Vec2>& p, double s);
 
 /// The least distance between two points that leave the starts of their open polylines
 /// together and move along them at one speed, each stopping at its end, sampled every
-/// `step` (> 0) of arc length and at both ends. Infinity when either polyline is empty.
+/// `step` (> 0) of arc length and at both ends (at most 1e6 samples: a finer step is
+/// widened). Infinity when either polyline is empty; InputError for a bad step or
+/// non-finite points.
 double closest_approach(const std::vector<Vec2>& p, const std::vector<Vec2>& q, double step);
 
 /// Convex hull by the monotone chain, with positive signed_area, starting at the lowest

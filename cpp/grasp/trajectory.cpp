@@ -336,11 +336,7 @@ std::array<Trajectory, 4> plan_trajectories(const Contour& contour, const Hand& 
     for (const Vec2& x : route) t.in_range = t.in_range && in_range(x);
     t.in_range = t.in_range && in_range(pre);
     // Resample the route and the approach to the configured number of points.
-    const double route_len = [&] {
-      double L = 0;
-      for (std::size_t k = 1; k < route.size(); ++k) L += (route[k] - route[k - 1]).norm();
-      return L;
-    }();
+    const double route_len = polyline_length(route);
     const double app_len = (approach.back() - approach.front()).norm();
     const int total = cfg.points;
     int n_app =

@@ -25,7 +25,7 @@ constexpr int kGolden = 40;          // golden-section steps after the coarse gr
 // over the object a fingertip touches, where a tall object's top edge meets the link)
 // costs kLeanWeight x the squared excess over kLeanLimit, 10 degrees short of the
 // vertical so that the link leans out where the chain allows (docs/hand.md).
-constexpr double kLeanLimit = 80.0 * 3.14159265358979323846 / 180.0;
+constexpr double kLeanLimit = 80.0 * kDeg;
 constexpr double kLeanWeight = 20.0;  // per rad^2, against the joints' unit weights
 constexpr int kScan = 512;            // r samples of the constructor's reachability scan
 

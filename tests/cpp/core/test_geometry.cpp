@@ -326,6 +326,7 @@ TEST(Geometry, ClosestApproachFollowsBothPointsInTime) {
   EXPECT_NEAR(closest_approach({Vec2(0, 0)}, {Vec2(10, 0), Vec2(3, 0)}, 0.5), 3.0, 1e-9);
   EXPECT_TRUE(std::isinf(closest_approach({}, a, 1.0)));
   EXPECT_THROW(closest_approach(a, b, 0.0), InputError);
+  EXPECT_THROW(closest_approach({Vec2(0, 0), Vec2(std::nan(""), 0)}, b, 1.0), InputError);  // no endless walk
 }
 
 }  // namespace
