@@ -153,6 +153,10 @@ void bind_control(py::module_& m) {
       .def_readonly("contact", &FingerReport::contact)
       .def_readonly("contact_time_s", &FingerReport::contact_time_s)
       .def_readonly("approach_travel_mm", &FingerReport::approach_travel_mm)
+      .def_readonly("height_correction_mm", &FingerReport::height_correction_mm,
+                    "The table reference's height correction: commanded this far above the model's tip plane, mm")
+      .def_readonly("table_found", &FingerReport::table_found,
+                    "The table reference felt the table (else the model's height was kept)")
       .def_readonly("target_force_n", &FingerReport::target_force_n)
       .def_readonly("measured_force_n", &FingerReport::measured_force_n)
       .def_readonly("range_margin_min_mm", &FingerReport::range_margin_min_mm)
@@ -199,6 +203,8 @@ void bind_control(py::module_& m) {
                     "Truth: each LED's true projection to the planned image goal at the end of the preshape, px")
       .def_readonly("contact_error_mm", &TrialOutcome::contact_error_mm,
                     "Truth: each fingertip's true contact to the planned contact point at the end of the approach, mm")
+      .def_readonly("preshape_tip_height_mm", &TrialOutcome::preshape_tip_height_mm,
+                    "Truth: each fingertip centre's height above the table at the end of the preshape, mm")
       .def_property_readonly(
           "judge",
           [](const TrialOutcome& o) {

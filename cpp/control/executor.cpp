@@ -91,6 +91,25 @@ void GraspExecutor::cycle() {
   if (hook_) hook_();
 }
 
+std::array<double, 4> GraspExecutor::touch() const {
+  std::array<double, 4> t = io_.touch();
+  for (std::size_t f = 0; f < 4; ++f) t[f] -= tare_[f];
+  return t;
+}
+
+// Zeroes the tactile readings (their offset drifts): the mean of 20 ms of readings, taken
+// while no fingertip touches anything.
+void GraspExecutor::tare_tactile() {
+  const int n = std::max(1, static_cast<int>(std::lround(0.02 / io_.period_s())));
+  std::array<double, 4> sum{};
+  for (int i = 0; i < n; ++i) {
+    cycle();
+    const std::array<double, 4> t = io_.touch();
+    for (std::size_t f = 0; f < 4; ++f) sum[f] += t[f];
+  }
+  for (std::size_t f = 0; f < 4; ++f) tare_[f] = sum[f] / n;
+}
+
 void GraspExecutor::wait(double seconds) {
   const int n = std::max(0, static_cast<int>(std::lround(seconds / io_.period_s())));
   for (int i = 0; i < n; ++i) cycle();
@@ -101,11 +120,13 @@ void GraspExecutor::command_tip(int f, const Vec2& p) {
   const FingerKinematics& k = kin_.finger(f);
   JointVec q = q_cmd_[fi];
   Vec2 target = p;
-  if (!k.inverse(target, q)) {
-    // Out of the finger's range: go as far as the joints allow and count it.
+  const double z = tip_z_[fi];  // the table reference's height correction
+  if (!k.inverse(target, z, q)) {
+    // Out of the finger's range: go as far as the joints allow and count it. At the
+    // range's very edge a height correction may be out of reach: the tip plane then.
     target = k.clamp_to_range(p);
     ++clamp_count_[fi];
-    if (!k.inverse(target, q)) return;  // keep the previous set-point
+    if (!k.inverse(target, z, q) && !k.inverse(target, q)) return;  // keep the previous set-point
   }
   tip_cmd_[fi] = target;
   q_cmd_[fi] = q;
@@ -168,6 +189,8 @@ void GraspExecutor::start_report(ExecutionReport& rep, Strategy s) {
   rep.strategy = s;
   frames_ = dropped_ = 0;
   clamp_count_ = {};
+  tip_z_ = {};
+  tare_ = {};
   for (int f = 0; f < 4; ++f) command_tip(f, kin_.finger(f).geometry().start_mm);
 }
 
@@ -233,7 +256,7 @@ std::vector<Vec2> GraspExecutor::find_leds_at_start(ExecutionReport& rep) {
           tip_cmd_[f] - kInwardStep_mm * (tip_cmd_[f].norm() > 1e-9 ? Vec2(tip_cmd_[f].normalized()) : Vec2::Zero());
     move_tips(goal, 20.0, {true, true, true, true});
     wait(0.1);
-    const auto touch = io_.touch();
+    const auto touch = this->touch();
     for (std::size_t f = 0; f < 4; ++f)
       if (touch[f] > 4 * e.contact_threshold_n)
         fail("collision: the " + std::string(kFingerNames[f]) +
@@ -582,6 +605,11 @@ void GraspExecutor::set_approach_and_grip(ExecutionReport& rep, PlanResult plan)
   double sum = 0;
   for (std::size_t f = 0; f < 4; ++f) sum += plan.grasp.forces[f] * plan.grasp.cos_psi[f];
   rep.grip_n = std::max(e.grip_min_n, e.grip_safety * weight_n / (e.assumed_friction * std::max(sum, 1e-6)));
+  // No finger is asked for less than min_finger_force_n: a target near the tactile
+  // sensors' dead zone, drift and noise could not be told from a lost contact.
+  double smallest = 1e300;
+  for (std::size_t f = 0; f < 4; ++f) smallest = std::min(smallest, plan.grasp.forces[f] * plan.grasp.cos_psi[f]);
+  if (smallest > 0 && smallest < 1e300) rep.grip_n = std::max(rep.grip_n, e.min_finger_force_n / smallest);
   // No finger is asked for more than grip_max_n: a target beyond the tactile sensors' range
   // (or the driver's force limit) could never be reached, only pressed toward.
   double largest = 0;
@@ -620,9 +648,11 @@ struct GraspExecutor::ServoState {
   double step_per_frame = 0, step_per_cycle = 0;
 };
 
-void GraspExecutor::servo_to_preshape(ExecutionReport& rep) {
+void GraspExecutor::servo_to_preshape(ExecutionReport& rep, bool settle_only) {
   const ExecutionConfig& e = cfg_.execution;
   ServoState s(*this);
+  if (settle_only)
+    for (std::size_t f = 0; f < 4; ++f) s.wp[f] = static_cast<std::size_t>(rep.plan->trajectories[f].precontact_index);
   int dropped_in_a_row = 0;
   for (int it = 0; it < e.servo_max_iterations; ++it) {
     drive_toward_goals(s);
@@ -665,7 +695,7 @@ void GraspExecutor::drive_toward_goals(const ServoState& s) {
 
 // The tactile sensors are watched on the way: a touch before the approach is a collision.
 void GraspExecutor::check_touch_before_preshape(const ServoState& s) {
-  const auto touch = io_.touch();
+  const auto touch = this->touch();
   for (std::size_t f = 0; f < 4; ++f)
     if (!s.done[f] && touch[f] > 4 * cfg_.execution.contact_threshold_n)
       fail("collision: the " + std::string(kFingerNames[f]) + " touched something on its way to the preshape (" +
@@ -757,19 +787,110 @@ void GraspExecutor::update_jacobian(std::size_t fi, const Vec2& p, ServoState& s
   s.prev_cmd[fi] = tip_cmd_[fi];
 }
 
+// The fingertip's set-point at height z_mm above the tip plane, where it stands in x, y;
+// false (set-point unchanged) when the joints cannot reach it.
+bool GraspExecutor::set_tip_height(int f, double z_mm) {
+  const auto fi = static_cast<std::size_t>(f);
+  JointVec q = q_cmd_[fi];
+  if (!kin_.finger(f).inverse(tip_cmd_[fi], z_mm, q)) return false;
+  q_cmd_[fi] = q;
+  io_.set_joint_targets(f, q);
+  return true;
+}
+
+// The table as a height reference (execution.table_reference). The hand model puts every
+// fingertip in one plane, but its errors (joint zeros, link lengths) leave the real tips
+// millimetres apart in height, and contacts at different heights squeeze the object with a
+// couple that tips it out of level once it leaves the table. So each active finger is
+// lowered where it stands until its tactile sensor feels the table. There its centre is
+// one tip radius above the table, whatever the model says, and the difference becomes the
+// finger's height correction for the rest of the trial. A finger that finds no table
+// within the search (or cannot reach lower) keeps the model's height, and the message
+// says so. Then every finger rises to its corrected tip plane.
+std::string GraspExecutor::reference_table(ExecutionReport& rep, const std::array<bool, 4>& active) {
+  const ExecutionConfig& e = cfg_.execution;
+  const double dt = io_.period_s();
+  const HandGeometry& hg = kin_.geometry();
+  const double on_table = hg.tip_radius_mm - hg.tip_plane_height_mm;  // the model's z of a tip resting on it
+  const double deepest = on_table - e.table_search_mm;
+  tare_tactile();  // nothing touches yet
+  std::array<double, 4> z = tip_z_;
+  std::array<int, 4> above{};
+  std::array<bool, 4> searching = active;
+  const double step = e.table_touch_speed_mm_s * dt;
+  // Bounded: every cycle lowers each searching finger by `step` until `deepest`.
+  while (std::any_of(searching.begin(), searching.end(), [](bool b) { return b; })) {
+    const auto t = touch();
+    for (int f = 0; f < 4; ++f) {
+      const auto fi = static_cast<std::size_t>(f);
+      if (!searching[fi]) continue;
+      above[fi] = t[fi] > e.contact_threshold_n ? above[fi] + 1 : 0;
+      if (above[fi] >= 2) {  // two readings in a row: the table
+        searching[fi] = false;
+        rep.fingers[fi].table_found = true;
+        tip_z_[fi] = z[fi] - on_table;
+        rep.fingers[fi].height_correction_mm = tip_z_[fi];
+        continue;
+      }
+      if (z[fi] - step < deepest || !set_tip_height(f, z[fi] - step)) {
+        searching[fi] = false;
+        continue;
+      }
+      z[fi] -= step;
+    }
+    cycle();
+  }
+  // Up to the (corrected) tip plane, all together: past it by kOver, then down onto it, so
+  // that it is reached moving down as the table was (a drive's play, which a reversal
+  // takes up, is then the same as at the touch).
+  constexpr double kOver_mm = 2.0;
+  const double v = e.approach_speed_mm_s * dt;
+  for (const double over : {kOver_mm, 0.0}) {
+    for (bool moving = true; moving;) {
+      moving = false;
+      for (int f = 0; f < 4; ++f) {
+        const auto fi = static_cast<std::size_t>(f);
+        const double goal = tip_z_[fi] + over;
+        if (!active[fi] || std::abs(z[fi] - goal) < 1e-9) continue;
+        z[fi] += std::clamp(goal - z[fi], -v, v);
+        if (!set_tip_height(f, z[fi])) z[fi] = goal;  // unreachable on the way: stay there
+        moving = true;
+      }
+      cycle();
+    }
+  }
+  wait(0.1);
+  std::string msg;
+  for (std::size_t f = 0; f < 4; ++f) {
+    if (!active[f]) continue;
+    msg += std::string(msg.empty() ? "" : ", ") + kFingerNames[f] + " " +
+           (rep.fingers[f].table_found ? fmt(tip_z_[f], 1) + " mm" : std::string("no table found"));
+  }
+  return "heights on the table: " + msg;
+}
+
 void GraspExecutor::guarded_approach(ExecutionReport& rep, const std::array<Vec2, 4>& dirs_mm,
                                      const std::array<double, 4>& expected_mm, double speed_mm_s) {
   const ExecutionConfig& e = cfg_.execution;
   const double step = speed_mm_s * io_.period_s();
   std::array<bool, 4> touching{};
-  std::array<int, 4> above{};
+  std::array<int, 4> above{}, below{};
   std::array<double, 4> travel{};
   while (true) {
-    const auto touch = io_.touch();
+    const auto touch = this->touch();
     bool all = true;
     for (int f = 0; f < 4; ++f) {
       const auto fi = static_cast<std::size_t>(f);
-      if (touching[fi]) continue;
+      if (touching[fi]) {
+        // A finger in contact waits for the others, but keeps its contact: the others may
+        // push the object away from it before they touch (a thin bar slides). Lost for two
+        // readings, it closes again, its travel still counted against the overrun.
+        below[fi] = touch[fi] < 0.5 * e.contact_threshold_n ? below[fi] + 1 : 0;
+        if (below[fi] < 2) continue;
+        touching[fi] = false;
+        rep.fingers[fi].contact = false;
+        below[fi] = above[fi] = 0;
+      }
       above[fi] = touch[fi] > e.contact_threshold_n ? above[fi] + 1 : 0;
       if (above[fi] >= 2) {  // two readings in a row: contact, this finger stops
         touching[fi] = true;
@@ -811,7 +932,7 @@ void GraspExecutor::force_control(ExecutionReport& rep) {
   std::array<double, 4> F{};
   // The readings are low-pass filtered (10 ms) against the sensors' noise.
   const double alpha = std::min(1.0, dt / 0.01);
-  F = io_.touch();
+  F = touch();
   // The grip is one number. On a free object the four normal forces are not independent:
   // once the contacts are made, the object's equilibrium (with what the table's friction
   // can add) fixes their ratios, and with the planned contacts those are the planned ones.
@@ -823,7 +944,7 @@ void GraspExecutor::force_control(ExecutionReport& rep) {
   double sum_target = 0;
   for (double t : target_force_) sum_target += t;
   for (int c = 0; c < max_cycles; ++c) {
-    const auto raw = io_.touch();
+    const auto raw = touch();
     const double scale = filtered_grip_scale(raw, F, alpha);
     const bool ok = std::abs(1.0 - scale) <= e.force_tolerance + 0.01 / std::max(sum_target, 1e-9);
     for (int f = 0; f < 4; ++f) {
@@ -855,13 +976,13 @@ void GraspExecutor::lift_and_manipulate(ExecutionReport& rep) {
   const ExecutionConfig& e = cfg_.execution;
   const double dt = io_.period_s();
   auto touching = [&]() {
-    const auto t = io_.touch();
+    const auto t = touch();
     int n = 0;
     for (double v : t) n += v > 0.5 * e.contact_threshold_n;
     return n;
   };
   rep.grasp_tips_mm = tip_cmd_;
-  for (std::size_t f = 0; f < 4; ++f) rep.fingers[f].measured_force_n = io_.touch()[f];
+  for (std::size_t f = 0; f < 4; ++f) rep.fingers[f].measured_force_n = touch()[f];
 
   begin(rep, "lift");
   // The grip servo of the force phase goes on through the lift and the hold (vision
@@ -870,11 +991,11 @@ void GraspExecutor::lift_and_manipulate(ExecutionReport& rep) {
   const bool hold_grip = rep.strategy == Strategy::Vision;
   double sum_target = 0;
   for (double t : target_force_) sum_target += t;
-  std::array<double, 4> F = io_.touch();
+  std::array<double, 4> F = touch();
   const double alpha = std::min(1.0, dt / 0.01);
   auto grip_step = [&]() {
     if (!hold_grip || !(sum_target > 0)) return;
-    const double scale = filtered_grip_scale(io_.touch(), F, alpha);
+    const double scale = filtered_grip_scale(touch(), F, alpha);
     for (int f = 0; f < 4; ++f) {
       const auto fi = static_cast<std::size_t>(f);
       const double v = std::clamp(e.force_gain_mm_s_per_n * (1.0 - scale) * target_force_[fi], -e.approach_speed_mm_s,
@@ -1002,11 +1123,19 @@ ExecutionReport GraspExecutor::run_vision(std::optional<Vec2> seed_px) {
 
     begin(rep, "preshape");
     servo_to_preshape(rep);
+    std::string table;
+    if (cfg_.execution.table_reference) {
+      // Referenced where the tips stand, next to their contacts; then settled on the
+      // preshape again (the touch and its play moved them a little).
+      table = "; " + reference_table(rep, {true, true, true, true});
+      servo_to_preshape(rep, true);
+    }
     int worst = 0;
     for (const FingerReport& f : rep.fingers) worst = std::max(worst, f.servo_iterations);
-    end(rep, "all fingers at their preshape after at most " + std::to_string(worst) + " frames");
+    end(rep, "all fingers at their preshape after at most " + std::to_string(worst) + " frames" + table);
 
     begin(rep, "approach");
+    tare_tactile();  // the fingertips are in the air
     guarded_approach(rep, approach_dir_mm_, approach_len_mm_, cfg_.execution.approach_speed_mm_s);
     end(rep, "all four fingers in contact");
 
@@ -1034,13 +1163,15 @@ ExecutionReport GraspExecutor::run_tactile() {
     }
     move_tips(pre, 40.0, all);
     wait(0.2);
-    end(rep, "fixed preshape at " + fmt(e.tactile_preshape_radius_mm, 0) + " mm from the hand's centre");
+    const std::string table = e.table_reference ? "; " + reference_table(rep, all) : std::string();
+    end(rep, "fixed preshape at " + fmt(e.tactile_preshape_radius_mm, 0) + " mm from the hand's centre" + table);
     keep_frame(rep.frame_initial);
 
     begin(rep, "approach");
     // Close until the fingertip would reach the centre.
     for (std::size_t f = 0; f < 4; ++f)
       approach_len_mm_[f] = std::max(0.0, pre[f].norm() - kin_.geometry().tip_radius_mm - e.approach_overrun_mm);
+    tare_tactile();  // the fingertips are in the air
     guarded_approach(rep, approach_dir_mm_, approach_len_mm_, e.tactile_close_speed_mm_s);
     end(rep, "all four fingers in contact");
 
@@ -1049,7 +1180,7 @@ ExecutionReport GraspExecutor::run_tactile() {
     for (std::size_t f = 0; f < 4; ++f) further[f] = tip_cmd_[f] + e.tactile_further_mm * approach_dir_mm_[f];
     move_tips(further, e.tactile_close_speed_mm_s, all);
     wait(0.2);
-    for (std::size_t f = 0; f < 4; ++f) rep.fingers[f].measured_force_n = io_.touch()[f];
+    for (std::size_t f = 0; f < 4; ++f) rep.fingers[f].measured_force_n = touch()[f];
     end(rep, "each finger pressed " + fmt(e.tactile_further_mm, 1) + " mm further");
     keep_frame(rep.frame_grasped);
 

@@ -48,7 +48,11 @@ struct FingerReport {
   double final_image_error_px = 0;                     ///< at the preshape
   bool contact = false;
   double contact_time_s = 0;
-  double approach_travel_mm = 0;   ///< guarded approach (or closing) travel to contact
+  double approach_travel_mm = 0;  ///< guarded approach (or closing) travel to contact
+  /// The fingertip's height correction from the table reference (execution.table_reference):
+  /// commanded this far above the model's tip plane so that it truly stands in it, mm.
+  double height_correction_mm = 0;
+  bool table_found = false;        ///< the table reference felt the table (else the model's height is kept)
   double target_force_n = 0;       ///< normal force aimed at (vision) / 0 (tactile)
   double measured_force_n = 0;     ///< tactile reading at the end of grasping
   double range_margin_min_mm = 0;  ///< smallest distance to the range boundary during manipulation
@@ -108,6 +112,9 @@ class GraspExecutor {
   // low level
   void cycle();
   void wait(double seconds);
+  /// The tactile readings less their tare (tare_tactile).
+  std::array<double, 4> touch() const;
+  void tare_tactile();
   void command_tip(int f, const Vec2& p);
   void move_tips(const std::array<Vec2, 4>& goal, double speed_mm_s, const std::array<bool, 4>& active);
   std::optional<std::vector<Vec2>> observe_blobs();
@@ -129,7 +136,12 @@ class GraspExecutor {
   void set_approach_and_grip(ExecutionReport& rep, PlanResult plan);
   /// The image's scale from the calibrated Jacobians: {mean sqrt|det J| (px per mm), mean |det J|}.
   std::pair<double, double> mean_image_scale() const;
-  void servo_to_preshape(ExecutionReport& rep);
+  /// Drives every finger along its trajectory to its preshape; `settle_only`: every finger
+  /// is already near its preshape, the servo only settles it there again.
+  void servo_to_preshape(ExecutionReport& rep, bool settle_only = false);
+  /// The table as each active finger's height reference; returns the phase's message part.
+  std::string reference_table(ExecutionReport& rep, const std::array<bool, 4>& active);
+  bool set_tip_height(int f, double z_mm);
   // servo_to_preshape's steps
   struct ServoState;
   void drive_toward_goals(const ServoState& s);
@@ -157,6 +169,8 @@ class GraspExecutor {
   std::function<void(const PlanResult&)> plan_hook_;
   bool keep_frames_ = false;
   std::array<Vec2, 4> tip_cmd_{};  ///< commanded fingertip positions (hand frame, tip plane)
+  std::array<double, 4> tare_{};   ///< tactile offsets subtracted from the readings
+  std::array<double, 4> tip_z_{};  ///< each fingertip's commanded height above the tip plane (table reference)
   std::array<JointVec, 4> q_cmd_{};
   std::array<int, 4> clamp_count_{};
   double lift_cmd_ = 0;

@@ -188,11 +188,15 @@ struct ExecutionConfig {
   double approach_speed_mm_s = 10.0;  ///< guarded approach
   double approach_overrun_mm = 12.0;  ///< beyond the planned contact without touch: no contact
   double contact_threshold_n = 0.05;
-  double assumed_density_g_cm3 = 1.0;  ///< for the weight estimate (area x height x density)
-  double assumed_height_mm = 25.0;
+  bool table_reference = true;          ///< each fingertip's height referenced on the table before the approach
+  double table_touch_speed_mm_s = 5.0;  ///< lowering speed of the table reference
+  double table_search_mm = 6.0;         ///< how far below the model's table the reference searches
+  double assumed_density_g_cm3 = 1.0;   ///< for the weight estimate (area x height x density)
+  double assumed_height_mm = 40.0;      ///< the tallest object a fingertip grasp is sized for (docs/execution.md)
   double assumed_friction = 0.5;
   double grip_safety = 5.0;             ///< friction capacity / estimated weight (docs/execution.md: why 5)
   double grip_min_n = 0.3;              ///< smallest grip scale
+  double min_finger_force_n = 0.2;      ///< smallest target normal force of any one finger
   double grip_max_n = 4.0;              ///< largest target normal force of any one finger
   double force_tolerance = 0.15;        ///< relative
   double force_gain_mm_s_per_n = 10.0;  ///< normal-force servo: fingertip speed per newton of error

@@ -330,14 +330,30 @@ std::vector<Field> fields_of(ExecutionConfig& e) {
            "travel beyond the planned contact without a touch: \"no contact\""),
       real("contact_threshold_n", e.contact_threshold_n, 1e-3, 10, "N",
            "a tactile reading above this, twice in a row, is contact"),
+      boolean("table_reference", e.table_reference,
+              "before the approach each fingertip is lowered where it stands until its tactile sensor feels the "
+              "table; where the model then puts it, against one tip radius above the table, corrects that finger's "
+              "height for the rest of the trial (docs/execution.md: contacts at different heights tip the object "
+              "when it is lifted); false: the model's tip plane"),
+      real("table_touch_speed_mm_s", e.table_touch_speed_mm_s, 0.1, 100, "mm/s",
+           "lowering speed of the table reference (its overshoot is this × the servo's lag)"),
+      real("table_search_mm", e.table_search_mm, 0.5, 50, "mm",
+           "the table reference lowers a fingertip at most this far below where the model puts the table; a finger "
+           "that feels nothing keeps the model's height"),
       real("assumed_density_g_cm3", e.assumed_density_g_cm3, 0.01, 30, "g/cm³",
            "weight estimate: footprint area × `assumed_height_mm` × density"),
       real("assumed_height_mm", e.assumed_height_mm, 0.5, 1000, "mm",
-           "the object height the weight estimate assumes (the image shows only the footprint)"),
+           "the object height the weight estimate assumes (the image shows only the footprint): the tallest object "
+           "the fingertip grasp is sized for, so that a tall object is not squeezed for a flat one's weight (a light "
+           "one is squeezed more than it needs, which costs only force)"),
       real("assumed_friction", e.assumed_friction, 0.01, 5, "", "the friction the grip is sized for"),
       real("grip_safety", e.grip_safety, 1, 100, "",
            "friction capacity over estimated weight (docs/execution.md says why 5)"),
       real("grip_min_n", e.grip_min_n, 0, 100, "N", "smallest grip scale, N"),
+      real("min_finger_force_n", e.min_finger_force_n, 0, 100, "N",
+           "the grip is raised until no finger's target normal force is below this (`grip_max_n` still caps it): a "
+           "target near the tactile sensors' dead zone, drift and noise (about 0.05 N in `realistic`) cannot be told "
+           "from a lost contact"),
       real("grip_max_n", e.grip_max_n, 0.01, 100, "N",
            "largest target normal force of any one finger, N: below the tactile sensors' range (the `realistic` class "
            "saturates at 5 N) and the driver's force limit (8 N)"),

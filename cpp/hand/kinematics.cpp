@@ -383,14 +383,16 @@ bool solve_finger_posture(const FingerGeometry& g, double base_height_mm, const 
 
 Eigen::Vector3d FingerKinematics::forward(const JointVec& q) const noexcept { return finger_forward(g_, base_h_, q); }
 
-bool FingerKinematics::inverse(const Vec2& p, JointVec& q) const noexcept {
-  if (!p.allFinite() || !(r_max_ > 0)) return false;
+bool FingerKinematics::inverse(const Vec2& p, JointVec& q) const noexcept { return inverse(p, 0.0, q); }
+
+bool FingerKinematics::inverse(const Vec2& p, double z_mm, JointVec& q) const noexcept {
+  if (!p.allFinite() || !(r_max_ > 0) || !std::isfinite(z_mm) || !(z_mm < base_h_)) return false;
   const Vec2 v = p - g_.base_mm;
   double r = v.norm();
   if (r < r_min_ - 1e-9 || r > r_max_ + 1e-9) return false;
   r = clampd(r, r_min_, r_max_);
   const double q0 = q0_mid_ + wrap_pi(std::atan2(v.y(), v.x()) - phi_mid_);
-  return pose_at(g_, base_h_, q0, r, q);
+  return pose_at(g_, base_h_ - z_mm, q0, r, q);
 }
 
 Vec2 FingerKinematics::clamp_to_range(const Vec2& p) const noexcept {

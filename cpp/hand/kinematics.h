@@ -78,6 +78,10 @@ class FingerKinematics {
   /// nearby targets give nearby joints; the straight finger at r_max is singular (joints
   /// move as the square root of the distance to it). Fixed iteration counts, ~5 us.
   bool inverse(const Vec2& p, JointVec& q) const noexcept;
+  /// The same with the fingertip centre z_mm above the tip plane (below it for z_mm < 0):
+  /// a height correction of a few millimetres (GraspExecutor's table reference). p must lie
+  /// in the tip plane's range; false (q untouched) when the joints cannot reach it at z_mm.
+  bool inverse(const Vec2& p, double z_mm, JointVec& q) const noexcept;
 
   /// The nearest point of the range to p (p itself when inside).
   Vec2 clamp_to_range(const Vec2& p) const noexcept;

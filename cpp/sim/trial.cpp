@@ -375,9 +375,13 @@ TrialOutcome run_trial_impl(const TrialSpec& spec, const Config& cfg_in, TrialRe
   const double nan = std::numeric_limits<double>::quiet_NaN();
   out.preshape_led_error_px.fill(nan);
   out.contact_error_mm.fill(nan);
+  out.preshape_tip_height_mm.fill(nan);
   std::optional<PlanResult> plan_seen;
   exec.set_phase_hook([&](const PhaseReport& p, bool begun) {
     if (begun || !p.ok) return;
+    if (p.name == "preshape")
+      for (int f = 0; f < 4; ++f)
+        out.preshape_tip_height_mm[static_cast<std::size_t>(f)] = plant.fingertip_world_mm(f).z();
     if (!plan_seen) return;
     if (p.name == "preshape") measure_preshape_errors(out, plant, *plan_seen);
     if (p.name == "approach") measure_contact_errors(out, plant, *plan_seen);

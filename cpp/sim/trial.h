@@ -83,6 +83,9 @@ struct TrialOutcome {
   /// contact with the object to the planned contact point, mm (image distance over the
   /// camera's local scale there).
   std::array<double, 4> contact_error_mm{};
+  /// At the end of the preshape (both strategies): each fingertip centre's true height above
+  /// the table, mm; the tip plane's height where the table reference corrected it.
+  std::array<double, 4> preshape_tip_height_mm{};
   /// The trial's drawn realism (the truth the controller never sees).
   WorldTruth truth;
   std::array<double, 4> contact_force_n{};  ///< true normal forces at the end of grasping

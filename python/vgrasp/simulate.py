@@ -96,6 +96,8 @@ class Trial:
                 "final_image_error_px": _finite(f.final_image_error_px, 3),
                 "contact": bool(f.contact),
                 "approach_travel_mm": _finite(f.approach_travel_mm, 3),
+                "table_found": bool(f.table_found),
+                "height_correction_mm": _finite(f.height_correction_mm, 3),
                 "planned_force_n": _finite(f.target_force_n),
                 "measured_force_n": _finite(f.measured_force_n),
                 "true_force_n": _finite(o.contact_force_n[i]),
@@ -160,6 +162,7 @@ def _truth_dict(o) -> dict:
     d = {k: _rounded(v) for k, v in o.truth.items() if k != "profile"}
     d["preshape_led_error_px"] = [_finite(v, 3) for v in o.preshape_led_error_px]
     d["contact_error_mm"] = [_finite(v, 3) for v in o.contact_error_mm]
+    d["preshape_tip_height_mm"] = [_finite(v, 3) for v in o.preshape_tip_height_mm]
     return d
 
 

@@ -110,6 +110,39 @@ TEST(FingerKinematics, RoundTripOverEachRange) {
   }
 }
 
+// The table reference's height correction: the same point a few millimetres above or below
+// the tip plane, where the joints reach it; never a wrong posture.
+TEST(FingerKinematics, InverseAtAHeightPutsTheTipThere) {
+  std::mt19937 rng(12);
+  for (int f = 0; f < 4; ++f) {
+    const FingerKinematics& k = hand().finger(f);
+    int solved = 0, tried = 0;
+    for (int i = 0; i < 500; ++i) {
+      const Vec2 p = sample_in_sector(k, rng, 3.0);
+      for (double z : {-4.0, -1.5, 2.5, 5.0}) {
+        ++tried;
+        JointVec q{};
+        if (!k.inverse(p, z, q)) continue;
+        ++solved;
+        ASSERT_TRUE(within_limits(k.geometry(), q)) << k.geometry().name;
+        const Eigen::Vector3d t = k.forward(q);
+        ASSERT_LT((t.head<2>() - p).norm(), 1e-6) << k.geometry().name << " z " << z;
+        ASSERT_NEAR(t.z(), z, 1e-6) << k.geometry().name;
+      }
+    }
+    EXPECT_GT(solved, 0.9 * tried) << k.geometry().name;  // 3 mm inside the range: nearly all reachable
+  }
+  JointVec q{1, 2, 3, 4};
+  const FingerKinematics& k = hand().finger(0);
+  EXPECT_FALSE(k.inverse(k.range_centre(), std::nan(""), q));
+  EXPECT_FALSE(k.inverse(k.range_centre(), 60.0, q));  // above the base
+  EXPECT_EQ(q, (JointVec{1, 2, 3, 4}));
+  JointVec a{}, b{};
+  ASSERT_TRUE(k.inverse(k.range_centre(), a));
+  ASSERT_TRUE(k.inverse(k.range_centre(), 0.0, b));
+  EXPECT_EQ(a, b);
+}
+
 TEST(FingerKinematics, RoundTripOnTheBoundary) {
   // Vertices of the polygon lie on the sector's boundary; clamp_to_range's output too.
   std::mt19937 rng(12);

@@ -249,6 +249,50 @@ TEST(RealismTrial, TrueNormalForcesWithinThirtyPercentOfTarget) {
   EXPECT_EQ(o.truth.profile, "realistic");
 }
 
+// The table reference (execution.table_reference) from the truth: with the model's joint
+// zeros and link lengths off, the tips the model puts in one plane stand millimetres apart
+// in height (3.2 mm on this trial); referenced on the table, they stand within a millimetre
+// of each other, less than half the spread without the reference. What is left in common
+// (about 1 mm low here) is the tip radius' model error, the servo lag's overshoot at the
+// touch and the drives' play; a common offset tips nothing.
+double height_spread(const std::array<double, 4>& h) {
+  return *std::max_element(h.begin(), h.end()) - *std::min_element(h.begin(), h.end());
+}
+
+TEST(RealismTrial, TableReferencePutsTheTipsInOnePlane) {
+  const TrialOutcome& o = realistic_hexagon();
+  const double plane = default_hand_geometry().tip_plane_height_mm;
+  for (std::size_t f = 0; f < 4; ++f) {
+    ASSERT_TRUE(o.report.fingers[f].table_found) << "finger " << f << ": " << o.report.failure;
+    ASSERT_TRUE(std::isfinite(o.preshape_tip_height_mm[f])) << o.report.failure;
+    EXPECT_NEAR(o.preshape_tip_height_mm[f], plane, 1.5) << "finger " << f;
+  }
+  Config off = profile("realistic");
+  off.execution.table_reference = false;
+  const TrialOutcome u = run_trial(random_trial("hexagon", Strategy::Vision, 4), off);
+  for (std::size_t f = 0; f < 4; ++f) {
+    ASSERT_TRUE(std::isfinite(u.preshape_tip_height_mm[f])) << u.report.failure;
+    EXPECT_FALSE(u.report.fingers[f].table_found);
+    EXPECT_EQ(u.report.fingers[f].height_correction_mm, 0.0);
+  }
+  const double corrected = height_spread(o.preshape_tip_height_mm);
+  const double uncorrected = height_spread(u.preshape_tip_height_mm);
+  EXPECT_GT(uncorrected, 2.0);  // this trial's model error is worth correcting
+  EXPECT_LT(corrected, 1.0);
+  EXPECT_LT(corrected, 0.5 * uncorrected);
+}
+
+// No finger is asked for less than execution.min_finger_force_n (below it the tactile
+// readings' dead zone, drift and noise cannot tell a light contact from a lost one).
+TEST(RealismTrial, NoFingerTargetBelowTheSmallestForce) {
+  const TrialOutcome& o = realistic_hexagon();
+  const ExecutionConfig e;
+  for (std::size_t f = 0; f < 4; ++f) {
+    EXPECT_GE(o.report.fingers[f].target_force_n, e.min_finger_force_n - 1e-12) << "finger " << f;
+    EXPECT_LE(o.report.fingers[f].target_force_n, e.grip_max_n + 1e-12) << "finger " << f;
+  }
+}
+
 // The truth judge on what it sees: a toppled object is a failure whatever the controller
 // believes, and the reasons tell the ways of failing apart.
 std::vector<TruthSample> held_then(const TruthSample& later, double from_s) {
