@@ -908,7 +908,7 @@ class ExecutionConfig:
     @property
     def assumed_height_mm(self) -> float:
         """
-        `execution.assumed_height_mm`: number from 0.5 to 1000.0 (mm): the object height the weight estimate assumes (the image shows only the footprint)
+        `execution.assumed_height_mm`: number from 0.5 to 1000.0 (mm): the object height the weight estimate assumes (the image shows only the footprint): the tallest object the fingertip grasp is sized for, so that a tall object is not squeezed for a flat one's weight (a light one is squeezed more than it needs, which costs only force)
         """
     @assumed_height_mm.setter
     def assumed_height_mm(self, arg1: typing.Any) -> None:
@@ -1058,6 +1058,14 @@ class ExecutionConfig:
     def manip_translation_mm(self, arg1: typing.Any) -> None:
         ...
     @property
+    def min_finger_force_n(self) -> float:
+        """
+        `execution.min_finger_force_n`: number from 0.0 to 100.0 (N): the grip is raised until no finger's target normal force is below this (`grip_max_n` still caps it): a target near the tactile sensors' dead zone, drift and noise (about 0.05 N in `realistic`) cannot be told from a lost contact
+        """
+    @min_finger_force_n.setter
+    def min_finger_force_n(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def path_clearance_mm(self) -> float:
         """
         `execution.path_clearance_mm`: number from 0.0 to 50.0 (mm): gap kept between fingertip and object on the way to the preshape
@@ -1128,6 +1136,30 @@ class ExecutionConfig:
         """
     @strategy.setter
     def strategy(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def table_reference(self) -> bool:
+        """
+        `execution.table_reference`: True or False: before the approach each fingertip is lowered where it stands until its tactile sensor feels the table; where the model then puts it, against one tip radius above the table, corrects that finger's height for the rest of the trial (docs/execution.md: contacts at different heights tip the object when it is lifted); false: the model's tip plane
+        """
+    @table_reference.setter
+    def table_reference(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def table_search_mm(self) -> float:
+        """
+        `execution.table_search_mm`: number from 0.5 to 50.0 (mm): the table reference lowers a fingertip at most this far below where the model puts the table; a finger that feels nothing keeps the model's height
+        """
+    @table_search_mm.setter
+    def table_search_mm(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def table_touch_speed_mm_s(self) -> float:
+        """
+        `execution.table_touch_speed_mm_s`: number from 0.1 to 100.0 (mm/s): lowering speed of the table reference (its overshoot is this × the servo's lag)
+        """
+    @table_touch_speed_mm_s.setter
+    def table_touch_speed_mm_s(self, arg1: typing.Any) -> None:
         ...
     @property
     def tactile_close_speed_mm_s(self) -> float:
@@ -2592,6 +2624,11 @@ class FingerReport:
     def final_image_error_px(self) -> float:
         ...
     @property
+    def height_correction_mm(self) -> float:
+        """
+        The table reference's height correction: commanded this far above the model's tip plane, mm
+        """
+    @property
     def jacobian(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @property
@@ -2609,6 +2646,11 @@ class FingerReport:
     @property
     def servo_iterations(self) -> int:
         ...
+    @property
+    def table_found(self) -> bool:
+        """
+        The table reference felt the table (else the model's height was kept)
+        """
     @property
     def target_force_n(self) -> float:
         ...
@@ -2721,6 +2763,11 @@ class TrialOutcome:
     def preshape_led_error_px(self) -> typing.Annotated[list[float], "FixedSize(4)"]:
         """
         Truth: each LED's true projection to the planned image goal at the end of the preshape, px
+        """
+    @property
+    def preshape_tip_height_mm(self) -> typing.Annotated[list[float], "FixedSize(4)"]:
+        """
+        Truth: each fingertip centre's height above the table at the end of the preshape, mm
         """
     @property
     def reason(self) -> str:
