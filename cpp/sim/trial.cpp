@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
@@ -52,6 +53,34 @@ CameraScene SimulatedHandIO::scene() const {
 }
 
 std::optional<cv::Mat> SimulatedHandIO::capture() { return camera_.render(scene()); }
+
+// The open hand must stand clear of the object: a tall object whose footprint reaches under
+// a finger's links at the start posture (the distal link rises from the tip, 12 mm above
+// the table, to about 30 mm) would start inside them. Such a world is not a trial.
+void check_links_clear_of_object(const Plant& plant, const SceneObject& obj) {
+  Polygon placed;
+  for (const Eigen::Vector3d& v : plant.object_bottom_world()) placed.emplace_back(v.x(), v.y());
+  for (int f = 0; f < 4; ++f) {
+    const FingerChain c = plant.finger_chain_world_mm(f);
+    for (std::size_t k = 0; k + 1 < c.points.size(); ++k) {
+      const Eigen::Vector3d a = c.points[k], b = c.points[k + 1];
+      if (!a.allFinite() || !b.allFinite()) continue;
+      const int n = 1 + static_cast<int>(std::ceil((b - a).norm()));  // every millimetre
+      for (int i = 0; i <= n; ++i) {
+        const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(i) / n);
+        if (p.z() - c.radius_mm >= obj.height_mm) continue;
+        const Vec2 xy(p.x(), p.y());
+        if (!point_in_polygon(placed, xy) && distance_to_polyline(placed, xy) >= c.radius_mm) continue;
+        char tall[32];
+        std::snprintf(tall, sizeof tall, "%.1f", obj.height_mm);
+        throw InputError("trial: the object (" + std::string(tall) + " mm tall) reaches under the " +
+                         kFingerNames[static_cast<std::size_t>(f)] +
+                         "'s links at the open hand's start posture; a shorter or smaller object, or one placed "
+                         "nearer the hand's centre, fits");
+      }
+    }
+  }
+}
 
 TrialSpec random_trial(const std::string& object, Strategy s, std::uint64_t seed, double offset_mm) {
   if (!(offset_mm >= 0 && offset_mm <= 30))
@@ -127,6 +156,7 @@ SimWorld make_world(const TrialSpec& spec, const Config& cfg) {
                          "'s start position; it must fit between the open hand's fingertips");
   }
   w.plant = std::make_unique<Plant>(w.truth.hand, obj, cfg.simulation, spec.noise_seed, w.truth.plant);
+  check_links_clear_of_object(*w.plant, obj);
   w.camera_model = CameraModel::random(cfg.camera, spec.camera_seed);
   w.camera = std::make_unique<SimCamera>(w.camera_model, cfg.camera, spec.noise_seed ^ 0xC0FFEEULL, spec.faults);
   return w;

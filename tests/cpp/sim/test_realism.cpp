@@ -282,6 +282,24 @@ TEST(RealismTrial, TableReferencePutsTheTipsInOnePlane) {
   EXPECT_LT(corrected, 0.5 * uncorrected);
 }
 
+// A world that is not a trial says so: a tall disc whose rim lies under the open hand's
+// links (clear of the fingertips themselves) would start inside them; the same disc flat
+// enough to pass under them is a world.
+TEST(TrialWorld, AnObjectUnderTheOpenHandsLinksIsRefused) {
+  TrialSpec t = random_trial("hexagon", Strategy::Vision, 1);
+  t.position_mm = Vec2(0, 3);
+  t.yaw_rad = 0;
+  Polygon disc;
+  const double pi = vgrasp::test::kPi;
+  for (int i = 0; i < 64; ++i) disc.emplace_back(45 * std::cos(2 * pi * i / 64), 45 * std::sin(2 * pi * i / 64));
+  t.outline_mm = disc;
+  Config c = profile("ideal");
+  c.simulation.object_height_mm = 38.0;
+  VG_EXPECT_THROW_MSG(make_world(t, c), InputError, "reaches under the thumb's links");
+  c.simulation.object_height_mm = 12.0;
+  EXPECT_NO_THROW(make_world(t, c));
+}
+
 // No finger is asked for less than execution.min_finger_force_n (below it the tactile
 // readings' dead zone, drift and noise cannot tell a light contact from a lost one).
 TEST(RealismTrial, NoFingerTargetBelowTheSmallestForce) {
