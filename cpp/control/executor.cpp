@@ -853,7 +853,9 @@ std::string GraspExecutor::reference_table(ExecutionReport& rep, const std::arra
         const double goal = tip_z_[fi] + over;
         if (!active[fi] || std::abs(z[fi] - goal) < 1e-9) continue;
         z[fi] += std::clamp(goal - z[fi], -v, v);
-        if (!set_tip_height(f, z[fi])) z[fi] = goal;  // unreachable on the way: stay there
+        // Unreachable: this pass ends for the finger, its set-point left at the last
+        // height the joints reached.
+        if (!set_tip_height(f, z[fi])) z[fi] = goal;
         moving = true;
       }
       cycle();
