@@ -54,6 +54,7 @@ CameraScene SimulatedHandIO::scene() const {
 
 std::optional<cv::Mat> SimulatedHandIO::capture() { return camera_.render(scene()); }
 
+namespace {
 // The open hand must stand clear of the object: a tall object whose footprint reaches under
 // a finger's links at the start posture (the distal link rises from the tip, 12 mm above
 // the table, to about 30 mm) would start inside them. Such a world is not a trial.
@@ -81,6 +82,7 @@ void check_links_clear_of_object(const Plant& plant, const SceneObject& obj) {
     }
   }
 }
+}  // namespace
 
 TrialSpec random_trial(const std::string& object, Strategy s, std::uint64_t seed, double offset_mm) {
   if (!(offset_mm >= 0 && offset_mm <= 30))
