@@ -602,19 +602,18 @@ void GraspExecutor::set_approach_and_grip(ExecutionReport& rep, PlanResult plan)
   const double area_mm2 = static_cast<double>(plan.area_px) / det_sum;
   rep.estimated_mass_g = area_mm2 * e.assumed_height_mm * e.assumed_density_g_cm3 / 1000.0;
   const double weight_n = rep.estimated_mass_g / 1000.0 * kGravity;
-  double sum = 0;
-  for (std::size_t f = 0; f < 4; ++f) sum += plan.grasp.forces[f] * plan.grasp.cos_psi[f];
+  // Each finger's share of the grip: its planned normal force m_i cos(psi_i).
+  std::array<double, 4> share{};
+  for (std::size_t f = 0; f < 4; ++f) share[f] = plan.grasp.forces[f] * plan.grasp.cos_psi[f];
+  const double sum = share[0] + share[1] + share[2] + share[3];
+  const auto [smallest, largest] = std::minmax_element(share.begin(), share.end());
   rep.grip_n = std::max(e.grip_min_n, e.grip_safety * weight_n / (e.assumed_friction * std::max(sum, 1e-6)));
   // No finger is asked for less than min_finger_force_n: a target near the tactile
   // sensors' dead zone, drift and noise could not be told from a lost contact.
-  double smallest = 1e300;
-  for (std::size_t f = 0; f < 4; ++f) smallest = std::min(smallest, plan.grasp.forces[f] * plan.grasp.cos_psi[f]);
-  if (smallest > 0 && smallest < 1e300) rep.grip_n = std::max(rep.grip_n, e.min_finger_force_n / smallest);
+  if (*smallest > 0) rep.grip_n = std::max(rep.grip_n, e.min_finger_force_n / *smallest);
   // No finger is asked for more than grip_max_n: a target beyond the tactile sensors' range
   // (or the driver's force limit) could never be reached, only pressed toward.
-  double largest = 0;
-  for (std::size_t f = 0; f < 4; ++f) largest = std::max(largest, plan.grasp.forces[f] * plan.grasp.cos_psi[f]);
-  if (largest > 0) rep.grip_n = std::min(rep.grip_n, e.grip_max_n / largest);
+  if (*largest > 0) rep.grip_n = std::min(rep.grip_n, e.grip_max_n / *largest);
   for (std::size_t f = 0; f < 4; ++f) {
     target_force_[f] = rep.grip_n * plan.grasp.forces[f] * plan.grasp.cos_psi[f];
     rep.fingers[f].target_force_n = target_force_[f];

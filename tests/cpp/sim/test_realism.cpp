@@ -301,13 +301,26 @@ TEST(TrialWorld, AnObjectUnderTheOpenHandsLinksIsRefused) {
 }
 
 // No finger is asked for less than execution.min_finger_force_n (below it the tactile
-// readings' dead zone, drift and noise cannot tell a light contact from a lost one).
+// readings' dead zone, drift and noise cannot tell a light contact from a lost one): the
+// grip is raised, the planned ratios kept. Stopped after the plan (the targets are set
+// then), with the smallest target of the trial's plan as it comes raised by half.
 TEST(RealismTrial, NoFingerTargetBelowTheSmallestForce) {
-  const TrialOutcome& o = realistic_hexagon();
-  const ExecutionConfig e;
+  Config c = profile("realistic");
+  c.execution.servo_max_iterations = 1;
+  c.execution.min_finger_force_n = 0;
+  const TrialSpec spec = random_trial("hexagon", Strategy::Vision, 4);
+  const TrialOutcome free = run_trial(spec, c);
+  std::array<double, 4> t0{};
+  for (std::size_t f = 0; f < 4; ++f) t0[f] = free.report.fingers[f].target_force_n;
+  const double low = *std::min_element(t0.begin(), t0.end());
+  ASSERT_GT(low, 0.0) << free.report.failed_phase << ": " << free.report.failure;
+  c.execution.min_finger_force_n = 1.5 * low;
+  const TrialOutcome raised = run_trial(spec, c);
+  const double k = raised.report.grip_n / free.report.grip_n;
+  EXPECT_NEAR(k, 1.5, 1e-9);  // the whole grip, not the one finger
   for (std::size_t f = 0; f < 4; ++f) {
-    EXPECT_GE(o.report.fingers[f].target_force_n, e.min_finger_force_n - 1e-12) << "finger " << f;
-    EXPECT_LE(o.report.fingers[f].target_force_n, e.grip_max_n + 1e-12) << "finger " << f;
+    EXPECT_GE(raised.report.fingers[f].target_force_n, 1.5 * low - 1e-12) << "finger " << f;
+    EXPECT_NEAR(raised.report.fingers[f].target_force_n, k * t0[f], 1e-9) << "finger " << f;
   }
 }
 
