@@ -101,6 +101,10 @@ struct GAConfig {
   /// `elite_separation` apart in s), and keeps the best. 1: the best individual alone.
   int polish_elites = 4;
   double elite_separation = 0.02;
+  /// Sweeps of the polished answer: each finger in turn moved to the best of the contour
+  /// samples where it may touch (in its range, its tip fitting), the other three held, then
+  /// polished again; repeated while a sweep improves, at most this many times. 0: none.
+  int polish_sweeps = 2;
   /// "default" or "paper": set as a key, it applies that preset before the section's other keys.
   std::string preset = "default";
 };

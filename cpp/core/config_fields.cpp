@@ -150,8 +150,8 @@ std::vector<Field> fields_of(GAConfig& g) {
               "individuals: at least 2, and 2 per island (`population × (generations + 1)` at most 1e8 evaluations)"),
       integer("generations", g.generations, 0, 1000000, "", "generations after the initial population"),
       uinteger("random_seed", g.random_seed,
-               "the same seed gives the same result on every run of a build (the generator is xoshiro256** with "
-               "Marsaglia's polar method, written in the project)"),
+               "the same seed gives the same result on every run of a build (the generator is xoshiro256**, the "
+               "mutation's normal steps Marsaglia and Tsang's ziggurat, both written in the project)"),
       real("rate_replication", g.rate_replication, 0, kInf, "",
            "relative weight of each operator (the five are normalised to sum 1; at least one positive): a copy"),
       real("rate_crossover", g.rate_crossover, 0, kInf, "", "one-point crossover, point p ∈ {0, 1, 2}, two children"),
@@ -188,6 +188,11 @@ std::vector<Field> fields_of(GAConfig& g) {
               "`elite_separation` apart), and keeps the best; 1: the best alone"),
       real("elite_separation", g.elite_separation, 0, 0.5, "× perimeter",
            "s distance (0.02: 2 % of the perimeter) that makes two elites distinct"),
+      integer("polish_sweeps", g.polish_sweeps, 0, 100, "",
+              "after the polish, each finger in turn moves to the best contour sample where it may touch (inside "
+              "its range, its fingertip fitting) with the other three held, and the grasp is polished again; "
+              "repeated while a sweep improves, at most this many times (about 4 × the samples in a range "
+              "evaluations each); 0: none"),
       preset("preset", g.preset, "default|paper",
              "applied first, the section's other keys override it. `\"paper\"`: `islands = 1`, `polish_elites = 1` — "
              "the paper's operators and fitness-proportional selection at the rates above, with the polish of the "

@@ -2,12 +2,45 @@
 // so that a seed gives the same GA run, camera noise and simulated trial on every build
 // and platform, independent of the standard library's distributions. In core because
 // grasp (the GA) and sim (camera, realism, plant, trials) both draw from it.
+//
+// Two standard normals: normal() (Marsaglia's polar method), which the simulation draws
+// from, and normal_ziggurat() (Marsaglia and Tsang's ziggurat, 256 layers), which the GA's
+// mutation draws from: one 64-bit draw, a table look-up and a comparison in 98.8 % of the
+// calls, against a log, a square root and a division per pair for the polar method.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
 
 namespace vgrasp {
+
+namespace detail {
+
+// The ziggurat of the standard normal density f(x) = exp(-x^2 / 2) (unnormalised): 255
+// horizontal layers and a base, each of area kV. Layer i >= 1 spans widths [0, x[i]]
+// between heights f(x[i]) and f(x[i + 1]) (x falls with i, x[256] = 0 at the top); the
+// base is [0, R] x [0, f(R)] with the tail beyond R, its "width" x[0] = kV / f(R).
+// kR and kV are Marsaglia and Tsang's constants for 256 layers; the tables are built at
+// start-up from them (x[i + 1] = f^-1(kV / x[i] + f(x[i]))).
+struct ZigguratNormal {
+  static constexpr int kLayers = 256;
+  static constexpr double kR = 3.6541528853610088;
+  static constexpr double kV = 4.92867323399e-3;
+  double x[kLayers + 1];
+  double f[kLayers + 1];
+  ZigguratNormal() {
+    x[0] = kV / std::exp(-0.5 * kR * kR);
+    x[1] = kR;
+    for (int i = 1; i < kLayers - 1; ++i)
+      x[i + 1] = std::sqrt(-2.0 * std::log(kV / x[i] + std::exp(-0.5 * x[i] * x[i])));
+    x[kLayers] = 0.0;
+    for (int i = 0; i <= kLayers; ++i) f[i] = std::exp(-0.5 * x[i] * x[i]);
+  }
+};
+
+inline const ZigguratNormal kZiggurat;
+
+}  // namespace detail
 
 class Rng {
  public:
@@ -48,6 +81,28 @@ class Rng {
     spare_ = y * f;
     has_spare_ = true;
     return x * f;
+  }
+  /// Standard normal by the ziggurat (see the file's comment). Its own sequence: it does
+  /// not touch normal()'s spare value.
+  double normal_ziggurat() {
+    const detail::ZigguratNormal& z = detail::kZiggurat;
+    for (;;) {
+      const std::uint64_t u = next();
+      const int i = static_cast<int>(u & 0xFF);                            // layer: the low 8 bits
+      const double sign = (u & 0x100) ? -1.0 : 1.0;                        // bit 8
+      const double x = static_cast<double>(u >> 11) * 0x1.0p-53 * z.x[i];  // the top 53 bits
+      if (x < z.x[i + 1]) return sign * x;  // inside the layer above's width: under the curve
+      if (i == 0) {                         // the tail beyond R (Marsaglia's method)
+        double a, b;
+        do {
+          a = -std::log(1.0 - uniform()) / detail::ZigguratNormal::kR;
+          b = -std::log(1.0 - uniform());
+        } while (b + b < a * a);
+        return sign * (detail::ZigguratNormal::kR + a);
+      }
+      const double y = z.f[i] + uniform() * (z.f[i + 1] - z.f[i]);  // the wedge: test against the curve
+      if (y < std::exp(-0.5 * x * x)) return sign * x;
+    }
   }
 
  private:

@@ -41,35 +41,55 @@ void GeneticAlgorithm::crossover(const GraspParams& a, const GraspParams& b, int
 
 namespace {
 
-// wrap01 and periodic_diff (core/geometry.h) to the bit, without their branches on the
-// sign of the argument, which the operators' random arguments make unpredictable: for
-// |x| < 2^31 the truncation t is exact and x - t is the exact fraction f; floor(x) is t or
-// t - 1, and x - (t - 1) rounds the same real number as f + 1. Adding 0.0 turns the -0 of
-// x = -0 into the +0 that x - floor(x) gives there. Anything else (huge, not finite) goes
+// wrap01 and periodic_diff (core/geometry.h) to the bit, four genes at a time and without
+// branches on the values where all four lie in [-1, 2), as the operators' results do (a
+// child's gene is a parent's in [0, 1) plus a step; a difference of two genes lies in
+// (-1, 1)): there floor(x) is -1, 0 or 1, so x - floor(x) is x + 1, x + 0 or x + (-1), the
+// same roundings (x + 0.0 also turns -0 into the +0 that x - floor(x) gives). The compiler
+// turns the loops into compares and masks on two lanes at a time; the random values would
+// make any branch on them unpredictable. Anything else (a huge step, not finite) goes
 // through wrap01 itself.
-inline double wrap01_fast(double x) {
-  if (!(std::abs(x) < 2147483648.0)) return wrap01(x);
-  const double f = x - static_cast<double>(static_cast<int>(x));
-  const double w = f + (f < 0.0 ? 1.0 : 0.0);
-  return w < 1.0 ? w : 0.0;
+inline void wrap4(const double (&x)[4], GraspParams& c) {
+  bool in = true;
+  for (std::size_t i = 0; i < 4; ++i) in &= (x[i] >= -1.0) & (x[i] < 2.0);
+  if (!in) {
+    for (std::size_t i = 0; i < 4; ++i) c[i] = wrap01(x[i]);
+    return;
+  }
+  for (std::size_t i = 0; i < 4; ++i) {
+    const double w = x[i] + ((x[i] < 0.0 ? 1.0 : 0.0) - (x[i] >= 1.0 ? 1.0 : 0.0));
+    c[i] = w < 1.0 ? w : 0.0;
+  }
 }
 
-inline double periodic_diff_fast(double a, double b) {
-  const double d = wrap01_fast(a - b);
-  return d - (d >= 0.5 ? 1.0 : 0.0);
+// periodic_diff(a[i], b[i]) of four genes into d.
+inline void periodic_diff4(const GraspParams& a, const GraspParams& b, double (&d)[4]) {
+  double x[4];
+  for (std::size_t i = 0; i < 4; ++i) x[i] = a[i] - b[i];
+  GraspParams w;
+  wrap4(x, w);
+  for (std::size_t i = 0; i < 4; ++i) d[i] = w[i] - (w[i] >= 0.5 ? 1.0 : 0.0);
 }
 
 // The operators write their child in place (the GA's into its evaluation buffer).
 inline void mutate_to(const GraspParams& a, double sigma, Rng& rng, GraspParams& c) {
-  for (std::size_t i = 0; i < 4; ++i) c[i] = wrap01_fast(a[i] + sigma * rng.normal());
+  double x[4];
+  for (std::size_t i = 0; i < 4; ++i) x[i] = a[i] + sigma * rng.normal_ziggurat();
+  wrap4(x, c);
 }
 
 inline void interpolate_to(const GraspParams& a, const GraspParams& b, GraspParams& c) {
-  for (std::size_t i = 0; i < 4; ++i) c[i] = wrap01_fast(b[i] + 0.5 * periodic_diff_fast(a[i], b[i]));
+  double d[4];
+  periodic_diff4(a, b, d);
+  for (std::size_t i = 0; i < 4; ++i) d[i] = b[i] + 0.5 * d[i];
+  wrap4(d, c);
 }
 
 inline void extrapolate_to(const GraspParams& x, const GraspParams& y, double beta, GraspParams& c) {
-  for (std::size_t i = 0; i < 4; ++i) c[i] = wrap01_fast(x[i] + beta * periodic_diff_fast(x[i], y[i]));
+  double d[4];
+  periodic_diff4(x, y, d);
+  for (std::size_t i = 0; i < 4; ++i) d[i] = x[i] + beta * d[i];
+  wrap4(d, c);
 }
 
 }  // namespace
@@ -105,8 +125,9 @@ bool GeneticAlgorithm::build_selection(std::size_t b, std::size_t e) {
   int* const sm = small_.data();
   int* const lg = large_.data();
   std::size_t ns = 0, nl = 0;
+  const double scale = static_cast<double>(n) / total;
   for (std::size_t i = b; i < e; ++i) {
-    const double p = fit_[i] * static_cast<double>(n) / total;
+    const double p = fit_[i] * scale;
     alias_prob_[i] = p;
     alias_[i] = static_cast<int>(i);
     const std::size_t is_small = p < 1.0 ? 1 : 0;
@@ -140,9 +161,10 @@ inline int GeneticAlgorithm::select(Rng& rng, std::size_t b, std::size_t e, bool
 }
 
 inline GAOperator GeneticAlgorithm::draw_operator(Rng& rng) const {
+  // The first k with u < op_cum_[k], as a count (op_cum_ rises): no branch on u.
   const double u = rng.uniform();
   int k = 0;
-  while (k < 4 && u >= op_cum_[static_cast<std::size_t>(k)]) ++k;
+  for (std::size_t j = 0; j < 4; ++j) k += u >= op_cum_[j] ? 1 : 0;
   return static_cast<GAOperator>(k);
 }
 
@@ -288,11 +310,24 @@ void GeneticAlgorithm::evaluate_pending(const GraspQuality& q, std::size_t m, st
 
 // The next generation into next_, island by island: the elite and the replicated kept
 // with their fitness, the new children left in batch_s_ to be evaluated. Returns their number.
-std::size_t GeneticAlgorithm::breed(Rng& rng, double sigma, const std::vector<std::size_t>& bounds) {
+//
+// Two passes per island. The first draws the operators, one per child in turn (two
+// children for a crossover, one if it falls on the island's last place) until the island
+// is full, and counts them; the second makes the children operator by operator. The
+// generation is the one of drawing and applying each operator in turn (the operators'
+// counts have the same distribution and every child is an independent draw given its
+// operator), while the second pass's loops branch the same way every time: a switch on a
+// random operator per child would be mispredicted about every other child, and each miss
+// would expose the whole chain of a parent's selection to the processor.
+std::size_t GeneticAlgorithm::breed(Rng& rng_state, double sigma, const std::vector<std::size_t>& bounds) {
+  // A local copy of the generator, written back at the end: its state can stay in
+  // registers, where through the reference every draw would go through memory (the
+  // compiler cannot tell it apart from the population's stores).
+  Rng rng = rng_state;
   std::size_t w = 0;  // next_[0, w) made so far
   std::size_t m = 0;  // new children so far: batch_s_[0, m), bound for next_[pending_[0, m)]
   for (std::size_t k = 0; k + 1 < bounds.size(); ++k) {
-    const std::size_t b = bounds[k], e = bounds[k + 1], end = e;  // island k, in pop_ and (same places) in next_
+    const std::size_t b = bounds[k], e = bounds[k + 1];  // island k, in pop_ and (same places) in next_
     const bool all_zero = build_selection(b, e);
     auto keep = [&](std::size_t a) {  // a copy with its known fitness
       next_[w] = pop_[a];
@@ -303,54 +338,53 @@ std::size_t GeneticAlgorithm::breed(Rng& rng, double sigma, const std::vector<st
     if (cfg_.elitism)
       keep(static_cast<std::size_t>(
           std::max_element(fit_.begin() + static_cast<long>(b), fit_.begin() + static_cast<long>(e)) - fit_.begin()));
+    // Pass 1: children per operator (a crossover's two counted as two).
+    std::array<std::size_t, 5> n{};
+    for (std::size_t left = e - w; left > 0;) {
+      const std::size_t op = static_cast<std::size_t>(draw_operator(rng));
+      const std::size_t made =
+          std::min<std::size_t>(op == static_cast<std::size_t>(GAOperator::Crossover) ? 2 : 1, left);
+      n[op] += made;
+      left -= made;
+    }
+    for (std::size_t op = 0; op < 5; ++op) result_.operator_counts[op] += static_cast<long long>(n[op]);
+    // Pass 2: the children, operator by operator.
     auto add = [&]() -> GraspParams& {  // a new child's place, evaluated with the generation's others
       pending_[m] = w++;
       return batch_s_[m++];
     };
     auto sel = [&]() { return static_cast<std::size_t>(select(rng, b, e, all_zero)); };
-    while (w < end) {
-      const GAOperator op = draw_operator(rng);
-      const std::size_t before = w;
-      switch (op) {
-        case GAOperator::Replication:
-          keep(sel());
-          break;
-        case GAOperator::Crossover: {
-          const std::size_t a = sel(), bb = sel();
-          const int point = rng.below(3);
-          GraspParams& c1 = add();
-          if (w < end) {
-            crossover(pop_[a], pop_[bb], point, c1, add());
-          } else {
-            GraspParams c2;
-            crossover(pop_[a], pop_[bb], point, c1, c2);
-          }
-          break;
-        }
-        case GAOperator::Mutation: {
-          const std::size_t a = sel();
-          mutate_to(pop_[a], sigma, rng, add());
-          break;
-        }
-        case GAOperator::Interpolation: {
-          const std::size_t a = sel(), bb = sel();
-          interpolate_to(pop_[a], pop_[bb], add());
-          break;
-        }
-        case GAOperator::Extrapolation: {
-          std::size_t a = sel(), bb = sel();
-          if (fit_[a] == fit_[bb]) {
-            mutate_to(pop_[a], sigma, rng, add());
-          } else {
-            if (fit_[a] < fit_[bb]) std::swap(a, bb);
-            extrapolate_to(pop_[a], pop_[bb], cfg_.extrapolation_beta, add());
-          }
-          break;
-        }
+    for (std::size_t j = 0; j < n[static_cast<std::size_t>(GAOperator::Replication)]; ++j) keep(sel());
+    for (std::size_t j = n[static_cast<std::size_t>(GAOperator::Crossover)]; j > 0; j -= std::min<std::size_t>(j, 2)) {
+      const std::size_t a = sel(), bb = sel();
+      const int point = rng.below(3);
+      GraspParams& c1 = add();
+      if (j >= 2) {
+        crossover(pop_[a], pop_[bb], point, c1, add());
+      } else {  // the island's last place: the first child alone
+        GraspParams c2;
+        crossover(pop_[a], pop_[bb], point, c1, c2);
       }
-      result_.operator_counts[static_cast<std::size_t>(op)] += static_cast<long long>(w - before);
+    }
+    for (std::size_t j = 0; j < n[static_cast<std::size_t>(GAOperator::Mutation)]; ++j) {
+      const std::size_t a = sel();
+      mutate_to(pop_[a], sigma, rng, add());
+    }
+    for (std::size_t j = 0; j < n[static_cast<std::size_t>(GAOperator::Interpolation)]; ++j) {
+      const std::size_t a = sel(), bb = sel();
+      interpolate_to(pop_[a], pop_[bb], add());
+    }
+    for (std::size_t j = 0; j < n[static_cast<std::size_t>(GAOperator::Extrapolation)]; ++j) {
+      std::size_t a = sel(), bb = sel();
+      if (fit_[a] == fit_[bb]) {
+        mutate_to(pop_[a], sigma, rng, add());
+      } else {
+        if (fit_[a] < fit_[bb]) std::swap(a, bb);
+        extrapolate_to(pop_[a], pop_[bb], cfg_.extrapolation_beta, add());
+      }
     }
   }
+  rng_state = rng;
   return m;
 }
 
@@ -404,6 +438,40 @@ void GeneticAlgorithm::finish_result(const GraspQuality& q) {
   }
 }
 
+// One sweep: each finger in turn is moved to the best of its start samples (in range, tip
+// fitting: GraspQuality::samples_to_start) with the other three held, if that improves the
+// objective. Returns whether any finger moved. The candidates of a finger are evaluated
+// together (fitness_batch).
+bool GeneticAlgorithm::sweep(const GraspQuality& q, GraspParams& s, double& f, bool& fc, long long& evaluations) {
+  const double n = static_cast<double>(q.contour().size());
+  bool moved = false;
+  for (int g = 0; g < 4; ++g) {
+    const std::vector<int>& cand = q.samples_to_start(g);
+    const std::size_t m = cand.size();
+    if (m == 0) continue;
+    sweep_s_.resize(m);
+    sweep_f_.resize(m);
+    sweep_fc_.resize(m);
+    for (std::size_t j = 0; j < m; ++j) {
+      sweep_s_[j] = s;
+      sweep_s_[j][static_cast<std::size_t>(g)] = static_cast<double>(cand[j]) / n;
+    }
+    q.fitness_batch(sweep_s_.data(), m, sweep_f_.data(), sweep_fc_.data());
+    evaluations += static_cast<long long>(m);
+    std::size_t best = m;
+    double best_f = f;
+    for (std::size_t j = 0; j < m; ++j)
+      if (sweep_f_[j] > best_f) best_f = sweep_f_[j], best = j;
+    if (best < m) {
+      s = sweep_s_[best];
+      f = best_f;
+      fc = sweep_fc_[best] != 0;
+      moved = true;
+    }
+  }
+  return moved;
+}
+
 // Polishes the best and up to polish_elites - 1 more of the final population, in order of
 // fitness, each differing from every one taken so far (some contact more than
 // elite_separation apart in s); the best of them is the answer.
@@ -445,6 +513,10 @@ void GeneticAlgorithm::polish_elites(const GraspQuality& q, bool& best_fc) {
       r.best_q = start_f[t];
       best_fc = start_fc[t];
     }
+  }
+  for (int k = 0; k < cfg_.polish_sweeps; ++k) {
+    if (!sweep(q, r.best_s, r.best_q, best_fc, r.polish_evaluations)) break;
+    polish(q, r.best_s, r.best_q, best_fc, r.polish_evaluations);
   }
   r.polished_elites = static_cast<int>(n_start);
   r.evaluations += r.polish_evaluations;

@@ -77,6 +77,7 @@ class GeneticAlgorithm {
   void migrate(const std::vector<std::size_t>& bounds);
   void finish_result(const GraspQuality& q);
   void polish_elites(const GraspQuality& q, bool& best_fc);
+  bool sweep(const GraspQuality& q, GraspParams& s, double& f, bool& fc, long long& evaluations);
 
   GAConfig cfg_;
   std::array<double, 5> op_cum_{};
@@ -93,6 +94,10 @@ class GeneticAlgorithm {
   std::vector<double> alias_prob_;
   std::vector<int> alias_, small_, large_;
   std::vector<std::size_t> order_;
+  // The sweep's candidates and their evaluation (one finger's samples at a time).
+  std::vector<GraspParams> sweep_s_;
+  std::vector<double> sweep_f_;
+  std::vector<unsigned char> sweep_fc_;
   GAResult result_;
   // The best force-closure grasp evaluated in the run (fitness -1: none yet).
   GraspParams best_fc_s_{};

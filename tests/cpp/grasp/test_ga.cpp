@@ -276,7 +276,9 @@ TEST(GARun, PolishOnlyImprovesAndIsSwitchable) {
   const GraspQuality q = object_quality("triangle");
   GAConfig off;
   off.polish = false;
-  GeneticAlgorithm plain(off), polished{GAConfig()};
+  GAConfig compass;  // the compass search alone (the sweeps have their own test)
+  compass.polish_sweeps = 0;
+  GeneticAlgorithm plain(off), polished(compass);
   for (unsigned long long seed : {1ULL, 2ULL, 3ULL, 4ULL}) {
     const GAResult a = plain.run(q, seed);
     EXPECT_EQ(a.best_q, a.ga_q);
@@ -286,8 +288,39 @@ TEST(GARun, PolishOnlyImprovesAndIsSwitchable) {
     EXPECT_GE(b.best_q, b.ga_q);
     EXPECT_EQ(b.best_q, q(b.best_s));
     EXPECT_GT(b.polish_evaluations, 0);
-    EXPECT_LE(b.polish_evaluations, 5 * 20 * 8) << "at most 5 step sizes x 20 sweeps x 8 moves";
+    EXPECT_LE(b.polish_evaluations, b.polished_elites * 5 * 20 * 8)
+        << "at most 5 step sizes x 20 sweeps x 8 moves per elite";
     EXPECT_EQ(b.evaluations, a.evaluations + b.polish_evaluations);
+  }
+}
+
+// The sweeps after the polish: they only add improvements to the same GA run, and where
+// they stop no single finger moved to another of its start samples improves the grasp.
+TEST(GARun, SweepsOnlyImproveAndEndWhereNoFingerAloneCanDoBetter) {
+  for (const char* name : {"triangle", "cross", "star"}) {
+    SCOPED_TRACE(name);
+    const GraspQuality q = object_quality(name);
+    GAConfig none, many;
+    none.polish_sweeps = 0;
+    many.polish_sweeps = 100;  // until a sweep moves nothing
+    GeneticAlgorithm a_ga(none), b_ga(many);
+    for (unsigned long long seed : {1ULL, 2ULL, 3ULL}) {
+      const GAResult a = a_ga.run(q, seed);
+      const GAResult b = b_ga.run(q, seed);
+      EXPECT_EQ(b.ga_q, a.ga_q) << "the sweeps run after the GA";
+      EXPECT_GE(b.best_q, a.best_q);
+      EXPECT_GT(b.polish_evaluations, a.polish_evaluations);
+      bool fc = false;
+      const double f = q.fitness(b.best_s, &fc);
+      EXPECT_EQ(f, b.best_q);
+      const double n = static_cast<double>(q.contour().size());
+      for (int g = 0; g < 4; ++g)
+        for (int k : q.samples_to_start(g)) {
+          GraspParams c = b.best_s;
+          c[static_cast<std::size_t>(g)] = k / n;
+          ASSERT_LE(q.fitness(c), f) << "finger " << g << " at sample " << k;
+        }
+    }
   }
 }
 
