@@ -33,9 +33,12 @@ find_library(MUJOCO_LIBRARY NAMES mujoco REQUIRED)
 # libsodium (Debian's libsodium-dev): the wire protocol's MAC (keyed BLAKE2b) and nonces.
 find_path(SODIUM_INCLUDE_DIR sodium.h REQUIRED)
 find_library(SODIUM_LIBRARY NAMES sodium REQUIRED)
-# libdeflate (Debian's libdeflate-dev): one-call inflate for the direct PNG-to-grey decoder.
+# libdeflate (Debian's libdeflate-dev): CRC-32 and Adler-32 for the direct PNG-to-grey decoder.
 find_path(DEFLATE_INCLUDE_DIR libdeflate.h REQUIRED)
 find_library(DEFLATE_LIBRARY NAMES deflate REQUIRED)
+# Intel ISA-L (Debian's libisal-dev): the one-call inflate of the direct PNG-to-grey decoder.
+find_path(ISAL_INCLUDE_DIR isa-l/igzip_lib.h REQUIRED)
+find_library(ISAL_LIBRARY NAMES isal REQUIRED)
 find_package(Threads REQUIRED)
 
 set(VGRASP_WARNINGS -Wall -Wextra -Wpedantic)
@@ -50,9 +53,9 @@ list(FILTER VGRASP_CORE_SOURCES EXCLUDE REGEX "/bind_[^/]*\\.cpp$")
 add_library(vgrasp_core STATIC ${VGRASP_CORE_SOURCES})
 target_include_directories(vgrasp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
 target_include_directories(vgrasp_core SYSTEM PUBLIC ${OPENCV_INCLUDE_DIR} ${TOMLPP_INCLUDE_DIR} ${MUJOCO_INCLUDE_DIR}
-  ${SODIUM_INCLUDE_DIR} ${DEFLATE_INCLUDE_DIR})
+  ${SODIUM_INCLUDE_DIR} ${DEFLATE_INCLUDE_DIR} ${ISAL_INCLUDE_DIR})
 target_link_libraries(vgrasp_core PUBLIC Eigen3::Eigen ${OPENCV_LIBS} ${MUJOCO_LIBRARY} ${SODIUM_LIBRARY}
-  ${DEFLATE_LIBRARY} Threads::Threads)
+  ${DEFLATE_LIBRARY} ${ISAL_LIBRARY} Threads::Threads)
 target_compile_definitions(vgrasp_core PUBLIC VGRASP_VERSION="${PROJECT_VERSION}")
 target_compile_options(vgrasp_core PRIVATE ${VGRASP_WARNINGS})
 if(VGRASP_SANITIZE)

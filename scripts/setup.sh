@@ -14,7 +14,7 @@ DEB_PACKAGES=(
   chromium
   libsodium-dev
   clang-format
-  libdeflate-dev
+  libdeflate-dev libisal-dev
   libcli11-dev
 )
 

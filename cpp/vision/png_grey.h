@@ -1,12 +1,15 @@
 // A direct PNG-to-grey decoder for the common camera-image case: 8-bit grey, grey+alpha,
 // RGB or RGBA, not interlaced, without colour-space chunks. The whole compressed stream
-// is inflated in one call (libdeflate), each row is unfiltered in place and written grey
-// straight into the result, so no colour image is ever made.
+// is inflated in one call (Intel ISA-L), each row is unfiltered (SSE2, SSSE3 where the
+// processor has it) into one of two row buffers and written grey straight into the
+// result, so no colour image is ever made.
 //
 // The result is identical, pixel for pixel, to OpenCV's cv::imdecode(..., IMREAD_GRAYSCALE)
 // (libpng's rgb_to_gray with OpenCV's weights, alpha stripped): tests/cpp/vision checks
 // that on every colour type and filter. Any file this path does not cover, or whose data
 // do not check out (CRC, stream, sizes), is left to OpenCV, which decodes it or reports it.
+// One exception: a stream with an incomplete Huffman code (unused codewords), which no
+// common encoder writes and zlib refuses, is inflated here if its checksums are right.
 #pragma once
 
 #include <cstddef>
