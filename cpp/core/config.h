@@ -105,6 +105,10 @@ struct GAConfig {
   /// samples where it may touch (in its range, its tip fitting), the other three held, then
   /// polished again; repeated while a sweep improves, at most this many times. 0: none.
   int polish_sweeps = 2;
+  /// In each sweep, the polish also starts from this many other peaks of each finger's
+  /// profile (the fitness along its start samples, the other three held), best first, and
+  /// the grasp takes the best result if it is better. 0: the best sample alone.
+  int polish_alternatives = 2;
   /// "default" or "paper": set as a key, it applies that preset before the section's other keys.
   std::string preset = "default";
 };

@@ -193,6 +193,11 @@ std::vector<Field> fields_of(GAConfig& g) {
               "its range, its fingertip fitting) with the other three held, and the grasp is polished again; "
               "repeated while a sweep improves, at most this many times (about 4 × the samples in a range "
               "evaluations each); 0: none"),
+      integer("polish_alternatives", g.polish_alternatives, 0, 16, "",
+              "in each sweep the polish also starts from this many other peaks of each finger's profile (the "
+              "fitness along its samples, the other three held; a peak more than `elite_separation` from where "
+              "the finger is), best first, and takes the best result where it improves the grasp: a grasp whose "
+              "better form needs the other fingers to follow; 0: the best sample alone"),
       preset("preset", g.preset, "default|paper",
              "applied first, the section's other keys override it. `\"paper\"`: `islands = 1`, `polish_elites = 1` — "
              "the paper's operators and fitness-proportional selection at the rates above, with the polish of the "

@@ -440,8 +440,12 @@ void GeneticAlgorithm::finish_result(const GraspQuality& q) {
 
 // One sweep: each finger in turn is moved to the best of its start samples (in range, tip
 // fitting: GraspQuality::samples_to_start) with the other three held, if that improves the
-// objective. Returns whether any finger moved. The candidates of a finger are evaluated
-// together (fitness_batch).
+// objective. The fitness along those samples is the finger's profile; its other peaks (a
+// sample no worse than its neighbours in the list, more than elite_separation from where
+// the finger is) are where a better grasp may lie once the other fingers follow: the best
+// polish_alternatives of them are polished (all four genes) and the best result taken if
+// it improves the grasp. Returns whether the grasp changed. A finger's candidates are
+// evaluated together (fitness_batch).
 bool GeneticAlgorithm::sweep(const GraspQuality& q, GraspParams& s, double& f, bool& fc, long long& evaluations) {
   const double n = static_cast<double>(q.contour().size());
   bool moved = false;
@@ -468,8 +472,40 @@ bool GeneticAlgorithm::sweep(const GraspQuality& q, GraspParams& s, double& f, b
       fc = sweep_fc_[best] != 0;
       moved = true;
     }
+    if (cfg_.polish_alternatives > 0 && polish_peaks(q, g, s, f, fc, evaluations)) moved = true;
   }
   return moved;
+}
+
+// The alternatives of finger g's profile in sweep_s_/sweep_f_ (see sweep): polished from
+// the best polish_alternatives peaks; s takes the best result if it beats f.
+bool GeneticAlgorithm::polish_peaks(const GraspQuality& q, int g, GraspParams& s, double& f, bool& fc,
+                                    long long& evaluations) {
+  const std::size_t m = sweep_s_.size(), gi = static_cast<std::size_t>(g);
+  peaks_.clear();
+  for (std::size_t j = 0; j < m; ++j) {
+    const double fj = sweep_f_[j];
+    if (!(fj > 0.0) || (j > 0 && sweep_f_[j - 1] > fj) || (j + 1 < m && sweep_f_[j + 1] > fj)) continue;
+    if (std::abs(periodic_diff(sweep_s_[j][gi], s[gi])) > cfg_.elite_separation) peaks_.emplace_back(fj, j);
+  }
+  const std::size_t take = std::min(peaks_.size(), static_cast<std::size_t>(cfg_.polish_alternatives));
+  std::partial_sort(
+      peaks_.begin(), peaks_.begin() + static_cast<long>(take), peaks_.end(),
+      [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
+  bool improved = false;
+  for (std::size_t t = 0; t < take; ++t) {
+    GraspParams c = sweep_s_[peaks_[t].second];
+    double cf = peaks_[t].first;
+    bool cfc = sweep_fc_[peaks_[t].second] != 0;
+    polish(q, c, cf, cfc, evaluations);
+    if (cf > f) {
+      s = c;
+      f = cf;
+      fc = cfc;
+      improved = true;
+    }
+  }
+  return improved;
 }
 
 // Polishes the best and up to polish_elites - 1 more of the final population, in order of

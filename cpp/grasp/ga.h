@@ -19,6 +19,7 @@
 #pragma once
 
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "core/config.h"
@@ -78,6 +79,7 @@ class GeneticAlgorithm {
   void finish_result(const GraspQuality& q);
   void polish_elites(const GraspQuality& q, bool& best_fc);
   bool sweep(const GraspQuality& q, GraspParams& s, double& f, bool& fc, long long& evaluations);
+  bool polish_peaks(const GraspQuality& q, int g, GraspParams& s, double& f, bool& fc, long long& evaluations);
 
   GAConfig cfg_;
   std::array<double, 5> op_cum_{};
@@ -98,6 +100,7 @@ class GeneticAlgorithm {
   std::vector<GraspParams> sweep_s_;
   std::vector<double> sweep_f_;
   std::vector<unsigned char> sweep_fc_;
+  std::vector<std::pair<double, std::size_t>> peaks_;  // a finger's profile's other peaks (fitness, candidate)
   GAResult result_;
   // The best force-closure grasp evaluated in the run (fitness -1: none yet).
   GraspParams best_fc_s_{};

@@ -53,9 +53,9 @@ TEST(RngZiggurat, DrawsAreStandardNormal) {
       beyond[3] += a > detail::ZigguratNormal::kR;
     }
     SCOPED_TRACE(ziggurat ? "ziggurat" : "polar");
-    EXPECT_NEAR(sum / n, 0.0, 5e-3);       // 5 standard errors
-    EXPECT_NEAR(sum2 / n, 1.0, 7e-3);      // var of x^2 is 2
-    EXPECT_NEAR(sum4 / n, 3.0, 0.05);      // kurtosis
+    EXPECT_NEAR(sum / n, 0.0, 5e-3);   // 5 standard errors
+    EXPECT_NEAR(sum2 / n, 1.0, 7e-3);  // var of x^2 is 2
+    EXPECT_NEAR(sum4 / n, 3.0, 0.05);  // kurtosis
     const double p[4] = {2 * (1 - phi(1.0)), 2 * (1 - phi(2.0)), 2 * (1 - phi(3.0)),
                          2 * (1 - phi(detail::ZigguratNormal::kR))};
     for (int k = 0; k < 4; ++k) {

@@ -90,8 +90,37 @@ void run_preset(const std::string& preset, bool worst_target) {
 }  // namespace
 
 TEST(GACorpus, DefaultPresetReachesTheOptimum) { run_preset("default", true); }
-// The paper's single population meets the 95 % share but not the worst-run target: on
-// gear_coarse one seed in ten (seed 7) collapses into a basin at 0.33 of the optimum, which
-// no polish from its elites leaves. That is what the default's islands are for; the worst
-// run is printed, and the share is asserted.
-TEST(GACorpus, PaperPresetReachesTheOptimumInMostRuns) { run_preset("paper", false); }
+// The paper's single population: the same targets since the polish sweeps with their
+// alternatives (before them, one seed in ten on gear_coarse stayed in a basin at 0.33 of
+// the optimum).
+TEST(GACorpus, PaperPresetReachesTheOptimum) { run_preset("paper", true); }
+
+// A T whose best grasp moves one finger from one arm to the other with the other three
+// following by a few samples (a shape of the corpus drawn with seed 2, not in the subset):
+// without the sweeps' alternatives most seeds keep the first grasp, about 2.5 % worse; with
+// them every seed reaches the better one.
+TEST(GACorpus, SweepAlternativesReachTheGraspTheOtherFingersMustFollow) {
+  const Polygon letter_t = {{239.25193792083374, 260.1640997581168},  {291.59958532921326, 242.89819009214696},
+                            {326.13140466115294, 347.593484908906},   {378.4790520695325, 330.3275752429362},
+                            {343.94723273759274, 225.63228042617712}, {396.2948801459723, 208.36637076020727},
+                            {379.02897048000244, 156.01872335182776}, {221.9860282548639, 207.8164523497373}};
+  Config cfg;
+  const GraspQuality q(
+      Contour::from_outline(letter_t, Vec2(319.5, 239.5), cfg.vision.sample_spacing_px, cfg.vision.normal_width_px),
+      Hand::for_frame(0, 0, 640, 480, cfg.hand), cfg.quality);
+  std::vector<double> with, without;
+  for (int alternatives : {2, 0}) {
+    GAConfig g = cfg.ga;
+    g.polish_alternatives = alternatives;
+    GeneticAlgorithm ga(g);
+    for (unsigned long long seed = 1; seed <= 10; ++seed)
+      (alternatives ? with : without).push_back(ga.run(q, seed).best_q);
+  }
+  const double best =
+      std::max(*std::max_element(with.begin(), with.end()), *std::max_element(without.begin(), without.end()));
+  const auto below = [best](const std::vector<double>& v) {
+    return std::count_if(v.begin(), v.end(), [best](double x) { return x < 0.99 * best; });
+  };
+  EXPECT_GE(below(without), 3) << "the premise: without the alternatives seeds stay in the worse grasp";
+  EXPECT_EQ(below(with), 0);
+}

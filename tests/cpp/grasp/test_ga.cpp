@@ -295,31 +295,35 @@ TEST(GARun, PolishOnlyImprovesAndIsSwitchable) {
 }
 
 // The sweeps after the polish: they only add improvements to the same GA run, and where
-// they stop no single finger moved to another of its start samples improves the grasp.
+// they stop no single finger moved to another of its start samples improves the grasp
+// (with the default alternatives and without them).
 TEST(GARun, SweepsOnlyImproveAndEndWhereNoFingerAloneCanDoBetter) {
   for (const char* name : {"triangle", "cross", "star"}) {
     SCOPED_TRACE(name);
     const GraspQuality q = object_quality(name);
     GAConfig none, many;
     none.polish_sweeps = 0;
-    many.polish_sweeps = 100;  // until a sweep moves nothing
-    GeneticAlgorithm a_ga(none), b_ga(many);
-    for (unsigned long long seed : {1ULL, 2ULL, 3ULL}) {
-      const GAResult a = a_ga.run(q, seed);
-      const GAResult b = b_ga.run(q, seed);
-      EXPECT_EQ(b.ga_q, a.ga_q) << "the sweeps run after the GA";
-      EXPECT_GE(b.best_q, a.best_q);
-      EXPECT_GT(b.polish_evaluations, a.polish_evaluations);
-      bool fc = false;
-      const double f = q.fitness(b.best_s, &fc);
-      EXPECT_EQ(f, b.best_q);
-      const double n = static_cast<double>(q.contour().size());
-      for (int g = 0; g < 4; ++g)
-        for (int k : q.samples_to_start(g)) {
-          GraspParams c = b.best_s;
-          c[static_cast<std::size_t>(g)] = k / n;
-          ASSERT_LE(q.fitness(c), f) << "finger " << g << " at sample " << k;
-        }
+    many.polish_sweeps = 100;  // until a sweep changes nothing (its alternatives included)
+    for (int alternatives : {0, 2}) {
+      many.polish_alternatives = alternatives;
+      GeneticAlgorithm a_ga(none), b_ga(many);
+      for (unsigned long long seed : {1ULL, 2ULL, 3ULL}) {
+        const GAResult a = a_ga.run(q, seed);
+        const GAResult b = b_ga.run(q, seed);
+        EXPECT_EQ(b.ga_q, a.ga_q) << "the sweeps run after the GA";
+        EXPECT_GE(b.best_q, a.best_q);
+        EXPECT_GT(b.polish_evaluations, a.polish_evaluations);
+        bool fc = false;
+        const double f = q.fitness(b.best_s, &fc);
+        EXPECT_EQ(f, b.best_q);
+        const double n = static_cast<double>(q.contour().size());
+        for (int g = 0; g < 4; ++g)
+          for (int k : q.samples_to_start(g)) {
+            GraspParams c = b.best_s;
+            c[static_cast<std::size_t>(g)] = k / n;
+            ASSERT_LE(q.fitness(c), f) << "finger " << g << " at sample " << k;
+          }
+      }
     }
   }
 }
