@@ -201,7 +201,7 @@ std::vector<Field> fields_of(GAConfig& g) {
       preset("preset", g.preset, "default|paper",
              "applied first, the section's other keys override it. `\"paper\"`: `islands = 1`, `polish_elites = 1` — "
              "the paper's operators and fitness-proportional selection at the rates above, with the polish of the "
-             "best alone"),
+             "best alone (its sweeps included)"),
   };
 }
 
