@@ -393,12 +393,28 @@ class GAConfig:
     def polish(self, arg1: typing.Any) -> None:
         ...
     @property
+    def polish_alternatives(self) -> int:
+        """
+        `ga.polish_alternatives`: integer from 0.0 to 16.0: in each sweep the polish also starts from this many other peaks of each finger's profile (the fitness along its samples, the other three held; a peak more than `elite_separation` from where the finger is), best first, and takes the best result where it improves the grasp: a grasp whose better form needs the other fingers to follow; 0: the best sample alone
+        """
+    @polish_alternatives.setter
+    def polish_alternatives(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def polish_elites(self) -> int:
         """
         `ga.polish_elites`: integer from 1.0 to 64.0: the polish starts from the best individual and from up to this many − 1 more of the final population, in order of fitness, each differing from those taken (some contact more than `elite_separation` apart), and keeps the best; 1: the best alone
         """
     @polish_elites.setter
     def polish_elites(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def polish_sweeps(self) -> int:
+        """
+        `ga.polish_sweeps`: integer from 0.0 to 100.0: after the polish, each finger in turn moves to the best contour sample where it may touch (inside its range, its fingertip fitting) with the other three held, and the grasp is polished again; repeated while a sweep improves, at most this many times (about 4 × the samples in a range evaluations each); 0: none
+        """
+    @polish_sweeps.setter
+    def polish_sweeps(self, arg1: typing.Any) -> None:
         ...
     @property
     def population(self) -> int:
@@ -411,12 +427,12 @@ class GAConfig:
     @property
     def preset(self) -> str:
         """
-        `ga.preset`: one of default/paper: applied first, the section's other keys override it. `"paper"`: `islands = 1`, `polish_elites = 1` — the paper's operators and fitness-proportional selection at the rates above, with the polish of the best alone Read-only: apply_preset() sets it.
+        `ga.preset`: one of default/paper: applied first, the section's other keys override it. `"paper"`: `islands = 1`, `polish_elites = 1` — the paper's operators and fitness-proportional selection at the rates above, with the polish of the best alone (its sweeps included) Read-only: apply_preset() sets it.
         """
     @property
     def random_seed(self) -> int:
         """
-        `ga.random_seed`: integer from 0 to 2**63 - 1: the same seed gives the same result on every run of a build (the generator is xoshiro256** with Marsaglia's polar method, written in the project)
+        `ga.random_seed`: integer from 0 to 2**63 - 1: the same seed gives the same result on every run of a build (the generator is xoshiro256**, the mutation's normal steps Marsaglia and Tsang's ziggurat, both written in the project)
         """
     @random_seed.setter
     def random_seed(self, arg1: typing.Any) -> None:
