@@ -27,7 +27,7 @@ double signed_area(const Polygon& poly) {
   double twice = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2& a = poly[i];
-    const Vec2& b = poly[(i + 1) % n];
+    const Vec2& b = poly[i + 1 < n ? i + 1 : 0];  // (i + 1) % n without a division
     twice += a.x() * b.y() - b.x() * a.y();
   }
   return 0.5 * twice;
@@ -109,7 +109,7 @@ std::pair<long, long> find_self_intersection(const Polygon& poly) {
 double perimeter(const Polygon& poly) {
   double len = 0.0;
   const std::size_t n = poly.size();
-  for (std::size_t i = 0; i < n; ++i) len += (poly[(i + 1) % n] - poly[i]).norm();
+  for (std::size_t i = 0; i < n; ++i) len += (poly[i + 1 < n ? i + 1 : 0] - poly[i]).norm();
   return len;
 }
 

@@ -62,15 +62,16 @@ Contour Contour::from_outline(const Polygon& outline, const Vec2& centroid, doub
   std::size_t seg = 0;
   double seg_start = 0.0;  // arc length at p[seg]
   double seg_len = (p[1] - p[0]).norm();
+  auto after = [&p](std::size_t i) { return i + 1 < p.size() ? i + 1 : 0; };  // (i + 1) % size, no division
   for (std::size_t k = 0; k < N; ++k) {
     const double target = step * static_cast<double>(k);
     while (seg + 1 < p.size() && seg_start + seg_len < target) {
       seg_start += seg_len;
       ++seg;
-      seg_len = (p[(seg + 1) % p.size()] - p[seg]).norm();
+      seg_len = (p[after(seg)] - p[seg]).norm();
     }
     const double t = seg_len > 0 ? std::clamp((target - seg_start) / seg_len, 0.0, 1.0) : 0.0;
-    c.points_[k] = p[seg] + t * (p[(seg + 1) % p.size()] - p[seg]);
+    c.points_[k] = p[seg] + t * (p[after(seg)] - p[seg]);
   }
 
   // Tangent: chord over normal_width_px of arc; the outward normal is the tangent
@@ -78,9 +79,10 @@ Contour Contour::from_outline(const Polygon& outline, const Vec2& centroid, doub
   const long h = std::max<long>(1, std::lround(0.5 * normal_width_px / step));
   const long n = static_cast<long>(N);
   c.normals_.resize(N);
-  for (long k = 0; k < n; ++k) {
-    const Vec2 t =
-        c.points_[static_cast<std::size_t>((k + h) % n)] - c.points_[static_cast<std::size_t>((k - h % n + n) % n)];
+  const long hn = h % n;
+  for (long k = 0; k < n; ++k) {  // samples k + h and k - h, wrapped (without a division each)
+    const long ka = k + hn >= n ? k + hn - n : k + hn, kb = k - hn < 0 ? k - hn + n : k - hn;
+    const Vec2 t = c.points_[static_cast<std::size_t>(ka)] - c.points_[static_cast<std::size_t>(kb)];
     const double len = t.norm();
     c.normals_[static_cast<std::size_t>(k)] = len > 0 ? Vec2(-t.y() / len, t.x() / len) : Vec2(0, 0);
   }
@@ -147,21 +149,50 @@ ContourExtractor::IsoLevel ContourExtractor::prepare_fields(const cv::Mat& grey,
   } else {
     field_.copyTo(smooth_);
   }
-  const cv::Mat mask = seg.mask(roi);
-  // Elliptic kernels of 2 band + 1 and 2 band + 7 px (the same pixels as cv::erode / cv::dilate).
-  const int kb = 2 * band + 1, kr = 2 * band + 7;
-  morph_.apply(seg.mask, roi, kb, true, inner_);
-  morph_.apply(seg.mask, roi, kb, false, outer_);
-  morph_.apply(seg.mask, roi, kr, false, ring_);
-  cv::bitwise_and(ring_, ~outer_, ring_);
+  // Elliptic kernels of 2 band + 1 and 2 band + 7 px, the pixels cv::erode / cv::dilate
+  // give on the mask's ROI: the mask's runs over the ROI and the larger kernel's reach
+  // around it (pixels beyond the image count as neutral).
+  if (shapes_band_ != band) {
+    band_shape_ = ellipse_shape(2 * band + 1);
+    ring_shape_ = ellipse_shape(2 * band + 7);
+    shapes_band_ = band;
+  }
+  const int r = band + 3, w = roi.width, h = roi.height;
+  const cv::Rect around = (roi + cv::Size(2 * r, 2 * r) - cv::Point(r, r)) & cv::Rect(0, 0, grey.cols, grey.rows);
+  mask_.from_bytes(seg.mask(around));
+  const int ox = roi.x - around.x, oy = roi.y - around.y;
+  RunScratch& s = run_scratch_;
+  morph(mask_, band_shape_, true, ox, oy, w, h, inner_, s);
+  morph(mask_, band_shape_, false, ox, oy, w, h, outer_, s);
+  morph(mask_, ring_shape_, false, ox, oy, w, h, far_, s);
   // The object's grey next to its edge (a ring just inside, as the background's just
   // outside): filled holes, print and texture deeper inside do not move the level.
-  morph_.apply(seg.mask, roi, kr, true, tmp_);
-  cv::bitwise_and(inner_, ~tmp_, tmp_);
-  const bool has_ring = cv::countNonZero(tmp_) > 0;
-  const bool has_inner = has_ring || cv::countNonZero(inner_) > 0;
-  fg_ = cv::mean(smooth_, has_ring ? tmp_ : has_inner ? inner_ : mask)[0];
-  bg_ = cv::mean(smooth_, ring_)[0];
+  morph(mask_, ring_shape_, true, ox, oy, w, h, core_, s);
+  // Means over rings of the ROI as cv::mean takes them: in raster order, summed in double.
+  double sum = 0;
+  long n = 0;
+  auto add = [&](int y) {
+    const float* f = smooth_.ptr<float>(y);
+    return [&n, &sum, f](int x0, int x1) {
+      n += x1 - x0;
+      for (int x = x0; x < x1; ++x) sum += f[x];
+    };
+  };
+  auto mean = [&]() { return n > 0 ? sum * (1. / static_cast<double>(n)) : 0.0; };
+  for (int y = 0; y < h; ++y) for_each_difference(inner_, core_, y, add(y));  // inner and not core
+  if (n == 0) {  // no ring: all the inner mask, or else all the mask
+    for (int y = 0; y < h; ++y)
+      for (const Run* q = inner_.begin(y); q != inner_.end(y); ++q) add(y)(q->x0, q->x1);
+    if (n == 0)
+      for (int y = 0; y < h; ++y)
+        for (const Run* q = mask_.begin(y + oy); q != mask_.end(y + oy); ++q)
+          if (std::max(q->x0, ox) < std::min(q->x1, ox + w))
+            add(y)(std::max(q->x0, ox) - ox, std::min(q->x1, ox + w) - ox);
+  }
+  fg_ = mean();
+  sum = 0, n = 0;
+  for (int y = 0; y < h; ++y) for_each_difference(far_, outer_, y, add(y));  // far and not outer
+  bg_ = mean();
   const double contrast = fg_ - bg_;
   if (std::abs(contrast) < 4.0)
     throw InputError("contour: the object and the background differ by less than 4 grey levels");
@@ -182,10 +213,27 @@ void ContourExtractor::link_isoline(const cv::Rect& roi, const IsoLevel& iso) {
   // next to one outside the outer mask), so only those are visited: the cost follows the
   // outline, not the region's area.
   const int w = roi.width, h = roi.height;
-  auto F = [&](int x, int y) -> float {
-    if (y == 0 || y == h - 1 || x == 0 || x == w - 1 || !outer_.ptr<uchar>(y)[x]) return -clamp;
-    if (inner_.ptr<uchar>(y)[x]) return clamp;
-    return std::clamp(sgn * (smooth_.ptr<float>(y)[x] - level), -clamp, clamp);
+  band_.reset(w, h);
+  for (int y = 0; y < h; ++y) {
+    for_each_difference(outer_, inner_, y, [&](int x0, int x1) { band_.add_run(x0, x1); });
+    band_.end_row();
+  }
+  // The field of row y at columns x0 .. x1: -clamp, clamp on the inner mask, the grey
+  // level on the band; -clamp on the ROI's edge.
+  auto field_row = [&](int y, int x0, int x1, float* f) {
+    std::fill(f + x0, f + x1 + 1, -clamp);
+    if (y == 0 || y == h - 1) return;
+    for (const Run* q = inner_.begin(y); q != inner_.end(y); ++q) {
+      const int a = std::max(q->x0, x0), b = std::min(q->x1, x1 + 1);
+      if (a < b) std::fill(f + a, f + b, clamp);
+    }
+    const float* g = smooth_.ptr<float>(y);
+    for (const Run* q = band_.begin(y); q != band_.end(y); ++q) {
+      const int a = std::max(q->x0, x0), b = std::min(q->x1, x1 + 1);
+      for (int x = a; x < b; ++x) f[x] = std::clamp(sgn * (g[x] - level), -clamp, clamp);
+    }
+    if (x0 == 0) f[0] = -clamp;
+    if (x1 == w - 1) f[w - 1] = -clamp;
   };
 
   const std::size_t n_edges = 2 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
@@ -198,74 +246,71 @@ void ContourExtractor::link_isoline(const cv::Rect& roi, const IsoLevel& iso) {
   auto V = [w](int x, int y) { return 2 * (y * w + x) + 1; };
   auto crossing = [](float f0, float f1) { return static_cast<double>(f0) / (static_cast<double>(f0) - f1); };
 
-  band_.resize(2 * static_cast<std::size_t>(w) + 8);
-  uchar* b0 = band_.data();
-  uchar* b1 = band_.data() + w + 4;
-  auto band_row = [&](int y, uchar* b) {
-    const uchar* in = inner_.ptr<uchar>(y);
-    const uchar* out = outer_.ptr<uchar>(y);
-    for (int x = 0; x < w; ++x) b[x] = static_cast<uchar>(out[x] & ~in[x]);
-  };
-  band_row(0, b0);
-  active_.resize(static_cast<std::size_t>(w) + 8);
+  f0_.resize(static_cast<std::size_t>(w));
+  f1_.resize(static_cast<std::size_t>(w));
+  float* fa = f0_.data();
+  float* fb = f1_.data();
   for (int y = 0; y + 1 < h; ++y) {
-    band_row(y + 1, b1);
-    uchar* act = active_.data();
-    for (int x = 0; x + 1 < w; ++x) act[x] = static_cast<uchar>(b0[x] | b0[x + 1] | b1[x] | b1[x + 1]);
-    std::fill(act + (w - 1), act + w + 8, uchar{0});
-    for (int x = 0; x + 1 < w; ++x) {
-      if ((x & 7) == 0) {  // skip eight inactive cells at a time
-        std::uint64_t word;
-        std::memcpy(&word, act + x, 8);
-        if (word == 0) {
-          x += 7;
-          continue;
+    // The cells x .. x + 1 with a band pixel at a corner: each band run a .. b - 1 of
+    // rows y and y + 1 makes cells a - 1 .. b - 1 (within 0 .. w - 2).
+    cells_.clear();
+    const Run *p = band_.begin(y), *pe = band_.end(y), *q = band_.begin(y + 1), *qe = band_.end(y + 1);
+    while (p != pe || q != qe) {
+      const Run* t = (q == qe || (p != pe && p->x0 <= q->x0)) ? p++ : q++;
+      const int a = std::max(t->x0 - 1, 0), b = std::min(t->x1, w - 1);
+      if (a >= b) continue;
+      if (!cells_.empty() && cells_.back().x1 >= a)
+        cells_.back().x1 = std::max(cells_.back().x1, b);
+      else
+        RunMask::push(cells_, a, b);
+    }
+    for (const Run& cr : cells_) {
+      field_row(y, cr.x0, cr.x1, fa);
+      field_row(y + 1, cr.x0, cr.x1, fb);
+      for (int x = cr.x0; x < cr.x1; ++x) {
+        const float a = fa[x], b = fa[x + 1], c = fb[x + 1], d = fb[x];
+        const int code = (a > 0) | ((b > 0) << 1) | ((c > 0) << 2) | ((d > 0) << 3);
+        if (code == 0 || code == 15) continue;
+        // Edges in clockwise order as displayed: top (a->b), right (b->c), bottom (c->d), left (d->a).
+        const float from[4] = {a, b, c, d};
+        const float to[4] = {b, c, d, a};
+        const int ids[4] = {H(x, y), V(x + 1, y), H(x, y + 1), V(x, y)};
+        int entry[2], exit_[2], ne = 0, nx = 0;
+        int order[4];  // +1 entry, -1 exit, 0 none
+        for (int e = 0; e < 4; ++e) {
+          const bool i0 = from[e] > 0, i1 = to[e] > 0;
+          order[e] = 0;
+          if (i0 == i1) continue;
+          // Crossing point on the canonical edge (left/top end first), identical from both cells.
+          const float f0 = e == 0 || e == 3 ? a : e == 1 ? b : d;  // top a-b, right b-c, bottom d-c, left a-d
+          const float f1 = e == 0 ? b : e == 3 ? d : c;
+          edge_t_[static_cast<std::size_t>(ids[e])] = static_cast<float>(crossing(f0, f1));
+          if (!i0 && i1) {
+            order[e] = 1;
+            entry[ne++] = e;
+          } else {
+            order[e] = -1;
+            exit_[nx++] = e;
+          }
         }
-      }
-      if (!act[x]) continue;
-      const float a = F(x, y), b = F(x + 1, y), c = F(x + 1, y + 1), d = F(x, y + 1);
-      const int code = (a > 0) | ((b > 0) << 1) | ((c > 0) << 2) | ((d > 0) << 3);
-      if (code == 0 || code == 15) continue;
-      // Edges in clockwise order as displayed: top (a->b), right (b->c), bottom (c->d), left (d->a).
-      const float from[4] = {a, b, c, d};
-      const float to[4] = {b, c, d, a};
-      const int ids[4] = {H(x, y), V(x + 1, y), H(x, y + 1), V(x, y)};
-      int entry[2], exit_[2], ne = 0, nx = 0;
-      int order[4];  // +1 entry, -1 exit, 0 none
-      for (int e = 0; e < 4; ++e) {
-        const bool i0 = from[e] > 0, i1 = to[e] > 0;
-        order[e] = 0;
-        if (i0 == i1) continue;
-        // Crossing point on the canonical edge (left/top end first), identical from both cells.
-        const float f0 = e == 0 || e == 3 ? a : e == 1 ? b : d;  // top a-b, right b-c, bottom d-c, left a-d
-        const float f1 = e == 0 ? b : e == 3 ? d : c;
-        edge_t_[static_cast<std::size_t>(ids[e])] = static_cast<float>(crossing(f0, f1));
-        if (!i0 && i1) {
-          order[e] = 1;
-          entry[ne++] = e;
-        } else {
-          order[e] = -1;
-          exit_[nx++] = e;
-        }
-      }
-      auto link = [&](int from_id, int to_id) {
-        next_[static_cast<std::size_t>(from_id)] = to_id;
-        set_.push_back(from_id);
-      };
-      if (ne == 1) {
-        link(ids[entry[0]], ids[exit_[0]]);
-      } else {  // saddle: the mean decides whether the inside corners join through the centre
-        const bool centre_inside = (a + b + c + d) > 0;
-        for (int i = 0; i < 2; ++i) {
-          const int e = entry[i];
-          int f = e;
-          do f = centre_inside ? (f + 3) % 4 : (f + 1) % 4;
-          while (order[f] != -1);
-          link(ids[e], ids[f]);
+        auto link = [&](int from_id, int to_id) {
+          next_[static_cast<std::size_t>(from_id)] = to_id;
+          set_.push_back(from_id);
+        };
+        if (ne == 1) {
+          link(ids[entry[0]], ids[exit_[0]]);
+        } else {  // saddle: the mean decides whether the inside corners join through the centre
+          const bool centre_inside = (a + b + c + d) > 0;
+          for (int i = 0; i < 2; ++i) {
+            const int e = entry[i];
+            int f = e;
+            do f = centre_inside ? (f + 3) % 4 : (f + 1) % 4;
+            while (order[f] != -1);
+            link(ids[e], ids[f]);
+          }
         }
       }
     }
-    std::swap(b0, b1);
   }
 }
 
@@ -273,36 +318,44 @@ void ContourExtractor::link_isoline(const cv::Rect& roi, const IsoLevel& iso) {
 void ContourExtractor::trace_outer_boundary(const cv::Rect& roi) {
   const int w = roi.width;
   const double ox = roi.x, oy = roi.y;
-  // Trace every loop (from its smallest edge id, as a scan of all edges would); keep the
-  // outer boundary: the largest counter-clockwise loop. Tracing resets what it visits.
-  std::sort(set_.begin(), set_.end());
+  // An edge's cell c = y w + x: y = floor((c + 0.5) / w), within 0.5 / w of an integer
+  // either way, so the product with the rounded 1 / w (relative error 2^-52) truncates to
+  // it exactly: no division per edge.
+  const double inv_w = 1.0 / w;
+  // Every loop, as if from its smallest edge id (as a scan of all edges would meet it):
+  // traced from wherever set_ meets it first and turned to start at that id. The outer
+  // boundary is the largest counter-clockwise loop (of equal ones, the one of smallest id
+  // first). Tracing resets what it visits.
   raw_.clear();
   double best_area = 0.0;
+  int best_id = -1;
   for (const int id_start : set_) {
-    const std::size_t id0 = static_cast<std::size_t>(id_start);
-    if (next_[id0] < 0) continue;
+    if (next_[static_cast<std::size_t>(id_start)] < 0) continue;
     loop_.clear();
-    std::size_t id = id0;
+    int id = id_start, min_id = id_start;
+    std::size_t min_at = 0;
     bool closed = false;
     while (true) {
-      const int nx = next_[id];
+      const int nx = next_[static_cast<std::size_t>(id)];
       if (nx < 0) break;
-      const std::size_t cell = id / 2;
-      const double ex = ox + static_cast<double>(cell % static_cast<std::size_t>(w));
-      const double ey = oy + static_cast<double>(cell / static_cast<std::size_t>(w));
-      const double t = edge_t_[id];
+      if (id < min_id) min_id = id, min_at = loop_.size();
+      const int cell = id >> 1, cy = static_cast<int>((cell + 0.5) * inv_w);
+      const double ex = ox + (cell - cy * w), ey = oy + cy;
+      const double t = edge_t_[static_cast<std::size_t>(id)];
       loop_.push_back(id % 2 == 0 ? Vec2(ex + t, ey) : Vec2(ex, ey + t));
-      next_[id] = -1;
-      id = static_cast<std::size_t>(nx);
-      if (id == id0) {
+      next_[static_cast<std::size_t>(id)] = -1;
+      id = nx;
+      if (id == id_start) {
         closed = true;
         break;
       }
     }
     if (!closed || loop_.size() < 3) continue;
+    std::rotate(loop_.begin(), loop_.begin() + static_cast<std::ptrdiff_t>(min_at), loop_.end());
     const double a = signed_area(loop_);
-    if (a < best_area) {
+    if (a < best_area || (a == best_area && best_id >= 0 && min_id < best_id)) {
       best_area = a;
+      best_id = min_id;
       raw_.swap(loop_);
     }
   }

@@ -12,7 +12,7 @@
 
 #include "core/config.h"
 #include "core/geometry.h"
-#include "vision/morphology.h"
+#include "vision/runs.h"
 #include "vision/segmentation.h"
 
 namespace vgrasp {
@@ -83,12 +83,18 @@ class ContourExtractor {
   void trace_outer_boundary(const cv::Rect& roi);
 
   VisionConfig cfg_;
-  cv::Mat field_, smooth_, inner_, outer_, ring_, tmp_;
-  EllipseMorphology morph_;
-  std::vector<int> next_;  // the isoline's next edge from each cell edge; -1 between calls
-  std::vector<int> set_;   // the edges given a successor in this call
-  std::vector<uchar> band_, active_;
-  std::vector<float> edge_t_;  // where the isoline crosses each cell edge, as a fraction along it
+  cv::Mat field_, smooth_;
+  // The mask around the ROI and, in the ROI's frame, its erosions and dilations by the
+  // band's ellipses (vision/runs.h): inner (eroded), outer (dilated), the rings beyond.
+  RunMask mask_, inner_, outer_, core_, far_, band_;
+  RunScratch run_scratch_;
+  int shapes_band_ = -1;
+  RowShape band_shape_, ring_shape_;  // the ellipses of 2 band + 1 and 2 band + 7 px
+  std::vector<float> f0_, f1_;        // the field along two rows of cells
+  std::vector<Run> cells_;            // a row's cells with a band pixel at a corner
+  std::vector<int> next_;             // the isoline's next edge from each cell edge; -1 between calls
+  std::vector<int> set_;              // the edges given a successor in this call
+  std::vector<float> edge_t_;         // where the isoline crosses each cell edge, as a fraction along it
   Polygon raw_, loop_;
   double fg_ = 0, bg_ = 0;
 };

@@ -4,6 +4,11 @@
 // taken row by row, each row a centred run, so the filter is a horizontal max (min) per
 // distinct run width followed by a vertical max (min) over the kernel's rows, instead of
 // one pass per kernel pixel. tests/cpp/vision/test_morphology.cpp checks it against OpenCV.
+//
+// The segmentation and the contour take their erosions, dilations and chamfer distances
+// on run-length masks instead (vision/runs.h, a cost that follows the outline); the byte
+// forms here are the references tests/cpp/vision/test_runs.cpp checks those against. The
+// majority filter is the segmentation's median filter.
 #pragma once
 
 #include <cstdint>

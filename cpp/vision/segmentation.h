@@ -17,6 +17,7 @@
 
 #include "core/config.h"
 #include "core/geometry.h"
+#include "vision/runs.h"
 
 namespace vgrasp {
 
@@ -37,22 +38,31 @@ class Segmenter {
   /// Segments the object containing `seed` (pixel coordinates, rounded to the nearest
   /// pixel) in an 8-bit grey image. Throws InputError when the seed lies outside the
   /// image, the region reaches the image border (the seed is on the background),
-  /// or the region is smaller than min_area_px.
+  /// or the region is smaller than min_area_px. The result's mask is rewritten in place
+  /// on the next call (only where this call set it: it is not to be written to).
   const Segmentation& segment(const cv::Mat& grey, const Vec2& seed);
   const VisionConfig& config() const { return cfg_; }
 
  private:
   VisionConfig cfg_;
-  cv::Mat flood_mask_;  // (H + 2) x (W + 2), as cv::floodFill wants it
-  cv::Mat filtered_;
-  cv::Mat keep_mask_;                          // (roi + 2) for the second fill that keeps the seed's part
-  cv::Mat work_, smooth_, grow_, dist_, tmp_;  // the region's neighbourhood (roi)
-  std::vector<std::int32_t> chamfer_scratch_;
+  RunMask flood_;  // the fixed-range fill's region (the image's frame)
+  FloodScratch flood_scratch_;
+  cv::Mat flood_mask_;        // the floating-range fill's: (H + 2) x (W + 2), as cv::floodFill wants it
+  cv::Rect flood_dirty_;      // where the last such fill may have set flood_mask_
+  cv::Mat smooth_;            // the region's neighbourhood (roi), smoothed
+  cv::Mat paint_, filtered_;  // the majority filter's input and output, the region's box
+  std::vector<unsigned char> paint_buf_, filtered_buf_;
   std::vector<unsigned char> majority_scratch_;
+  // The region in the roi's frame, as runs (vision/runs.h), and the growth's masks.
+  RunMask region_, filtered_runs_, near_, ring_, reach_;
+  RunScratch run_scratch_;
+  RowShape ring_inner_, ring_outer_, reach_shape_;  // chamfer distance 3, 6 and edge_reach_px
+  cv::Rect mask_dirty_;                             // result_.mask's pixels set by the last call
+  const unsigned char* mask_data_ = nullptr;        // result_.mask's buffer and size then
+  cv::Size mask_size_;
   Segmentation result_;
-  void fill_holes(cv::Mat& m);
-  void reach_edge(const cv::Mat& grey_roi, cv::Mat& m, cv::Point seed);
-  void keep_component(cv::Mat& m, cv::Point seed);
+  void majority(RunMask& m, RunMask& out);
+  void reach_edge(const cv::Mat& grey_roi, cv::Point seed);
 };
 
 }  // namespace vgrasp
