@@ -52,6 +52,13 @@ void compute_fingertip_fit(const Contour& c, const Hand& hand, const QualityConf
   }
   for (std::size_t f = 0; f < 4; ++f) {
     const double r = hand.fingers[f].tip_radius;
+    // Fingers with the same fingertip (the usual hand) share the test: copy an earlier one's.
+    std::size_t same = 0;
+    while (same < f && hand.fingers[same].tip_radius != r) ++same;
+    if (same < f) {
+      fits[f] = fits[same];
+      continue;
+    }
     const double need = std::max(0.0, r - cfg.fingertip_fit_tolerance_px);
     const double need2 = need * need;
     for (std::size_t k = 0; k < n; ++k) {

@@ -43,6 +43,14 @@ class Clearance {
     const double d = distance(p);
     return inside(p) ? -d : d;
   }
+  /// (*this)(p) where that is below `m`; otherwise some value not below m. So
+  /// min(m, below(p, m)) is min(m, (*this)(p)) exactly, and a point outside the object
+  /// looks only at the outline's blocks that could come nearer than m.
+  double below(const Vec2& p, double m) const {
+    if (inside(p)) return -distance(p);
+    if (!(m > 0.0)) return std::numeric_limits<double>::infinity();  // outside: at least 0, not below m
+    return distance(p, m * m);
+  }
   /// Whether the clearance at p is at least `need` (> 0): the same answer as
   /// (*this)(p) >= need, but a point whose distance to the outline's bounding box is
   /// already `need` or more is outside and far enough without looking at the outline.
@@ -60,8 +68,10 @@ class Clearance {
     std::size_t begin, end;
     double x0, y0, x1, y1;
   };
-  // distance_to_polyline(poly_, p), segment by segment the same arithmetic.
-  double distance(const Vec2& p) const {
+  // distance_to_polyline(poly_, p), segment by segment the same arithmetic. With `cut2`,
+  // blocks that cannot come nearer than sqrt(cut2) are skipped too: the exact distance where
+  // it is below that, else a value not below it (all that `below` needs).
+  double distance(const Vec2& p, double cut2 = std::numeric_limits<double>::infinity()) const {
     double best = std::numeric_limits<double>::infinity();
     const std::size_t n = poly_.size();
     for (const Block& blk : blocks_) {
@@ -69,7 +79,7 @@ class Clearance {
       const double dy = std::max({blk.y0 - p.y(), 0.0, p.y() - blk.y1});
       // Every segment of the block is at least that far (the margin covers the rounding of
       // the per-segment arithmetic, so the skipped ones could not have been the nearest).
-      if (dx * dx + dy * dy > best * (1.0 + 1e-9) + 1e-12) continue;
+      if (dx * dx + dy * dy > std::min(best, cut2) * (1.0 + 1e-9) + 1e-12) continue;
       for (std::size_t i = blk.begin; i < blk.end; ++i)
         best = std::min(best, segment_distance2(poly_[i], poly_[i + 1 == n ? 0 : i + 1], p));
     }
@@ -104,7 +114,7 @@ Vec2 hermite(const Vec2& p0, const Vec2& m0, const Vec2& p1, const Vec2& m1, dou
 
 double min_clearance(const std::vector<Vec2>& path, const Clearance& clear) {
   double m = std::numeric_limits<double>::infinity();
-  for (const Vec2& p : path) m = std::min(m, clear(p));
+  for (const Vec2& p : path) m = std::min(m, clear.below(p, m));  // = min over clear(p), to the bit
   return m;
 }
 
