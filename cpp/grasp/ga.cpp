@@ -71,6 +71,13 @@ inline void periodic_diff4(const GraspParams& a, const GraspParams& b, double (&
   for (std::size_t i = 0; i < 4; ++i) d[i] = w[i] - (w[i] >= 0.5 ? 1.0 : 0.0);
 }
 
+// Whether a polish move to (cf, cfc) beats the grasp (f, fc). Under the force-closure
+// requirement a force-closure grasp is never given up for one that is not, whatever the
+// penalised objective says (GraspQuality::fitness: 0.1 Q for those).
+inline bool polish_takes(bool need_fc, double cf, bool cfc, double f, bool fc) {
+  return cf > f && !(need_fc && fc && !cfc);
+}
+
 // The operators write their child in place (the GA's into its evaluation buffer).
 inline void mutate_to(const GraspParams& a, double sigma, Rng& rng, GraspParams& c) {
   double x[4];
@@ -188,6 +195,7 @@ void GeneticAlgorithm::polish(const GraspQuality& q, GraspParams& s, double& f, 
   // Compass search on the objective: each gene in turn, one step either way, keep what
   // improves it; halve the step when no move helps. Bounded: 5 step sizes, 20 sweeps each.
   const double sample = 1.0 / static_cast<double>(q.contour().size());
+  const bool need_fc = q.requires_force_closure();
   for (double step = 4.0 * sample; step >= 0.25 * sample - 1e-15; step *= 0.5) {
     for (int sweep = 0; sweep < 20; ++sweep) {
       bool improved = false;
@@ -198,7 +206,7 @@ void GeneticAlgorithm::polish(const GraspQuality& q, GraspParams& s, double& f, 
           bool cfc = false;
           const double cf = q.fitness(c, &cfc);
           ++evaluations;
-          if (cf > f) {
+          if (polish_takes(need_fc, cf, cfc, f, fc)) {
             f = cf;
             s = c;
             fc = cfc;
@@ -448,6 +456,7 @@ void GeneticAlgorithm::finish_result(const GraspQuality& q) {
 // evaluated together (fitness_batch).
 bool GeneticAlgorithm::sweep(const GraspQuality& q, GraspParams& s, double& f, bool& fc, long long& evaluations) {
   const double n = static_cast<double>(q.contour().size());
+  const bool need_fc = q.requires_force_closure();
   bool moved = false;
   for (int g = 0; g < 4; ++g) {
     const std::vector<int>& cand = q.samples_to_start(g);
@@ -465,7 +474,7 @@ bool GeneticAlgorithm::sweep(const GraspQuality& q, GraspParams& s, double& f, b
     std::size_t best = m;
     double best_f = f;
     for (std::size_t j = 0; j < m; ++j)
-      if (sweep_f_[j] > best_f) best_f = sweep_f_[j], best = j;
+      if (polish_takes(need_fc, sweep_f_[j], sweep_fc_[j] != 0, best_f, fc)) best_f = sweep_f_[j], best = j;
     if (best < m) {
       s = sweep_s_[best];
       f = best_f;
@@ -498,7 +507,7 @@ bool GeneticAlgorithm::polish_peaks(const GraspQuality& q, int g, GraspParams& s
     double cf = peaks_[t].first;
     bool cfc = sweep_fc_[peaks_[t].second] != 0;
     polish(q, c, cf, cfc, evaluations);
-    if (cf > f) {
+    if (polish_takes(q.requires_force_closure(), cf, cfc, f, fc)) {
       s = c;
       f = cf;
       fc = cfc;

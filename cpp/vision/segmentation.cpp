@@ -157,25 +157,14 @@ void Segmenter::reach_edge(const cv::Mat& grey_roi, cv::Point seed) {
   if (cfg_.fill_holes) fill_holes(m, s);
 }
 
-const Segmentation& Segmenter::segment(const cv::Mat& grey, const Vec2& seed) {
-  if (grey.empty() || grey.type() != CV_8UC1) throw InputError("segment: expected a non-empty 8-bit grey image");
-  if (!std::isfinite(seed.x()) || !std::isfinite(seed.y())) throw InputError("seed: expected finite coordinates");
-  const int sx = static_cast<int>(std::lround(seed.x()));
-  const int sy = static_cast<int>(std::lround(seed.y()));
-  if (sx < 0 || sy < 0 || sx >= grey.cols || sy >= grey.rows) {
-    std::ostringstream os;
-    os << "seed (" << seed.x() << ", " << seed.y() << ") lies outside the " << grey.cols << "x" << grey.rows
-       << " image";
-    throw InputError(os.str());
-  }
-  const int W = grey.cols, H = grey.rows;
-  const bool fixed = cfg_.flood_range == "fixed";
-  // The flood's reference grey: the median of a window at the seed. The flood starts at
-  // the window's pixel nearest the seed whose grey lies within the tolerance of it.
+// The flood's reference grey `ref`: the median of a window at the seed (the seed pixel's
+// grey with a floating range or a 1-pixel window). The flood starts at the window's pixel
+// nearest the seed whose grey lies within the tolerance of it.
+cv::Point Segmenter::flood_start(const cv::Mat& grey, int sx, int sy, bool fixed, int& ref) const {
   const cv::Rect win =
       cv::Rect(sx - cfg_.seed_window_px / 2, sy - cfg_.seed_window_px / 2, cfg_.seed_window_px, cfg_.seed_window_px) &
-      cv::Rect(0, 0, W, H);
-  int ref = grey.at<uchar>(sy, sx);
+      cv::Rect(0, 0, grey.cols, grey.rows);
+  ref = grey.at<uchar>(sy, sx);
   cv::Point start(sx, sy);
   if (fixed && win.area() > 1) {
     ref = median_of(grey(win));
@@ -190,6 +179,24 @@ const Segmentation& Segmenter::segment(const cv::Mat& grey, const Vec2& seed) {
         }
       }
   }
+  return start;
+}
+
+const Segmentation& Segmenter::segment(const cv::Mat& grey, const Vec2& seed) {
+  if (grey.empty() || grey.type() != CV_8UC1) throw InputError("segment: expected a non-empty 8-bit grey image");
+  if (!std::isfinite(seed.x()) || !std::isfinite(seed.y())) throw InputError("seed: expected finite coordinates");
+  const int sx = static_cast<int>(std::lround(seed.x()));
+  const int sy = static_cast<int>(std::lround(seed.y()));
+  if (sx < 0 || sy < 0 || sx >= grey.cols || sy >= grey.rows) {
+    std::ostringstream os;
+    os << "seed (" << seed.x() << ", " << seed.y() << ") lies outside the " << grey.cols << "x" << grey.rows
+       << " image";
+    throw InputError(os.str());
+  }
+  const int W = grey.cols, H = grey.rows;
+  const bool fixed = cfg_.flood_range == "fixed";
+  int ref = 0;
+  const cv::Point start = flood_start(grey, sx, sy, fixed, ref);
   auto reaches_border = [W, H](const cv::Rect& b) {
     return b.x <= 0 || b.y <= 0 || b.x + b.width >= W || b.y + b.height >= H;
   };

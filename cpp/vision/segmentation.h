@@ -44,6 +44,7 @@ class Segmenter {
   const VisionConfig& config() const { return cfg_; }
 
  private:
+  cv::Point flood_start(const cv::Mat& grey, int sx, int sy, bool fixed, int& ref) const;
   VisionConfig cfg_;
   RunMask flood_;  // the fixed-range fill's region (the image's frame)
   FloodScratch flood_scratch_;

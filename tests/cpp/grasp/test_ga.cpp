@@ -312,6 +312,9 @@ TEST(GARun, SweepsOnlyImproveAndEndWhereNoFingerAloneCanDoBetter) {
         const GAResult b = b_ga.run(q, seed);
         EXPECT_EQ(b.ga_q, a.ga_q) << "the sweeps run after the GA";
         EXPECT_GE(b.best_q, a.best_q);
+        if (a.force_closure) {
+          EXPECT_TRUE(b.force_closure) << "the sweeps never give up force closure";
+        }
         EXPECT_GT(b.polish_evaluations, a.polish_evaluations);
         bool fc = false;
         const double f = q.fitness(b.best_s, &fc);
