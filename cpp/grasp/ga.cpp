@@ -327,11 +327,7 @@ void GeneticAlgorithm::evaluate_pending(const GraspQuality& q, std::size_t m, st
 // operator), while the second pass's loops branch the same way every time: a switch on a
 // random operator per child would be mispredicted about every other child, and each miss
 // would expose the whole chain of a parent's selection to the processor.
-std::size_t GeneticAlgorithm::breed(Rng& rng_state, double sigma, const std::vector<std::size_t>& bounds) {
-  // A local copy of the generator, written back at the end: its state can stay in
-  // registers, where through the reference every draw would go through memory (the
-  // compiler cannot tell it apart from the population's stores).
-  Rng rng = rng_state;
+std::size_t GeneticAlgorithm::breed(Rng& rng, double sigma, const std::vector<std::size_t>& bounds) {
   std::size_t w = 0;  // next_[0, w) made so far
   std::size_t m = 0;  // new children so far: batch_s_[0, m), bound for next_[pending_[0, m)]
   for (std::size_t k = 0; k + 1 < bounds.size(); ++k) {
@@ -392,7 +388,6 @@ std::size_t GeneticAlgorithm::breed(Rng& rng_state, double sigma, const std::vec
       }
     }
   }
-  rng_state = rng;
   return m;
 }
 

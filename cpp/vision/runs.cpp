@@ -141,7 +141,7 @@ RowShape ellipse_shape(int k) {
 }
 
 RowShape chamfer_shape(std::int64_t limit) {
-  constexpr std::int64_t kStraight = 62587, kDiagonal = 89738;  // as chamfer_distance
+  constexpr std::int64_t kStraight = 62587, kDiagonal = 89738;  // OpenCV's DIST_L2 3 x 3 weights in 1/65536 px
   if (limit < 0) return RowShape{-1};
   // A step of (dx, dy), dx, dy >= 0, costs kDiagonal min(dx, dy) + kStraight |dx - dy|:
   // growing with dx for each dy, so each row of the shape is one centred run.

@@ -91,9 +91,13 @@ using RowShape = std::vector<int>;
 /// The rows of cv::getStructuringElement(MORPH_ELLIPSE, k x k), k odd (every row of OpenCV's
 /// ellipse is one centred run: InputError otherwise; test_runs.cpp checks k up to 41).
 RowShape ellipse_shape(int k);
-/// The pixels within `limit` (in 1/65536 px) of the centre in OpenCV's 3 x 3 chamfer
-/// metric (chamfer_distance's: 62587 per straight step, 89738 per diagonal one): the
-/// pixels with chamfer_distance <= limit from a mask are the mask dilated by this shape.
+/// One pixel in the fixed point of OpenCV's 3 x 3 chamfer distance (cv::distanceTransform
+/// with DIST_L2, DIST_MASK_3: 0.955 per straight step, 1.3693 per diagonal one, as
+/// 62587 and 89738 in 1/65536 px).
+constexpr std::int64_t kChamferOne = 65536;
+/// The pixels within `limit` (in 1/65536 px) of the centre in that metric: the pixels whose
+/// cv::distanceTransform from a mask is at most limit / 65536 are the mask dilated by this
+/// shape (test_runs.cpp checks it).
 RowShape chamfer_shape(std::int64_t limit);
 
 /// Working memory of the run operations.

@@ -80,10 +80,9 @@ TEST(RunMask, BytesRoundTrip) {
 }
 
 // Erosion and dilation by OpenCV's ellipses on a region of interest of the parent, as
-// EllipseMorphology (and cv::erode / cv::dilate) give them.
+// cv::erode / cv::dilate give them on that region (which read the parent around it).
 TEST(RunMask, MorphologyMatchesOpenCV) {
   cv::RNG rng(3);
-  EllipseMorphology em;
   RunScratch s;
   RunMask src, out;
   for (int trial = 0; trial < 60; ++trial) {
@@ -93,12 +92,17 @@ TEST(RunMask, MorphologyMatchesOpenCV) {
     const cv::Rect roi(x0, y0, rng.uniform(1, W - x0 + 1), rng.uniform(1, H - y0 + 1));
     for (int k : {1, 3, 5, 7, 11, 13, 17}) {
       const RowShape shape = ellipse_shape(k);
+      const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k));
       const int r = k / 2;
       const cv::Rect p = (roi + cv::Size(2 * r, 2 * r) - cv::Point(r, r)) & cv::Rect(0, 0, W, H);
       src.from_bytes(img(p));
       for (bool erode : {true, false}) {
         cv::Mat ref;
-        em.apply(img, roi, k, erode, ref);
+        if (erode) {
+          cv::erode(img(roi), ref, kernel);
+        } else {
+          cv::dilate(img(roi), ref, kernel);
+        }
         morph(src, shape, erode, roi.x - p.x, roi.y - p.y, roi.width, roi.height, out, s);
         ASSERT_TRUE(same(to_bytes(out), ref)) << "trial " << trial << " k " << k << " erode " << erode;
       }
@@ -153,25 +157,29 @@ TEST(RunMask, EllipseRowsAreCentredRuns) {
   for (int k = 1; k <= 41; k += 2) EXPECT_NO_THROW(ellipse_shape(k)) << k;
 }
 
-// The pixels within a chamfer distance of a mask are the mask dilated by chamfer_shape.
+// The pixels within a chamfer distance of a mask (cv::distanceTransform, DIST_L2 with the
+// 3 x 3 mask) are the mask dilated by chamfer_shape.
 TEST(RunMask, ChamferShapeIsTheChamferDistancesThreshold) {
   cv::RNG rng(5);
-  std::vector<std::int32_t> scratch;
   RunScratch s;
   RunMask src, out;
   for (int trial = 0; trial < 40; ++trial) {
     const int W = 5 + rng.uniform(0, 90), H = 5 + rng.uniform(0, 90);
     const cv::Mat img = random_mask(rng, trial, W, H);
     if (cv::countNonZero(img) == 0) continue;
-    cv::Mat dist;
-    chamfer_distance(img, dist, scratch);
+    // OpenCV's float distance is its fixed-point value / 65536, exactly (below 256 px), so
+    // times 65536 it is that integer again.
+    cv::Mat not_img, dist;
+    cv::bitwise_not(img, not_img);
+    cv::distanceTransform(not_img, dist, cv::DIST_L2, cv::DIST_MASK_3, CV_32F);
     src.from_bytes(img);
     for (const double px : {0.0, 0.5, 1.0, 2.0, 3.0, 4.7, 6.0, 8.0, 13.0, 20.0}) {
       const std::int64_t limit = static_cast<std::int64_t>(px * kChamferOne);
       morph(src, chamfer_shape(limit), false, 0, 0, W, H, out, s);
       cv::Mat ref(H, W, CV_8UC1);
       for (int y = 0; y < H; ++y)
-        for (int x = 0; x < W; ++x) ref.at<uchar>(y, x) = dist.at<std::int32_t>(y, x) <= limit ? 255 : 0;
+        for (int x = 0; x < W; ++x)
+          ref.at<uchar>(y, x) = static_cast<double>(dist.at<float>(y, x)) * kChamferOne <= limit ? 255 : 0;
       ASSERT_TRUE(same(to_bytes(out), ref)) << "trial " << trial << " limit " << px;
     }
   }
