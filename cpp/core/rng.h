@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace vgrasp {
 
@@ -89,24 +90,34 @@ class Rng {
     for (;;) {
       const std::uint64_t u = next();
       const int i = static_cast<int>(u & 0xFF);                            // layer: the low 8 bits
-      const double sign = (u & 0x100) ? -1.0 : 1.0;                        // bit 8
+      const std::uint64_t sign = (u & 0x100) << 55;                        // bit 8, as a double's sign bit
       const double x = static_cast<double>(u >> 11) * 0x1.0p-53 * z.x[i];  // the top 53 bits
-      if (x < z.x[i + 1]) return sign * x;  // inside the layer above's width: under the curve
-      if (i == 0) {                         // the tail beyond R (Marsaglia's method)
+      if (x < z.x[i + 1]) return signed_by(x, sign);  // inside the layer above's width: under the curve
+      if (i == 0) {                                   // the tail beyond R (Marsaglia's method)
         double a, b;
         do {
           a = -std::log(1.0 - uniform()) / detail::ZigguratNormal::kR;
           b = -std::log(1.0 - uniform());
         } while (b + b < a * a);
-        return sign * (detail::ZigguratNormal::kR + a);
+        return signed_by(detail::ZigguratNormal::kR + a, sign);
       }
       const double y = z.f[i] + uniform() * (z.f[i + 1] - z.f[i]);  // the wedge: test against the curve
-      if (y < std::exp(-0.5 * x * x)) return sign * x;
+      if (y < std::exp(-0.5 * x * x)) return signed_by(x, sign);
     }
   }
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  // x >= 0 with its sign bit set where `sign` has bit 63: -x or x, as a bit operation (the
+  // sign is random: a branch on it, or a multiplication by a selected -1, would be a miss
+  // every other draw).
+  static double signed_by(double x, std::uint64_t sign) {
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    b ^= sign;
+    std::memcpy(&x, &b, sizeof b);
+    return x;
+  }
   static std::uint64_t splitmix(std::uint64_t& x) {
     std::uint64_t z = (x += 0x9E3779B97F4A7C15ull);
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <numeric>
 
 #include "core/errors.h"
@@ -23,6 +27,7 @@ GeneticAlgorithm::GeneticAlgorithm(const GAConfig& cfg) : cfg_(cfg) {
   double acc = 0;
   for (int i = 0; i < 5; ++i) op_cum_[static_cast<std::size_t>(i)] = (acc += r[i] / total);
   op_cum_[4] = 1.0;
+  for (std::size_t j = 0; j < 4; ++j) op_at_[j] = static_cast<std::uint64_t>(std::ceil(std::ldexp(op_cum_[j], 53)));
   const std::size_t P = static_cast<std::size_t>(cfg_.population);
   auto reserve = [P](auto&... buffers) { (buffers.reserve(P + 1), ...); };
   reserve(pop_, next_, fit_, next_fit_, alias_prob_, alias_, small_, large_, pending_, batch_s_, batch_f_, batch_fc_);
@@ -30,46 +35,108 @@ GeneticAlgorithm::GeneticAlgorithm(const GAConfig& cfg) : cfg_(cfg) {
   result_.history_mean.reserve(static_cast<std::size_t>(cfg_.generations) + 1);
 }
 
-void GeneticAlgorithm::crossover(const GraspParams& a, const GraspParams& b, int point, GraspParams& c1,
-                                 GraspParams& c2) {
-  for (int i = 0; i < 4; ++i) {
-    const bool first = i <= point;
-    c1[static_cast<std::size_t>(i)] = first ? a[static_cast<std::size_t>(i)] : b[static_cast<std::size_t>(i)];
-    c2[static_cast<std::size_t>(i)] = first ? b[static_cast<std::size_t>(i)] : a[static_cast<std::size_t>(i)];
-  }
-}
-
 namespace {
 
-// wrap01 and periodic_diff (core/geometry.h) to the bit, four genes at a time and without
-// branches on the values where all four lie in [-1, 2), as the operators' results do (a
-// child's gene is a parent's in [0, 1) plus a step; a difference of two genes lies in
-// (-1, 1)): there floor(x) is -1, 0 or 1, so x - floor(x) is x + 1, x + 0 or x + (-1), the
-// same roundings (x + 0.0 also turns -0 into the +0 that x - floor(x) gives). The compiler
-// turns the loops into compares and masks on two lanes at a time; the random values would
-// make any branch on them unpredictable. Anything else (a huge step, not finite) goes
-// through wrap01 itself.
-inline void wrap4(const double (&x)[4], GraspParams& c) {
-  bool in = true;
-  for (std::size_t i = 0; i < 4; ++i) in &= (x[i] >= -1.0) & (x[i] < 2.0);
-  if (!in) {
-    for (std::size_t i = 0; i < 4; ++i) c[i] = wrap01(x[i]);
-    return;
-  }
-  for (std::size_t i = 0; i < 4; ++i) {
-    const double w = x[i] + ((x[i] < 0.0 ? 1.0 : 0.0) - (x[i] >= 1.0 ? 1.0 : 0.0));
-    c[i] = w < 1.0 ? w : 0.0;
+// The operators on four genes without a branch on a gene's value: the operators' inputs
+// are random, so any such branch would be mispredicted about every other time, and each
+// miss would expose the whole chain of a parent's selection. On x86-64 (SSE2, always
+// there) two genes per register, the lanes' compares as masks and the selections as bit
+// operations; elsewhere the same arithmetic one gene at a time.
+#if defined(__SSE2__)
+struct Genes {  // genes 0, 1 and 2, 3
+  __m128d lo, hi;
+};
+inline Genes load_genes(const double* p) { return {_mm_loadu_pd(p), _mm_loadu_pd(p + 2)}; }
+inline void store_genes(double* p, const Genes& g) {
+  _mm_storeu_pd(p, g.lo);
+  _mm_storeu_pd(p + 2, g.hi);
+}
+inline Genes operator+(const Genes& a, const Genes& b) { return {_mm_add_pd(a.lo, b.lo), _mm_add_pd(a.hi, b.hi)}; }
+inline Genes operator-(const Genes& a, const Genes& b) { return {_mm_sub_pd(a.lo, b.lo), _mm_sub_pd(a.hi, b.hi)}; }
+inline Genes operator*(double k, const Genes& a) {
+  const __m128d kk = _mm_set1_pd(k);
+  return {_mm_mul_pd(kk, a.lo), _mm_mul_pd(kk, a.hi)};
+}
+// wrap01 (core/geometry.h) of two genes in [-1, 2): there floor(x) is -1, 0 or 1, so
+// x - floor(x) is x + 1, x + 0 or x + (-1), the same roundings (x + 0.0 also turns -0 into
+// the +0 that x - floor(x) gives); a result of exactly 1 becomes 0 as in wrap01.
+inline __m128d wrap2(__m128d x) {
+  const __m128d one = _mm_set1_pd(1.0);
+  const __m128d step =
+      _mm_sub_pd(_mm_and_pd(_mm_cmplt_pd(x, _mm_setzero_pd()), one), _mm_and_pd(_mm_cmpge_pd(x, one), one));
+  const __m128d w = _mm_add_pd(x, step);
+  return _mm_and_pd(_mm_cmplt_pd(w, one), w);
+}
+// Whether all four lie in [-1, 2) (false for a NaN).
+inline bool wrappable(const Genes& x) {
+  const __m128d lo = _mm_set1_pd(-1.0), hi = _mm_set1_pd(2.0);
+  const __m128d ok = _mm_and_pd(_mm_and_pd(_mm_cmpge_pd(x.lo, lo), _mm_cmplt_pd(x.lo, hi)),
+                                _mm_and_pd(_mm_cmpge_pd(x.hi, lo), _mm_cmplt_pd(x.hi, hi)));
+  return _mm_movemask_pd(ok) == 3;
+}
+// wrap01 of each gene to the bit, into c. The operators' results lie in [-1, 2) (a child's
+// gene is a parent's in [0, 1) plus a step; a difference of two genes lies in (-1, 1));
+// anything else (a huge step, not finite) goes through wrap01 itself.
+inline void wrap_genes(const Genes& x, double* c) {
+  if (wrappable(x)) return store_genes(c, {wrap2(x.lo), wrap2(x.hi)});
+  store_genes(c, x);
+  for (int i = 0; i < 4; ++i) c[i] = wrap01(c[i]);
+}
+// periodic_diff(a[i], b[i]) of each gene: the wrapped difference, less 1 from 0.5 on.
+inline Genes periodic_diff_genes(const double* a, const double* b) {
+  double w[4];
+  wrap_genes(load_genes(a) - load_genes(b), w);
+  const __m128d half = _mm_set1_pd(0.5), one = _mm_set1_pd(1.0);
+  const __m128d lo = _mm_loadu_pd(w), hi = _mm_loadu_pd(w + 2);
+  return {_mm_sub_pd(lo, _mm_and_pd(_mm_cmpge_pd(lo, half), one)),
+          _mm_sub_pd(hi, _mm_and_pd(_mm_cmpge_pd(hi, half), one))};
+}
+inline Genes normal_steps(Rng& rng) {
+  const double n0 = rng.normal_ziggurat(), n1 = rng.normal_ziggurat();
+  const double n2 = rng.normal_ziggurat(), n3 = rng.normal_ziggurat();
+  return {_mm_set_pd(n1, n0), _mm_set_pd(n3, n2)};
+}
+// Crossover: genes 0..point from the first parent, the rest from the second; c2 (the
+// second child, the other way round) may be null.
+inline void crossover_genes(const double* a, const double* b, int point, double* c1, double* c2) {
+  const __m128d p = _mm_set1_pd(static_cast<double>(point));
+  const __m128d first_lo = _mm_cmple_pd(_mm_set_pd(1.0, 0.0), p), first_hi = _mm_cmple_pd(_mm_set_pd(3.0, 2.0), p);
+  const Genes va = load_genes(a), vb = load_genes(b);
+  auto blend = [](__m128d m, __m128d x, __m128d y) { return _mm_or_pd(_mm_and_pd(m, x), _mm_andnot_pd(m, y)); };
+  store_genes(c1, {blend(first_lo, va.lo, vb.lo), blend(first_hi, va.hi, vb.hi)});
+  if (c2) store_genes(c2, {blend(first_lo, vb.lo, va.lo), blend(first_hi, vb.hi, va.hi)});
+}
+#else
+struct Genes {
+  double g[4];
+};
+inline Genes load_genes(const double* p) { return {{p[0], p[1], p[2], p[3]}}; }
+inline Genes operator+(const Genes& a, const Genes& b) {
+  return {{a.g[0] + b.g[0], a.g[1] + b.g[1], a.g[2] + b.g[2], a.g[3] + b.g[3]}};
+}
+inline Genes operator-(const Genes& a, const Genes& b) {
+  return {{a.g[0] - b.g[0], a.g[1] - b.g[1], a.g[2] - b.g[2], a.g[3] - b.g[3]}};
+}
+inline Genes operator*(double k, const Genes& a) { return {{k * a.g[0], k * a.g[1], k * a.g[2], k * a.g[3]}}; }
+inline void wrap_genes(const Genes& x, double* c) {
+  for (int i = 0; i < 4; ++i) c[i] = wrap01(x.g[i]);
+}
+inline Genes periodic_diff_genes(const double* a, const double* b) {
+  return {{periodic_diff(a[0], b[0]), periodic_diff(a[1], b[1]), periodic_diff(a[2], b[2]), periodic_diff(a[3], b[3])}};
+}
+inline Genes normal_steps(Rng& rng) {
+  Genes s;
+  for (double& x : s.g) x = rng.normal_ziggurat();
+  return s;
+}
+inline void crossover_genes(const double* a, const double* b, int point, double* c1, double* c2) {
+  for (int i = 0; i < 4; ++i) {
+    const bool first = i <= point;
+    c1[i] = first ? a[i] : b[i];
+    if (c2) c2[i] = first ? b[i] : a[i];
   }
 }
-
-// periodic_diff(a[i], b[i]) of four genes into d.
-inline void periodic_diff4(const GraspParams& a, const GraspParams& b, double (&d)[4]) {
-  double x[4];
-  for (std::size_t i = 0; i < 4; ++i) x[i] = a[i] - b[i];
-  GraspParams w;
-  wrap4(x, w);
-  for (std::size_t i = 0; i < 4; ++i) d[i] = w[i] - (w[i] >= 0.5 ? 1.0 : 0.0);
-}
+#endif
 
 // Whether a polish move to (cf, cfc) beats the grasp (f, fc). Under the force-closure
 // requirement a force-closure grasp is never given up for one that is not, whatever the
@@ -80,26 +147,23 @@ inline bool polish_takes(bool need_fc, double cf, bool cfc, double f, bool fc) {
 
 // The operators write their child in place (the GA's into its evaluation buffer).
 inline void mutate_to(const GraspParams& a, double sigma, Rng& rng, GraspParams& c) {
-  double x[4];
-  for (std::size_t i = 0; i < 4; ++i) x[i] = a[i] + sigma * rng.normal_ziggurat();
-  wrap4(x, c);
+  wrap_genes(load_genes(a.data()) + sigma * normal_steps(rng), c.data());
 }
 
 inline void interpolate_to(const GraspParams& a, const GraspParams& b, GraspParams& c) {
-  double d[4];
-  periodic_diff4(a, b, d);
-  for (std::size_t i = 0; i < 4; ++i) d[i] = b[i] + 0.5 * d[i];
-  wrap4(d, c);
+  wrap_genes(load_genes(b.data()) + 0.5 * periodic_diff_genes(a.data(), b.data()), c.data());
 }
 
 inline void extrapolate_to(const GraspParams& x, const GraspParams& y, double beta, GraspParams& c) {
-  double d[4];
-  periodic_diff4(x, y, d);
-  for (std::size_t i = 0; i < 4; ++i) d[i] = x[i] + beta * d[i];
-  wrap4(d, c);
+  wrap_genes(load_genes(x.data()) + beta * periodic_diff_genes(x.data(), y.data()), c.data());
 }
 
 }  // namespace
+
+void GeneticAlgorithm::crossover(const GraspParams& a, const GraspParams& b, int point, GraspParams& c1,
+                                 GraspParams& c2) {
+  crossover_genes(a.data(), b.data(), point, c1.data(), c2.data());
+}
 
 GraspParams GeneticAlgorithm::mutate(const GraspParams& a, double sigma, Rng& rng) {
   GraspParams c;
@@ -164,14 +228,19 @@ inline int GeneticAlgorithm::select(Rng& rng, std::size_t b, std::size_t e, bool
   if (i >= n) i = n - 1;
   const std::size_t g = b + static_cast<std::size_t>(i);
   if (all_zero) return static_cast<int>(g);
-  return (u - i) < alias_prob_[g] ? static_cast<int>(g) : alias_[g];
+  // g itself or its alias, chosen by a mask: the draw is random, a branch on it would miss.
+  const int own = static_cast<int>(g), alt = alias_[g];
+  const int keep = -static_cast<int>((u - i) < alias_prob_[g]);
+  return alt ^ ((own ^ alt) & keep);
 }
 
 inline GAOperator GeneticAlgorithm::draw_operator(Rng& rng) const {
-  // The first k with u < op_cum_[k], as a count (op_cum_ rises): no branch on u.
-  const double u = rng.uniform();
+  // The first k with u < op_cum_[k] for u = rng.uniform(), as a count of the thresholds
+  // passed (op_cum_ rises), on u's 53 bits against op_at_ (u >= c exactly when those bits
+  // reach ceil(c 2^53)): integer compares the compiler keeps free of branches.
+  const std::uint64_t u = rng.next() >> 11;
   int k = 0;
-  for (std::size_t j = 0; j < 4; ++j) k += u >= op_cum_[j] ? 1 : 0;
+  for (std::size_t j = 0; j < 4; ++j) k += static_cast<int>(u >= op_at_[j]);
   return static_cast<GAOperator>(k);
 }
 
@@ -327,7 +396,11 @@ void GeneticAlgorithm::evaluate_pending(const GraspQuality& q, std::size_t m, st
 // operator), while the second pass's loops branch the same way every time: a switch on a
 // random operator per child would be mispredicted about every other child, and each miss
 // would expose the whole chain of a parent's selection to the processor.
-std::size_t GeneticAlgorithm::breed(Rng& rng, double sigma, const std::vector<std::size_t>& bounds) {
+std::size_t GeneticAlgorithm::breed(Rng& run_rng, double sigma, const std::vector<std::size_t>& bounds) {
+  // A local copy of the generator, put back at the end: the stores into the index buffers
+  // (std::size_t, the generator's word type) could otherwise be its state, which would then
+  // go through memory at every draw.
+  Rng rng = run_rng;
   std::size_t w = 0;  // next_[0, w) made so far
   std::size_t m = 0;  // new children so far: batch_s_[0, m), bound for next_[pending_[0, m)]
   for (std::size_t k = 0; k + 1 < bounds.size(); ++k) {
@@ -346,8 +419,8 @@ std::size_t GeneticAlgorithm::breed(Rng& rng, double sigma, const std::vector<st
     std::array<std::size_t, 5> n{};
     for (std::size_t left = e - w; left > 0;) {
       const std::size_t op = static_cast<std::size_t>(draw_operator(rng));
-      const std::size_t made =
-          std::min<std::size_t>(op == static_cast<std::size_t>(GAOperator::Crossover) ? 2 : 1, left);
+      const std::size_t made =  // min(2 for a crossover else 1, left), without a branch
+          1 + static_cast<std::size_t>((op == static_cast<std::size_t>(GAOperator::Crossover)) & (left > 1));
       n[op] += made;
       left -= made;
     }
@@ -362,13 +435,9 @@ std::size_t GeneticAlgorithm::breed(Rng& rng, double sigma, const std::vector<st
     for (std::size_t j = n[static_cast<std::size_t>(GAOperator::Crossover)]; j > 0; j -= std::min<std::size_t>(j, 2)) {
       const std::size_t a = sel(), bb = sel();
       const int point = rng.below(3);
-      GraspParams& c1 = add();
-      if (j >= 2) {
-        crossover(pop_[a], pop_[bb], point, c1, add());
-      } else {  // the island's last place: the first child alone
-        GraspParams c2;
-        crossover(pop_[a], pop_[bb], point, c1, c2);
-      }
+      double* const c1 = add().data();
+      crossover_genes(pop_[a].data(), pop_[bb].data(), point, c1,
+                      j >= 2 ? add().data() : nullptr);  // the last place: one child
     }
     for (std::size_t j = 0; j < n[static_cast<std::size_t>(GAOperator::Mutation)]; ++j) {
       const std::size_t a = sel();
@@ -379,15 +448,17 @@ std::size_t GeneticAlgorithm::breed(Rng& rng, double sigma, const std::vector<st
       interpolate_to(pop_[a], pop_[bb], add());
     }
     for (std::size_t j = 0; j < n[static_cast<std::size_t>(GAOperator::Extrapolation)]; ++j) {
-      std::size_t a = sel(), bb = sel();
+      const std::size_t a = sel(), bb = sel();
       if (fit_[a] == fit_[bb]) {
         mutate_to(pop_[a], sigma, rng, add());
-      } else {
-        if (fit_[a] < fit_[bb]) std::swap(a, bb);
-        extrapolate_to(pop_[a], pop_[bb], cfg_.extrapolation_beta, add());
+      } else {  // from the fitter (x) away from the other (y); the order by a mask, not a branch
+        const std::size_t a_first = std::size_t{0} - static_cast<std::size_t>(!(fit_[a] < fit_[bb]));
+        const std::size_t x = bb ^ ((a ^ bb) & a_first), y = a ^ bb ^ x;
+        extrapolate_to(pop_[x], pop_[y], cfg_.extrapolation_beta, add());
       }
     }
   }
+  run_rng = rng;
   return m;
 }
 

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -82,7 +83,8 @@ class GeneticAlgorithm {
   bool polish_peaks(const GraspQuality& q, int g, GraspParams& s, double& f, bool& fc, long long& evaluations);
 
   GAConfig cfg_;
-  std::array<double, 5> op_cum_{};
+  std::array<double, 5> op_cum_{};        // cumulative operator rates
+  std::array<std::uint64_t, 4> op_at_{};  // op_cum_[0..3] as thresholds on a uniform's 53 bits
   std::vector<GraspParams> pop_, next_;
   std::vector<double> fit_, next_fit_;
   std::vector<unsigned char> fc_, next_fc_;  // force closure of each individual (under the requirement)

@@ -2,7 +2,9 @@
 // GA held against the exhaustive reference on the paper's nine objects.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <numeric>
 
 #include "../test_support.h"
@@ -132,6 +134,36 @@ TEST(GAOperators, MutationStepHasTheConfiguredSigma) {
   const double mean = sum / (4.0 * n), sd = std::sqrt(sum2 / (4.0 * n) - mean * mean);
   EXPECT_NEAR(mean, 0.0, 5e-4);
   EXPECT_NEAR(sd, sigma, 0.02 * sigma);
+}
+
+TEST(GAOperators, OperatorsEqualTheirGeneByGeneDefinitionsToTheBit) {
+  // The operators work on two genes per register; each gene must come out as wrap01 and
+  // periodic_diff (core/geometry.h) give it, one gene at a time.
+  auto same = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+  Rng rng(11);
+  const double edges[] = {
+      0.0,    0.5, 0.25, 0.75, std::nextafter(1.0, 0.0), std::nextafter(0.5, 0.0), std::nextafter(0.5, 1.0),
+      1e-300, 0.1, 0.9};
+  auto gene = [&]() { return rng.below(3) == 0 ? edges[rng.below(10)] : rng.uniform(); };
+  for (int n = 0; n < 200000; ++n) {
+    GraspParams a, b;
+    for (std::size_t i = 0; i < 4; ++i) a[i] = gene(), b[i] = gene();
+    const double beta = n % 5 == 0 ? 2.5 : 0.5;
+    const double sigma = n % 7 == 0 ? 3.0 : 0.03;  // 3.0: steps beyond [-1, 2) take the general path
+    const GraspParams in = GeneticAlgorithm::interpolate(a, b), ex = GeneticAlgorithm::extrapolate(a, b, beta);
+    Rng r2 = rng;
+    const GraspParams mu = GeneticAlgorithm::mutate(a, sigma, rng);
+    GraspParams c1, c2;
+    const int point = n % 3;
+    GeneticAlgorithm::crossover(a, b, point, c1, c2);
+    for (std::size_t i = 0; i < 4; ++i) {
+      ASSERT_TRUE(same(in[i], wrap01(b[i] + 0.5 * periodic_diff(a[i], b[i])))) << n << " " << i;
+      ASSERT_TRUE(same(ex[i], wrap01(a[i] + beta * periodic_diff(a[i], b[i])))) << n << " " << i;
+      ASSERT_TRUE(same(mu[i], wrap01(a[i] + sigma * r2.normal_ziggurat()))) << n << " " << i;
+      ASSERT_TRUE(same(c1[i], static_cast<int>(i) <= point ? a[i] : b[i]));
+      ASSERT_TRUE(same(c2[i], static_cast<int>(i) <= point ? b[i] : a[i]));
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------------
