@@ -29,8 +29,8 @@ GeneticAlgorithm::GeneticAlgorithm(const GAConfig& cfg) : cfg_(cfg) {
   op_cum_[4] = 1.0;
   for (std::size_t j = 0; j < 4; ++j) op_at_[j] = static_cast<std::uint64_t>(std::ceil(std::ldexp(op_cum_[j], 53)));
   const std::size_t P = static_cast<std::size_t>(cfg_.population);
-  auto reserve = [P](auto&... buffers) { (buffers.reserve(P + 1), ...); };
-  reserve(pop_, next_, fit_, next_fit_, alias_prob_, alias_, small_, large_, pending_, batch_s_, batch_f_, batch_fc_);
+  auto reserve = [P](auto&... buffers) { (buffers.reserve(P + 2), ...); };
+  reserve(pop_, next_, fit_, next_fit_, alias_prob_, alias_, small_, large_, children_from_);
   result_.history_best.reserve(static_cast<std::size_t>(cfg_.generations) + 1);
   result_.history_mean.reserve(static_cast<std::size_t>(cfg_.generations) + 1);
 }
@@ -190,11 +190,14 @@ bool GeneticAlgorithm::build_selection(std::size_t b, std::size_t e) {
   if (!(total > 0.0)) return true;
   // Vose's method with the two work lists as stacks; each index is written to both and
   // counted in one (no branch on the random fitnesses), so the lists, and the table, are
-  // those of pushing each index onto its own list.
-  small_.resize(n + 1);
-  large_.resize(n + 1);
-  int* const sm = small_.data();
-  int* const lg = large_.data();
+  // those of pushing each index onto its own list. A small entry carries 1 - p, a large one
+  // p (what the pairing needs of each). Slots -2 and -1 of each stack are sentinels: read
+  // when a stack runs out, never used.
+  small_.resize(n + 2);
+  large_.resize(n + 2);
+  AliasSlot* const sm = small_.data() + 2;
+  AliasSlot* const lg = large_.data() + 2;
+  sm[-2] = sm[-1] = lg[-2] = lg[-1] = AliasSlot{0.0, static_cast<int>(b)};
   std::size_t ns = 0, nl = 0;
   const double scale = static_cast<double>(n) / total;
   for (std::size_t i = b; i < e; ++i) {
@@ -202,24 +205,69 @@ bool GeneticAlgorithm::build_selection(std::size_t b, std::size_t e) {
     alias_prob_[i] = p;
     alias_[i] = static_cast<int>(i);
     const std::size_t is_small = p < 1.0 ? 1 : 0;
-    sm[ns] = lg[nl] = static_cast<int>(i);
+    sm[ns] = AliasSlot{1.0 - p, static_cast<int>(i)};
+    lg[nl] = AliasSlot{p, static_cast<int>(i)};
     ns += is_small;
     nl += 1 - is_small;
   }
+  // The pairing: the small top sj takes the large top l as its alias, l gives up 1 - p_sj
+  // and becomes small when its probability falls below 1 (and is then the next small top).
+  if (ns > 0 && nl > 0) pair_alias(sm, ns, lg, nl);
+  for (std::size_t j = 0; j < nl; ++j) alias_prob_[static_cast<std::size_t>(lg[j].i)] = 1.0;  // rounding leftovers
+  for (std::size_t j = 0; j < ns; ++j) alias_prob_[static_cast<std::size_t>(sm[j].i)] = 1.0;
+  return false;
+}
+
+#if defined(__SSE2__)
+// The tops of both stacks and the entries below them live in registers, and each step
+// chooses the next ones for either outcome by a mask, loading the entries two below the
+// tops ahead of time: the loop's chain is the subtraction, the compare and the masks, not
+// a load through a stack position that depends on the last compare (the plain loop's 20
+// cycles a step). The table is that of the plain loop (#else) to the bit.
+void GeneticAlgorithm::pair_alias(AliasSlot* sm, std::size_t& ns, AliasSlot* lg, std::size_t& nl) {
+  const __m128d one = _mm_set_sd(1.0);
+  auto blend = [](__m128d m, __m128d a, __m128d b) { return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b)); };
+  __m128d lp = _mm_set_sd(lg[nl - 1].p), l1p = _mm_set_sd(lg[nl - 2].p);  // large top, below it: p (top: as reduced)
+  __m128d sq = _mm_set_sd(sm[ns - 1].p), s1q = _mm_set_sd(sm[ns - 2].p);  // small top, below it: 1 - p
+  std::int64_t li = lg[nl - 1].i, l1i = lg[nl - 2].i, si = sm[ns - 1].i, s1i = sm[ns - 2].i;
+  for (;;) {
+    const AliasSlot l2 = lg[nl - 3], s2 = sm[ns - 3];  // two below the tops (nl, ns >= 1: slot -2 at least)
+    alias_[static_cast<std::size_t>(si)] = static_cast<int>(li);
+    const __m128d pl = _mm_sub_sd(lp, sq);
+    alias_prob_[static_cast<std::size_t>(li)] = _mm_cvtsd_f64(pl);
+    sm[ns - 1].i = static_cast<int>(li);       // l's push if it moves (else a slot being popped)
+    const __m128d mv = _mm_cmplt_sd(pl, one);  // all ones where l moves to the small stack
+    const std::int64_t moves = _mm_movemask_pd(mv) & 1, mi = -moves;
+    const __m128d next_lp = blend(mv, l1p, pl), next_sq = blend(mv, _mm_sub_sd(one, pl), s1q);
+    l1p = blend(mv, _mm_set_sd(l2.p), l1p);
+    s1q = blend(mv, s1q, _mm_set_sd(s2.p));
+    lp = next_lp;
+    sq = next_sq;
+    auto pick = [mi](std::int64_t a, std::int64_t b) { return b ^ ((a ^ b) & mi); };  // a if l moves
+    const std::int64_t next_li = pick(l1i, li), next_si = pick(li, s1i);
+    l1i = pick(l2.i, l1i);
+    s1i = pick(s1i, s2.i);
+    li = next_li;
+    si = next_si;
+    nl -= static_cast<std::size_t>(moves);
+    ns -= static_cast<std::size_t>(1 - moves);
+    if (ns == 0 || nl == 0) return;
+  }
+}
+#else
+void GeneticAlgorithm::pair_alias(AliasSlot* sm, std::size_t& ns, AliasSlot* lg, std::size_t& nl) {
   while (ns > 0 && nl > 0) {
-    const int sj = sm[--ns], l = lg[nl - 1];
+    const int sj = sm[--ns].i, l = lg[nl - 1].i;
     alias_[static_cast<std::size_t>(sj)] = l;
     double& pl = alias_prob_[static_cast<std::size_t>(l)];
     pl -= 1.0 - alias_prob_[static_cast<std::size_t>(sj)];
     const std::size_t moves = pl < 1.0 ? 1 : 0;  // l becomes small
     nl -= moves;
-    sm[ns] = l;
+    sm[ns].i = l;
     ns += moves;
   }
-  for (std::size_t j = 0; j < nl; ++j) alias_prob_[static_cast<std::size_t>(lg[j])] = 1.0;  // rounding leftovers
-  for (std::size_t j = 0; j < ns; ++j) alias_prob_[static_cast<std::size_t>(sm[j])] = 1.0;
-  return false;
 }
+#endif
 
 inline int GeneticAlgorithm::select(Rng& rng, std::size_t b, std::size_t e, bool all_zero) const {
   const int n = static_cast<int>(e - b);
@@ -297,11 +345,8 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
   for (std::size_t k = 0; k < K; ++k) bounds[k + 1] = bounds[k] + P / K + (k < P % K ? 1 : 0);
   start_result(static_cast<int>(K));
   resize_buffers(P);
-  for (std::size_t i = 0; i < P; ++i) {
-    batch_s_[i] = random_individual(q, rng);
-    pending_[i] = i;
-  }
-  evaluate_pending(q, P, pop_, fit_, fc_);
+  for (std::size_t i = 0; i < P; ++i) pop_[i] = random_individual(q, rng);
+  evaluate(q, pop_, fit_, fc_, 0, P);
   record_generation();
 
   const double sigma_ratio = cfg_.mutation_sigma_final / cfg_.mutation_sigma;
@@ -310,8 +355,8 @@ const GAResult& GeneticAlgorithm::run(const GraspQuality& q, unsigned long long 
         cfg_.generations > 1
             ? cfg_.mutation_sigma * std::pow(sigma_ratio, static_cast<double>(gen) / (cfg_.generations - 1))
             : cfg_.mutation_sigma;
-    const std::size_t m = breed(rng, sigma, bounds);
-    evaluate_pending(q, m, next_, next_fit_, next_fc_);
+    breed(rng, sigma, bounds);
+    for (std::size_t k = 0; k < K; ++k) evaluate(q, next_, next_fit_, next_fc_, children_from_[k], bounds[k + 1]);
     pop_.swap(next_);
     fit_.swap(next_fit_);
     fc_.swap(next_fc_);
@@ -346,10 +391,6 @@ void GeneticAlgorithm::resize_buffers(std::size_t P) {
   next_fc_.resize(P);
   alias_prob_.resize(P);
   alias_.resize(P);
-  pending_.resize(P);
-  batch_s_.resize(P);
-  batch_f_.resize(P);
-  batch_fc_.resize(P);
 }
 
 // The generation's best and mean fitness, into the history.
@@ -367,26 +408,22 @@ void GeneticAlgorithm::record_generation() {
 // previous population's), so they are made first, in the order of the random draws, and
 // evaluated together afterwards in that same order (GraspQuality::fitness_batch, the same
 // values as one fitness() call each): the run is the one of evaluating each child as it is
-// made. Evaluates batch_s_[0, m) into pop/f/fc at pending_[0, m), keeping the best
-// force-closure grasp seen.
-void GeneticAlgorithm::evaluate_pending(const GraspQuality& q, std::size_t m, std::vector<GraspParams>& pop,
-                                        std::vector<double>& f, std::vector<unsigned char>& fc) {
-  q.fitness_batch(batch_s_.data(), m, batch_f_.data(), batch_fc_.data());
-  for (std::size_t j = 0; j < m; ++j) {
-    const std::size_t at = pending_[j];
-    pop[at] = batch_s_[j];
-    f[at] = batch_f_[j];
-    fc[at] = batch_fc_[j];
-    if (batch_fc_[j] && batch_f_[j] > best_fc_f_) {
-      best_fc_f_ = batch_f_[j];
-      best_fc_s_ = batch_s_[j];
+// made. Evaluates pop[from, to) in place into f and fc, keeping the best force-closure
+// grasp seen.
+void GeneticAlgorithm::evaluate(const GraspQuality& q, const std::vector<GraspParams>& pop, std::vector<double>& f,
+                                std::vector<unsigned char>& fc, std::size_t from, std::size_t to) {
+  q.fitness_batch(pop.data() + from, to - from, f.data() + from, fc.data() + from);
+  for (std::size_t j = from; j < to; ++j)
+    if (fc[j] && f[j] > best_fc_f_) {
+      best_fc_f_ = f[j];
+      best_fc_s_ = pop[j];
     }
-  }
-  result_.evaluations += static_cast<long long>(m);
+  result_.evaluations += static_cast<long long>(to - from);
 }
 
 // The next generation into next_, island by island: the elite and the replicated kept
-// with their fitness, the new children left in batch_s_ to be evaluated. Returns their number.
+// with their fitness, then the new children, to be evaluated: island k's are
+// next_[children_from_[k], bounds[k + 1]).
 //
 // Two passes per island. The first draws the operators, one per child in turn (two
 // children for a crossover, one if it falls on the island's last place) until the island
@@ -396,13 +433,13 @@ void GeneticAlgorithm::evaluate_pending(const GraspQuality& q, std::size_t m, st
 // operator), while the second pass's loops branch the same way every time: a switch on a
 // random operator per child would be mispredicted about every other child, and each miss
 // would expose the whole chain of a parent's selection to the processor.
-std::size_t GeneticAlgorithm::breed(Rng& run_rng, double sigma, const std::vector<std::size_t>& bounds) {
+void GeneticAlgorithm::breed(Rng& run_rng, double sigma, const std::vector<std::size_t>& bounds) {
   // A local copy of the generator, put back at the end: the stores into the index buffers
   // (std::size_t, the generator's word type) could otherwise be its state, which would then
   // go through memory at every draw.
   Rng rng = run_rng;
   std::size_t w = 0;  // next_[0, w) made so far
-  std::size_t m = 0;  // new children so far: batch_s_[0, m), bound for next_[pending_[0, m)]
+  children_from_.resize(bounds.size() - 1);
   for (std::size_t k = 0; k + 1 < bounds.size(); ++k) {
     const std::size_t b = bounds[k], e = bounds[k + 1];  // island k, in pop_ and (same places) in next_
     const bool all_zero = build_selection(b, e);
@@ -426,12 +463,10 @@ std::size_t GeneticAlgorithm::breed(Rng& run_rng, double sigma, const std::vecto
     }
     for (std::size_t op = 0; op < 5; ++op) result_.operator_counts[op] += static_cast<long long>(n[op]);
     // Pass 2: the children, operator by operator.
-    auto add = [&]() -> GraspParams& {  // a new child's place, evaluated with the generation's others
-      pending_[m] = w++;
-      return batch_s_[m++];
-    };
+    auto add = [&]() -> GraspParams& { return next_[w++]; };  // a new child's place
     auto sel = [&]() { return static_cast<std::size_t>(select(rng, b, e, all_zero)); };
     for (std::size_t j = 0; j < n[static_cast<std::size_t>(GAOperator::Replication)]; ++j) keep(sel());
+    children_from_[k] = w;
     for (std::size_t j = n[static_cast<std::size_t>(GAOperator::Crossover)]; j > 0; j -= std::min<std::size_t>(j, 2)) {
       const std::size_t a = sel(), bb = sel();
       const int point = rng.below(3);
@@ -459,7 +494,6 @@ std::size_t GeneticAlgorithm::breed(Rng& run_rng, double sigma, const std::vecto
     }
   }
   run_rng = rng;
-  return m;
 }
 
 // Ring migration: a copy of island k's best replaces island k+1's worst.

@@ -68,14 +68,16 @@ class GeneticAlgorithm {
   GAOperator draw_operator(Rng& rng) const;
   GraspParams random_individual(const GraspQuality& q, Rng& rng) const;
   bool build_selection(std::size_t b, std::size_t e);  // returns "every fitness is zero"
+  struct AliasSlot;
+  void pair_alias(AliasSlot* small, std::size_t& ns, AliasSlot* large, std::size_t& nl);
   void polish(const GraspQuality& q, GraspParams& s, double& f, bool& fc, long long& evaluations) const;
   // run's steps
   void start_result(int islands);
   void resize_buffers(std::size_t P);
   void record_generation();
-  void evaluate_pending(const GraspQuality& q, std::size_t m, std::vector<GraspParams>& pop, std::vector<double>& f,
-                        std::vector<unsigned char>& fc);
-  std::size_t breed(Rng& rng, double sigma, const std::vector<std::size_t>& bounds);
+  void evaluate(const GraspQuality& q, const std::vector<GraspParams>& pop, std::vector<double>& f,
+                std::vector<unsigned char>& fc, std::size_t from, std::size_t to);
+  void breed(Rng& rng, double sigma, const std::vector<std::size_t>& bounds);
   void migrate(const std::vector<std::size_t>& bounds);
   void finish_result(const GraspQuality& q);
   void polish_elites(const GraspQuality& q, bool& best_fc);
@@ -88,15 +90,17 @@ class GeneticAlgorithm {
   std::vector<GraspParams> pop_, next_;
   std::vector<double> fit_, next_fit_;
   std::vector<unsigned char> fc_, next_fc_;  // force closure of each individual (under the requirement)
-  // A generation's new children (places in next_) and their batched evaluation.
-  std::vector<std::size_t> pending_;
-  std::vector<GraspParams> batch_s_;
-  std::vector<double> batch_f_;
-  std::vector<unsigned char> batch_fc_;
+  // Where each island's new children start in next_ (they run to the island's end).
+  std::vector<std::size_t> children_from_;
   // Fitness-proportional selection in O(1) per draw: Walker's alias table, rebuilt per generation
   // (per island; alias_ holds population indices).
   std::vector<double> alias_prob_;
-  std::vector<int> alias_, small_, large_;
+  std::vector<int> alias_;
+  struct AliasSlot {  // an entry of the table's construction's work lists
+    double p;
+    int i;
+  };
+  std::vector<AliasSlot> small_, large_;
   std::vector<std::size_t> order_;
   // The sweep's candidates and their evaluation (one finger's samples at a time).
   std::vector<GraspParams> sweep_s_;
