@@ -296,7 +296,9 @@ void bind_grasp(py::module_& m) {
             return p.analyse(grey, to_vec2(seed, "seed"));
           },
           py::arg("image"), py::arg("seed"), "Vision alone: the contour of the object under the seed.")
-      .def_property_readonly("config", &Planner::config);
+      .def_property_readonly("config", &Planner::config)
+      .def("set_random_seed", &Planner::set_random_seed, py::arg("seed"),
+           "Sets ga.random_seed for the next plans (the rest of the configuration and the working memory stay).");
   m.def(
       "frame_for_outline",
       [](const py::object& pts) {

@@ -24,6 +24,12 @@ std::array<double, 4> frame_for_outline(const Polygon& outline) {
 
 Planner::Planner(const Config& cfg) : cfg_(cfg), vision_(cfg.vision), ga_(cfg.ga) { cfg_.validate(); }
 
+void Planner::set_random_seed(unsigned long long seed) {
+  if (seed > 0x7FFFFFFFFFFFFFFFull)
+    throw ConfigError("ga.random_seed: expected an integer from 0 to 2^63 - 1, got " + std::to_string(seed));
+  cfg_.ga.random_seed = seed;
+}
+
 Contour Planner::analyse(const cv::Mat& grey, const Vec2& seed) {
   Contour c = vision_.analyse(grey, seed);
   last_seg_ = vision_.segmentation();
@@ -88,7 +94,7 @@ void Planner::finish(PlanResult& r, double t0, const Hand* hand) {
   r.hand = hand ? *hand : Hand::for_frame(r.frame[0], r.frame[1], r.frame[2], r.frame[3], cfg_.hand);
   const GraspQuality quality(r.contour, r.hand, cfg_.quality);
   const double t_setup = now_ms();
-  r.ga = ga_.run(quality);
+  r.ga = ga_.run(quality, cfg_.ga.random_seed);
   const double t_ga = now_ms();
   r.grasp = quality.evaluate(r.ga.best_s);
   r.feasible = r.grasp.Q > 0.0;

@@ -67,6 +67,9 @@ class Planner {
   /// Vision alone: segmentation and contour of the object under `seed`.
   Contour analyse(const cv::Mat& grey, const Vec2& seed);
   const Config& config() const { return cfg_; }
+  /// The GA's seed (ga.random_seed) for the next plans: a Planner kept for many plans,
+  /// with its working memory, need not be rebuilt for another seed.
+  void set_random_seed(unsigned long long seed);
   /// The last image's segmentation: centroid, bbox and area in image pixels; on an image
   /// larger than vision.working_size_px the mask is at the reduced working level.
   const Segmentation& last_segmentation() const { return last_seg_; }

@@ -2316,6 +2316,10 @@ class Planner:
         """
         Plans on a uint8 grey or RGB array; seed = (x, y) inside the object.
         """
+    def set_random_seed(self, seed: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        Sets ga.random_seed for the next plans (the rest of the configuration and the working memory stay).
+        """
     @property
     def config(self) -> Config:
         ...

@@ -8,6 +8,7 @@ docs/plan-json.md). Image-frame pixels throughout.
 from __future__ import annotations
 
 import os
+import threading
 import time
 from collections.abc import Sequence
 from typing import Any, Union
@@ -193,16 +194,34 @@ def _seed_pair(seed: Any) -> tuple[float, float]:
         raise InputError(f"seed: expected a point (x, y), got {seed!r}") from None
 
 
+_default_planners = threading.local()
+
+
+def _planner_for(config: ConfigLike, cfg) -> Planner:
+    """A Planner for cfg. With the default configuration (config None) each thread keeps one
+    and reuses it with the plan's seed: a new Planner's working memory is fresh memory, which
+    costs about 0.3 ms of a plan (measured from Python on the 640 x 480 hexagon). Any other
+    configuration gets a new Planner; hold a ``vgrasp.Planner`` to reuse one."""
+    if config is not None:
+        return Planner(cfg)
+    planner = getattr(_default_planners, "planner", None)
+    if planner is None:
+        planner = _default_planners.planner = Planner(cfg)
+    planner.set_random_seed(cfg.ga.random_seed)
+    return planner
+
+
 def plan(image: ImageLike, seed: Sequence[float], config: ConfigLike = None,
          random_seed: int | None = None) -> Plan:
     """Plans a grasp on an image (a path, or a uint8 H x W / H x W x 3 RGB array).
 
     ``seed`` is the point (x, y) inside the object where a user would click (§4).
     ``random_seed`` overrides ``[ga] random_seed``. Raises InputError / ConfigError.
+    With the default configuration the calling thread's Planner (and its working memory)
+    is reused from call to call.
     """
     cfg = _with_seed(config, random_seed)
     s = _seed_pair(seed)
-    planner = Planner(cfg)
     if isinstance(image, (str, os.PathLike)):
         path = os.fspath(image)
         from ._core import read_image
@@ -210,13 +229,23 @@ def plan(image: ImageLike, seed: Sequence[float], config: ConfigLike = None,
         t0 = time.perf_counter()
         arr = read_image(path)
         decode_ms = (time.perf_counter() - t0) * 1e3
-        p = Plan(planner.plan_image(arr, s), cfg, path, None, arr)
+        p = Plan(_plan_image(config, cfg, arr, s), cfg, path, None, arr)
         p.decode_ms = decode_ms
         return p
     if not isinstance(image, np.ndarray):
         raise InputError(f"image: expected a path or a numpy uint8 array, got {type(image).__name__}")
     arr = np.ascontiguousarray(image)
-    return Plan(planner.plan_image(arr, s), cfg, None, None, arr)
+    return Plan(_plan_image(config, cfg, arr, s), cfg, None, None, arr)
+
+
+def _plan_image(config: ConfigLike, cfg, arr: np.ndarray, s: tuple[float, float]) -> PlanResult:
+    planner = _planner_for(config, cfg)
+    try:
+        return planner.plan_image(arr, s)
+    except BaseException:
+        if config is None:  # a failed plan leaves nothing behind: the next one starts afresh
+            _default_planners.planner = None
+        raise
 
 
 def plan_contour(points: np.ndarray | Sequence[Sequence[float]] | str | os.PathLike[str],

@@ -30,6 +30,37 @@ def test_segment_and_contour_conventions(hexagon):
     assert c.point_at(0.0) == pytest.approx(tuple(pts[0]))
 
 
+def test_returned_images_own_their_pixels(hexagon, tmp_path):
+    # read_image hands over the decoder's pixels without a copy, to_grey of an RGB array
+    # its conversion's; to_grey of a grey array copies it. Each result must be the
+    # caller's alone: writable, outliving everything else, never aliasing an input.
+    import gc
+
+    image, _, _ = hexagon
+    path = str(tmp_path / "h.png")
+    vgrasp.write_image(path, image)
+    a, b = vgrasp.read_image(path), vgrasp.read_image(path)
+    assert a.dtype == np.uint8 and a.shape == image.shape[:2] and a.flags.writeable and a.flags.c_contiguous
+    assert not np.shares_memory(a, b) and np.array_equal(a, b)
+    keep = a.copy()
+    a[:10] = 7  # the caller's to change
+    assert np.array_equal(b, keep)
+    del b
+    gc.collect()
+    assert np.array_equal(a[10:], keep[10:])
+    g = vgrasp.to_grey(image)
+    assert not np.shares_memory(g, image) and g.flags.writeable
+    g_was = g.copy()
+    g2 = vgrasp.to_grey(g)
+    assert not np.shares_memory(g2, g) and np.array_equal(g2, g_was)
+    g[:] = 0
+    assert np.array_equal(g2, g_was)
+    view = a[:, ::1]
+    del a
+    gc.collect()
+    assert view[:10].max() == 7 and np.array_equal(view[10:], keep[10:])  # the pixels live while a view does
+
+
 def test_grey_and_colour_input_agree(hexagon):
     image, _, centroid = hexagon
     grey = vgrasp.to_grey(image)

@@ -58,6 +58,51 @@ def test_same_seed_same_plan_different_seed_runs(hexagon):
     assert a["grasp"] == b["grasp"]
 
 
+def test_default_planner_reuse_changes_no_plan(hexagon, objects_dir, manifest):
+    # plan() with the default configuration reuses its thread's Planner with each call's
+    # seed; every plan must equal the one of a new Planner, also after a failed call, on
+    # another image between, and from other threads at the same time.
+    image, _, c = hexagon
+    square = vgrasp.read_image(str(objects_dir / manifest["square"]["image"]))
+
+    def fresh(img, seed, k):
+        cfg = vgrasp.load_config(None).copy()
+        cfg.ga.random_seed = k
+        return vgrasp.Planner(cfg).plan_image(img, seed)
+
+    def same(p, r):
+        assert p.result.grasp.s == r.grasp.s and p.result.ga.evaluations == r.ga.evaluations
+        assert p.result.ga.history_best == r.ga.history_best
+
+    want = {k: fresh(image, c, k) for k in (5, 6)}
+    same(vgrasp.plan(image, seed=c, random_seed=5), want[5])
+    same(vgrasp.plan(image, seed=c, random_seed=6), want[6])
+    same(vgrasp.plan(square, seed=manifest["square"]["seed"], random_seed=5),
+         fresh(square, tuple(manifest["square"]["seed"]), 5))
+    with pytest.raises(vgrasp.InputError):
+        vgrasp.plan(image, seed=(2, 2), random_seed=5)  # on the background: the region reaches the border
+    same(vgrasp.plan(image, seed=c, random_seed=5), want[5])
+    assert vgrasp.plan(image, seed=c).config.ga.random_seed == vgrasp.load_config(None).ga.random_seed
+
+    import threading
+
+    out = {}
+
+    def worker(k):
+        out[k] = [vgrasp.plan(image, seed=c, random_seed=k) for _ in range(3)]
+
+    threads = [threading.Thread(target=worker, args=(k,)) for k in (5, 6)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for k in (5, 6):
+        for p in out[k]:
+            same(p, want[k])
+    with pytest.raises(vgrasp.ConfigError):
+        vgrasp.Planner().set_random_seed(2**63)
+
+
 def test_plan_contour_array_and_file(tmp_path):
     pts = circle_outline()
     p = vgrasp.plan_contour(pts)
