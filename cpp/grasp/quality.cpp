@@ -191,8 +191,11 @@ GraspQuality::GraspQuality(Contour contour, Hand hand, const QualityConfig& cfg)
   }
   const double no_fit = std::numeric_limits<double>::infinity();
   for (std::size_t f = 0; f < 4; ++f) {
-    padded(trho0_[f], [&](std::size_t k) { return seg_fits_[f][k] ? rho_[f][k] : no_fit; });
-    padded(trho1_[f], [&](std::size_t k) { return seg_fits_[f][k] ? rho_[f][k + 1 == n ? 0 : k + 1] : no_fit; });
+    std::vector<double> at_k, at_k1;
+    padded(at_k, [&](std::size_t k) { return seg_fits_[f][k] ? rho_[f][k] : no_fit; });
+    padded(at_k1, [&](std::size_t k) { return seg_fits_[f][k] ? rho_[f][k + 1 == n ? 0 : k + 1] : no_fit; });
+    trho_[f].resize(2 * (n + 2));
+    for (std::size_t k = 0; k < n + 2; ++k) trho_[f][2 * k] = at_k[k], trho_[f][2 * k + 1] = at_k1[k];
   }
   g3_num0_ = 4.0 * L_;
   g3_den_ = 4.0 * (L_ - l_) + eps_;
@@ -261,12 +264,6 @@ double GraspQuality::q_fast(const GraspParams& s, Contacts* out) const {
 #if VGRASP_Q_AVX2
 namespace {
 #define VGRASP_AVX2_INLINE __attribute__((target("avx2"), always_inline)) inline
-// (1 - t) tab[k] + t tab[k + 1] per lane, as q_fast interpolates.
-// A gather of tab[k] per lane (the masked form with every lane on: the plain intrinsic
-// leaves its pass-through operand undefined, which GCC 12 warns about).
-VGRASP_AVX2_INLINE __m256d gather4(const double* tab, __m128i k) {
-  return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), tab, k, _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), 8);
-}
 // Rows r0..r3 of four quantities each -> out[c] = (r0[c], r1[c], r2[c], r3[c]).
 VGRASP_AVX2_INLINE void transpose4(__m256d r0, __m256d r1, __m256d r2, __m256d r3, __m256d* out) {
   const __m256d a = _mm256_unpacklo_pd(r0, r1), b = _mm256_unpackhi_pd(r0, r1);
@@ -277,6 +274,17 @@ VGRASP_AVX2_INLINE void transpose4(__m256d r0, __m256d r1, __m256d r2, __m256d r
   out[3] = _mm256_permute2f128_pd(b, d, 0x31);
 }
 VGRASP_AVX2_INLINE bool all_lanes(__m256d mask) { return _mm256_movemask_pd(mask) == 0xF; }
+// Each lane's pair of row k of a table of pairs (t[2 k], t[2 k + 1]), as one vector of
+// the pairs' first and one of their second values: four 16-byte loads where two gathers
+// would take longer.
+VGRASP_AVX2_INLINE void load_pairs(const double* tab, const int* k, __m256d& first, __m256d& second) {
+  const __m256d a = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(tab + 2 * k[0])),
+                                         _mm_loadu_pd(tab + 2 * k[2]), 1);  // lanes 0, 2
+  const __m256d b = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(tab + 2 * k[1])),
+                                         _mm_loadu_pd(tab + 2 * k[3]), 1);  // lanes 1, 3
+  first = _mm256_unpacklo_pd(a, b);
+  second = _mm256_unpackhi_pd(a, b);
+}
 // One contact per lane from the table `tp` of (x, y, nx, ny) rows: each lane's rows k and
 // k + 1, turned into one vector per quantity, interpolated ((1 - t) row k + t row k + 1);
 // also row k's normal (nkx, nky).
@@ -322,8 +330,11 @@ __attribute__((target("avx2"))) void GraspQuality::q_avx2(const GraspParams* s, 
   // where it does not, and any interpolation of +inf is +inf or NaN: not below 1).
   __m256d bad = zero, g4 = zero;
   for (std::size_t i = 0; i < 4; ++i) {
-    const __m256d rho = _mm256_add_pd(_mm256_mul_pd(omt[i], gather4(trho0_[i].data(), k[i])),
-                                      _mm256_mul_pd(t[i], gather4(trho1_[i].data(), k[i])));
+    alignas(16) int kk[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(kk), k[i]);
+    __m256d at_k, at_k1;
+    load_pairs(trho_[i].data(), kk, at_k, at_k1);
+    const __m256d rho = _mm256_add_pd(_mm256_mul_pd(omt[i], at_k), _mm256_mul_pd(t[i], at_k1));
     bad = _mm256_or_pd(bad, _mm256_cmp_pd(rho, one, _CMP_NLT_UQ));
     g4 = _mm256_add_pd(g4, _mm256_sub_pd(one, rho));
   }

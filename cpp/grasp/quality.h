@@ -102,10 +102,11 @@ class GraspQuality {
   std::array<std::array<double, 4>, 4> touch2_{};       // (r_i + r_j)^2: closer contacts overlap
   // The batched path's tables: samples 0..n-1 then samples 0 and 1 again, so that k + 1
   // needs no wrap (and k = n, s * n rounding up to n, reads sample 0 as locate() makes it).
-  std::vector<double> tp_;                    // row k: x, y, nx, ny of sample k (point, outward normal)
-  std::array<std::vector<double>, 4> trho0_;  // finger f, segment k: rho at sample k, +inf where the tip does not fit
-  std::array<std::vector<double>, 4> trho1_;  // ... rho at sample k + 1, +inf likewise
-  double g3_num0_ = 0, g3_den_ = 1;           // 4 L and 4 (L - l) + eps, as q_fast computes them
+  std::vector<double> tp_;  // row k: x, y, nx, ny of sample k (point, outward normal)
+  // finger f, segment k: [2 k] rho at sample k, [2 k + 1] rho at sample k + 1, both +inf
+  // where the tip does not fit
+  std::array<std::vector<double>, 4> trho_;
+  double g3_num0_ = 0, g3_den_ = 1;  // 4 L and 4 (L - l) + eps, as q_fast computes them
 };
 
 }  // namespace vgrasp
