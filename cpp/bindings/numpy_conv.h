@@ -52,20 +52,6 @@ inline py::array image_to_numpy(const cv::Mat& m) {
   return out;
 }
 
-/// The same for a temporary: when it alone holds its pixels (a decoder's result), the array
-/// takes them without a copy and frees them when it goes (a capsule owns the Mat); pixels
-/// it shares or does not own (a view of the caller's array) are copied as above.
-inline py::array image_to_numpy(cv::Mat&& m) {
-  if (!m.isContinuous() || m.depth() != CV_8U || m.u == nullptr || m.u->refcount != 1)
-    return image_to_numpy(static_cast<const cv::Mat&>(m));
-  auto* owner = new cv::Mat(std::move(m));
-  py::capsule base(owner, [](void* p) { delete static_cast<cv::Mat*>(p); });
-  const py::ssize_t ch = owner->channels(), row = static_cast<py::ssize_t>(owner->step[0]);
-  std::vector<py::ssize_t> shape{owner->rows, owner->cols}, strides{row, ch};
-  if (ch > 1) shape.push_back(ch), strides.push_back(1);
-  return py::array_t<std::uint8_t>(shape, strides, owner->data, base);
-}
-
 inline py::array_t<double> points_to_numpy(const std::vector<Vec2>& pts) {
   py::array_t<double> out({static_cast<py::ssize_t>(pts.size()), static_cast<py::ssize_t>(2)});
   auto v = out.mutable_unchecked<2>();

@@ -31,9 +31,8 @@ def test_segment_and_contour_conventions(hexagon):
 
 
 def test_returned_images_own_their_pixels(hexagon, tmp_path):
-    # read_image hands over the decoder's pixels without a copy, to_grey of an RGB array
-    # its conversion's; to_grey of a grey array copies it. Each result must be the
-    # caller's alone: writable, outliving everything else, never aliasing an input.
+    # Each image the core returns (read_image, to_grey of an RGB or a grey array) must be
+    # the caller's alone: writable, outliving everything else, never aliasing an input.
     import gc
 
     image, _, _ = hexagon
