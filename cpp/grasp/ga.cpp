@@ -145,7 +145,7 @@ inline bool polish_takes(bool need_fc, double cf, bool cfc, double f, bool fc) {
   return cf > f && !(need_fc && fc && !cfc);
 }
 
-// The operators write their child in place (the GA's into its evaluation buffer).
+// The operators write their child in place (the GA's straight into the next population).
 inline void mutate_to(const GraspParams& a, double sigma, Rng& rng, GraspParams& c) {
   wrap_genes(load_genes(a.data()) + sigma * normal_steps(rng), c.data());
 }
