@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "bindings/numpy_conv.h"
+#include "core/errors.h"
 #include "grasp/epsilon.h"
 #include "grasp/exhaustive.h"
 #include "grasp/ga.h"
@@ -20,6 +21,22 @@ namespace vgrasp::bind {
 using namespace vgrasp::py_conv;
 
 namespace {
+
+// A random seed from Python: an integer (Python's or NumPy's, not a bool) from 0 to
+// 2^63 - 1, as ga.random_seed takes it; anything else is a one-line ConfigError.
+unsigned long long seed_arg(const py::object& seed) {
+  auto bad = [&seed]() {
+    return ConfigError("ga.random_seed: expected an integer from 0 to 2^63 - 1, got " +
+                       py::repr(seed).cast<std::string>());
+  };
+  if (PyBool_Check(seed.ptr()) || !PyIndex_Check(seed.ptr())) throw bad();
+  const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(seed.ptr()));
+  if (!index) throw py::error_already_set();
+  int overflow = 0;
+  const long long v = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+  if (overflow != 0 || v < 0) throw bad();
+  return static_cast<unsigned long long>(v);
+}
 
 GraspParams to_params(const py::object& obj) {
   if (!py::isinstance<py::sequence>(obj) || py::isinstance<py::str>(obj))
@@ -139,9 +156,11 @@ void bind_grasp(py::module_& m) {
       .def(py::init<const GAConfig&>(), py::arg("config") = GAConfig())
       .def(
           "run",
-          [](GeneticAlgorithm& ga, const GraspQuality& q, std::optional<unsigned long long> seed) {
+          [](GeneticAlgorithm& ga, const GraspQuality& q, const py::object& seed) {
+            const bool given = !seed.is_none();
+            const unsigned long long s = given ? seed_arg(seed) : 0;
             py::gil_scoped_release release;
-            return GAResult(seed ? ga.run(q, *seed) : ga.run(q));
+            return GAResult(given ? ga.run(q, s) : ga.run(q));
           },
           py::arg("quality"), py::arg("seed") = py::none(), "Runs the GA; the same seed gives the same result.")
       .def_static(
@@ -297,8 +316,11 @@ void bind_grasp(py::module_& m) {
           },
           py::arg("image"), py::arg("seed"), "Vision alone: the contour of the object under the seed.")
       .def_property_readonly("config", &Planner::config)
-      .def("set_random_seed", &Planner::set_random_seed, py::arg("seed"),
-           "Sets ga.random_seed for the next plans (the rest of the configuration and the working memory stay).");
+      .def(
+          "set_random_seed", [](Planner& p, const py::object& seed) { p.set_random_seed(seed_arg(seed)); },
+          py::arg("seed"),
+          "Sets ga.random_seed (0 to 2^63 - 1) for the next plans; the rest of the configuration and the working "
+          "memory stay.");
   m.def(
       "frame_for_outline",
       [](const py::object& pts) {

@@ -2164,7 +2164,7 @@ class GeneticAlgorithm:
         ...
     def __init__(self, config: GAConfig = ...) -> None:
         ...
-    def run(self, quality: GraspQuality, seed: typing.SupportsInt | typing.SupportsIndex | None = None) -> GAResult:
+    def run(self, quality: GraspQuality, seed: typing.Any = None) -> GAResult:
         """
         Runs the GA; the same seed gives the same result.
         """
@@ -2316,9 +2316,9 @@ class Planner:
         """
         Plans on a uint8 grey or RGB array; seed = (x, y) inside the object.
         """
-    def set_random_seed(self, seed: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def set_random_seed(self, seed: typing.Any) -> None:
         """
-        Sets ga.random_seed for the next plans (the rest of the configuration and the working memory stay).
+        Sets ga.random_seed (0 to 2^63 - 1) for the next plans; the rest of the configuration and the working memory stay.
         """
     @property
     def config(self) -> Config:

@@ -143,6 +143,10 @@ def test_ga_is_deterministic_and_exhaustive_is_an_upper_reference(hexagon):
     a = ga.run(q, seed=7)
     b = vgrasp.GeneticAlgorithm().run(q, seed=7)
     assert a.best_s == b.best_s and a.history_best == b.history_best
+    assert vgrasp.GeneticAlgorithm().run(q, seed=np.uint32(7)).best_s == a.best_s
+    for bad in (-1, 2**63, 7.0, True, "7"):
+        with pytest.raises(vgrasp.ConfigError, match="ga.random_seed: expected an integer"):
+            ga.run(q, seed=bad)
     assert len(a.history_best) == 101
     assert all(x <= y + 1e-15 for x, y in zip(a.history_best, a.history_best[1:]))  # elitism
     assert a.best_q == pytest.approx(q(a.best_s))

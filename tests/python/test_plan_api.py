@@ -99,8 +99,10 @@ def test_default_planner_reuse_changes_no_plan(hexagon, objects_dir, manifest):
     for k in (5, 6):
         for p in out[k]:
             same(p, want[k])
-    with pytest.raises(vgrasp.ConfigError):
-        vgrasp.Planner().set_random_seed(2**63)
+    for bad in (2**63, -1, 1.5, True, "7"):
+        with pytest.raises(vgrasp.ConfigError, match="ga.random_seed"):
+            vgrasp.Planner().set_random_seed(bad)
+    vgrasp.Planner().set_random_seed(np.int64(2**63 - 1))
 
 
 def test_plan_contour_array_and_file(tmp_path):
