@@ -212,6 +212,21 @@ void bind_grasp(py::module_& m) {
       "Exact best Q over N samples per finger, restricted to the samples inside each finger's range "
       "(with require_force_closure: the best among the force-closure grasps when there is one).");
   m.def(
+      "simd_path", []() { return std::string(simd_path_name(simd_path())); },
+      "The instruction set the batched grasp quality uses here: \"avx512\", \"avx2\" or \"scalar\" "
+      "(every path gives the same values to the bit).");
+  m.def(
+      "limit_simd_path",
+      [](const std::string& cap) {
+        for (const SimdPath p : {SimdPath::Scalar, SimdPath::Avx2, SimdPath::Avx512})
+          if (cap == simd_path_name(p)) return std::string(simd_path_name(limit_simd_path(p)));
+        throw ConfigError("simd path: expected \"scalar\", \"avx2\" or \"avx512\", got \"" + cap + "\"");
+      },
+      py::arg("cap"),
+      "Caps the batched grasp quality's instruction set (\"scalar\", \"avx2\", \"avx512\"; a wider cap than "
+      "the processor has means its widest) for the whole process, as the environment variable VGRASP_SIMD does; "
+      "returns the cap before.");
+  m.def(
       "ferrari_canny_epsilon",
       [](const py::object& contacts, const py::object& normals, const py::object& centre, double mu, double scale) {
         const Polygon p = numpy_to_points(contacts, "contacts"), n = numpy_to_points(normals, "normals");

@@ -1,17 +1,21 @@
 #include "grasp/quality.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <string>
+#include <type_traits>
 
 #include "core/errors.h"
 #include "grasp/epsilon.h"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define VGRASP_Q_AVX2 1
+#define VGRASP_Q_SIMD 1
 #include <immintrin.h>
 #else
-#define VGRASP_Q_AVX2 0
+#define VGRASP_Q_SIMD 0
 #endif
 
 namespace vgrasp {
@@ -261,205 +265,244 @@ double GraspQuality::q_fast(const GraspParams& s, Contacts* out) const {
   return g1 * g2 * g3 * g4;
 }
 
-#if VGRASP_Q_AVX2
 namespace {
-#define VGRASP_AVX2_INLINE __attribute__((target("avx2"), always_inline)) inline
+
+// The batched path: q_fast over several grasps at once (q_lanes.inc), compiled for AVX2
+// (four lanes) and AVX-512 (eight), chosen at run time by what the processor has
+// (SimdPath). What the kernels read of a GraspQuality, gathered once per batch:
+struct LaneTables {
+  const double* tp;      // (x, y, nx, ny) rows of samples 0..n-1, then 0 and 1 again
+  const double* rho[4];  // finger f's rho at both ends of each segment (+inf where the tip does not fit)
+  double touch2[4][4];
+  double n, cx, cy, force_limit, g3_num0, eps, g3_den;
+};
+
+#if VGRASP_Q_SIMD
+// No fused multiply-add may be formed from the kernels' products and sums (AVX-512 implies
+// FMA); CMakeLists.txt also compiles this file with -ffp-contract=off.
+#pragma GCC push_options
+#pragma GCC target("avx2")
+namespace lanes4 {
+constexpr std::size_t W = 4;
+using D = __m256d;
+using M = __m256d;
+inline D set1(double x) { return _mm256_set1_pd(x); }
+inline D add(D a, D b) { return _mm256_add_pd(a, b); }
+inline D sub(D a, D b) { return _mm256_sub_pd(a, b); }
+inline D mul(D a, D b) { return _mm256_mul_pd(a, b); }
+inline D div(D a, D b) { return _mm256_div_pd(a, b); }
+inline D sqrtv(D a) { return _mm256_sqrt_pd(a); }
+inline D minv(D a, D b) { return _mm256_min_pd(a, b); }
+inline D absv(D a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a); }
+inline D neg(D a) { return _mm256_xor_pd(a, _mm256_set1_pd(-0.0)); }
+inline M lt(D a, D b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
+inline M le(D a, D b) { return _mm256_cmp_pd(a, b, _CMP_LE_OQ); }
+inline M ge(D a, D b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
+inline M gt(D a, D b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
+inline M nlt(D a, D b) { return _mm256_cmp_pd(a, b, _CMP_NLT_UQ); }
+inline M mor(M a, M b) { return _mm256_or_pd(a, b); }
+inline M mand(M a, M b) { return _mm256_and_pd(a, b); }
+inline M mnot(M a) { return _mm256_xor_pd(a, _mm256_castsi256_pd(_mm256_set1_epi64x(-1))); }
+inline M none() { return _mm256_setzero_pd(); }
+inline int bits(M m) { return _mm256_movemask_pd(m); }
+inline D blend(M m, D a, D b) { return _mm256_blendv_pd(b, a, m); }
+inline void store(double* p, D x) { _mm256_storeu_pd(p, x); }
+// locate(): x = s n truncated (x >= 0), t = x - k.
+inline void locate(const GraspParams* s, std::size_t i, D n, int* k, D& t) {
+  const D x = mul(_mm256_set_pd(s[3][i], s[2][i], s[1][i], s[0][i]), n);
+  const __m128i kv = _mm256_cvttpd_epi32(x);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(k), kv);
+  t = sub(x, _mm256_cvtepi32_pd(kv));
+}
+// Four 16-byte loads where two gathers would take longer.
+inline void load_pairs(const double* tab, const int* k, D& first, D& second) {
+  const D a = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(tab + 2 * k[0])), _mm_loadu_pd(tab + 2 * k[2]),
+                                   1);  // lanes 0, 2
+  const D b = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(tab + 2 * k[1])), _mm_loadu_pd(tab + 2 * k[3]),
+                                   1);  // lanes 1, 3
+  first = _mm256_unpacklo_pd(a, b);
+  second = _mm256_unpackhi_pd(a, b);
+}
 // Rows r0..r3 of four quantities each -> out[c] = (r0[c], r1[c], r2[c], r3[c]).
-VGRASP_AVX2_INLINE void transpose4(__m256d r0, __m256d r1, __m256d r2, __m256d r3, __m256d* out) {
-  const __m256d a = _mm256_unpacklo_pd(r0, r1), b = _mm256_unpackhi_pd(r0, r1);
-  const __m256d c = _mm256_unpacklo_pd(r2, r3), d = _mm256_unpackhi_pd(r2, r3);
+inline void transpose4(D r0, D r1, D r2, D r3, D* out) {
+  const D a = _mm256_unpacklo_pd(r0, r1), b = _mm256_unpackhi_pd(r0, r1);
+  const D c = _mm256_unpacklo_pd(r2, r3), d = _mm256_unpackhi_pd(r2, r3);
   out[0] = _mm256_permute2f128_pd(a, c, 0x20);
   out[1] = _mm256_permute2f128_pd(b, d, 0x20);
   out[2] = _mm256_permute2f128_pd(a, c, 0x31);
   out[3] = _mm256_permute2f128_pd(b, d, 0x31);
 }
-VGRASP_AVX2_INLINE bool all_lanes(__m256d mask) { return _mm256_movemask_pd(mask) == 0xF; }
-// Each lane's pair of row k of a table of pairs (t[2 k], t[2 k + 1]), as one vector of
-// the pairs' first and one of their second values: four 16-byte loads where two gathers
-// would take longer.
-VGRASP_AVX2_INLINE void load_pairs(const double* tab, const int* k, __m256d& first, __m256d& second) {
-  const __m256d a = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(tab + 2 * k[0])),
-                                         _mm_loadu_pd(tab + 2 * k[2]), 1);  // lanes 0, 2
-  const __m256d b = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(tab + 2 * k[1])),
-                                         _mm_loadu_pd(tab + 2 * k[3]), 1);  // lanes 1, 3
-  first = _mm256_unpacklo_pd(a, b);
-  second = _mm256_unpackhi_pd(a, b);
-}
-// One contact per lane from the table `tp` of (x, y, nx, ny) rows: each lane's rows k and
-// k + 1, turned into one vector per quantity, interpolated ((1 - t) row k + t row k + 1);
-// also row k's normal (nkx, nky).
-VGRASP_AVX2_INLINE void lerp_rows(const double* tp, __m128i k, __m256d t, __m256d omt, __m256d& px, __m256d& py,
-                                  __m256d& nx, __m256d& ny, __m256d& nkx, __m256d& nky) {
-  alignas(16) int kk[4];
-  _mm_store_si128(reinterpret_cast<__m128i*>(kk), k);
-  const double* row[4] = {&tp[4 * static_cast<std::size_t>(kk[0])], &tp[4 * static_cast<std::size_t>(kk[1])],
-                          &tp[4 * static_cast<std::size_t>(kk[2])], &tp[4 * static_cast<std::size_t>(kk[3])]};
-  __m256d at_k[4], at_k1[4];
+inline void load_rows(const double* tp, const int* k, D* at_k, D* at_k1) {
+  const double* row[4] = {tp + 4 * static_cast<std::size_t>(k[0]), tp + 4 * static_cast<std::size_t>(k[1]),
+                          tp + 4 * static_cast<std::size_t>(k[2]), tp + 4 * static_cast<std::size_t>(k[3])};
   transpose4(_mm256_loadu_pd(row[0]), _mm256_loadu_pd(row[1]), _mm256_loadu_pd(row[2]), _mm256_loadu_pd(row[3]), at_k);
   transpose4(_mm256_loadu_pd(row[0] + 4), _mm256_loadu_pd(row[1] + 4), _mm256_loadu_pd(row[2] + 4),
              _mm256_loadu_pd(row[3] + 4), at_k1);
-  __m256d* dst[4] = {&px, &py, &nx, &ny};
-  for (std::size_t c = 0; c < 4; ++c) *dst[c] = _mm256_add_pd(_mm256_mul_pd(omt, at_k[c]), _mm256_mul_pd(t, at_k1[c]));
-  nkx = at_k[2];
-  nky = at_k[3];
 }
-#undef VGRASP_AVX2_INLINE
+#include "grasp/q_lanes.inc"
+}  // namespace lanes4
+#pragma GCC pop_options
+
+#pragma GCC push_options
+#pragma GCC target("avx2,avx512f,avx512dq")
+namespace lanes8 {
+constexpr std::size_t W = 8;
+using D = __m512d;
+using M = __mmask8;
+// GCC 12's unmasked forms of some intrinsics start from an uninitialised register, which
+// -Wuninitialized reports once inlined; their zero-masked forms with every lane set are
+// the same instruction.
+constexpr M kAll = 0xFF;
+inline D set1(double x) { return _mm512_set1_pd(x); }
+inline D add(D a, D b) { return _mm512_add_pd(a, b); }
+inline D sub(D a, D b) { return _mm512_sub_pd(a, b); }
+inline D mul(D a, D b) { return _mm512_mul_pd(a, b); }
+inline D div(D a, D b) { return _mm512_div_pd(a, b); }
+inline D sqrtv(D a) { return _mm512_maskz_sqrt_pd(kAll, a); }
+inline D minv(D a, D b) { return _mm512_maskz_min_pd(kAll, a, b); }
+inline D absv(D a) { return _mm512_andnot_pd(_mm512_set1_pd(-0.0), a); }
+inline D neg(D a) { return _mm512_xor_pd(a, _mm512_set1_pd(-0.0)); }
+inline M lt(D a, D b) { return _mm512_cmp_pd_mask(a, b, _CMP_LT_OQ); }
+inline M le(D a, D b) { return _mm512_cmp_pd_mask(a, b, _CMP_LE_OQ); }
+inline M ge(D a, D b) { return _mm512_cmp_pd_mask(a, b, _CMP_GE_OQ); }
+inline M gt(D a, D b) { return _mm512_cmp_pd_mask(a, b, _CMP_GT_OQ); }
+inline M nlt(D a, D b) { return _mm512_cmp_pd_mask(a, b, _CMP_NLT_UQ); }
+inline M mor(M a, M b) { return static_cast<M>(a | b); }
+inline M mand(M a, M b) { return static_cast<M>(a & b); }
+inline M mnot(M a) { return static_cast<M>(~a); }
+inline M none() { return 0; }
+inline int bits(M m) { return m; }
+inline D blend(M m, D a, D b) { return _mm512_mask_blend_pd(m, b, a); }  // the second operand where m is set
+inline void store(double* p, D x) { _mm512_storeu_pd(p, x); }
+inline void locate(const GraspParams* s, std::size_t i, D n, int* k, D& t) {
+  const D x = mul(_mm512_set_pd(s[7][i], s[6][i], s[5][i], s[4][i], s[3][i], s[2][i], s[1][i], s[0][i]), n);
+  const __m256i kv = _mm512_maskz_cvttpd_epi32(kAll, x);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(k), kv);
+  t = sub(x, _mm512_maskz_cvtepi32_pd(kAll, kv));
+}
+inline D join(__m256d lo, __m256d hi) { return _mm512_maskz_insertf64x4(kAll, _mm512_castpd256_pd512(lo), hi, 1); }
+// Lanes 0..3 and 4..7 as the four-lane path loads them.
+inline void load_pairs(const double* tab, const int* k, D& first, D& second) {
+  __m256d f0, s0, f1, s1;
+  lanes4::load_pairs(tab, k, f0, s0);
+  lanes4::load_pairs(tab, k + 4, f1, s1);
+  first = join(f0, f1);
+  second = join(s0, s1);
+}
+inline void load_rows(const double* tp, const int* k, D* at_k, D* at_k1) {
+  __m256d k0[4], k0n[4], k1[4], k1n[4];
+  lanes4::load_rows(tp, k, k0, k0n);
+  lanes4::load_rows(tp, k + 4, k1, k1n);
+  for (std::size_t c = 0; c < 4; ++c) {
+    at_k[c] = join(k0[c], k1[c]);
+    at_k1[c] = join(k0n[c], k1n[c]);
+  }
+}
+#include "grasp/q_lanes.inc"
+}  // namespace lanes8
+#pragma GCC pop_options
+
+SimdPath supported_simd() {
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq")) return SimdPath::Avx512;
+  if (__builtin_cpu_supports("avx2")) return SimdPath::Avx2;
+  return SimdPath::Scalar;
+}
+#else
+SimdPath supported_simd() { return SimdPath::Scalar; }
+#endif
+
+// The widest path allowed: VGRASP_SIMD (scalar, avx2, avx512) read at first use, then
+// limit_simd_path.
+std::atomic<int>& simd_cap() {
+  static std::atomic<int> cap = [] {
+    const char* env = std::getenv("VGRASP_SIMD");
+    const std::string v = env ? env : "";
+    if (v == "scalar") return static_cast<int>(SimdPath::Scalar);
+    if (v == "avx2") return static_cast<int>(SimdPath::Avx2);
+    return static_cast<int>(SimdPath::Avx512);
+  }();
+  return cap;
+}
+
 }  // namespace
 
-// q_fast for four grasps, one per lane, operation for operation: the same products, sums,
-// quotients and square roots in the same order (IEEE results, no fused multiply-add), the
-// same comparisons (an early exit of q_fast is a lane marked bad), and the same libm exp
-// per lane. Every gene must lie in [0, 1) (the caller checks).
-__attribute__((target("avx2"))) void GraspQuality::q_avx2(const GraspParams* s, double* q, Contacts* out) const {
-  const __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
-  const __m256d nd = _mm256_set1_pd(static_cast<double>(contour_.size()));
-  const __m256d sign = _mm256_set1_pd(-0.0);
-  __m128i k[4];
-  __m256d t[4], omt[4];
-  for (std::size_t i = 0; i < 4; ++i) {
-    const __m256d x = _mm256_mul_pd(_mm256_set_pd(s[3][i], s[2][i], s[1][i], s[0][i]), nd);
-    k[i] = _mm256_cvttpd_epi32(x);  // locate(): truncation (x >= 0), t = x - k
-    t[i] = _mm256_sub_pd(x, _mm256_cvtepi32_pd(k[i]));
-    omt[i] = _mm256_sub_pd(one, t[i]);
-  }
-  auto give_zero = [q]() {
-    for (int j = 0; j < 4; ++j) q[j] = 0.0;
-  };
-  // g4 and the tabulated part of g5: every contact inside its finger's range, and the
-  // fingertip fits at both ends of its segment (the rho table holds +inf at the segments
-  // where it does not, and any interpolation of +inf is +inf or NaN: not below 1).
-  __m256d bad = zero, g4 = zero;
-  for (std::size_t i = 0; i < 4; ++i) {
-    alignas(16) int kk[4];
-    _mm_store_si128(reinterpret_cast<__m128i*>(kk), k[i]);
-    __m256d at_k, at_k1;
-    load_pairs(trho_[i].data(), kk, at_k, at_k1);
-    const __m256d rho = _mm256_add_pd(_mm256_mul_pd(omt[i], at_k), _mm256_mul_pd(t[i], at_k1));
-    bad = _mm256_or_pd(bad, _mm256_cmp_pd(rho, one, _CMP_NLT_UQ));
-    g4 = _mm256_add_pd(g4, _mm256_sub_pd(one, rho));
-  }
-  if (all_lanes(bad)) return give_zero();
-  g4 = _mm256_mul_pd(g4, _mm256_set1_pd(0.25));
-  // Contacts and normals: each lane's rows k and k + 1 of (x, y, nx, ny), turned into one
-  // vector per quantity, then interpolated.
-  __m256d px[4], py[4], nx[4], ny[4], nkx[4], nky[4];
-  for (std::size_t i = 0; i < 4; ++i)
-    lerp_rows(tp_.data(), k[i], t[i], omt[i], px[i], py[i], nx[i], ny[i], nkx[i], nky[i]);
-  // g5: fingertips must not overlap.
-  for (std::size_t i = 0; i < 4; ++i)
-    for (std::size_t j = i + 1; j < 4; ++j) {
-      const __m256d dx = _mm256_sub_pd(px[i], px[j]), dy = _mm256_sub_pd(py[i], py[j]);
-      const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
-      bad = _mm256_or_pd(bad, _mm256_cmp_pd(d2, _mm256_set1_pd(touch2_[i][j]), _CMP_LT_OQ));
-    }
-  if (all_lanes(bad)) return give_zero();
-  // g1: unit directions toward the centre of mass, forces in equilibrium (the paper model).
-  const __m256d cx = _mm256_set1_pd(contour_.centroid().x()), cy = _mm256_set1_pd(contour_.centroid().y());
-  __m256d ux[4], uy[4], sum_v = zero;
-  for (std::size_t i = 0; i < 4; ++i) {
-    const __m256d vx = _mm256_sub_pd(px[i], cx), vy = _mm256_sub_pd(py[i], cy);
-    const __m256d len = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy)));
-    bad = _mm256_or_pd(bad, _mm256_cmp_pd(len, _mm256_set1_pd(1e-12), _CMP_LT_OQ));
-    ux[i] = _mm256_div_pd(vx, len);
-    uy[i] = _mm256_div_pd(vy, len);
-    sum_v = _mm256_add_pd(sum_v, len);
-  }
-  const __m256d a = ux[1], b = _mm256_add_pd(ux[2], ux[3]);
-  const __m256d c = uy[1], d = _mm256_add_pd(uy[2], uy[3]);
-  const __m256d det = _mm256_sub_pd(_mm256_mul_pd(a, d), _mm256_mul_pd(b, c));
-  bad = _mm256_or_pd(bad, _mm256_cmp_pd(_mm256_andnot_pd(sign, det), _mm256_set1_pd(1e-12), _CMP_LT_OQ));
-  const __m256d rx = _mm256_xor_pd(ux[0], sign), ry = _mm256_xor_pd(uy[0], sign);
-  const __m256d m1 = _mm256_div_pd(_mm256_sub_pd(_mm256_mul_pd(rx, d), _mm256_mul_pd(b, ry)), det);
-  const __m256d m2 = _mm256_div_pd(_mm256_sub_pd(_mm256_mul_pd(a, ry), _mm256_mul_pd(c, rx)), det);
-  const __m256d limit = _mm256_set1_pd(hand_.force_limit);
-  const __m256d feasible =
-      _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(m1, zero, _CMP_GE_OQ), _mm256_cmp_pd(m2, zero, _CMP_GE_OQ)),
-                    _mm256_and_pd(_mm256_cmp_pd(m1, limit, _CMP_LE_OQ), _mm256_cmp_pd(m2, limit, _CMP_LE_OQ)));
-  bad = _mm256_or_pd(bad, _mm256_andnot_pd(feasible, _mm256_castsi256_pd(_mm256_set1_epi64x(-1))));
-  if (all_lanes(bad)) return give_zero();
-  // g2: worst ratio of normal to total force (normal interpolated between samples).
-  __m256d g2 = one;
-  alignas(32) double st[6][4];
-  for (std::size_t i = 0; i < 4; ++i) {
-    const __m256d len = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(nx[i], nx[i]), _mm256_mul_pd(ny[i], ny[i])));
-    const __m256d has = _mm256_cmp_pd(len, zero, _CMP_GT_OQ);
-    __m256d cpsi = _mm256_div_pd(_mm256_add_pd(_mm256_mul_pd(ux[i], nx[i]), _mm256_mul_pd(uy[i], ny[i])), len);
-    __m256d mx = nx[i], my = ny[i];  // the normal kept: the interpolated one, or sample k's where that is zero
-    if (!all_lanes(has)) {
-      cpsi = _mm256_blendv_pd(_mm256_add_pd(_mm256_mul_pd(ux[i], nkx[i]), _mm256_mul_pd(uy[i], nky[i])), cpsi, has);
-      mx = _mm256_blendv_pd(nkx[i], nx[i], has);
-      my = _mm256_blendv_pd(nky[i], ny[i], has);
-    }
-    g2 = _mm256_min_pd(cpsi, g2);  // std::min(g2, c): c where c < g2, else g2
-    if (out) {
-      _mm256_store_pd(st[0], px[i]);
-      _mm256_store_pd(st[1], py[i]);
-      _mm256_store_pd(st[2], mx);
-      _mm256_store_pd(st[3], my);
-      _mm256_store_pd(st[4], cpsi);
-      for (std::size_t j = 0; j < 4; ++j) {
-        out[j].p[i] = Vec2(st[0][j], st[1][j]);
-        out[j].n[i] = Vec2(st[2][j], st[3][j]);
-        out[j].cos_psi[i] = st[4][j];
-      }
-    }
-  }
-  bad = _mm256_or_pd(bad, _mm256_cmp_pd(g2, zero, _CMP_LE_OQ));
-  const int bad_mask = _mm256_movemask_pd(bad);
-  alignas(32) double vm1[4], vm2[4], vg2[4], vg4[4], vsum[4];
-  _mm256_store_pd(vm1, m1);
-  _mm256_store_pd(vm2, m2);
-  _mm256_store_pd(vg2, g2);
-  _mm256_store_pd(vg4, g4);
-  _mm256_store_pd(vsum, sum_v);
-  for (std::size_t j = 0; j < 4; ++j) {
-    if (bad_mask & (1 << j)) {
-      q[j] = 0.0;
-      continue;
-    }
-    const double a2 = std::abs(vm2[j] - 0.5);
-    const double g1 = std::exp(-(std::abs(vm1[j] - 0.5) + a2 + a2));
-    const double g3 = std::clamp((g3_num0_ - vsum[j] + eps_) / g3_den_, 0.0, 1.0);
-    q[j] = g1 * vg2[j] * g3 * vg4[j];
-    if (out) out[j].m = {1.0, vm1[j], vm2[j], vm2[j]};
-  }
+SimdPath simd_path() {
+  static const SimdPath supported = supported_simd();
+  return static_cast<SimdPath>(std::min(static_cast<int>(supported), simd_cap().load(std::memory_order_relaxed)));
 }
-#endif
+
+SimdPath limit_simd_path(SimdPath cap) {
+  return static_cast<SimdPath>(simd_cap().exchange(static_cast<int>(cap), std::memory_order_relaxed));
+}
+
+const char* simd_path_name(SimdPath p) {
+  switch (p) {
+    case SimdPath::Avx512:
+      return "avx512";
+    case SimdPath::Avx2:
+      return "avx2";
+    case SimdPath::Scalar:
+      break;
+  }
+  return "scalar";
+}
 
 void GraspQuality::fitness_batch(const GraspParams* s, std::size_t n, double* f, unsigned char* force_closure) const {
   std::size_t i = 0;
-#if VGRASP_Q_AVX2
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2 && model_ == ForceModel::Paper) {
+  auto one_by_one = [&](std::size_t from, std::size_t to) {
+    for (std::size_t j = from; j < to; ++j) {
+      bool fc = false;
+      f[j] = fitness(s[j], &fc);
+      if (force_closure) force_closure[j] = fc ? 1 : 0;
+    }
+  };
+#if VGRASP_Q_SIMD
+  const SimdPath path = model_ == ForceModel::Paper ? simd_path() : SimdPath::Scalar;
+  if (path != SimdPath::Scalar) {
+    LaneTables T{tp_.data(), {trho_[0].data(), trho_[1].data(), trho_[2].data(), trho_[3].data()}, {}, 0, 0, 0, 0, 0, 0,
+                 0};
+    for (std::size_t a = 0; a < 4; ++a)
+      for (std::size_t b = 0; b < 4; ++b) T.touch2[a][b] = touch2_[a][b];
+    T.n = static_cast<double>(contour_.size());
+    T.cx = contour_.centroid().x();
+    T.cy = contour_.centroid().y();
+    T.force_limit = hand_.force_limit;
+    T.g3_num0 = g3_num0_;
+    T.eps = eps_;
+    T.g3_den = g3_den_;
     auto in01 = [](const GraspParams& x) {
       return x[0] >= 0.0 && x[0] < 1.0 && x[1] >= 0.0 && x[1] < 1.0 && x[2] >= 0.0 && x[2] < 1.0 && x[3] >= 0.0 &&
              x[3] < 1.0;
     };
-    std::array<Contacts, 4> c;
-    double qv[4];
-    for (; i + 4 <= n; i += 4) {
-      if (!(in01(s[i]) && in01(s[i + 1]) && in01(s[i + 2]) && in01(s[i + 3]))) {
-        for (std::size_t j = i; j < i + 4; ++j) {
-          bool fc = false;
-          f[j] = fitness(s[j], &fc);
-          if (force_closure) force_closure[j] = fc ? 1 : 0;
+    // Groups of W grasps through kernel; a group with a gene outside [0, 1) (or not
+    // finite) one by one.
+    auto groups = [&](auto width, auto kernel) {
+      constexpr std::size_t W = decltype(width)::value;
+      std::array<Contacts, W> c;
+      double qv[W];
+      for (; i + W <= n; i += W) {
+        bool ok = true;
+        for (std::size_t j = 0; j < W; ++j) ok = ok && in01(s[i + j]);
+        if (!ok) {
+          one_by_one(i, i + W);
+          continue;
         }
-        continue;
+        kernel(T, s + i, qv, require_fc_ ? c.data() : nullptr);
+        for (std::size_t j = 0; j < W; ++j) {
+          const bool fc = require_fc_ && qv[j] > 0.0 && closure_of(c[j]);
+          f[i + j] = !require_fc_ || fc ? qv[j] : kNonClosurePenalty * qv[j];
+          if (force_closure) force_closure[i + j] = fc ? 1 : 0;
+        }
       }
-      q_avx2(s + i, qv, require_fc_ ? c.data() : nullptr);
-      for (std::size_t j = 0; j < 4; ++j) {
-        const bool fc = require_fc_ && qv[j] > 0.0 && closure_of(c[j]);
-        f[i + j] = !require_fc_ || fc ? qv[j] : kNonClosurePenalty * qv[j];
-        if (force_closure) force_closure[i + j] = fc ? 1 : 0;
-      }
-    }
+    };
+    if (path == SimdPath::Avx512)
+      groups(std::integral_constant<std::size_t, 8>{}, [](const LaneTables& t, const GraspParams* x, double* q,
+                                                          Contacts* out) { lanes8::q_lanes(t, x, q, out); });
+    groups(std::integral_constant<std::size_t, 4>{},
+           [](const LaneTables& t, const GraspParams* x, double* q, Contacts* out) { lanes4::q_lanes(t, x, q, out); });
   }
 #endif
-  for (; i < n; ++i) {
-    bool fc = false;
-    f[i] = fitness(s[i], &fc);
-    if (force_closure) force_closure[i] = fc ? 1 : 0;
-  }
+  one_by_one(i, n);
 }
 
 bool GraspQuality::closure_of(const Contacts& c) const {

@@ -31,6 +31,16 @@ struct GraspEvaluation {
 
 enum class ForceModel { Paper, Relaxed };
 
+/// The instruction sets GraspQuality::fitness_batch can use, narrowest first.
+enum class SimdPath { Scalar = 0, Avx2 = 1, Avx512 = 2 };
+/// The path fitness_batch takes: the widest this processor has, capped by the environment
+/// variable VGRASP_SIMD (scalar, avx2 or avx512; read once) and by limit_simd_path.
+SimdPath simd_path();
+/// Caps the path (tests and benchmarks compare them); returns the cap before. Every path
+/// gives the same values to the bit.
+SimdPath limit_simd_path(SimdPath cap);
+const char* simd_path_name(SimdPath p);
+
 /// Solves the force magnitudes for unit directions u_i = v_i / |v_i| with m_0 = 1.
 /// Paper model: m_2 = m_3, a 2x2 system. Relaxed: m_1..m_3 >= 0 minimising
 /// sum (m_i - 1/2)^2 subject to sum m_i u_i = 0. Returns false when singular,
@@ -52,10 +62,11 @@ class GraspQuality {
   /// epsilon > 0; false when the requirement is off and Q alone was computed).
   double fitness(const GraspParams& s, bool* force_closure = nullptr) const;
   /// fitness() of n grasps at once: f[i] = fitness(s[i], &fc) and force_closure[i] = fc,
-  /// the same values to the bit, in the same order. Where the processor has AVX2, Q is
-  /// evaluated four grasps at a time with the scalar path's arithmetic operation for
-  /// operation (no fused multiply-add; exp per grasp from the same libm), so the results
-  /// do not depend on the path taken. `force_closure` may be null.
+  /// the same values to the bit, in the same order. On the processor's widest path
+  /// (simd_path(): AVX-512, eight grasps at a time, then AVX2, four) Q is evaluated with the
+  /// scalar path's arithmetic operation for operation (no fused multiply-add; exp per grasp
+  /// from the same libm), so the results do not depend on the path taken. `force_closure`
+  /// may be null.
   void fitness_batch(const GraspParams* s, std::size_t n, double* f, unsigned char* force_closure) const;
   /// Whether the grasp has Q > 0 and epsilon > 0.
   bool force_closure(const GraspParams& s) const;
@@ -83,8 +94,6 @@ class GraspQuality {
     std::array<double, 4> m, cos_psi;
   };
   double q_fast(const GraspParams& s, Contacts* out) const;
-  // Q of s[0..3] (every gene in [0, 1)) into q[0..3], contacts into out[0..3] when given.
-  void q_avx2(const GraspParams* s, double* q, Contacts* out) const;
   bool closure_of(const Contacts& c) const;
   Contour contour_;
   Hand hand_;

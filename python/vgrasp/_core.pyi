@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BareLoopResult', 'CameraConfig', 'CameraFaults', 'CameraModel', 'Config', 'ConfigError', 'Contour', 'ControllerResult', 'DriverConfig', 'Error', 'ExecutionConfig', 'ExecutionReport', 'ExhaustiveConfig', 'ExhaustiveResult', 'FINGER_NAMES', 'Finger', 'FingerConfig', 'FingerGeometry', 'FingerKinematics', 'FingerReport', 'GAConfig', 'GAResult', 'GeneticAlgorithm', 'GraspEvaluation', 'GraspQuality', 'Hand', 'HandConfig', 'HandGeometry', 'HandKinematics', 'InputError', 'LinkCounters', 'ObjectSpec', 'PhaseReport', 'PlanResult', 'PlanTiming', 'Planner', 'QualityConfig', 'RealismConfig', 'RealtimeGrant', 'RenderParams', 'SceneConfig', 'Segmentation', 'SimulationConfig', 'TimingSummary', 'Trajectory', 'TrajectoryConfig', 'TrialOutcome', 'TrialRecording', 'TrialSpec', 'VisionConfig', 'bare_sleep_loop', 'camera_profile_toml', 'config_fields', 'config_sections', 'default_hand_geometry', 'detect_leds', 'exhaustive_search', 'extract_contour', 'ferrari_canny_epsilon', 'find_object_seed', 'first_camera_frame', 'frame_for_outline', 'object_names', 'object_spec', 'parse_udp_url', 'plan_trajectories', 'random_trial', 'read_image', 'render_object', 'run_controller', 'run_trial', 'segment', 'solve_forces', 'to_grey', 'write_image']
+__all__: list[str] = ['BareLoopResult', 'CameraConfig', 'CameraFaults', 'CameraModel', 'Config', 'ConfigError', 'Contour', 'ControllerResult', 'DriverConfig', 'Error', 'ExecutionConfig', 'ExecutionReport', 'ExhaustiveConfig', 'ExhaustiveResult', 'FINGER_NAMES', 'Finger', 'FingerConfig', 'FingerGeometry', 'FingerKinematics', 'FingerReport', 'GAConfig', 'GAResult', 'GeneticAlgorithm', 'GraspEvaluation', 'GraspQuality', 'Hand', 'HandConfig', 'HandGeometry', 'HandKinematics', 'InputError', 'LinkCounters', 'ObjectSpec', 'PhaseReport', 'PlanResult', 'PlanTiming', 'Planner', 'QualityConfig', 'RealismConfig', 'RealtimeGrant', 'RenderParams', 'SceneConfig', 'Segmentation', 'SimulationConfig', 'TimingSummary', 'Trajectory', 'TrajectoryConfig', 'TrialOutcome', 'TrialRecording', 'TrialSpec', 'VisionConfig', 'bare_sleep_loop', 'camera_profile_toml', 'config_fields', 'config_sections', 'default_hand_geometry', 'detect_leds', 'exhaustive_search', 'extract_contour', 'ferrari_canny_epsilon', 'find_object_seed', 'first_camera_frame', 'frame_for_outline', 'limit_simd_path', 'object_names', 'object_spec', 'parse_udp_url', 'plan_trajectories', 'random_trial', 'read_image', 'render_object', 'run_controller', 'run_trial', 'segment', 'simd_path', 'solve_forces', 'to_grey', 'write_image']
 class Error(RuntimeError):
     pass
 class InputError(Error):
@@ -3104,6 +3104,10 @@ def frame_for_outline(points: typing.Any) -> tuple[float, float, float, float]:
     """
     The frame (x0, y0, width, height) the default hand is laid out in for an outline.
     """
+def limit_simd_path(cap: str) -> str:
+    """
+    Caps the batched grasp quality's instruction set ("scalar", "avx2", "avx512"; a wider cap than the processor has means its widest) for the whole process, as the environment variable VGRASP_SIMD does; returns the cap before.
+    """
 def object_names() -> list[str]:
     """
     The paper's nine objects.
@@ -3149,6 +3153,10 @@ def run_trial(spec: TrialSpec, config: Config, recording: TrialRecording) -> Tri
 def segment(image: numpy.ndarray, seed: typing.Any, config: VisionConfig = ...) -> Segmentation:
     """
     Seeded flood-fill region growing plus median filter. `seed` is (x, y) inside the object. Raises InputError when the seed is outside the image or on the background, or the region is too small.
+    """
+def simd_path() -> str:
+    """
+    The instruction set the batched grasp quality uses here: "avx512", "avx2" or "scalar" (every path gives the same values to the bit).
     """
 def solve_forces(u: typing.Any, model: str = 'paper', limit: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> tuple[bool, list[float]]:
     """

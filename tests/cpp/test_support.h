@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "grasp/quality.h"
 #include "hand/kinematics.h"
 #include "sim/camera.h"
 #include "sim/objects.h"
@@ -169,6 +170,21 @@ inline CameraScene camera_scene(const std::string& object, const std::array<Eige
     for (const Vec2& p : object_spec(object).outline_mm) s.object_bottom.emplace_back(p.x(), p.y(), 0.0);
   s.fingertips = tips;
   return s;
+}
+
+// Runs body once per SIMD path this processor has (the cap set for each, restored after).
+template <class Body>
+inline void for_each_simd_path(Body body) {
+  const SimdPath before = limit_simd_path(SimdPath::Avx512);
+  const SimdPath widest = simd_path();
+  for (const SimdPath p : {SimdPath::Scalar, SimdPath::Avx2, SimdPath::Avx512}) {
+    if (static_cast<int>(p) > static_cast<int>(widest)) break;
+    limit_simd_path(p);
+    ASSERT_EQ(simd_path(), p);
+    SCOPED_TRACE(simd_path_name(p));
+    body(p);
+  }
+  limit_simd_path(before);
 }
 
 }  // namespace vgrasp::test

@@ -155,6 +155,31 @@ def test_ga_is_deterministic_and_exhaustive_is_an_upper_reference(hexagon):
     assert a.best_q >= 0.98 * ref.best_q
 
 
+def test_every_simd_path_gives_the_same_plan(hexagon):
+    # The batched Q's instruction set is reported, can be capped (as VGRASP_SIMD does), and
+    # does not change a plan: the same grasp and Q to the bit on each path the processor has.
+    image, _, centroid = hexagon
+    paths = ("scalar", "avx2", "avx512")
+    widest = vgrasp.simd_path()
+    assert widest in paths
+    before = vgrasp.limit_simd_path("avx512")
+    try:
+        plans = {}
+        for p in paths[: paths.index(widest) + 1]:
+            vgrasp.limit_simd_path(p)
+            assert vgrasp.simd_path() == p
+            plans[p] = vgrasp.plan(image, seed=centroid, random_seed=3)
+        first = plans["scalar"]
+        for p, r in plans.items():
+            assert r.quality == first.quality and r.forces == first.forces, p
+            assert np.array_equal(r.contacts, first.contacts), p
+        with pytest.raises(vgrasp.ConfigError, match="simd path: expected"):
+            vgrasp.limit_simd_path("sse9")
+    finally:
+        vgrasp.limit_simd_path(before)
+    assert vgrasp.simd_path() == widest
+
+
 def test_ga_operators_wrap():
     GA = vgrasp.GeneticAlgorithm
     assert GA.interpolate((0.2, 0.95, 0.0, 0.5), (0.4, 0.05, 0.5, 0.5))[:2] == pytest.approx((0.3, 0.0))

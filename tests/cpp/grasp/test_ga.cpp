@@ -194,6 +194,29 @@ TEST(GARun, SameSeedSameResultDifferentSeedDifferentRun) {
   EXPECT_EQ(seeded.run(q).best_s, a.best_s);
 }
 
+TEST(GARun, EverySimdPathRunsTheSameGA) {
+  // The whole run, the force-closure objective and the polish included, is the same on the
+  // scalar, AVX2 and AVX-512 paths of the batched Q (those this processor has): the same
+  // best grasp, histories and evaluation counts to the bit, on an outline of the paper's.
+  const GraspQuality q = object_quality("star");
+  GAResult want;
+  test::for_each_simd_path([&](SimdPath p) {
+    GeneticAlgorithm ga;
+    const GAResult r = ga.run(q, 11);
+    if (p == SimdPath::Scalar) {
+      want = r;
+      EXPECT_GT(r.best_q, 0.0);
+      return;
+    }
+    EXPECT_EQ(std::memcmp(r.best_s.data(), want.best_s.data(), sizeof r.best_s), 0);
+    EXPECT_EQ(std::memcmp(&r.best_q, &want.best_q, sizeof r.best_q), 0);
+    EXPECT_EQ(r.history_best, want.history_best);
+    EXPECT_EQ(r.history_mean, want.history_mean);
+    EXPECT_EQ(r.evaluations, want.evaluations);
+    EXPECT_EQ(r.force_closure, want.force_closure);
+  });
+}
+
 TEST(GARun, ElitismKeepsTheBestAndHistoryIsNonDecreasing) {
   const GraspQuality q = object_quality("star");
   GeneticAlgorithm ga;

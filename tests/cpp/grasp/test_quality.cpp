@@ -474,11 +474,13 @@ TEST(GraspQuality, OperatorEqualsEvaluateOnRandomGrasps) {
 }
 
 TEST(GraspQuality, BatchedFitnessIsTheScalarFitnessToTheBit) {
-  // fitness_batch (four grasps per step where the processor allows) against one fitness()
-  // call per grasp: the same doubles and the same force-closure flags, with and without
-  // the force-closure requirement and in both force models; grasps near the symmetric one
-  // (most feasible), uniform ones (most not), values just below 1 (s n rounding up to n),
-  // exact sample positions, and groups holding a gene outside [0, 1) or not finite.
+  // fitness_batch (eight or four grasps per step where the processor allows, on each path
+  // it has) against one fitness() call per grasp: the same doubles and the same
+  // force-closure flags, with and without the force-closure requirement and in both force
+  // models; grasps near the symmetric one (most feasible), uniform ones (most not), values
+  // just below 1 (s n rounding up to n), exact sample positions, and groups holding a gene
+  // outside [0, 1) or not finite; batches of every length up to 19 (the eight-, four- and
+  // one-grasp steps and their mixes).
   std::mt19937_64 gen(77);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   std::normal_distribution<double> noise(0.0, 0.02);
@@ -493,34 +495,38 @@ TEST(GraspQuality, BatchedFitnessIsTheScalarFitnessToTheBit) {
     if (n % 211 == 9) x[n % 4] = std::numeric_limits<double>::quiet_NaN();
     s.push_back(x);
   }
-  for (const bool fc_required : {true, false})
-    for (const char* model : {"paper", "relaxed"}) {
-      QualityConfig cfg;
-      cfg.require_force_closure = fc_required;
-      cfg.force_model = model;
-      const GraspQuality q(circle_contour(Vec2(322, 237)), Hand::for_frame(0, 0, 640, 480), cfg);
-      for (const std::size_t n : {s.size(), std::size_t{6}, std::size_t{1}}) {
-        std::vector<double> f(n, -1.0);
-        std::vector<unsigned char> fc(n, 2);
-        q.fitness_batch(s.data(), n, f.data(), fc.data());
-        int positive = 0, closure = 0;
-        for (std::size_t j = 0; j < n; ++j) {
-          bool want_fc = true;
-          const double want = q.fitness(s[j], &want_fc);
-          ASSERT_EQ(std::memcmp(&f[j], &want, sizeof want), 0)
-              << model << " fc " << fc_required << " grasp " << j << ": " << f[j] << " vs " << want;
-          ASSERT_EQ(fc[j], want_fc ? 1 : 0) << model << " grasp " << j;
-          positive += want > 0.0;
-          closure += want_fc;
-        }
-        if (n == s.size()) {
-          EXPECT_GT(positive, 1000) << "too few feasible grasps to exercise the comparison";
-          if (fc_required) {
-            EXPECT_GT(closure, 500);
+  std::vector<std::size_t> lengths = {s.size()};
+  for (std::size_t n = 1; n < 20; ++n) lengths.push_back(n);
+  test::for_each_simd_path([&](SimdPath) {
+    for (const bool fc_required : {true, false})
+      for (const char* model : {"paper", "relaxed"}) {
+        QualityConfig cfg;
+        cfg.require_force_closure = fc_required;
+        cfg.force_model = model;
+        const GraspQuality q(circle_contour(Vec2(322, 237)), Hand::for_frame(0, 0, 640, 480), cfg);
+        for (const std::size_t n : lengths) {
+          std::vector<double> f(n, -1.0);
+          std::vector<unsigned char> fc(n, 2);
+          q.fitness_batch(s.data(), n, f.data(), fc.data());
+          int positive = 0, closure = 0;
+          for (std::size_t j = 0; j < n; ++j) {
+            bool want_fc = true;
+            const double want = q.fitness(s[j], &want_fc);
+            ASSERT_EQ(std::memcmp(&f[j], &want, sizeof want), 0)
+                << model << " fc " << fc_required << " grasp " << j << ": " << f[j] << " vs " << want;
+            ASSERT_EQ(fc[j], want_fc ? 1 : 0) << model << " grasp " << j;
+            positive += want > 0.0;
+            closure += want_fc;
+          }
+          if (n == s.size()) {
+            EXPECT_GT(positive, 1000) << "too few feasible grasps to exercise the comparison";
+            if (fc_required) {
+              EXPECT_GT(closure, 500);
+            }
           }
         }
       }
-    }
+  });
 }
 
 TEST(GraspQuality, NonFiniteSIsNoGrasp) {
