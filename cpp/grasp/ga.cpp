@@ -138,6 +138,26 @@ inline void crossover_genes(const double* a, const double* b, int point, double*
 }
 #endif
 
+// The index of the first largest of f[0, n) (n >= 1), std::max_element's answer: the
+// largest value found two lanes at a time (the order does not matter to a maximum), then
+// its first place (a fitness is never NaN; should one be, std::max_element answers).
+inline std::size_t first_max(const double* f, std::size_t n) {
+#if defined(__SSE2__)
+  __m128d m0 = _mm_set1_pd(f[0]), m1 = m0;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    m0 = _mm_max_pd(m0, _mm_loadu_pd(f + i));
+    m1 = _mm_max_pd(m1, _mm_loadu_pd(f + i + 2));
+  }
+  m0 = _mm_max_pd(m0, m1);
+  double best = std::max(_mm_cvtsd_f64(m0), _mm_cvtsd_f64(_mm_unpackhi_pd(m0, m0)));
+  for (; i < n; ++i) best = std::max(best, f[i]);
+  for (std::size_t j = 0; j < n; ++j)
+    if (f[j] == best) return j;
+#endif
+  return static_cast<std::size_t>(std::max_element(f, f + n) - f);
+}
+
 // Whether a polish move to (cf, cfc) beats the grasp (f, fc). Under the force-closure
 // requirement a force-closure grasp is never given up for one that is not, whatever the
 // penalised objective says (GraspQuality::fitness: 0.1 Q for those).
@@ -449,18 +469,24 @@ void GeneticAlgorithm::breed(Rng& run_rng, double sigma, const std::vector<std::
       next_fc_[w] = fc_[a];
       ++w;
     };
-    if (cfg_.elitism)
-      keep(static_cast<std::size_t>(
-          std::max_element(fit_.begin() + static_cast<long>(b), fit_.begin() + static_cast<long>(e)) - fit_.begin()));
-    // Pass 1: children per operator (a crossover's two counted as two).
-    std::array<std::size_t, 5> n{};
+    if (cfg_.elitism) keep(b + first_max(fit_.data() + b, e - b));
+    // Pass 1: children per operator (a crossover's two counted as two), the five counts
+    // kept in registers (an increment through n[op] would wait on the last one's store
+    // whenever two draws in a row give the same operator).
+    std::size_t n0 = 0, n1 = 0, n2 = 0, n3 = 0, n4 = 0;
     for (std::size_t left = e - w; left > 0;) {
       const std::size_t op = static_cast<std::size_t>(draw_operator(rng));
       const std::size_t made =  // min(2 for a crossover else 1, left), without a branch
           1 + static_cast<std::size_t>((op == static_cast<std::size_t>(GAOperator::Crossover)) & (left > 1));
-      n[op] += made;
+      auto if_op = [op, made](std::size_t k) { return made & (std::size_t{0} - static_cast<std::size_t>(op == k)); };
+      n0 += if_op(0);
+      n1 += if_op(1);
+      n2 += if_op(2);
+      n3 += if_op(3);
+      n4 += if_op(4);
       left -= made;
     }
+    const std::array<std::size_t, 5> n = {n0, n1, n2, n3, n4};
     for (std::size_t op = 0; op < 5; ++op) result_.operator_counts[op] += static_cast<long long>(n[op]);
     // Pass 2: the children, operator by operator.
     auto add = [&]() -> GraspParams& { return next_[w++]; };  // a new child's place
