@@ -470,23 +470,24 @@ void GeneticAlgorithm::breed(Rng& run_rng, double sigma, const std::vector<std::
       ++w;
     };
     if (cfg_.elitism) keep(b + first_max(fit_.data() + b, e - b));
-    // Pass 1: children per operator (a crossover's two counted as two), the five counts
-    // kept in registers (an increment through n[op] would wait on the last one's store
-    // whenever two draws in a row give the same operator).
-    std::size_t n0 = 0, n1 = 0, n2 = 0, n3 = 0, n4 = 0;
-    for (std::size_t left = e - w; left > 0;) {
-      const std::size_t op = static_cast<std::size_t>(draw_operator(rng));
-      const std::size_t made =  // min(2 for a crossover else 1, left), without a branch
-          1 + static_cast<std::size_t>((op == static_cast<std::size_t>(GAOperator::Crossover)) & (left > 1));
-      auto if_op = [op, made](std::size_t k) { return made & (std::size_t{0} - static_cast<std::size_t>(op == k)); };
-      n0 += if_op(0);
-      n1 += if_op(1);
-      n2 += if_op(2);
-      n3 += if_op(3);
-      n4 += if_op(4);
-      left -= made;
+    // Pass 1: children per operator (a crossover's two counted as two; one if it falls on
+    // the island's last place). The draws are counted by the thresholds they reach (an
+    // operator is the number of thresholds its uniform passes, draw_operator), in
+    // registers: an increment through n[op] would wait on the last one's store whenever two
+    // draws in a row give the same operator.
+    std::size_t draws = 0, c0 = 0, c1 = 0, c2 = 0, c3 = 0, cut = 0;
+    for (std::size_t left = e - w; left > 0; ++draws) {
+      const std::uint64_t u = rng.next() >> 11;
+      const std::size_t ge0 = u >= op_at_[0], ge1 = u >= op_at_[1];
+      c0 += ge0;
+      c1 += ge1;
+      c2 += u >= op_at_[2];
+      c3 += u >= op_at_[3];
+      const std::size_t cross = ge0 & (ge1 ^ 1);
+      cut = cross & (left == 1);  // the last child: a crossover's first alone
+      left -= 1 + (cross & (left > 1));
     }
-    const std::array<std::size_t, 5> n = {n0, n1, n2, n3, n4};
+    const std::array<std::size_t, 5> n = {draws - c0, 2 * (c0 - c1) - cut, c1 - c2, c2 - c3, c3};
     for (std::size_t op = 0; op < 5; ++op) result_.operator_counts[op] += static_cast<long long>(n[op]);
     // Pass 2: the children, operator by operator.
     auto add = [&]() -> GraspParams& { return next_[w++]; };  // a new child's place

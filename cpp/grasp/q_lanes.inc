@@ -7,9 +7,7 @@
 //   mor, mand, mnot, none() -> M, bits(M) (lane j's bit j), blend(m, a, b) (a where m, else b);
 //   store(double*, D);
 //   locate(s, i, n, k, t): lane j's gene i times n, truncated into k[j], the rest in t;
-//   load_pairs(tab, k, first, second): lane j's tab[2 k[j]] and tab[2 k[j] + 1];
-//   load_rows(tp, k, at_k, at_k1): lane j's rows k[j] and k[j] + 1 of the (x, y, nx, ny)
-//   table, one vector per quantity.
+//   load_pairs<S>(tab, k, first, second): lane j's tab[S k[j]] and tab[S k[j] + 1].
 // The kernel does q_fast's products, sums, quotients and square roots in the same order and
 // its comparisons (an early exit of q_fast is a lane marked bad), with the same libm exp per
 // lane, so its values are q_fast's to the bit. Every gene must lie in [0, 1) (the caller
@@ -36,22 +34,22 @@ void q_lanes(const LaneTables& T, const GraspParams* s, double* q, Contacts* out
   D g4 = zero;
   for (std::size_t i = 0; i < 4; ++i) {
     D at_k, at_k1;
-    load_pairs(T.rho[i], k[i], at_k, at_k1);
+    load_pairs<2>(T.rho[i], k[i], at_k, at_k1);
     const D rho = add(mul(omt[i], at_k), mul(t[i], at_k1));
     bad = mor(bad, nlt(rho, one));
     g4 = add(g4, sub(one, rho));
   }
   if (all(bad)) return give_zero();
   g4 = mul(g4, set1(0.25));
-  // Contacts and normals, interpolated between rows k and k + 1 (row k's normal kept too).
-  D px[4], py[4], nx[4], ny[4], nkx[4], nky[4];
+  // Contacts, interpolated between rows k and k + 1 of the (x, y, nx, ny) table (the
+  // normals are read where g2 needs them).
+  D px[4], py[4];
   for (std::size_t i = 0; i < 4; ++i) {
-    D at_k[4], at_k1[4];
-    load_rows(T.tp, k[i], at_k, at_k1);
-    D* const dst[4] = {&px[i], &py[i], &nx[i], &ny[i]};
-    for (std::size_t c = 0; c < 4; ++c) *dst[c] = add(mul(omt[i], at_k[c]), mul(t[i], at_k1[c]));
-    nkx[i] = at_k[2];
-    nky[i] = at_k[3];
+    D x0, y0, x1, y1;
+    load_pairs<4>(T.tp, k[i], x0, y0);
+    load_pairs<4>(T.tp + 4, k[i], x1, y1);
+    px[i] = add(mul(omt[i], x0), mul(t[i], x1));
+    py[i] = add(mul(omt[i], y0), mul(t[i], y1));
   }
   // g5: fingertips must not overlap.
   for (std::size_t i = 0; i < 4; ++i)
@@ -85,14 +83,18 @@ void q_lanes(const LaneTables& T, const GraspParams* s, double* q, Contacts* out
   D g2 = one;
   alignas(64) double st[5][W];
   for (std::size_t i = 0; i < 4; ++i) {
-    const D len = sqrtv(add(mul(nx[i], nx[i]), mul(ny[i], ny[i])));
+    D nkx, nky, n1x, n1y;  // the normals of rows k and k + 1, interpolated
+    load_pairs<4>(T.tp + 2, k[i], nkx, nky);
+    load_pairs<4>(T.tp + 6, k[i], n1x, n1y);
+    const D nx = add(mul(omt[i], nkx), mul(t[i], n1x)), ny = add(mul(omt[i], nky), mul(t[i], n1y));
+    const D len = sqrtv(add(mul(nx, nx), mul(ny, ny)));
     const M has = gt(len, zero);
-    D cpsi = div(add(mul(ux[i], nx[i]), mul(uy[i], ny[i])), len);
-    D mx = nx[i], my = ny[i];  // the normal kept: the interpolated one, or sample k's where that is zero
+    D cpsi = div(add(mul(ux[i], nx), mul(uy[i], ny)), len);
+    D mx = nx, my = ny;  // the normal kept: the interpolated one, or sample k's where that is zero
     if (!all(has)) {
-      cpsi = blend(has, cpsi, add(mul(ux[i], nkx[i]), mul(uy[i], nky[i])));
-      mx = blend(has, nx[i], nkx[i]);
-      my = blend(has, ny[i], nky[i]);
+      cpsi = blend(has, cpsi, add(mul(ux[i], nkx), mul(uy[i], nky)));
+      mx = blend(has, nx, nkx);
+      my = blend(has, ny, nky);
     }
     g2 = minv(cpsi, g2);  // std::min(g2, c): c where c < g2, else g2
     if (out) {

@@ -314,30 +314,15 @@ inline void locate(const GraspParams* s, std::size_t i, D n, int* k, D& t) {
   _mm_storeu_si128(reinterpret_cast<__m128i*>(k), kv);
   t = sub(x, _mm256_cvtepi32_pd(kv));
 }
-// Four 16-byte loads where two gathers would take longer.
+// Each lane's pair (tab[S k], tab[S k + 1]) as one vector of the pairs' first and one of
+// their second values: four 16-byte loads where two gathers would take longer.
+template <std::size_t S>
 inline void load_pairs(const double* tab, const int* k, D& first, D& second) {
-  const D a = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(tab + 2 * k[0])), _mm_loadu_pd(tab + 2 * k[2]),
-                                   1);  // lanes 0, 2
-  const D b = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(tab + 2 * k[1])), _mm_loadu_pd(tab + 2 * k[3]),
-                                   1);  // lanes 1, 3
+  auto at = [tab, k](std::size_t j) { return _mm_loadu_pd(tab + S * static_cast<std::size_t>(k[j])); };
+  const D a = _mm256_insertf128_pd(_mm256_castpd128_pd256(at(0)), at(2), 1);  // lanes 0, 2
+  const D b = _mm256_insertf128_pd(_mm256_castpd128_pd256(at(1)), at(3), 1);  // lanes 1, 3
   first = _mm256_unpacklo_pd(a, b);
   second = _mm256_unpackhi_pd(a, b);
-}
-// Rows r0..r3 of four quantities each -> out[c] = (r0[c], r1[c], r2[c], r3[c]).
-inline void transpose4(D r0, D r1, D r2, D r3, D* out) {
-  const D a = _mm256_unpacklo_pd(r0, r1), b = _mm256_unpackhi_pd(r0, r1);
-  const D c = _mm256_unpacklo_pd(r2, r3), d = _mm256_unpackhi_pd(r2, r3);
-  out[0] = _mm256_permute2f128_pd(a, c, 0x20);
-  out[1] = _mm256_permute2f128_pd(b, d, 0x20);
-  out[2] = _mm256_permute2f128_pd(a, c, 0x31);
-  out[3] = _mm256_permute2f128_pd(b, d, 0x31);
-}
-inline void load_rows(const double* tp, const int* k, D* at_k, D* at_k1) {
-  const double* row[4] = {tp + 4 * static_cast<std::size_t>(k[0]), tp + 4 * static_cast<std::size_t>(k[1]),
-                          tp + 4 * static_cast<std::size_t>(k[2]), tp + 4 * static_cast<std::size_t>(k[3])};
-  transpose4(_mm256_loadu_pd(row[0]), _mm256_loadu_pd(row[1]), _mm256_loadu_pd(row[2]), _mm256_loadu_pd(row[3]), at_k);
-  transpose4(_mm256_loadu_pd(row[0] + 4), _mm256_loadu_pd(row[1] + 4), _mm256_loadu_pd(row[2] + 4),
-             _mm256_loadu_pd(row[3] + 4), at_k1);
 }
 #include "grasp/q_lanes.inc"
 }  // namespace lanes4
@@ -382,21 +367,13 @@ inline void locate(const GraspParams* s, std::size_t i, D n, int* k, D& t) {
 }
 inline D join(__m256d lo, __m256d hi) { return _mm512_maskz_insertf64x4(kAll, _mm512_castpd256_pd512(lo), hi, 1); }
 // Lanes 0..3 and 4..7 as the four-lane path loads them.
+template <std::size_t S>
 inline void load_pairs(const double* tab, const int* k, D& first, D& second) {
   __m256d f0, s0, f1, s1;
-  lanes4::load_pairs(tab, k, f0, s0);
-  lanes4::load_pairs(tab, k + 4, f1, s1);
+  lanes4::load_pairs<S>(tab, k, f0, s0);
+  lanes4::load_pairs<S>(tab, k + 4, f1, s1);
   first = join(f0, f1);
   second = join(s0, s1);
-}
-inline void load_rows(const double* tp, const int* k, D* at_k, D* at_k1) {
-  __m256d k0[4], k0n[4], k1[4], k1n[4];
-  lanes4::load_rows(tp, k, k0, k0n);
-  lanes4::load_rows(tp, k + 4, k1, k1n);
-  for (std::size_t c = 0; c < 4; ++c) {
-    at_k[c] = join(k0[c], k1[c]);
-    at_k1[c] = join(k0n[c], k1n[c]);
-  }
 }
 #include "grasp/q_lanes.inc"
 }  // namespace lanes8
