@@ -413,15 +413,25 @@ void GeneticAlgorithm::resize_buffers(std::size_t P) {
   alias_.resize(P);
 }
 
-// The generation's best and mean fitness, into the history.
+// The generation's best and mean fitness, into the history. The sum in four interleaved
+// partial sums (a report, not part of the search: a single running sum would be a chain of
+// one addition's latency per individual).
 void GeneticAlgorithm::record_generation() {
-  double best = 0, sum = 0;
-  for (double x : fit_) {
-    best = std::max(best, x);
-    sum += x;
+  const std::size_t n = fit_.size();
+  const double* f = fit_.data();
+  double best[4] = {0, 0, 0, 0}, sum[4] = {0, 0, 0, 0};
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (std::size_t j = 0; j < 4; ++j) {
+      best[j] = std::max(best[j], f[i + j]);
+      sum[j] += f[i + j];
+    }
+  for (; i < n; ++i) {
+    best[0] = std::max(best[0], f[i]);
+    sum[0] += f[i];
   }
-  result_.history_best.push_back(best);
-  result_.history_mean.push_back(sum / static_cast<double>(fit_.size()));
+  result_.history_best.push_back(std::max(std::max(best[0], best[1]), std::max(best[2], best[3])));
+  result_.history_mean.push_back(((sum[0] + sum[1]) + (sum[2] + sum[3])) / static_cast<double>(n));
 }
 
 // A generation's children do not depend on each other's fitness (selection reads the
