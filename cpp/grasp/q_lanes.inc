@@ -5,19 +5,27 @@
 //   set1, add, sub, mul, div, sqrtv, minv (as minpd: a where a < b, else b), absv, neg;
 //   lt, le, ge, gt (ordered), nlt (not less than, true for a NaN) -> M;
 //   mor, mand, mnot, none() -> M, bits(M) (lane j's bit j), blend(m, a, b) (a where m, else b);
-//   store(double*, D);
+//   load(const double*), store(double*, D);
 //   locate(s, i, n, k, t): lane j's gene i times n, truncated into k[j], the rest in t;
 //   load_pairs<S>(tab, k, first, second): lane j's tab[S k[j]] and tab[S k[j] + 1].
 // The kernel does q_fast's products, sums, quotients and square roots in the same order and
 // its comparisons (an early exit of q_fast is a lane marked bad), with the same libm exp per
-// lane, so its values are q_fast's to the bit. Every gene must lie in [0, 1) (the caller
-// checks).
+// lane, so its values are q_fast's to the bit. It evaluates nothing and returns false when
+// some gene lies outside [0, 1) or is not finite (q_fast wraps those).
 
 inline bool all(M m) { return bits(m) == (1 << W) - 1; }
 
 template <class Contacts>
-void q_lanes(const LaneTables& T, const GraspParams* s, double* q, Contacts* out) {
+bool q_lanes(const LaneTables& T, const GraspParams* s, double* q, Contacts* out) {
   const D one = set1(1.0), zero = set1(0.0);
+  {
+    M outside = none();  // the 4 W genes, W at a time
+    for (std::size_t c = 0; c < 4; ++c) {
+      const D x = load(s[0].data() + c * W);
+      outside = mor(outside, mnot(mand(ge(x, zero), lt(x, one))));
+    }
+    if (bits(outside) != 0) return false;
+  }
   alignas(64) int k[4][W];
   D t[4], omt[4];
   for (std::size_t i = 0; i < 4; ++i) {
@@ -26,6 +34,7 @@ void q_lanes(const LaneTables& T, const GraspParams* s, double* q, Contacts* out
   }
   auto give_zero = [q]() {
     for (std::size_t j = 0; j < W; ++j) q[j] = 0.0;
+    return true;
   };
   // g4 and the tabulated part of g5: every contact inside its finger's range, and the
   // fingertip fits at both ends of its segment (the rho table holds +inf at the segments
@@ -129,4 +138,5 @@ void q_lanes(const LaneTables& T, const GraspParams* s, double* q, Contacts* out
     q[j] = g1 * vg2[j] * g3 * vg4[j];
     if (out) out[j].m = {1.0, vm1[j], vm2[j], vm2[j]};
   }
+  return true;
 }

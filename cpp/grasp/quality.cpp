@@ -277,6 +277,9 @@ struct LaneTables {
   double n, cx, cy, force_limit, g3_num0, eps, g3_den;
 };
 
+// The kernels read a group's genes as 4 W consecutive doubles.
+static_assert(sizeof(GraspParams) == 4 * sizeof(double), "GraspParams: four doubles, no padding");
+
 #if VGRASP_Q_SIMD
 // No fused multiply-add may be formed from the kernels' products and sums (AVX-512 implies
 // FMA); CMakeLists.txt also compiles this file with -ffp-contract=off.
@@ -306,6 +309,7 @@ inline M mnot(M a) { return _mm256_xor_pd(a, _mm256_castsi256_pd(_mm256_set1_epi
 inline M none() { return _mm256_setzero_pd(); }
 inline int bits(M m) { return _mm256_movemask_pd(m); }
 inline D blend(M m, D a, D b) { return _mm256_blendv_pd(b, a, m); }
+inline D load(const double* p) { return _mm256_loadu_pd(p); }
 inline void store(double* p, D x) { _mm256_storeu_pd(p, x); }
 // locate(): x = s n truncated (x >= 0), t = x - k.
 inline void locate(const GraspParams* s, std::size_t i, D n, int* k, D& t) {
@@ -358,6 +362,7 @@ inline M mnot(M a) { return static_cast<M>(~a); }
 inline M none() { return 0; }
 inline int bits(M m) { return m; }
 inline D blend(M m, D a, D b) { return _mm512_mask_blend_pd(m, b, a); }  // the second operand where m is set
+inline D load(const double* p) { return _mm512_loadu_pd(p); }
 inline void store(double* p, D x) { _mm512_storeu_pd(p, x); }
 inline void locate(const GraspParams* s, std::size_t i, D n, int* k, D& t) {
   const D x = mul(_mm512_set_pd(s[7][i], s[6][i], s[5][i], s[4][i], s[3][i], s[2][i], s[1][i], s[0][i]), n);
@@ -447,36 +452,30 @@ void GraspQuality::fitness_batch(const GraspParams* s, std::size_t n, double* f,
     T.g3_num0 = g3_num0_;
     T.eps = eps_;
     T.g3_den = g3_den_;
-    auto in01 = [](const GraspParams& x) {
-      return x[0] >= 0.0 && x[0] < 1.0 && x[1] >= 0.0 && x[1] < 1.0 && x[2] >= 0.0 && x[2] < 1.0 && x[3] >= 0.0 &&
-             x[3] < 1.0;
-    };
-    // Groups of W grasps through kernel; a group with a gene outside [0, 1) (or not
-    // finite) one by one.
+    // Groups of W grasps through the kernel, which writes their fitness straight into f;
+    // a group with a gene outside [0, 1) (or not finite) it leaves, one by one.
     auto groups = [&](auto width, auto kernel) {
       constexpr std::size_t W = decltype(width)::value;
       std::array<Contacts, W> c;
-      double qv[W];
       for (; i + W <= n; i += W) {
-        bool ok = true;
-        for (std::size_t j = 0; j < W; ++j) ok = ok && in01(s[i + j]);
-        if (!ok) {
+        if (!kernel(T, s + i, f + i, require_fc_ ? c.data() : nullptr)) {
           one_by_one(i, i + W);
-          continue;
-        }
-        kernel(T, s + i, qv, require_fc_ ? c.data() : nullptr);
-        for (std::size_t j = 0; j < W; ++j) {
-          const bool fc = require_fc_ && qv[j] > 0.0 && closure_of(c[j]);
-          f[i + j] = !require_fc_ || fc ? qv[j] : kNonClosurePenalty * qv[j];
-          if (force_closure) force_closure[i + j] = fc ? 1 : 0;
+        } else if (require_fc_) {
+          for (std::size_t j = 0; j < W; ++j) {
+            const bool fc = f[i + j] > 0.0 && closure_of(c[j]);
+            if (!fc) f[i + j] *= kNonClosurePenalty;
+            if (force_closure) force_closure[i + j] = fc ? 1 : 0;
+          }
+        } else if (force_closure) {
+          std::fill(force_closure + i, force_closure + i + W, static_cast<unsigned char>(0));
         }
       }
     };
     if (path == SimdPath::Avx512)
       groups(std::integral_constant<std::size_t, 8>{}, [](const LaneTables& t, const GraspParams* x, double* q,
-                                                          Contacts* out) { lanes8::q_lanes(t, x, q, out); });
-    groups(std::integral_constant<std::size_t, 4>{},
-           [](const LaneTables& t, const GraspParams* x, double* q, Contacts* out) { lanes4::q_lanes(t, x, q, out); });
+                                                          Contacts* out) { return lanes8::q_lanes(t, x, q, out); });
+    groups(std::integral_constant<std::size_t, 4>{}, [](const LaneTables& t, const GraspParams* x, double* q,
+                                                        Contacts* out) { return lanes4::q_lanes(t, x, q, out); });
   }
 #endif
   one_by_one(i, n);
