@@ -58,9 +58,9 @@ target_link_libraries(vgrasp_core PUBLIC Eigen3::Eigen ${OPENCV_LIBS} ${MUJOCO_L
   ${DEFLATE_LIBRARY} ${ISAL_LIBRARY} Threads::Threads)
 target_compile_definitions(vgrasp_core PUBLIC VGRASP_VERSION="${PROJECT_VERSION}")
 target_compile_options(vgrasp_core PRIVATE ${VGRASP_WARNINGS})
-# The batched grasp quality is the scalar one to the bit only if no multiply-add is fused
-# (its SIMD kernels say so too, cpp/grasp/quality.cpp).
-set_source_files_properties(cpp/grasp/quality.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The SIMD paths of the grasp quality and of the force-closure test give the scalar ones'
+# values to the bit only if no multiply-add is fused.
+set_source_files_properties(cpp/grasp/quality.cpp cpp/grasp/epsilon.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 if(VGRASP_SANITIZE)
   target_compile_options(vgrasp_core PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(vgrasp_core PUBLIC -fsanitize=address,undefined)

@@ -5,6 +5,14 @@
 #include <limits>
 
 #include "core/errors.h"
+#include "grasp/quality.h"
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define VGRASP_FC_AVX2 1
+#include <immintrin.h>
+#else
+#define VGRASP_FC_AVX2 0
+#endif
 
 namespace vgrasp {
 
@@ -56,6 +64,70 @@ double wrench_scale(const W3* w, std::size_t m) {
   for (std::size_t i = 0; i < m; ++i) scale = std::max(scale, std::sqrt(dot(w[i], w[i])));
   return scale;
 }
+
+// Whether the m wrenches positively span the wrench space (is_force_closure's last step):
+// no plane through the origin and two linearly independent of them has all of them on one
+// closed side. Tolerance as ferrari_canny_epsilon's side test (relative to a unit normal,
+// without normalising it), so that the two agree away from 1e-12 of a boundary.
+bool spans(const W3* w, std::size_t m, double scale) {
+  const double tol = 1e-12 * scale;
+  bool any = false;
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = a + 1; b < m; ++b) {
+      const W3 nrm = cross(w[a], w[b]);
+      const double len = std::sqrt(dot(nrm, nrm));
+      if (len < 1e-12 * scale * scale) continue;  // parallel pair
+      any = true;
+      const double tol_len = tol * len;
+      bool pos = false, neg = false;
+      for (std::size_t j = 0; j < m && !(pos && neg); ++j) {
+        const double s = dot(nrm, w[j]);
+        pos = pos || s > tol_len;
+        neg = neg || s < -tol_len;
+      }
+      if (!(pos && neg)) return false;  // every wrench on one closed side: no force closure
+    }
+  return any;
+}
+
+#if VGRASP_FC_AVX2
+// spans() four planes at a time: wrench a with wrenches b = a + 1 .. a + 4, each plane's
+// normal, length and side test per lane with spans()'s operations in its order (no fused
+// multiply-add), so the answer is spans()'s. The wrenches by coordinate, padded with zero
+// wrenches: a pair with one is parallel (a zero normal), skipped as spans() skips its
+// parallel pairs, and a zero wrench lies on every plane.
+__attribute__((target("avx2"))) bool spans_avx2(const W3* w, std::size_t m, double scale) {
+  alignas(32) double wx[12] = {}, wy[12] = {}, wz[12] = {};
+  for (std::size_t j = 0; j < m; ++j) wx[j] = w[j].x, wy[j] = w[j].y, wz[j] = w[j].z;
+  const __m256d tol = _mm256_set1_pd(1e-12 * scale), parallel = _mm256_set1_pd(1e-12 * scale * scale);
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  int any = 0;
+  for (std::size_t a = 0; a + 1 < m; ++a) {
+    const __m256d ax = _mm256_set1_pd(wx[a]), ay = _mm256_set1_pd(wy[a]), az = _mm256_set1_pd(wz[a]);
+    for (std::size_t b = a + 1; b < m; b += 4) {
+      const __m256d bx = _mm256_loadu_pd(wx + b), by = _mm256_loadu_pd(wy + b), bz = _mm256_loadu_pd(wz + b);
+      const __m256d nx = _mm256_sub_pd(_mm256_mul_pd(ay, bz), _mm256_mul_pd(az, by));
+      const __m256d ny = _mm256_sub_pd(_mm256_mul_pd(az, bx), _mm256_mul_pd(ax, bz));
+      const __m256d nz = _mm256_sub_pd(_mm256_mul_pd(ax, by), _mm256_mul_pd(ay, bx));
+      const __m256d len = _mm256_sqrt_pd(
+          _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(nx, nx), _mm256_mul_pd(ny, ny)), _mm256_mul_pd(nz, nz)));
+      const __m256d valid = _mm256_cmp_pd(len, parallel, _CMP_NLT_UQ);  // !(len < 1e-12 scale^2)
+      const __m256d tl = _mm256_mul_pd(tol, len), ntl = _mm256_xor_pd(tl, sign);
+      __m256d pos = _mm256_setzero_pd(), neg = _mm256_setzero_pd();
+      for (std::size_t j = 0; j < m; ++j) {
+        const __m256d s = _mm256_add_pd(
+            _mm256_add_pd(_mm256_mul_pd(nx, _mm256_set1_pd(wx[j])), _mm256_mul_pd(ny, _mm256_set1_pd(wy[j]))),
+            _mm256_mul_pd(nz, _mm256_set1_pd(wz[j])));
+        pos = _mm256_or_pd(pos, _mm256_cmp_pd(s, tl, _CMP_GT_OQ));
+        neg = _mm256_or_pd(neg, _mm256_cmp_pd(s, ntl, _CMP_LT_OQ));
+      }
+      if (_mm256_movemask_pd(_mm256_andnot_pd(_mm256_and_pd(pos, neg), valid)) != 0) return false;
+      any |= _mm256_movemask_pd(valid);
+    }
+  }
+  return any != 0;
+}
+#endif
 }  // namespace
 
 bool is_force_closure(const Vec2* p, const Vec2* n, std::size_t k, const Vec2& c, double mu, double rho) {
@@ -88,28 +160,13 @@ bool is_force_closure(const Vec2* p, const Vec2* n, std::size_t k, const Vec2& c
   // closed side. If such a plane exists, one exists through two linearly independent
   // wrenches (an extreme ray of the cone of such planes' normals is orthogonal to two of
   // them; when the wrenches span less than the space, any two independent ones give its
-  // normal), so the 28 planes through the origin and a pair decide it. Same tolerance as
-  // ferrari_canny_epsilon's side test (relative to a unit normal, without normalising it),
-  // so that the two agree away from 1e-12 of a boundary.
+  // normal), so the 28 planes through the origin and a pair decide it: spans(), or
+  // spans_avx2() (the same answer, four planes at a time) where simd_path() allows.
   const double scale = wrench_scale(w, m);
-  const double tol = 1e-12 * scale;
-  bool any = false;
-  for (std::size_t a = 0; a < m; ++a)
-    for (std::size_t b = a + 1; b < m; ++b) {
-      const W3 nrm = cross(w[a], w[b]);
-      const double len = std::sqrt(dot(nrm, nrm));
-      if (len < 1e-12 * scale * scale) continue;  // parallel pair
-      any = true;
-      const double tol_len = tol * len;
-      bool pos = false, neg = false;
-      for (std::size_t j = 0; j < m && !(pos && neg); ++j) {
-        const double s = dot(nrm, w[j]);
-        pos = pos || s > tol_len;
-        neg = neg || s < -tol_len;
-      }
-      if (!(pos && neg)) return false;  // every wrench on one closed side: no force closure
-    }
-  return any;
+#if VGRASP_FC_AVX2
+  if (simd_path() != SimdPath::Scalar) return spans_avx2(w, m, scale);
+#endif
+  return spans(w, m, scale);
 }
 
 double ferrari_canny_epsilon(const Vec2* p, const Vec2* n, std::size_t k, const Vec2& c, double mu, double rho) {

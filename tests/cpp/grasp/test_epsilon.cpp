@@ -103,31 +103,34 @@ TEST(Epsilon, TheClosureTestAgreesWithEpsilonOnRandomGrasps) {
   // is_force_closure decides epsilon > 0 by another route (planes through the origin and
   // two wrenches, not supporting planes through three): on random grasps of 1-4 contacts,
   // near an inward-normal grasp on a circle or anywhere, frictionless and with friction,
-  // the two agree, and both kinds of answer occur often.
-  std::mt19937_64 gen(7);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
-  int yes = 0, no = 0, disagree = 0;
-  for (int trial = 0; trial < 200000; ++trial) {
-    const std::size_t k = 1 + static_cast<std::size_t>(trial % 4);
-    const double mu = std::array<double, 4>{0.0, 0.2, 0.5, 1.0}[static_cast<std::size_t>(trial / 4 % 4)];
-    const bool wild = trial % 16 >= 12;
-    Vec2 p[4], n[4];
-    for (std::size_t i = 0; i < k; ++i) {
-      const double a = 2 * M_PI * U(gen);
-      p[i] = Vec2(std::cos(a), std::sin(a)) * (wild ? 20 * U(gen) : 10.0);
-      const double b = wild ? 2 * M_PI * U(gen) : a + M_PI + (U(gen) - 0.5) * 1.5;
-      n[i] = Vec2(std::cos(b), std::sin(b)) * (0.5 + U(gen));
+  // the two agree, and both kinds of answer occur often; on each SIMD path the processor
+  // has (the plane test four planes at a time with AVX2).
+  test::for_each_simd_path([](SimdPath) {
+    std::mt19937_64 gen(7);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    int yes = 0, no = 0, disagree = 0;
+    for (int trial = 0; trial < 200000; ++trial) {
+      const std::size_t k = 1 + static_cast<std::size_t>(trial % 4);
+      const double mu = std::array<double, 4>{0.0, 0.2, 0.5, 1.0}[static_cast<std::size_t>(trial / 4 % 4)];
+      const bool wild = trial % 16 >= 12;
+      Vec2 p[4], n[4];
+      for (std::size_t i = 0; i < k; ++i) {
+        const double a = 2 * M_PI * U(gen);
+        p[i] = Vec2(std::cos(a), std::sin(a)) * (wild ? 20 * U(gen) : 10.0);
+        const double b = wild ? 2 * M_PI * U(gen) : a + M_PI + (U(gen) - 0.5) * 1.5;
+        n[i] = Vec2(std::cos(b), std::sin(b)) * (0.5 + U(gen));
+      }
+      const Vec2 c(U(gen) - 0.5, U(gen) - 0.5);
+      const double rho = 5 + 10 * U(gen);
+      const double e = ferrari_canny_epsilon(p, n, k, c, mu, rho);
+      const bool fc = is_force_closure(p, n, k, c, mu, rho);
+      if (fc != (e > 0.0)) ++disagree;
+      (fc ? yes : no) += 1;
     }
-    const Vec2 c(U(gen) - 0.5, U(gen) - 0.5);
-    const double rho = 5 + 10 * U(gen);
-    const double e = ferrari_canny_epsilon(p, n, k, c, mu, rho);
-    const bool fc = is_force_closure(p, n, k, c, mu, rho);
-    if (fc != (e > 0.0)) ++disagree;
-    (fc ? yes : no) += 1;
-  }
-  EXPECT_EQ(disagree, 0);
-  EXPECT_GT(yes, 20000);
-  EXPECT_GT(no, 20000);
+    EXPECT_EQ(disagree, 0);
+    EXPECT_GT(yes, 20000);
+    EXPECT_GT(no, 20000);
+  });
   // The analytic cases: the symmetric frictionless grasps are not, with friction they are.
   const double a = 5;
   const Vec2 p[4] = {{a, 0}, {0, a}, {-a, 0}, {0, -a}}, n[4] = {{-1, 0}, {0, -1}, {1, 0}, {0, 1}};
