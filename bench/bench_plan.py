@@ -20,7 +20,9 @@ Per object (rendered by vgrasp.render_paper_object, 640 x 480, seed = true centr
   Q/Qex       GA best Q / exhaustive_search(q, N=128).best_q, median over the GA seeds
               (worst seed in brackets); > 1 is possible: the reference is a grid
   NumPy ms    median of the NumPy GA (bench/numpy_ga.py) on the same contour and hand,
-              seeds 1..runs; NumPy/C++ the ratio of the two medians, same process
+              seeds 1..runs; NumPy/C++ the ratio of the two medians, same process, the
+              GA-only runs and the NumPy runs interleaved (a few C++ runs before each
+              NumPy one) so that the host's changes of speed hit both alike
 Runs: 51 per C++ figure, 11 per NumPy GA (--quick: 7 and 3). Times: time.perf_counter,
 garbage collector off while timing, one core when the OS lets us pin the process,
 BLAS/OpenMP threads 1. The header names the source commit and the compiled module's
@@ -68,6 +70,28 @@ def timed(fn, runs):
         if gc_was:
             gc.enable()
     return statistics.median(times), times, out
+
+
+def timed_interleaved(fa, runs_a, fb, runs_b):
+    """fa(i), i < runs_a, and fb(j), j < runs_b, in turn (runs_a // runs_b calls of fa before
+    each call of fb, the rest after), so that a shared host's changes of speed hit both
+    alike; returns timed()'s (median, times, last result) for each."""
+    per = max(1, runs_a // max(1, runs_b))
+    order = []  # (which, argument) in the order of the calls
+    for j in range(runs_b):
+        order += [("a", i) for i in range(j * per, min(runs_a, (j + 1) * per))] + [("b", j)]
+    order += [("a", i) for i in range(min(runs_a, runs_b * per), runs_a)]
+    times = {"a": [], "b": []}
+    last = {"a": None, "b": None}
+
+    def call(k):
+        which, arg = order[k]
+        t = time.perf_counter()
+        last[which] = (fa if which == "a" else fb)(arg)
+        times[which].append((time.perf_counter() - t) * 1e3)
+
+    timed(call, len(order))
+    return tuple((statistics.median(times[w]), times[w], last[w]) for w in ("a", "b"))
 
 
 
@@ -120,8 +144,6 @@ def bench_object(vgrasp, name, args):
     q_paper = vgrasp.GraspQuality(contour, hand, paper.quality)
     ga_np = vgrasp.GeneticAlgorithm(paper.ga)
     ga_np.run(q_paper, seed=1000)
-    ga_only = []
-    row["ga_only_ms"], _, _ = timed(lambda i: ga_only.append(ga_np.run(q_paper, seed=i + 1)), args.runs)
 
     # whole plan, image to grasp
     planner.plan_image(image, seed)  # warm-up
@@ -144,8 +166,11 @@ def bench_object(vgrasp, name, args):
     nq = numpy_ga.NumpyQuality.from_vgrasp(contour, hand, q)
     nga = numpy_ga.NumpyGA.from_config(vgrasp.GAConfig())
     nga.run(nq, seed=1000)  # warm-up
-    np_results = []
-    row["np_ms"], _, _ = timed(lambda i: np_results.append(nga.run(nq, seed=i + 1)), args.np_runs)
+    np_results, ga_only = [], []
+    # the two sides of the ratio interleaved
+    (row["ga_only_ms"], _, _), (row["np_ms"], _, _) = timed_interleaved(
+        lambda i: ga_only.append(ga_np.run(q_paper, seed=i + 1)), args.runs,
+        lambda j: np_results.append(nga.run(nq, seed=j + 1)), args.np_runs)
     row["np_q_ratio"] = statistics.median(r["best_q"] / ex.best_q if ex.best_q > 0 else float("nan")
                                           for r in np_results)
     row["np_evals"] = statistics.median(r["evaluations"] for r in np_results)
@@ -284,6 +309,8 @@ def main(argv=None):
     print(f"vgrasp {vgrasp.__version__} | Python {platform.python_version()} | NumPy {np.__version__} | "
           f"{cpu_name()} | {os.cpu_count()} CPUs, pinned: {pinned} | load average {load_average()}")
     print(f"source: {build_info(vgrasp)}")
+    print(f"batched Q: {getattr(vgrasp, 'simd_path', lambda: '?')()} lanes (VGRASP_SIMD=avx2 or scalar caps it; "
+          "every path gives the same values)")
     print(f"runs: {args.runs} per C++ timing, {args.np_runs} per NumPy GA; GA population 200, 100 generations; "
           f"exhaustive reference N = {EXHAUSTIVE_N} samples per finger (in-range only)")
 
