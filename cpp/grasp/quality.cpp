@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <string>
@@ -401,6 +402,8 @@ std::atomic<int>& simd_cap() {
     const std::string v = env ? env : "";
     if (v == "scalar") return static_cast<int>(SimdPath::Scalar);
     if (v == "avx2") return static_cast<int>(SimdPath::Avx2);
+    if (!v.empty() && v != "avx512")
+      std::fprintf(stderr, "vgrasp: VGRASP_SIMD=%s ignored: expected scalar, avx2 or avx512\n", v.c_str());
     return static_cast<int>(SimdPath::Avx512);
   }();
   return cap;

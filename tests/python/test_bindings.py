@@ -1,5 +1,9 @@
 """The C++ steps through the bindings: types, conventions, errors."""
 
+import os
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 import vgrasp
@@ -178,6 +182,18 @@ def test_every_simd_path_gives_the_same_plan(hexagon):
     finally:
         vgrasp.limit_simd_path(before)
     assert vgrasp.simd_path() == widest
+
+
+def test_the_simd_environment_variable_caps_the_path():
+    # VGRASP_SIMD is read once per process: scalar is always available; a value it does not
+    # know is ignored with a one-line warning.
+    code = "import vgrasp; print(vgrasp.simd_path())"
+    for value, want in (("scalar", "scalar"), ("bogus", vgrasp.simd_path())):
+        r = subprocess.run([sys.executable, "-c", code], env={**os.environ, "VGRASP_SIMD": value},
+                           capture_output=True, text=True, timeout=60)
+        assert r.returncode == 0 and r.stdout.strip() == want, (value, r.stdout, r.stderr)
+        if value == "bogus":
+            assert "VGRASP_SIMD=bogus ignored" in r.stderr and len(r.stderr.strip().splitlines()) == 1
 
 
 def test_ga_operators_wrap():
