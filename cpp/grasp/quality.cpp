@@ -283,7 +283,7 @@ static_assert(sizeof(GraspParams) == 4 * sizeof(double), "GraspParams: four doub
 
 #if VGRASP_Q_SIMD
 // No fused multiply-add may be formed from the kernels' products and sums (AVX-512 implies
-// FMA); CMakeLists.txt also compiles this file with -ffp-contract=off.
+// FMA): CMakeLists.txt compiles this file with -ffp-contract=off.
 #pragma GCC push_options
 #pragma GCC target("avx2")
 namespace lanes4 {
