@@ -26,6 +26,10 @@ namespace vgrasp {
 
 const std::array<const char*, 4> kFingerNames = {"thumb", "index", "middle", "ring"};
 
+ConfigError bad_random_seed(const std::string& got) {
+  return ConfigError("ga.random_seed: expected an integer from 0 to 2^63 - 1, got " + got);
+}
+
 namespace {
 
 [[noreturn]] void fail(const std::string& key, const std::string& what) { throw ConfigError(key + ": " + what); }
@@ -179,8 +183,7 @@ void check_field(const std::string& section, const Field& f) {
     }
     case FieldInfo::UInteger: {
       const unsigned long long v = *static_cast<const unsigned long long*>(f.ptr);
-      if (!(v <= static_cast<unsigned long long>(std::numeric_limits<std::int64_t>::max())))
-        fail(key(), "expected at most 2^63 - 1 (a TOML integer), got " + std::to_string(v));
+      if (!(v <= kMaxRandomSeed)) fail(key(), "expected at most 2^63 - 1 (a TOML integer), got " + std::to_string(v));
       break;
     }
     case FieldInfo::Boolean:

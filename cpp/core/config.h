@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/errors.h"
 #include "core/geometry.h"
 
 namespace vgrasp {
@@ -68,6 +69,12 @@ struct QualityConfig {
   /// "default" or "paper": set as a key, it applies that preset before the section's other keys.
   std::string preset = "default";
 };
+
+/// ga.random_seed's largest value (a TOML integer: 2^63 - 1).
+constexpr unsigned long long kMaxRandomSeed = 0x7FFFFFFFFFFFFFFFull;
+/// The one-line error for a random seed that is not an integer from 0 to kMaxRandomSeed;
+/// `got` as the caller shows the value.
+ConfigError bad_random_seed(const std::string& got);
 
 /// §5.1 genetic algorithm. Rates are relative weights (normalised to sum 1).
 struct GAConfig {

@@ -3,9 +3,11 @@
 #include <pybind11/stl.h>
 
 #include <chrono>
+#include <optional>
 
 #include "bindings/numpy_conv.h"
 #include "core/errors.h"
+#include "core/simd.h"
 #include "grasp/epsilon.h"
 #include "grasp/exhaustive.h"
 #include "grasp/ga.h"
@@ -25,10 +27,7 @@ namespace {
 // A random seed from Python: an integer (Python's or NumPy's, not a bool) from 0 to
 // 2^63 - 1, as ga.random_seed takes it; anything else is a one-line ConfigError.
 unsigned long long seed_arg(const py::object& seed) {
-  auto bad = [&seed]() {
-    return ConfigError("ga.random_seed: expected an integer from 0 to 2^63 - 1, got " +
-                       py::repr(seed).cast<std::string>());
-  };
+  auto bad = [&seed]() { return bad_random_seed(py::repr(seed).cast<std::string>()); };
   if (PyBool_Check(seed.ptr()) || !PyIndex_Check(seed.ptr())) throw bad();
   const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(seed.ptr()));
   if (!index) throw py::error_already_set();
@@ -218,9 +217,9 @@ void bind_grasp(py::module_& m) {
   m.def(
       "limit_simd_path",
       [](const std::string& cap) {
-        for (const SimdPath p : {SimdPath::Scalar, SimdPath::Avx2, SimdPath::Avx512})
-          if (cap == simd_path_name(p)) return std::string(simd_path_name(limit_simd_path(p)));
-        throw ConfigError("simd path: expected \"scalar\", \"avx2\" or \"avx512\", got \"" + cap + "\"");
+        const std::optional<SimdPath> p = simd_path_from_name(cap);
+        if (!p) throw ConfigError("simd path: expected \"scalar\", \"avx2\" or \"avx512\", got \"" + cap + "\"");
+        return std::string(simd_path_name(limit_simd_path(*p)));
       },
       py::arg("cap"),
       "Caps the batched grasp quality's instruction set (\"scalar\", \"avx2\", \"avx512\"; a wider cap than "

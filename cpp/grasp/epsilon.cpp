@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "core/errors.h"
-#include "grasp/quality.h"
+#include "core/simd.h"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define VGRASP_FC_AVX2 1

@@ -24,10 +24,12 @@ GeneticAlgorithm::GeneticAlgorithm(const GAConfig& cfg) : cfg_(cfg) {
     total += x;
   }
   if (!(total > 0)) throw ConfigError("ga.rate_*: at least one operator rate must be positive");
+  // The cumulative rates as thresholds on a uniform's 53 bits: u = k 2^-53 reaches the
+  // cumulative rate c exactly when k >= ceil(c 2^53), so an operator is the number of
+  // thresholds its draw's bits reach (integer compares, free of branches).
   double acc = 0;
-  for (int i = 0; i < 5; ++i) op_cum_[static_cast<std::size_t>(i)] = (acc += r[i] / total);
-  op_cum_[4] = 1.0;
-  for (std::size_t j = 0; j < 4; ++j) op_at_[j] = static_cast<std::uint64_t>(std::ceil(std::ldexp(op_cum_[j], 53)));
+  for (std::size_t j = 0; j < 4; ++j)
+    op_at_[j] = static_cast<std::uint64_t>(std::ceil(std::ldexp(acc += r[j] / total, 53)));
   const std::size_t P = static_cast<std::size_t>(cfg_.population);
   auto reserve = [P](auto&... buffers) { (buffers.reserve(P + 2), ...); };
   reserve(pop_, next_, fit_, next_fit_, alias_prob_, alias_, small_, large_, children_from_);
@@ -302,16 +304,6 @@ inline int GeneticAlgorithm::select(Rng& rng, std::size_t b, std::size_t e, bool
   return alt ^ ((own ^ alt) & keep);
 }
 
-inline GAOperator GeneticAlgorithm::draw_operator(Rng& rng) const {
-  // The first k with u < op_cum_[k] for u = rng.uniform(), as a count of the thresholds
-  // passed (op_cum_ rises), on u's 53 bits against op_at_ (u >= c exactly when those bits
-  // reach ceil(c 2^53)): integer compares the compiler keeps free of branches.
-  const std::uint64_t u = rng.next() >> 11;
-  int k = 0;
-  for (std::size_t j = 0; j < 4; ++j) k += static_cast<int>(u >= op_at_[j]);
-  return static_cast<GAOperator>(k);
-}
-
 GraspParams GeneticAlgorithm::random_individual(const GraspQuality& q, Rng& rng) const {
   GraspParams s;
   const double n = static_cast<double>(q.contour().size());
@@ -481,10 +473,9 @@ void GeneticAlgorithm::breed(Rng& run_rng, double sigma, const std::vector<std::
     };
     if (cfg_.elitism) keep(b + first_max(fit_.data() + b, e - b));
     // Pass 1: children per operator (a crossover's two counted as two; one if it falls on
-    // the island's last place). The draws are counted by the thresholds they reach (an
-    // operator is the number of thresholds its uniform passes, draw_operator), in
-    // registers: an increment through n[op] would wait on the last one's store whenever two
-    // draws in a row give the same operator.
+    // the island's last place). The draws are counted by the thresholds op_at_ they reach,
+    // in registers: an increment through n[op] would wait on the last one's store whenever
+    // two draws in a row give the same operator.
     std::size_t draws = 0, c0 = 0, c1 = 0, c2 = 0, c3 = 0, cut = 0;
     for (std::size_t left = e - w; left > 0; ++draws) {
       const std::uint64_t u = rng.next() >> 11;

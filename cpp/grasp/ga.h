@@ -65,7 +65,6 @@ class GeneticAlgorithm {
  private:
   // Selection within island [b, e) of the current population.
   int select(Rng& rng, std::size_t b, std::size_t e, bool all_zero) const;
-  GAOperator draw_operator(Rng& rng) const;
   GraspParams random_individual(const GraspQuality& q, Rng& rng) const;
   bool build_selection(std::size_t b, std::size_t e);  // returns "every fitness is zero"
   struct AliasSlot;
@@ -85,8 +84,7 @@ class GeneticAlgorithm {
   bool polish_peaks(const GraspQuality& q, int g, GraspParams& s, double& f, bool& fc, long long& evaluations);
 
   GAConfig cfg_;
-  std::array<double, 5> op_cum_{};        // cumulative operator rates
-  std::array<std::uint64_t, 4> op_at_{};  // op_cum_[0..3] as thresholds on a uniform's 53 bits
+  std::array<std::uint64_t, 4> op_at_{};  // the cumulative operator rates 1..4 as thresholds on a uniform's 53 bits
   std::vector<GraspParams> pop_, next_;
   std::vector<double> fit_, next_fit_;
   std::vector<unsigned char> fc_, next_fc_;  // force closure of each individual (under the requirement)

@@ -25,8 +25,7 @@ std::array<double, 4> frame_for_outline(const Polygon& outline) {
 Planner::Planner(const Config& cfg) : cfg_(cfg), vision_(cfg.vision), ga_(cfg.ga) { cfg_.validate(); }
 
 void Planner::set_random_seed(unsigned long long seed) {
-  if (seed > 0x7FFFFFFFFFFFFFFFull)
-    throw ConfigError("ga.random_seed: expected an integer from 0 to 2^63 - 1, got " + std::to_string(seed));
+  if (seed > kMaxRandomSeed) throw bad_random_seed(std::to_string(seed));
   cfg_.ga.random_seed = seed;
 }
 

@@ -1,12 +1,8 @@
 #include "grasp/quality.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
-#include <string>
 #include <type_traits>
 
 #include "core/errors.h"
@@ -385,52 +381,9 @@ inline void load_pairs(const double* tab, const int* k, D& first, D& second) {
 }  // namespace lanes8
 #pragma GCC pop_options
 
-SimdPath supported_simd() {
-  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq")) return SimdPath::Avx512;
-  if (__builtin_cpu_supports("avx2")) return SimdPath::Avx2;
-  return SimdPath::Scalar;
-}
-#else
-SimdPath supported_simd() { return SimdPath::Scalar; }
 #endif
 
-// The widest path allowed: VGRASP_SIMD (scalar, avx2, avx512) read at first use, then
-// limit_simd_path.
-std::atomic<int>& simd_cap() {
-  static std::atomic<int> cap = [] {
-    const char* env = std::getenv("VGRASP_SIMD");
-    const std::string v = env ? env : "";
-    if (v == "scalar") return static_cast<int>(SimdPath::Scalar);
-    if (v == "avx2") return static_cast<int>(SimdPath::Avx2);
-    if (!v.empty() && v != "avx512")
-      std::fprintf(stderr, "vgrasp: VGRASP_SIMD=%s ignored: expected scalar, avx2 or avx512\n", v.c_str());
-    return static_cast<int>(SimdPath::Avx512);
-  }();
-  return cap;
-}
-
 }  // namespace
-
-SimdPath simd_path() {
-  static const SimdPath supported = supported_simd();
-  return static_cast<SimdPath>(std::min(static_cast<int>(supported), simd_cap().load(std::memory_order_relaxed)));
-}
-
-SimdPath limit_simd_path(SimdPath cap) {
-  return static_cast<SimdPath>(simd_cap().exchange(static_cast<int>(cap), std::memory_order_relaxed));
-}
-
-const char* simd_path_name(SimdPath p) {
-  switch (p) {
-    case SimdPath::Avx512:
-      return "avx512";
-    case SimdPath::Avx2:
-      return "avx2";
-    case SimdPath::Scalar:
-      break;
-  }
-  return "scalar";
-}
 
 void GraspQuality::fitness_batch(const GraspParams* s, std::size_t n, double* f, unsigned char* force_closure) const {
   std::size_t i = 0;

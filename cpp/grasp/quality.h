@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/config.h"
+#include "core/simd.h"
 #include "hand/hand_model.h"
 #include "vision/contour.h"
 
@@ -30,16 +31,6 @@ struct GraspEvaluation {
 };
 
 enum class ForceModel { Paper, Relaxed };
-
-/// The instruction sets GraspQuality::fitness_batch can use, narrowest first.
-enum class SimdPath { Scalar = 0, Avx2 = 1, Avx512 = 2 };
-/// The path fitness_batch takes: the widest this processor has, capped by the environment
-/// variable VGRASP_SIMD (scalar, avx2 or avx512; read once) and by limit_simd_path.
-SimdPath simd_path();
-/// Caps the path (tests and benchmarks compare them); returns the cap before. Every path
-/// gives the same values to the bit.
-SimdPath limit_simd_path(SimdPath cap);
-const char* simd_path_name(SimdPath p);
 
 /// Solves the force magnitudes for unit directions u_i = v_i / |v_i| with m_0 = 1.
 /// Paper model: m_2 = m_3, a 2x2 system. Relaxed: m_1..m_3 >= 0 minimising
