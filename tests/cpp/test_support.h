@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "core/geometry.h"
-#include "grasp/quality.h"
+#include "core/simd.h"
 #include "hand/kinematics.h"
 #include "sim/camera.h"
 #include "sim/objects.h"
